@@ -1,0 +1,34 @@
+# Runtime: parameter files, the numeric reference, the solver facade, simulation and the flightsim CLI.
+# Include root is the project root: #include "runtime/params/params.h".
+
+# --- flightsim_params: parameter type and JSON loader (no generated code; the generator links it too)
+add_library(flightsim_params STATIC
+  params/params.cpp
+)
+add_library(flightsim::params ALIAS flightsim_params)
+target_include_directories(flightsim_params PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(flightsim_params PRIVATE nlohmann_json::nlohmann_json)
+target_compile_features(flightsim_params PUBLIC cxx_std_20)
+flightsim_set_warnings(flightsim_params)
+target_compile_definitions(flightsim_params PUBLIC
+  FLIGHTSIM_DEFAULT_PARAMS_FILE="${CMAKE_CURRENT_SOURCE_DIR}/params/default_params.json")
+
+# --- flightsim_runtime: reference model, solver facade, simulation
+add_library(flightsim_runtime STATIC
+  reference/reference.cpp
+  solver.cpp
+  # @simulation-sources (simulation helper adds its .cpp files here)
+)
+add_library(flightsim::runtime ALIAS flightsim_runtime)
+target_link_libraries(flightsim_runtime
+  PUBLIC flightsim_params Eigen3::Eigen flightsim_generated
+  PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
+flightsim_set_warnings(flightsim_runtime)
+
+# --- flightsim: the CLI
+add_executable(flightsim
+  cli/main.cpp
+  # @cli-sources (CLI helper adds its .cpp files here)
+)
+target_link_libraries(flightsim PRIVATE flightsim_runtime CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
+flightsim_set_warnings(flightsim)

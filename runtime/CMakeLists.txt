@@ -3,11 +3,14 @@
 
 # --- flightsim_params: parameter type and JSON loader (no generated code; the generator links it too)
 add_library(flightsim_params STATIC
+  params/hexagon.cpp
+  params/json_locator.cpp
   params/params.cpp
+  params/params_checks.cpp
 )
 add_library(flightsim::params ALIAS flightsim_params)
 target_include_directories(flightsim_params PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(flightsim_params PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(flightsim_params PRIVATE nlohmann_json::nlohmann_json Eigen3::Eigen)
 target_compile_features(flightsim_params PUBLIC cxx_std_20)
 flightsim_set_warnings(flightsim_params)
 target_compile_definitions(flightsim_params PUBLIC

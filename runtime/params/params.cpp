@@ -1,0 +1,288 @@
+// Parameter files: defaults, the validating JSON reader and the writer (INTERFACE.md "Parameter file").
+#include "runtime/params/params.h"
+
+#include <cmath>
+#include <fstream>
+#include <initializer_list>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <vector>
+
+#include "runtime/params/json_locator.h"
+#include "runtime/params/params_checks.h"
+
+namespace flightsim::ref {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+constexpr std::array<const char*, 3> kRingNames = {"outer", "middle", "inner"};
+
+// Reads one parameter file; every error names `source` and the dotted key path of the culprit.
+class Reader {
+ public:
+  explicit Reader(std::string_view source) : source_(source) {}
+
+  [[noreturn]] void fail(const std::string& key, const std::string& reason) const {
+    throw InputError(std::string(source_) + ": " + key + ": " + reason);
+  }
+
+  static std::string type_name(const Json& value) {
+    return value.is_number() ? "number" : std::string(value.type_name());
+  }
+
+  void expect_object(const Json& value, const std::string& key) const {
+    if (!value.is_object()) fail(key, "expected an object, got " + type_name(value));
+  }
+
+  // Unknown keys are errors (INTERFACE.md): a misspelt optional key must not silently fall back.
+  void check_keys(const Json& object, const std::string& key, std::initializer_list<const char*> allowed) const {
+    for (const auto& item : object.items()) {
+      bool known = false;
+      std::string list;
+      for (const char* name : allowed) {
+        known = known || item.key() == name;
+        list += (list.empty() ? "" : ", ") + std::string(name);
+      }
+      if (!known) fail(join(key, item.key()), "unknown key (expected one of " + list + ")");
+    }
+  }
+
+  const Json& member(const Json& object, const std::string& key, const char* name) const {
+    const auto found = object.find(name);
+    if (found == object.end()) fail(join(key, name), "missing key");
+    return *found;
+  }
+
+  double number(const Json& value, const std::string& key) const {
+    if (!value.is_number()) fail(key, "expected a number, got " + type_name(value));
+    const double x = value.get<double>();
+    if (!std::isfinite(x)) fail(key, "not a finite number");
+    return x;
+  }
+
+  double positive(const Json& value, const std::string& key, const char* unit) const {
+    const double x = number(value, key);
+    if (!(x > 0.0)) fail(key, "must be positive, got " + format_number(x) + " " + unit);
+    return x;
+  }
+
+  template <std::size_t N>
+  std::array<double, N> numbers(const Json& value, const std::string& key) const {
+    if (!value.is_array() || value.size() != N) {
+      const std::string got = value.is_array() ? std::to_string(value.size()) + " elements" : type_name(value);
+      fail(key, "expected an array of " + std::to_string(N) + " numbers, got " + got);
+    }
+    std::array<double, N> out{};
+    for (std::size_t i = 0; i < N; ++i) out[i] = number(value[i], key + "[" + std::to_string(i) + "]");
+    return out;
+  }
+
+  InertiaEntries inertia(const Json& value, const std::string& key) const {
+    const InertiaEntries entries = numbers<6>(value, key);
+    const std::string problem = inertia_problem(entries);
+    if (!problem.empty()) fail(key, problem);
+    return entries;
+  }
+
+  static std::string join(const std::string& key, const std::string& name) {
+    return key.empty() ? name : key + "." + name;
+  }
+
+ private:
+  std::string_view source_;
+};
+
+void read_geometry(const Reader& r, const Json& root, Params& p) {
+  const Json& g = r.member(root, "", "geometry");
+  r.expect_object(g, "geometry");
+  r.check_keys(g, "geometry", {"n1", "m1", "n2", "m2", "h"});
+  p.n1 = r.positive(r.member(g, "geometry", "n1"), "geometry.n1", "m");
+  p.m1 = r.positive(r.member(g, "geometry", "m1"), "geometry.m1", "m");
+  p.n2 = r.positive(r.member(g, "geometry", "n2"), "geometry.n2", "m");
+  p.m2 = r.positive(r.member(g, "geometry", "m2"), "geometry.m2", "m");
+  p.h = r.positive(r.member(g, "geometry", "h"), "geometry.h", "m");
+  const std::string problem = geometry_problem(p.n1, p.m1, p.n2, p.m2, p.h);
+  if (!problem.empty()) r.fail("geometry", problem);
+}
+
+void read_platform(const Reader& r, const Json& root, Params& p) {
+  const Json& platform = r.member(root, "", "platform");
+  r.expect_object(platform, "platform");
+  r.check_keys(platform, "platform", {"mass", "inertia"});
+  p.platform_mass = r.positive(r.member(platform, "platform", "mass"), "platform.mass", "kg");
+  p.platform_inertia = r.inertia(r.member(platform, "platform", "inertia"), "platform.inertia");
+}
+
+RingParams read_ring(const Reader& r, const Json& ring, const std::string& key, const char* expected_name) {
+  r.expect_object(ring, key);
+  r.check_keys(ring, key, {"name", "mass", "inertia"});
+  const Json& name = r.member(ring, key, "name");
+  if (!name.is_string()) r.fail(key + ".name", "expected a string, got " + Reader::type_name(name));
+  if (name.get<std::string>() != expected_name) {
+    r.fail(key + ".name", "expected \"" + std::string(expected_name) + "\", got \"" + name.get<std::string>() +
+                              "\" (rings are outer, middle, inner in that order)");
+  }
+  RingParams out;
+  out.name = expected_name;
+  out.mass = r.positive(r.member(ring, key, "mass"), key + ".mass", "kg");
+  out.inertia = r.inertia(r.member(ring, key, "inertia"), key + ".inertia");
+  return out;
+}
+
+void read_turntable(const Reader& r, const Json& root, Params& p) {
+  const Json& turntable = r.member(root, "", "turntable");
+  r.expect_object(turntable, "turntable");
+  r.check_keys(turntable, "turntable", {"center_offset", "rings"});
+  if (turntable.contains("center_offset")) {
+    p.center_offset = r.numbers<3>(turntable["center_offset"], "turntable.center_offset");
+  }
+  const Json& rings = r.member(turntable, "turntable", "rings");
+  if (!rings.is_array() || rings.size() != 3) {
+    const std::string got = rings.is_array() ? std::to_string(rings.size()) + " rings" : Reader::type_name(rings);
+    r.fail("turntable.rings", "expected exactly three rings (outer, middle, inner), got " + got);
+  }
+  for (std::size_t k = 0; k < 3; ++k) {
+    p.rings[k] = read_ring(r, rings[k], "turntable.rings[" + std::to_string(k) + "]", kRingNames[k]);
+  }
+}
+
+void read_limits(const Reader& r, const Json& root, Params& p) {
+  if (!root.contains("limits")) return;
+  const Json& limits = root["limits"];
+  r.expect_object(limits, "limits");
+  r.check_keys(limits, "limits", {"leg_min", "leg_max"});
+  LegLimits out;
+  out.leg_min = r.positive(r.member(limits, "limits", "leg_min"), "limits.leg_min", "m");
+  out.leg_max = r.positive(r.member(limits, "limits", "leg_max"), "limits.leg_max", "m");
+  if (!(out.leg_min < out.leg_max)) {
+    r.fail("limits", "leg_min (" + format_number(out.leg_min) + " m) must be less than leg_max (" +
+                         format_number(out.leg_max) + " m)");
+  }
+  p.limits = out;
+}
+
+// 1-based line and column of a byte offset, for "not JSON" messages.
+std::string position_text(std::string_view text, std::size_t byte) {
+  std::size_t line = 1, column = 1;
+  for (std::size_t i = 0; i < byte && i < text.size(); ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+  }
+  return "line " + std::to_string(line) + ", column " + std::to_string(column);
+}
+
+Json parse_json(std::string_view text, std::string_view source) {
+  try {
+    return Json::parse(text.begin(), text.end());
+  } catch (const Json::parse_error& error) {
+    // nlohmann's message reads "[json.exception.parse_error.101] parse error at ...: <reason>".
+    const std::string what = error.what();
+    const std::size_t colon = what.find(": ");
+    const std::string reason = colon == std::string::npos ? what : what.substr(colon + 2);
+    // error.byte is one past the offending character.
+    const std::size_t at = error.byte > 0 ? error.byte - 1 : 0;
+    throw InputError(std::string(source) + ": not JSON (" + position_text(text, at) + "): " + reason);
+  } catch (const Json::out_of_range&) {
+    // The only out_of_range the parser throws is a number too large for a double (error 406).
+    throw InputError(std::string(source) + ": " + failing_value_path(text) +
+                     ": not a finite number (it overflows a double)");
+  }
+}
+
+// Puts every array that holds no object or array on one line ("inertia": [12.0, 12.0, ...]), as in
+// INTERFACE.md's example; dump(2) would give one number per line.
+std::string collapse_flat_arrays(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  bool in_string = false, escaped = false, in_flat_array = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (in_string) {
+      out += c;
+      escaped = !escaped && c == '\\';
+      in_string = escaped || c != '"';
+      continue;
+    }
+    if (c == '"') in_string = true;
+    if (c == '[') in_flat_array = text.find_first_of("[{]", i + 1) == text.find(']', i + 1);
+    if (c == ']') in_flat_array = false;
+    if (in_flat_array && (c == '\n' || c == ' ')) {
+      if (c == ' ' && out.back() == ',') out += ' ';
+      continue;
+    }
+    out += c;
+  }
+  return out;
+}
+
+Json inertia_json(const InertiaEntries& entries) {
+  return Json(std::vector<double>(entries.begin(), entries.end()));
+}
+
+}  // namespace
+
+Params default_params() {
+  // MODEL.md "Default parameters"; limits as in INTERFACE.md's example file.
+  Params p;
+  p.n1 = 0.90;
+  p.m1 = 0.20;
+  p.n2 = 1.30;
+  p.m2 = 0.25;
+  p.h = 1.00;
+  p.gravity = 9.80665;
+  p.platform_mass = 80.0;
+  p.platform_inertia = {12, 12, 22, 0, 0, 0};
+  p.center_offset = {0, 0, 0};
+  p.rings = {{{"outer", 40.0, {9, 7, 7, 0, 0, 0}},
+              {"middle", 30.0, {6, 7, 6, 0, 0, 0}},
+              {"inner", 100.0, {14, 14, 10, 0, 0, 0}}}};
+  p.limits = LegLimits{0.90, 1.40};
+  return p;
+}
+
+Params parse_params(std::string_view json_text, std::string_view source) {
+  const Json root = parse_json(json_text, source);
+  const Reader r(source);
+  if (!root.is_object()) r.fail("top level", "expected an object, got " + Reader::type_name(root));
+  r.check_keys(root, "", {"geometry", "gravity", "platform", "turntable", "limits"});
+  Params p;
+  read_geometry(r, root, p);
+  p.gravity = r.number(r.member(root, "", "gravity"), "gravity");
+  if (p.gravity < 0.0) r.fail("gravity", "must not be negative, got " + format_number(p.gravity) + " m/s²");
+  read_platform(r, root, p);
+  read_turntable(r, root, p);
+  read_limits(r, root, p);
+  return p;
+}
+
+Params load_params_file(const std::string& path) {
+  std::ifstream file(path, std::ios::binary);
+  if (!file) throw InputError(path + ": cannot open the parameter file for reading");
+  std::ostringstream text;
+  text << file.rdbuf();
+  if (file.bad()) throw InputError(path + ": error while reading the parameter file");
+  return parse_params(text.str(), path);
+}
+
+std::string to_json_text(const Params& params) {
+  Json root;
+  root["geometry"] = {{"n1", params.n1}, {"m1", params.m1}, {"n2", params.n2}, {"m2", params.m2}, {"h", params.h}};
+  root["gravity"] = params.gravity;
+  root["platform"] = {{"mass", params.platform_mass}, {"inertia", inertia_json(params.platform_inertia)}};
+  Json rings = Json::array();
+  for (const RingParams& ring : params.rings) {
+    rings.push_back({{"name", ring.name}, {"mass", ring.mass}, {"inertia", inertia_json(ring.inertia)}});
+  }
+  const auto& d = params.center_offset;
+  root["turntable"] = {{"center_offset", Json(std::vector<double>{d[0], d[1], d[2]})}, {"rings", rings}};
+  if (params.limits) root["limits"] = {{"leg_min", params.limits->leg_min}, {"leg_max", params.limits->leg_max}};
+  // nlohmann writes doubles with the shortest round-trip representation.
+  return collapse_flat_arrays(root.dump(2)) + "\n";
+}
+
+}  // namespace flightsim::ref

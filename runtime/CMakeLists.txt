@@ -32,6 +32,10 @@ flightsim_set_warnings(flightsim_runtime)
 add_executable(flightsim
   cli/main.cpp
   # @cli-sources (CLI helper adds its .cpp files here)
+  cli/app.cpp
+  cli/commands.cpp
+  cli/leg_limit_check.cpp
+  cli/vector_argument.cpp
 )
 target_link_libraries(flightsim PRIVATE flightsim_runtime CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 flightsim_set_warnings(flightsim)

@@ -10,3 +10,4 @@ target_compile_features(flightsim_test_main PUBLIC cxx_std_20)
 # @crosscheck-tests
 # @simulation-tests
 # @cli-tests
+add_subdirectory(cli)

@@ -18,9 +18,22 @@ target_compile_definitions(flightsim_params PUBLIC
 
 # --- flightsim_runtime: reference model, solver facade, simulation
 add_library(flightsim_runtime STATIC
-  reference/reference.cpp
+  reference/reference_dynamics.cpp
+  reference/reference_forward_kinematics.cpp
+  reference/reference_kinematics.cpp
   solver.cpp
   # @simulation-sources (simulation helper adds its .cpp files here)
+  simulation/cubic_spline.cpp
+  simulation/mechanism_view.cpp
+  simulation/output_file.cpp
+  simulation/plot.cpp
+  simulation/report.cpp
+  simulation/run_program.cpp
+  simulation/sampling.cpp
+  simulation/scenario.cpp
+  simulation/simulate.cpp
+  simulation/trajectory_csv.cpp
+  simulation/trajectory_file.cpp
 )
 add_library(flightsim::runtime ALIAS flightsim_runtime)
 target_link_libraries(flightsim_runtime

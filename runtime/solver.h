@@ -1,0 +1,43 @@
+// The solver facade the CLI and the simulation use: validated parameters plus a choice of engine.
+#pragma once
+
+#include "runtime/params/params.h"
+#include "runtime/reference/reference.h"
+
+namespace flightsim {
+
+/// Which implementation answers the queries: the generated solver or the hand-written reference.
+enum class Engine { Generated, Reference };
+
+/// Holds validated parameters and answers every query through the chosen engine. Units, conventions
+/// and preconditions are those of the same-named functions in runtime/reference/reference.h.
+class Solver {
+ public:
+  /// `params` must be valid (from ref::default_params() or ref::parse_params()).
+  Solver(ref::Params params, Engine engine);
+
+  const ref::Params& params() const;
+  Engine engine() const;
+
+  /// L (m) for a pose (q1..q6).
+  ref::Vec6 leg_lengths(const ref::Vec6& pose) const;
+  /// ∂L/∂(q1..q6).
+  ref::Mat6 leg_jacobian(const ref::Vec6& pose) const;
+  /// L̇ (m/s).
+  ref::Vec6 leg_rates(const ref::Vec6& pose, const ref::Vec6& pose_rate) const;
+  /// L̈ (m/s²).
+  ref::Vec6 leg_accelerations(const ref::Vec6& pose, const ref::Vec6& pose_rate, const ref::Vec6& pose_acc) const;
+  /// Leg forces (N) and ring torques (N·m) producing q̈ (coupled model).
+  ref::Efforts inverse_dynamics(const ref::Vec9& q, const ref::Vec9& qd, const ref::Vec9& qdd) const;
+  /// q̈ under leg forces F (N) and ring torques M (N·m).
+  ref::Vec9 forward_dynamics(const ref::Vec9& q, const ref::Vec9& qd, const ref::Vec6& F, const ref::Vec3& M) const;
+  /// Pose from six leg lengths by Newton–Raphson from `guess` (a result value, never throws).
+  ref::FkResult forward_kinematics(const ref::Vec6& legs, const ref::Vec6& guess, int max_iterations = 50,
+                                   double tolerance = 1e-12) const;
+
+ private:
+  ref::Params params_;
+  Engine engine_;
+};
+
+}  // namespace flightsim

@@ -17,13 +17,14 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 
 include(cmake/FlightsimHelpers.cmake)
+include(cmake/FlightsimGenerateSolver.cmake)
+set(FLIGHTSIM_TEMPLATE_DIR ${PROJECT_SOURCE_DIR}/templates)
 
 if(FLIGHTSIM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-add_subdirectory(runtime/params)
 add_subdirectory(generator)
 add_subdirectory(generated)
 add_subdirectory(runtime)

@@ -1,1 +1,51 @@
-# placeholder until the generator lands
+# The generator: expression graph (sym), code generation (codegen), the model, and the CLI.
+# Layers depend one way: sym <- codegen <- model <- flightsim-codegen.
+
+add_library(flightsim_sym STATIC
+  sym/op.cpp
+  sym/graph.cpp
+  sym/expr.cpp
+  sym/rotation.cpp
+  sym/traversal.cpp
+  sym/differentiate.cpp
+  sym/evaluate.cpp
+  sym/substitute.cpp
+  sym/simplify.cpp
+  sym/linear_solve.cpp
+  sym/print.cpp
+)
+add_library(flightsim::sym ALIAS flightsim_sym)
+target_include_directories(flightsim_sym PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_features(flightsim_sym PUBLIC cxx_std_20)
+target_link_libraries(flightsim_sym PRIVATE fmt::fmt)
+flightsim_set_warnings(flightsim_sym)
+
+add_library(flightsim_codegen STATIC
+  codegen/function_spec.cpp
+  codegen/schedule.cpp
+  codegen/cpp_printer.cpp
+  codegen/template.cpp
+  codegen/emit.cpp
+  codegen/output.cpp
+)
+add_library(flightsim::codegen ALIAS flightsim_codegen)
+target_link_libraries(flightsim_codegen PUBLIC flightsim_sym PRIVATE fmt::fmt)
+flightsim_set_warnings(flightsim_codegen)
+
+add_library(flightsim_model STATIC
+  model/parameters.cpp
+  model/coordinates.cpp
+  model/rotation.cpp
+  model/geometry.cpp
+  model/kinematics.cpp
+  model/dynamics.cpp
+  model/catalog.cpp
+)
+add_library(flightsim::model ALIAS flightsim_model)
+target_link_libraries(flightsim_model PUBLIC flightsim_codegen flightsim_params PRIVATE fmt::fmt)
+flightsim_set_warnings(flightsim_model)
+
+add_executable(flightsim-codegen main.cpp)
+target_link_libraries(flightsim-codegen PRIVATE flightsim_model CLI11::CLI11 fmt::fmt)
+target_compile_definitions(flightsim-codegen PRIVATE FLIGHTSIM_TEMPLATE_DIR="${PROJECT_SOURCE_DIR}/templates")
+flightsim_set_warnings(flightsim-codegen)

@@ -1,0 +1,23 @@
+// flightsim::codegen - every C++ spelling decision for scheduled code lives here.
+//
+// Literals are `T(<shortest round-trip double>)`, formatted with fmt so the text is identical on
+// every platform, and cast so that no double arithmetic leaks into float code. Integer powers are
+// written as products; math functions are the std:: overloads (float stays float).
+#pragma once
+
+#include <string>
+
+#include "generator/codegen/schedule.h"
+
+namespace flightsim::codegen {
+
+/// `T(0.5)`, `T(-2)`: a scalar literal of the generated code's scalar type.
+std::string literal_text(double value);
+
+/// The text of one operand (a temp `t12`, an input local `q4`, or a literal).
+std::string operand_text(const Program& program, const Operand& operand);
+
+/// The right-hand side of one instruction, e.g. `t3 * t5`, `std::sin(q4)`, `t2 * t2 * t2`.
+std::string expression_text(const Program& program, const Instruction& instruction);
+
+}  // namespace flightsim::codegen

@@ -1,0 +1,123 @@
+// flightsim::codegen - assembling function bodies, doc comments and structs into a header.
+#include "generator/codegen/emit.h"
+
+#include <fmt/format.h>
+
+#include "generator/codegen/cpp_printer.h"
+#include "generator/codegen/template.h"
+#include "generator/sym/check.h"
+
+namespace flightsim::codegen {
+namespace {
+
+std::string join(const std::vector<std::string>& lines, std::string_view separator) {
+  std::string out;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    if (i > 0) out += separator;
+    out += lines[i];
+  }
+  return out;
+}
+
+std::string doc_comment(const FunctionSpec& spec, const Program& program) {
+  std::vector<std::string> lines;
+  std::size_t start = 0;
+  while (start <= spec.doc.size()) {
+    const std::size_t end = spec.doc.find('\n', start);
+    lines.push_back("/// " + spec.doc.substr(start, end == std::string::npos ? std::string::npos : end - start));
+    if (end == std::string::npos) break;
+    start = end + 1;
+  }
+  lines.push_back("///");
+  const auto describe = [&lines](const char* heading, const std::vector<Argument>& args) {
+    lines.push_back(fmt::format("/// {}:", heading));
+    for (const Argument& a : args) lines.push_back(fmt::format("///   {} [{}]: {}", a.name, a.units, a.doc));
+  };
+  describe("Inputs", spec.inputs);
+  describe(spec.outputs.size() == 1 ? "Returns" : "Outputs", spec.outputs);
+  lines.push_back("/// " + op_count_summary(program.stats));
+  return join(lines, "\n");
+}
+
+std::string body_text(const FunctionSpec& spec, const Program& program) {
+  std::vector<std::string> lines;
+  for (const std::string& unused : program.unused_arguments) lines.push_back(fmt::format("static_cast<void>({});", unused));
+  lines.push_back(fmt::format("// Inputs ({})", program.inputs.size()));
+  for (const InputSlot& in : program.inputs) lines.push_back(fmt::format("const T {} = {};", in.local_name, in.access));
+  lines.push_back(fmt::format("// Intermediates ({})", program.instructions.size()));
+  for (const Instruction& ins : program.instructions)
+    lines.push_back(fmt::format("const T t{} = {};", ins.temp, expression_text(program, ins)));
+  lines.push_back("// Outputs");
+  const bool by_value = spec.outputs.size() == 1;
+  if (by_value) lines.push_back(fmt::format("{} {};", spec.outputs[0].cpp_type, spec.outputs[0].name));
+  for (const OutputSlot& out : program.outputs)
+    lines.push_back(fmt::format("{} = {};", out.access, operand_text(program, out.value)));
+  if (by_value) lines.push_back(fmt::format("return {};", spec.outputs[0].name));
+  return join(lines, "\n");
+}
+
+std::string parameter_list(const FunctionSpec& spec) {
+  std::vector<std::string> params;
+  for (const Argument& in : spec.inputs) params.push_back(fmt::format("const {}& {}", in.cpp_type, in.name));
+  if (spec.outputs.size() > 1)
+    for (const Argument& out : spec.outputs) params.push_back(fmt::format("{}& {}", out.cpp_type, out.name));
+  return join(params, ", ");
+}
+
+std::string render_function(const FileSpec& file, const FunctionSpec& spec, const Program& program,
+                            const Templates& templates) {
+  const TemplateValues values{
+      {"doc", doc_comment(spec, program)},
+      {"prefix", file.scalar.empty() ? "template <typename T>\ninline" : "inline"},
+      {"return_type", spec.outputs.size() == 1 ? spec.outputs[0].cpp_type : "void"},
+      {"name", spec.name},
+      {"parameters", parameter_list(spec)},
+      {"body", body_text(spec, program)},
+  };
+  return render("function.h.tmpl", templates.function, values);
+}
+
+std::string render_struct(const StructSpec& spec, const Templates& templates) {
+  std::vector<std::string> fields, defaults;
+  for (const StructField& f : spec.fields) {
+    fields.push_back(fmt::format("{} {};  ///< {}", f.cpp_type, f.name, f.doc));
+    std::vector<std::string> literals;
+    for (const double v : f.defaults) literals.push_back(literal_text(v));
+    defaults.push_back(f.defaults.size() == 1 ? fmt::format("p.{} = {};", f.name, literals[0])
+                                              : fmt::format("p.{} << {};", f.name, join(literals, ", ")));
+  }
+  const TemplateValues values{
+      {"doc", spec.doc},
+      {"name", spec.name},
+      {"defaults_function", spec.defaults_function},
+      {"fields", join(fields, "\n")},
+      {"default_values", join(defaults, "\n")},
+  };
+  return render("struct.h.tmpl", templates.params_struct, values);
+}
+
+}  // namespace
+
+std::string op_count_summary(const OpStats& s) {
+  return fmt::format("Operations after CSE: {} (add/sub {}, mul {}, div {}, sqrt {}, sin/cos {}, neg/copysign {}).",
+                     s.total(), s.adds, s.muls, s.divs, s.sqrts, s.trig, s.other);
+}
+
+GeneratedFile emit_header(const FileSpec& file, const std::vector<FunctionSpec>& specs,
+                          const std::vector<Program>& programs, const Templates& templates) {
+  FLIGHTSIM_CHECK(specs.size() == programs.size(), "emit_header: one program per spec");
+  std::vector<std::string> functions, structs;
+  for (std::size_t i = 0; i < specs.size(); ++i) functions.push_back(render_function(file, specs[i], programs[i], templates));
+  for (const StructSpec& s : file.structs) structs.push_back(render_struct(s, templates));
+  const TemplateValues values{
+      {"description", file.description},
+      {"source", file.source},
+      {"namespace", file.namespace_name},
+      {"scalar_alias", file.scalar.empty() ? "" : fmt::format("using T = {};\n\n", file.scalar)},
+      {"types", structs.empty() ? "" : join(structs, "\n") + "\n"},
+      {"functions", join(functions, "\n\n")},
+  };
+  return {file.relative_path, render("header.h.tmpl", templates.header, values)};
+}
+
+}  // namespace flightsim::codegen

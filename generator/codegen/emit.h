@@ -1,0 +1,59 @@
+// flightsim::codegen - whole generated headers from file specs, scheduled programs and templates.
+//
+// emit_header is a pure function: the same specs, programs and template texts always give the same
+// bytes (no timestamps, no absolute paths, no dependence on hash order or pointer values).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "generator/codegen/function_spec.h"
+#include "generator/codegen/schedule.h"
+
+namespace flightsim::codegen {
+
+/// One field of the emitted parameter struct.
+struct StructField {
+  std::string name;           ///< e.g. n1
+  std::string cpp_type;       ///< e.g. "T" or "Vec<T, 6>"
+  std::string doc;            ///< one line incl. units
+  std::vector<double> defaults;  ///< one value per element
+};
+
+/// A plain aggregate struct templated on T, plus a function returning its default values.
+struct StructSpec {
+  std::string name;               ///< e.g. Params
+  std::string doc;
+  std::string defaults_function;  ///< e.g. default_params
+  std::vector<StructField> fields;
+};
+
+struct FileSpec {
+  std::string relative_path;      ///< e.g. flightsim/solver.hpp
+  std::string namespace_name;     ///< e.g. flightsim::gen
+  std::string description;        ///< first line of the preamble
+  std::string source;             ///< what it was generated from (no absolute paths)
+  std::string scalar;             ///< "" = functions templated on T; "float"/"double" = fixed scalar
+  std::vector<StructSpec> structs;
+};
+
+/// The texts of the templates in templates/ (see load_templates in output.h).
+struct Templates {
+  std::string header;             ///< header.h.tmpl
+  std::string function;           ///< function.h.tmpl
+  std::string params_struct;      ///< struct.h.tmpl
+};
+
+struct GeneratedFile {
+  std::string relative_path;
+  std::string text;
+};
+
+/// The doc comment line with a program's operation counts (also used by --report).
+std::string op_count_summary(const OpStats& stats);
+
+/// Renders one header. `specs[i]` is the spec that `programs[i]` was scheduled from.
+GeneratedFile emit_header(const FileSpec& file, const std::vector<FunctionSpec>& specs,
+                          const std::vector<Program>& programs, const Templates& templates);
+
+}  // namespace flightsim::codegen

@@ -1,0 +1,36 @@
+// flightsim::codegen - what one generated function computes: named, shaped inputs and outputs whose
+// elements are nodes of one graph.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "generator/sym/graph.h"
+
+namespace flightsim::codegen {
+
+/// One parameter of a generated function. Each element is a graph node (a symbol for inputs, any
+/// expression for outputs) and the C++ expression that reads or writes it (`pose(0)`, `params.h`).
+struct Argument {
+  std::string name;                          ///< C++ parameter name
+  std::string cpp_type;                      ///< e.g. "Vec<T, 6>" or "Params<T>"
+  std::string doc;                           ///< one line for the doc comment
+  std::string units;                         ///< SI units, e.g. "m, rad"
+  std::vector<sym::ExprId> elements;
+  std::vector<std::string> element_access;   ///< per element: C++ lvalue/rvalue text
+  std::vector<std::string> element_names;    ///< inputs only: local variable names (q1, n1, ...)
+};
+
+struct FunctionSpec {
+  std::string name;                          ///< snake_case C++ name
+  std::string doc;                           ///< paragraph for the doc comment (may be multi-line)
+  std::vector<Argument> inputs;
+  std::vector<Argument> outputs;             ///< one output is returned by value, several are out-params
+};
+
+/// Input or output argument for a column vector (rows x 1) or a matrix, accessed as `name(i)` or
+/// `name(i, j)`. Element k of a matrix is row k / cols, column k % cols (row-major `elements`).
+Argument eigen_argument(std::string name, int rows, int cols, std::vector<sym::ExprId> elements, std::string doc,
+                        std::string units, std::vector<std::string> element_names = {});
+
+}  // namespace flightsim::codegen

@@ -1,0 +1,108 @@
+// flightsim-codegen: writes, checks or reports the generated solvers.
+//
+// Exit status: 0 success; 1 --check found stale files; 2 bad usage or input (message names it).
+#include <cstdio>
+#include <iostream>
+#include <string>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "generator/codegen/error.h"
+#include "generator/codegen/output.h"
+#include "generator/model/catalog.h"
+#include "generator/sym/check.h"
+
+namespace {
+
+using flightsim::model::CatalogOutput;
+
+struct Options {
+  std::string out_dir, check_dir, templates_dir = FLIGHTSIM_TEMPLATE_DIR, config, name = "solver",
+              namespace_name = "flightsim::gen_custom", scalar = "template";
+  bool report = false, prune = false, parameterized = false;
+};
+
+void print_report(const CatalogOutput& output) {
+  fmt::print("{:<32} {:<20} {:>7} {:>7} {:>7} {:>5} {:>5} {:>7} {:>7}\n", "file", "function", "add/sub", "mul",
+             "div", "sqrt", "trig", "other", "total");
+  for (const auto& r : output.report) {
+    fmt::print("{:<32} {:<20} {:>7} {:>7} {:>7} {:>5} {:>5} {:>7} {:>7}\n", r.file, r.function, r.stats.adds,
+               r.stats.muls, r.stats.divs, r.stats.sqrts, r.stats.trig, r.stats.other, r.stats.total());
+  }
+}
+
+CatalogOutput generate(const Options& o) {
+  const auto templates = flightsim::codegen::load_templates(o.templates_dir);
+  if (o.config.empty()) return flightsim::model::generate_committed(templates);
+  const flightsim::ref::Params params = flightsim::ref::load_params_file(o.config);
+  const std::string file_name = std::filesystem::path(o.config).filename().string();
+  return flightsim::model::generate_solver(
+      {o.name + ".hpp", o.namespace_name, o.scalar == "template" ? "" : o.scalar, o.parameterized, params,
+       fmt::format("generator/model with the parameters of {}", file_name)},
+      templates);
+}
+
+int run(const Options& o) {
+  const CatalogOutput output = generate(o);
+  if (o.report) print_report(output);
+  if (!o.out_dir.empty()) {
+    flightsim::codegen::write_if_changed(o.out_dir, output.files);
+    if (o.prune) flightsim::codegen::remove_stale(o.out_dir, output.files);
+  }
+  if (!o.check_dir.empty()) {
+    const std::string problems = flightsim::codegen::check_up_to_date(o.check_dir, output.files);
+    if (!problems.empty()) {
+      std::cerr << "flightsim-codegen: " << o.check_dir << " is not up to date:\n" << problems
+                << "Run `cmake --build build --target update-generated` to rewrite it.\n";
+      return 1;
+    }
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"flightsim-codegen: generates branch-free C++ solvers (Eigen only) for the 9-DOF flight simulator.\n"
+               "Without --config it produces exactly the headers committed under generated/."};
+  Options o;
+  app.add_option("--out", o.out_dir, "Write the generated headers under DIR (only changed files are touched)");
+  app.add_option("--check", o.check_dir, "Compare with the headers under DIR; exit 1 and show the first "
+                                         "differing line if any is missing, extra or stale");
+  app.add_flag("--report", o.report, "Print the operation counts per function (after CSE)");
+  app.add_flag("--prune", o.prune, "With --out: delete *.hpp files in the output folders that are no longer produced");
+  app.add_option("--templates", o.templates_dir, "Folder with header.h.tmpl, function.h.tmpl, struct.h.tmpl")
+      ->check(CLI::ExistingDirectory);
+  app.add_option("--config", o.config, "Parameter file (JSON, INTERFACE.md): generate one solver for it")
+      ->check(CLI::ExistingFile);
+  app.add_option("--name", o.name, "With --config: header file name without .hpp (default: solver)");
+  app.add_option("--namespace", o.namespace_name, "With --config: C++ namespace (default: flightsim::gen_custom)");
+  app.add_option("--scalar", o.scalar, "With --config: template (functions templated on T), float or double")
+      ->check(CLI::IsMember({"template", "float", "double"}));
+  app.add_flag("--parameterized", o.parameterized,
+               "With --config: keep parameters a runtime Params<T> input (its defaults from the file)");
+  try {
+    app.parse(argc, argv);
+    if (o.out_dir.empty() && o.check_dir.empty() && !o.report) {
+      throw CLI::ValidationError("nothing to do: give --out DIR, --check DIR or --report");
+    }
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return 2;
+  }
+  try {
+    return run(o);
+  } catch (const flightsim::codegen::Error& e) {
+    std::cerr << "flightsim-codegen: " << e.what() << "\n";
+  } catch (const flightsim::sym::Error& e) {
+    std::cerr << "flightsim-codegen: " << e.what() << "\n";
+  } catch (const flightsim::ref::InputError& e) {
+    std::cerr << "flightsim-codegen: " << e.what() << "\n";
+  } catch (const std::filesystem::filesystem_error& e) {
+    std::cerr << "flightsim-codegen: " << e.what() << "\n";
+  }
+  return 2;
+}

@@ -1,0 +1,51 @@
+// flightsim::model - the generator's main table: which functions exist, with which inputs and
+// outputs, and which header each goes to.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "generator/codegen/emit.h"
+#include "generator/codegen/schedule.h"
+#include "runtime/params/params.h"
+
+namespace flightsim::model {
+
+/// Newton-Raphson steps unrolled in the generated forward_kinematics. From the home pose, every pose
+/// with |q1|,|q2| <= 0.1 m, |q3| <= 0.08 m, |q4..q6| <= 0.25 rad converges to 1e-12 m in leg length
+/// with the default parameters (tests/crosscheck/forward_kinematics_test.cpp).
+inline constexpr int kForwardKinematicsSteps = 5;
+
+/// How to generate one solver header.
+struct SolverOptions {
+  std::string relative_path;   ///< e.g. flightsim/solver.hpp
+  std::string namespace_name;  ///< e.g. flightsim::gen
+  std::string scalar;          ///< "" (templated on T), "float" or "double"
+  bool parameterized = false;  ///< true: parameters are a Params<T> input; false: `params` baked in
+  ref::Params params;          ///< baked values, or the defaults of Params<T>
+  std::string source;          ///< provenance line for the preamble (no absolute paths)
+};
+
+/// Operation counts of one generated function (for --report and the docs).
+struct FunctionReport {
+  std::string file;
+  std::string function;
+  codegen::OpStats stats;
+};
+
+struct CatalogOutput {
+  std::vector<codegen::GeneratedFile> files;
+  std::vector<FunctionReport> report;
+};
+
+/// One solver header with every function of INTERFACE.md "Generated solver" (and extras).
+CatalogOutput generate_solver(const SolverOptions& options, const codegen::Templates& templates);
+
+/// The branch-free linear solves as standalone functions (flightsim/linear_solve.hpp).
+CatalogOutput generate_linear_solve(const codegen::Templates& templates);
+
+/// Exactly the files committed under generated/ (INTERFACE.md): default_solver.hpp, solver.hpp and
+/// linear_solve.hpp.
+CatalogOutput generate_committed(const codegen::Templates& templates);
+
+}  // namespace flightsim::model

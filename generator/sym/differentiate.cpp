@@ -1,0 +1,81 @@
+// flightsim::sym - the differentiation rules (one switch over Op) and the memoized JVP.
+#include "generator/sym/differentiate.h"
+
+#include "generator/sym/check.h"
+#include "generator/sym/traversal.h"
+
+namespace flightsim::sym {
+namespace {
+
+/// Tangent of `id` given the tangents of its operands. Each rule is the first-order expansion.
+ExprId tangent_rule(Graph& g, ExprId id, ExprId da, ExprId db) {
+  const Node n = g.node(id);
+  switch (n.op) {
+    case Op::Add: return g.make(Op::Add, da, db);  // (a+da) + (b+db) = a+b + (da+db)
+    case Op::Sub: return g.make(Op::Sub, da, db);  // (a+da) - (b+db) = a-b + (da-db)
+    case Op::Mul:                                  // (a+da)(b+db) ≈ ab + (da b + a db)
+      return g.make(Op::Add, g.make(Op::Mul, da, n.b), g.make(Op::Mul, n.a, db));
+    case Op::Div:                                  // (a+da)/(b+db) ≈ a/b + (da - (a/b) db)/b
+      return g.make(Op::Div, g.make(Op::Sub, da, g.make(Op::Mul, id, db)), n.b);
+    case Op::Neg: return g.make(Op::Neg, da);      // -(a+da) = -a - da
+    case Op::IntPow: {                             // (a+da)^n ≈ a^n + n a^(n-1) da
+      const int exponent = static_cast<int>(n.payload);
+      const ExprId scale = g.make(Op::Mul, g.constant(exponent), g.int_pow(n.a, exponent - 1));
+      return g.make(Op::Mul, scale, da);
+    }
+    case Op::Sqrt:                                 // sqrt(a+da) ≈ sqrt(a) + da / (2 sqrt(a))
+      return g.make(Op::Div, da, g.make(Op::Mul, g.constant(2.0), id));
+    case Op::Sin: return g.make(Op::Mul, g.make(Op::Cos, n.a), da);                     // sin(a+da) ≈ sin a + cos a da
+    case Op::Cos: return g.make(Op::Neg, g.make(Op::Mul, g.make(Op::Sin, n.a), da));    // cos(a+da) ≈ cos a - sin a da
+    case Op::CopySign: {                           // copysign(a+da, b) ≈ copysign(a, b) + sgn(a) sgn(b) da
+      const ExprId one = g.constant(1.0);
+      const ExprId signs = g.make(Op::Mul, g.make(Op::CopySign, one, n.a), g.make(Op::CopySign, one, n.b));
+      return g.make(Op::Mul, signs, da);
+    }
+    case Op::Constant:
+    case Op::Symbol: break;
+  }
+  FLIGHTSIM_CHECK(false, "tangent_rule called on a leaf");
+  return {};
+}
+
+}  // namespace
+
+std::vector<ExprId> directional_derivative(Graph& graph, std::span<const ExprId> roots,
+                                           const std::map<ExprId, ExprId>& seeds) {
+  const ExprId zero = graph.constant(0.0);
+  const std::vector<ExprId> order = reachable_nodes(graph, roots);
+  std::vector<ExprId> tangent(graph.size(), zero);  // memo indexed by ExprId; sized before the pass appends
+  for (const ExprId id : order) {
+    const Node node = graph.node(id);
+    if (node.op == Op::Constant) continue;
+    if (node.op == Op::Symbol) {
+      const auto seed = seeds.find(id);
+      if (seed != seeds.end()) tangent[id.value] = seed->second;
+      continue;
+    }
+    const int arity = traits(node.op).arity;
+    const ExprId da = tangent[node.a.value];
+    const ExprId db = arity == 2 ? tangent[node.b.value] : zero;
+    if (da == zero && db == zero) continue;  // constant along this direction
+    tangent[id.value] = tangent_rule(graph, id, da, db);
+  }
+  std::vector<ExprId> result;
+  result.reserve(roots.size());
+  for (const ExprId root : roots) result.push_back(tangent[root.value]);
+  return result;
+}
+
+ExprId derivative(Graph& graph, ExprId f, ExprId x) {
+  FLIGHTSIM_CHECK(graph.node(x).op == Op::Symbol, "derivative: x must be a symbol");
+  return directional_derivative(graph, std::span(&f, 1), {{x, graph.constant(1.0)}})[0];
+}
+
+std::vector<ExprId> time_derivative(Graph& graph, std::span<const ExprId> roots, const RateMap& rates) {
+  for ([[maybe_unused]] const auto& [coordinate, rate] : rates) {
+    FLIGHTSIM_CHECK(graph.node(coordinate).op == Op::Symbol, "time_derivative: rate map keys must be symbols");
+  }
+  return directional_derivative(graph, roots, rates);
+}
+
+}  // namespace flightsim::sym

@@ -1,0 +1,31 @@
+// flightsim::sym - elementary rotation matrices.
+#include "generator/sym/rotation.h"
+
+namespace flightsim::sym {
+
+Matrix3 rot_x(const Expr& angle) {
+  Graph& g = angle.graph();
+  const Expr c = cos(angle), s = sin(angle), one = constant(g, 1.0), zero = constant(g, 0.0);
+  return Matrix3(g, {one, zero, zero, zero, c, -s, zero, s, c});
+}
+
+Matrix3 rot_y(const Expr& angle) {
+  Graph& g = angle.graph();
+  const Expr c = cos(angle), s = sin(angle), one = constant(g, 1.0), zero = constant(g, 0.0);
+  return Matrix3(g, {c, zero, s, zero, one, zero, -s, zero, c});
+}
+
+Matrix3 rot_z(const Expr& angle) {
+  Graph& g = angle.graph();
+  const Expr c = cos(angle), s = sin(angle), one = constant(g, 1.0), zero = constant(g, 0.0);
+  return Matrix3(g, {c, -s, zero, s, c, zero, zero, zero, one});
+}
+
+Vector3 unit_axis(Graph& graph, int axis) {
+  FLIGHTSIM_CHECK(axis >= 0 && axis < 3, "unit_axis: axis must be 0, 1 or 2");
+  Vector3 v(graph);
+  v.set(axis, constant(graph, 1.0));
+  return v;
+}
+
+}  // namespace flightsim::sym

@@ -12,7 +12,7 @@
 
 #include <Eigen/Core>
 
-namespace flightsim::gen_default {
+namespace flightsim { namespace gen_default {
 
 template <typename Scalar, int N>
 using Vec = Eigen::Matrix<Scalar, N, 1>;
@@ -10971,5 +10971,5 @@ inline Vec<T, 1> energy(const Vec<T, 9>& q, const Vec<T, 9>& qd) noexcept {
   return energy;
 }
 
-
-}  // namespace flightsim::gen_default
+}  // namespace gen_default
+}  // namespace flightsim

@@ -12,7 +12,7 @@
 
 #include <Eigen/Core>
 
-namespace flightsim::gen_linear {
+namespace flightsim { namespace gen_linear {
 
 template <typename Scalar, int N>
 using Vec = Eigen::Matrix<Scalar, N, 1>;
@@ -1184,5 +1184,5 @@ inline Vec<T, 9> solve_spd_9x9(const Eigen::Matrix<T, 9, 9>& A, const Vec<T, 9>&
   return x;
 }
 
-
-}  // namespace flightsim::gen_linear
+}  // namespace gen_linear
+}  // namespace flightsim

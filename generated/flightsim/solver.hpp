@@ -12,7 +12,7 @@
 
 #include <Eigen/Core>
 
-namespace flightsim::gen {
+namespace flightsim { namespace gen {
 
 template <typename Scalar, int N>
 using Vec = Eigen::Matrix<Scalar, N, 1>;
@@ -12744,5 +12744,5 @@ inline Vec<T, 1> energy(const Params<T>& params, const Vec<T, 9>& q, const Vec<T
   return energy;
 }
 
-
-}  // namespace flightsim::gen
+}  // namespace gen
+}  // namespace flightsim

@@ -1,6 +1,8 @@
 // flightsim::codegen - assembling function bodies, doc comments and structs into a header.
 #include "generator/codegen/emit.h"
 
+#include <utility>
+
 #include <fmt/format.h>
 
 #include "generator/codegen/cpp_printer.h"
@@ -96,6 +98,21 @@ std::string render_struct(const StructSpec& spec, const Templates& templates) {
   return render("struct.h.tmpl", templates.params_struct, values);
 }
 
+/// C++14 has no `namespace a::b {`: open and close each level.
+std::pair<std::string, std::string> namespace_lines(const std::string& qualified) {
+  std::vector<std::string> parts;
+  for (std::size_t start = 0;;) {
+    const std::size_t sep = qualified.find("::", start);
+    parts.push_back(qualified.substr(start, sep == std::string::npos ? std::string::npos : sep - start));
+    if (sep == std::string::npos) break;
+    start = sep + 2;
+  }
+  std::string open, close;
+  for (const std::string& p : parts) open += (open.empty() ? "" : " ") + fmt::format("namespace {} {{", p);
+  for (auto it = parts.rbegin(); it != parts.rend(); ++it) close += (close.empty() ? "" : "\n") + fmt::format("}}  // namespace {}", *it);
+  return {open, close};
+}
+
 }  // namespace
 
 std::string op_count_summary(const OpStats& s) {
@@ -112,7 +129,8 @@ GeneratedFile emit_header(const FileSpec& file, const std::vector<FunctionSpec>&
   const TemplateValues values{
       {"description", file.description},
       {"source", file.source},
-      {"namespace", file.namespace_name},
+      {"namespace_open", namespace_lines(file.namespace_name).first},
+      {"namespace_close", namespace_lines(file.namespace_name).second},
       {"scalar_alias", file.scalar.empty() ? "" : fmt::format("using T = {};\n\n", file.scalar)},
       {"types", structs.empty() ? "" : join(structs, "\n") + "\n"},
       {"functions", join(functions, "\n\n")},

@@ -4,16 +4,20 @@
 flightsim_add_catch_test(cli_vector_argument_test
   SOURCES vector_argument_test.cpp ${PROJECT_SOURCE_DIR}/runtime/cli/vector_argument.cpp
   LIBRARIES flightsim_params Eigen3::Eigen fmt::fmt)
+flightsim_add_catch_test(cli_leg_limit_check_test
+  SOURCES leg_limit_check_test.cpp ${PROJECT_SOURCE_DIR}/runtime/cli/leg_limit_check.cpp
+  LIBRARIES flightsim_params Eigen3::Eigen fmt::fmt)
 
 # flightsim_add_cli_test(<name> EXIT <status> [ARGS <argument>...]
 #   [STDOUT <regex>] [STDERR <regex>] [STDOUT_EMPTY] [SETUP <argument>...]
-#   [REMOVE <path>] [FILE <path>] [FILE_REGEX <regex>])
+#   [REMOVE <path>] [FILE <path>] [FILE_REGEX <regex>] [TINY <key>:<k>...])
 # Runs `flightsim ARGS...` through run_cli_case.cmake. SETUP runs `flightsim SETUP...` first and
-# replaces "@KEY@" in ARGS by its JSON array KEY. Regexes are CMake regexes (no {n} counts); keep
+# replaces "@KEY@" in ARGS by its JSON array KEY. TINY key:k requires every number of the output's
+# "key" to be below 1e-k in magnitude (run_cli_case.cmake's EXPECT_TINY). Regexes are CMake regexes (no {n} counts); keep
 # their brackets balanced, since CMake list handling treats an unbalanced '[' specially.
 function(flightsim_add_cli_test name)
-  cmake_parse_arguments(ARG "STDOUT_EMPTY" "EXIT;STDOUT;STDERR;REMOVE;FILE;FILE_REGEX" "ARGS;SETUP"
-    ${ARGN})
+  cmake_parse_arguments(ARG "STDOUT_EMPTY" "EXIT;STDOUT;STDERR;REMOVE;FILE;FILE_REGEX"
+    "ARGS;SETUP;TINY" ${ARGN})
   if(NOT DEFINED ARG_EXIT)
     message(FATAL_ERROR "flightsim_add_cli_test(${name}): EXIT is required")
   endif()
@@ -35,6 +39,10 @@ function(flightsim_add_cli_test name)
       list(APPEND defines "-D${variable}=${ARG_${keyword}}")
     endif()
   endforeach()
+  if(DEFINED ARG_TINY)
+    list(JOIN ARG_TINY "|" tiny)
+    list(APPEND defines "-DEXPECT_TINY=${tiny}")
+  endif()
   if(ARG_STDOUT_EMPTY)
     list(APPEND defines "-DEXPECT_STDOUT_EMPTY=ON")
   endif()
@@ -54,17 +62,15 @@ set(zeros9 0,0,0,0,0,0,0,0,0)
 # (error ~cond * eps * 467 N, well below 1e-10 N at home), so 9 decimals must agree.
 set(home_leg "1\\.1427306477614[0-9]*")
 set(home_force "466\\.931646119[0-9]*")
-# JSON numbers (as nlohmann::json prints them: 0.0 or d.ddde-NN) below a bound in magnitude.
-# fk: the iteration stops at a leg residual of 1e-12 m and dq ~ J^-1 dL with |J^-1| = O(1) at home,
-# so the pose is below 1e-11. fd of id's own forces: Q is exact to ~eps * |J^T F| ~ 1e-12 and M(q)
-# has eigenvalues of order 1..250, so qdd is below 1e-10 with a wide margin for conditioning.
-set(below_1e-11 "-?(0\\.0|[1-9](\\.[0-9]+)?e-(1[2-9]|[2-9][0-9]|[1-3][0-9][0-9]))")
-set(below_1e-10 "-?(0\\.0|[1-9](\\.[0-9]+)?e-(1[1-9]|[2-9][0-9]|[1-3][0-9][0-9]))")
+# Bounds for TINY (|x| < 1e-k). fk: the iteration stops at a leg residual of 1e-12 m and
+# dq ~ J^-1 dL with |J^-1| = O(1) at home, so the pose is below 1e-11. fd of id's own forces: Q is
+# exact to ~eps * |J^T F| ~ 1e-12 and M(q) has eigenvalues of order 1..250, so qdd is below 1e-10
+# with a wide margin for conditioning. Static ring torques are sums of products with zero rates.
+set(pose_digits 11)
+set(qdd_digits 10)
+set(torque_digits 10)
+set(number "-?[0-9][0-9.e+-]*")
 set(six_home_legs "\"L\":\\[${home_leg},${home_leg},${home_leg},${home_leg},${home_leg},${home_leg}\\]")
-set(tiny11 ${below_1e-11})
-set(zero_pose "\"pose\":\\[${tiny11},${tiny11},${tiny11},${tiny11},${tiny11},${tiny11}\\]")
-set(tiny10 ${below_1e-10})
-set(zero_qdd "\"qdd\":\\[${tiny10},${tiny10},${tiny10},${tiny10},${tiny10},${tiny10},${tiny10},${tiny10},${tiny10}\\]")
 set(static_forces "\"F\":\\[${home_force},${home_force},${home_force},${home_force},${home_force},${home_force}\\]")
 
 # --- happy paths, both engines
@@ -74,7 +80,8 @@ foreach(engine generated reference)
     STDOUT "^{${six_home_legs}}\n$")
   flightsim_add_cli_test("id at home at rest gives the static leg force and no torque (${engine})"
     EXIT 0 ARGS id --q ${zeros9} --qd ${zeros9} --qdd ${zeros9} --engine ${engine}
-    STDOUT "^{${static_forces},\"M\":\\[${tiny10},${tiny10},${tiny10}\\]}\n$")
+    STDOUT "^{${static_forces},\"M\":\\[${number},${number},${number}\\]}\n$"
+    TINY M:${torque_digits})
 endforeach()
 foreach(engines "generated;reference" "reference;generated" "generated;generated")
   list(GET engines 0 first)
@@ -82,11 +89,12 @@ foreach(engines "generated;reference" "reference;generated" "generated;generated
   flightsim_add_cli_test("fk of ik's home legs returns the home pose in few steps (${first} to ${second})"
     EXIT 0 SETUP ik --pose ${zeros6} --engine ${first}
     ARGS fk --legs @L@ --engine ${second}
-    STDOUT "^{${zero_pose},\"iterations\":[0-3],\"residual\":${tiny11}}\n$")
+    STDOUT "^{\"pose\":\\[${number}(,${number})*\\],\"iterations\":[0-3],\"residual\":${number}}\n$"
+    TINY pose:${pose_digits} residual:${pose_digits})
   flightsim_add_cli_test("fd of id's static forces gives zero accelerations (${first} to ${second})"
     EXIT 0 SETUP id --q ${zeros9} --qd ${zeros9} --qdd ${zeros9} --engine ${first}
     ARGS fd --q ${zeros9} --qd ${zeros9} --F @F@ --M @M@ --engine ${second}
-    STDOUT "^{${zero_qdd}}\n$")
+    STDOUT "^{\"qdd\":\\[${number}(,${number})*\\]}\n$" TINY qdd:${qdd_digits})
 endforeach()
 flightsim_add_cli_test("ik accepts a config file and a negative first element" EXIT 0
   ARGS ik --config ${fixtures}/no_limits.json --pose -0.01,0,0,0,0,0
@@ -121,8 +129,8 @@ flightsim_add_cli_test("a missing required option is rejected" EXIT 2 STDOUT_EMP
 flightsim_add_cli_test("an unknown option is rejected" EXIT 2 STDOUT_EMPTY
   ARGS ik --pose ${zeros6} --bogus 1 STDERR "--bogus")
 flightsim_add_cli_test("an unknown subcommand is rejected" EXIT 2 STDOUT_EMPTY
-  ARGS frobnicate STDERR "frobnicate")
-flightsim_add_cli_test("no subcommand is rejected" EXIT 2 STDOUT_EMPTY STDERR "subcommand")
+  ARGS frobnicate STDERR "not expected: frobnicate")
+flightsim_add_cli_test("no subcommand is rejected" EXIT 2 STDOUT_EMPTY STDERR "a command is required")
 flightsim_add_cli_test("an unknown engine is rejected" EXIT 2 STDOUT_EMPTY
   ARGS ik --pose ${zeros6} --engine fast STDERR "--engine")
 flightsim_add_cli_test("a config file that is not JSON is rejected" EXIT 2 STDOUT_EMPTY
@@ -154,6 +162,15 @@ flightsim_add_cli_test("id of a pose outside the leg limits fails numerically" E
 flightsim_add_cli_test("fd of a pose outside the leg limits fails numerically" EXIT 3 STDOUT_EMPTY
   ARGS fd --config ${fixtures}/narrow_limits.json --q ${zeros9} --qd ${zeros9} --F ${zeros6} --M 0,0,0
   STDERR "fd: numerical failure: pose outside the leg limits")
+
+flightsim_add_cli_test("ik of a pose whose leg lengths overflow fails numerically" EXIT 3 STDOUT_EMPTY
+  ARGS ik --pose 1e200,0,0,0,0,0 STDERR "ik: numerical failure: non-finite result \\(L1 = inf\\)")
+flightsim_add_cli_test("fd with forces whose sum overflows fails numerically" EXIT 3 STDOUT_EMPTY
+  ARGS fd --q ${zeros9} --qd ${zeros9} --F 1e308,1e308,1e308,1e308,1e308,1e308 --M 0,0,0
+  STDERR "fd: numerical failure: non-finite result \\(qdd[1-9] = ")
+flightsim_add_cli_test("fk that overflows reports divergence" EXIT 3 STDOUT_EMPTY
+  ARGS fk --config ${fixtures}/no_limits.json --legs 1e300,1,1,1,1,1
+  STDERR "fk: numerical failure: diverged: non-finite residual after 1 iteration")
 
 # --- simulate
 set(sim_out ${CMAKE_CURRENT_BINARY_DIR}/simulate_out)

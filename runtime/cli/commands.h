@@ -1,0 +1,42 @@
+// The numeric flightsim commands (ik, fk, id, fd): run one solver call, check it, print JSON.
+// Arguments arrive already parsed and validated as input; these functions decide between a
+// result (exit 0) and a numerical failure (exit 3). Units are SI (MODEL.md).
+#pragma once
+
+#include <ostream>
+
+#include "runtime/solver.h"
+
+namespace flightsim::cli {
+
+/// Newton-Raphson limits for `fk` (INTERFACE.md / the CLI brief: at most 50 steps).
+inline constexpr int kFkMaxIterations = 50;
+/// Convergence tolerance on the leg-length residual for `fk`, m.
+inline constexpr double kFkTolerance = 1e-12;
+
+/// ik: leg lengths of platform pose q1..q6 (m, m, m, rad, rad, rad).
+/// Prints {"L": [6 lengths in m]} to `out` and returns kExitOk; returns kExitNumericalFailure
+/// (reason on `err`, nothing on `out`) if a length is non-finite or outside the leg limits.
+int run_ik(const Solver& solver, const ref::Vec6& pose, std::ostream& out, std::ostream& err);
+
+/// fk: platform pose from six leg lengths (m, each > 0), Newton-Raphson from `guess`.
+/// Prints {"pose": [6], "iterations": n, "residual": r (m)} and returns kExitOk; returns
+/// kExitNumericalFailure if the legs violate the leg limits, the leg Jacobian is singular,
+/// the iteration does not converge within kFkMaxIterations, or the result is non-finite.
+int run_fk(const Solver& solver, const ref::Vec6& legs, const ref::Vec6& guess, std::ostream& out,
+           std::ostream& err);
+
+/// id: leg forces F1..F6 (N, > 0 pushes the platform away from the base) and ring torques
+/// M1..M3 (N·m) for state q, q̇, q̈ (9 each; m, rad and their rates).
+/// Prints {"F": [6], "M": [3]}; returns kExitNumericalFailure if q1..q6 put a leg outside the
+/// leg limits or a result is non-finite (e.g. at a singular configuration).
+int run_id(const Solver& solver, const ref::Vec9& q, const ref::Vec9& qd, const ref::Vec9& qdd,
+           std::ostream& out, std::ostream& err);
+
+/// fd: generalised accelerations q̈ (9) for state q, q̇ under leg forces F (N) and ring torques
+/// M (N·m). Prints {"qdd": [9]}; returns kExitNumericalFailure if q1..q6 put a leg outside the
+/// leg limits or a result is non-finite.
+int run_fd(const Solver& solver, const ref::Vec9& q, const ref::Vec9& qd, const ref::Vec6& F,
+           const ref::Vec3& M, std::ostream& out, std::ostream& err);
+
+}  // namespace flightsim::cli

@@ -22,6 +22,7 @@ add_library(flightsim_runtime STATIC
   reference/reference_forward_kinematics.cpp
   reference/reference_kinematics.cpp
   solver.cpp
+  generated_engine.cpp
   # @simulation-sources (simulation helper adds its .cpp files here)
   simulation/cubic_spline.cpp
   simulation/mechanism_view.cpp

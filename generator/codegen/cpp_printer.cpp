@@ -1,8 +1,11 @@
 // flightsim::codegen - C++ text of literals, operands and instructions.
 #include "generator/codegen/cpp_printer.h"
 
+#include <charconv>
 #include <cstdlib>
+#include <iterator>
 
+#include <fmt/compile.h>
 #include <fmt/format.h>
 
 #include "generator/sym/check.h"
@@ -21,29 +24,63 @@ std::string power_product(const std::string& base, int n) {
 
 }  // namespace
 
-std::string literal_text(double value) { return fmt::format("T({})", value); }
+std::string literal_text(double value) { return fmt::format(FMT_COMPILE("T({})"), value); }
+
+void append_operand(std::string& out, const Program& program, const Operand& operand) {
+  switch (operand.kind) {
+    case Operand::Kind::Temp: {
+      char digits[16];
+      const auto end = std::to_chars(digits, digits + sizeof digits, operand.index).ptr;
+      out += 't';
+      out.append(digits, end);
+      return;
+    }
+    case Operand::Kind::Input: out += program.inputs[static_cast<std::size_t>(operand.index)].local_name; return;
+    case Operand::Kind::Literal: fmt::format_to(std::back_inserter(out), FMT_COMPILE("T({})"), operand.literal); return;
+  }
+}
 
 std::string operand_text(const Program& program, const Operand& operand) {
-  switch (operand.kind) {
-    case Operand::Kind::Temp: return fmt::format("t{}", operand.index);
-    case Operand::Kind::Input: return program.inputs[static_cast<std::size_t>(operand.index)].local_name;
-    case Operand::Kind::Literal: return literal_text(operand.literal);
+  std::string out;
+  append_operand(out, program, operand);
+  return out;
+}
+
+void append_expression(std::string& out, const Program& program, const Instruction& instruction) {
+  const sym::OpTraits t = sym::traits(instruction.op);
+  if (instruction.op == sym::Op::IntPow) {
+    const std::string product = power_product(operand_text(program, instruction.a), std::abs(instruction.exponent));
+    out += instruction.exponent > 0 ? product : "T(1) / (" + product + ")";
+    return;
   }
-  return {};
+  if (t.infix && t.arity == 1) {
+    out += t.cpp;
+    append_operand(out, program, instruction.a);
+    return;
+  }
+  if (t.infix) {
+    append_operand(out, program, instruction.a);
+    out += ' ';
+    out += t.cpp;
+    out += ' ';
+    append_operand(out, program, instruction.b);
+    return;
+  }
+  FLIGHTSIM_CHECK(!t.cpp.empty(), "expression_text: op without a C++ spelling");
+  out += t.cpp;
+  out += '(';
+  append_operand(out, program, instruction.a);
+  if (t.arity == 2) {
+    out += ", ";
+    append_operand(out, program, instruction.b);
+  }
+  out += ')';
 }
 
 std::string expression_text(const Program& program, const Instruction& instruction) {
-  const std::string a = operand_text(program, instruction.a);
-  const sym::OpTraits t = sym::traits(instruction.op);
-  if (instruction.op == sym::Op::IntPow) {
-    const std::string product = power_product(a, std::abs(instruction.exponent));
-    return instruction.exponent > 0 ? product : "T(1) / (" + product + ")";
-  }
-  if (t.infix && t.arity == 1) return std::string(t.cpp) + a;
-  const std::string b = t.arity == 2 ? operand_text(program, instruction.b) : std::string();
-  if (t.infix) return fmt::format("{} {} {}", a, t.cpp, b);
-  FLIGHTSIM_CHECK(!t.cpp.empty(), "expression_text: op without a C++ spelling");
-  return t.arity == 2 ? fmt::format("{}({}, {})", t.cpp, a, b) : fmt::format("{}({})", t.cpp, a);
+  std::string out;
+  append_expression(out, program, instruction);
+  return out;
 }
 
 }  // namespace flightsim::codegen

@@ -20,4 +20,8 @@ std::string operand_text(const Program& program, const Operand& operand);
 /// The right-hand side of one instruction, e.g. `t3 * t5`, `std::sin(q4)`, `t2 * t2 * t2`.
 std::string expression_text(const Program& program, const Instruction& instruction);
 
+/// Appending forms of the above, for emitting large bodies without temporary strings.
+void append_operand(std::string& out, const Program& program, const Operand& operand);
+void append_expression(std::string& out, const Program& program, const Instruction& instruction);
+
 }  // namespace flightsim::codegen

@@ -1,6 +1,7 @@
 // flightsim::codegen - assembling function bodies, doc comments and structs into a header.
 #include "generator/codegen/emit.h"
 
+#include <iterator>
 #include <utility>
 
 #include <fmt/format.h>
@@ -42,20 +43,28 @@ std::string doc_comment(const FunctionSpec& spec, const Program& program) {
 }
 
 std::string body_text(const FunctionSpec& spec, const Program& program) {
-  std::vector<std::string> lines;
-  for (const std::string& unused : program.unused_arguments) lines.push_back(fmt::format("static_cast<void>({});", unused));
-  lines.push_back(fmt::format("// Inputs ({})", program.inputs.size()));
-  for (const InputSlot& in : program.inputs) lines.push_back(fmt::format("const T {} = {};", in.local_name, in.access));
-  lines.push_back(fmt::format("// Intermediates ({})", program.instructions.size()));
-  for (const Instruction& ins : program.instructions)
-    lines.push_back(fmt::format("const T t{} = {};", ins.temp, expression_text(program, ins)));
-  lines.push_back("// Outputs");
+  std::string out;
+  out.reserve(64 * (program.instructions.size() + program.inputs.size() + program.outputs.size()));
+  auto line = std::back_inserter(out);
+  for (const std::string& unused : program.unused_arguments) fmt::format_to(line, "static_cast<void>({});\n", unused);
+  fmt::format_to(line, "// Inputs ({})\n", program.inputs.size());
+  for (const InputSlot& in : program.inputs) fmt::format_to(line, "const T {} = {};\n", in.local_name, in.access);
+  fmt::format_to(line, "// Intermediates ({})\n", program.instructions.size());
+  for (const Instruction& ins : program.instructions) {
+    out += "const T ";
+    append_operand(out, program, {Operand::Kind::Temp, ins.temp, 0.0});
+    out += " = ";
+    append_expression(out, program, ins);
+    out += ";\n";
+  }
+  out += "// Outputs\n";
   const bool by_value = spec.outputs.size() == 1;
-  if (by_value) lines.push_back(fmt::format("{} {};", spec.outputs[0].cpp_type, spec.outputs[0].name));
-  for (const OutputSlot& out : program.outputs)
-    lines.push_back(fmt::format("{} = {};", out.access, operand_text(program, out.value)));
-  if (by_value) lines.push_back(fmt::format("return {};", spec.outputs[0].name));
-  return join(lines, "\n");
+  if (by_value) fmt::format_to(line, "{} {};\n", spec.outputs[0].cpp_type, spec.outputs[0].name);
+  for (const OutputSlot& o : program.outputs)
+    fmt::format_to(line, "{} = {};\n", o.access, operand_text(program, o.value));
+  if (by_value) fmt::format_to(line, "return {};\n", spec.outputs[0].name);
+  out.pop_back();  // the template supplies the final newline
+  return out;
 }
 
 std::string parameter_list(const FunctionSpec& spec) {

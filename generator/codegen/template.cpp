@@ -17,13 +17,18 @@ bool only_spaces_before(std::string_view text, std::size_t pos, std::size_t& lin
   return text.substr(line_start, pos - line_start).find_first_not_of(' ') == std::string_view::npos;
 }
 
+/// `value` with `indent` spaces after every newline that starts a non-empty line (copied in chunks).
 std::string indent_continuation_lines(const std::string& value, std::size_t indent) {
   std::string out;
+  out.reserve(value.size() + value.size() / 16 * indent);
   const std::string pad(indent, ' ');
-  for (std::size_t i = 0; i < value.size(); ++i) {
-    out += value[i];
-    if (value[i] == '\n' && i + 1 < value.size() && value[i + 1] != '\n') out += pad;
+  std::size_t start = 0;
+  for (std::size_t newline = value.find('\n'); newline != std::string::npos; newline = value.find('\n', start)) {
+    out.append(value, start, newline + 1 - start);
+    start = newline + 1;
+    if (start < value.size() && value[start] != '\n') out += pad;
   }
+  out.append(value, start, std::string::npos);
   return out;
 }
 

@@ -15,16 +15,17 @@ ExprId tangent_rule(Graph& g, ExprId id, ExprId da, ExprId db) {
     case Op::Sub: return g.make(Op::Sub, da, db);  // (a+da) - (b+db) = a-b + (da-db)
     case Op::Mul:                                  // (a+da)(b+db) ≈ ab + (da b + a db)
       return g.make(Op::Add, g.make(Op::Mul, da, n.b), g.make(Op::Mul, n.a, db));
-    case Op::Div:                                  // (a+da)/(b+db) ≈ a/b + (da - (a/b) db)/b
-      return g.make(Op::Div, g.make(Op::Sub, da, g.make(Op::Mul, id, db)), n.b);
+    case Op::Div:                                  // (a+da)/(b+db) ≈ a/b + (da - (a/b) db) (1/b)
+      // 1/b is one node shared by every direction of a Jacobian: one division instead of one per column.
+      return g.make(Op::Mul, g.make(Op::Sub, da, g.make(Op::Mul, id, db)), g.make(Op::Div, g.constant(1.0), n.b));
     case Op::Neg: return g.make(Op::Neg, da);      // -(a+da) = -a - da
     case Op::IntPow: {                             // (a+da)^n ≈ a^n + n a^(n-1) da
       const int exponent = static_cast<int>(n.payload);
       const ExprId scale = g.make(Op::Mul, g.constant(exponent), g.int_pow(n.a, exponent - 1));
       return g.make(Op::Mul, scale, da);
     }
-    case Op::Sqrt:                                 // sqrt(a+da) ≈ sqrt(a) + da / (2 sqrt(a))
-      return g.make(Op::Div, da, g.make(Op::Mul, g.constant(2.0), id));
+    case Op::Sqrt:                                 // sqrt(a+da) ≈ sqrt(a) + da (0.5 / sqrt(a))
+      return g.make(Op::Mul, da, g.make(Op::Div, g.constant(0.5), id));
     case Op::Sin: return g.make(Op::Mul, g.make(Op::Cos, n.a), da);                     // sin(a+da) ≈ sin a + cos a da
     case Op::Cos: return g.make(Op::Neg, g.make(Op::Mul, g.make(Op::Sin, n.a), da));    // cos(a+da) ≈ cos a - sin a da
     case Op::CopySign: {                           // copysign(a+da, b) ≈ copysign(a, b) + sgn(a) sgn(b) da

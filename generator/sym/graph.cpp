@@ -151,6 +151,9 @@ ExprId Graph::rewrite_mul(ExprId a, ExprId b) {
   const auto [base_b, exp_b] = base_and_exponent(b);
   if (base_a == base_b) return int_pow(base_a, exp_a + exp_b);                      // x^m x^n = x^(m+n)
   if (is_constant(b)) std::swap(a, b);
+  if (is_constant(a) && constant_value(a) < 0.0) {                                  // (-c) x = -(c x): c x and
+    return make(Op::Neg, make(Op::Mul, constant(-constant_value(a)), b));          // (-c) x share one product
+  }
   if (is_constant(a) && node(b).op == Op::Mul && is_constant(node(b).a)) {         // c1 (c2 x) = (c1 c2) x
     return make(Op::Mul, make(Op::Mul, a, node(b).a), node(b).b);
   }
@@ -163,6 +166,10 @@ ExprId Graph::rewrite_div(ExprId a, ExprId b) {
   if (is_constant_value(b, -1.0)) return make(Op::Neg, a);                          // x / -1 = -x
   if (is_constant_value(a, 0.0)) return constant(0.0);                              // 0 / x = 0
   if (a == b) return constant(1.0);                                                 // x / x = 1
+  if (is_constant(b)) {                                                             // x / 2^k = 2^-k x (exact)
+    int exponent = 0;
+    if (std::abs(std::frexp(constant_value(b), &exponent)) == 0.5) return make(Op::Mul, constant(1.0 / constant_value(b)), a);
+  }
   if (node(a).op == Op::Neg) return make(Op::Neg, make(Op::Div, node(a).a, b));     // (-x)/y = -(x/y)
   if (node(b).op == Op::Neg) return make(Op::Neg, make(Op::Div, a, node(b).a));     // x/(-y) = -(x/y)
   return intern(Node{Op::Div, a, b, 0.0});

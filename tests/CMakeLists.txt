@@ -8,6 +8,22 @@ target_compile_features(flightsim_test_main PUBLIC cxx_std_20)
 # @generated-tests
 # @reference-tests
 # @crosscheck-tests
+# Benchmark peers vs the reference. The peer targets are created later (benchmarks/peers, and only when
+# their CAS is installed), so the TARGET checks run at the end of the top-level directory.
+function(flightsim_add_peers_test)
+  set(peer_targets "")
+  if(TARGET flightsim_peer_sympy)
+    list(APPEND peer_targets flightsim_peer_sympy)
+  endif()
+  if(TARGET flightsim_peer_ginac)
+    list(APPEND peer_targets flightsim_peer_ginac)
+  endif()
+  if(peer_targets)
+    flightsim_add_catch_test(peers_test SOURCES ${PROJECT_SOURCE_DIR}/tests/peers/peers_test.cpp
+                             LIBRARIES flightsim_runtime ${peer_targets})
+  endif()
+endfunction()
+cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL flightsim_add_peers_test)
 # @simulation-tests
 # @cli-tests
 add_subdirectory(cli)

@@ -25,5 +25,9 @@ function(flightsim_add_peers_test)
 endfunction()
 cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL flightsim_add_peers_test)
 # @simulation-tests
+flightsim_add_catch_test(simulation_test
+  SOURCES simulation/scenario_test.cpp simulation/cubic_spline_test.cpp simulation/trajectory_file_test.cpp
+          simulation/sampling_test.cpp simulation/report_test.cpp simulation/simulate_test.cpp
+  LIBRARIES flightsim_runtime fmt::fmt)
 # @cli-tests
 add_subdirectory(cli)

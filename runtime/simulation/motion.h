@@ -1,0 +1,31 @@
+// Simulation - a prescribed motion: the nine coordinates and their derivatives as a function of time.
+#pragma once
+
+#include <functional>
+#include <string>
+
+#include "runtime/reference/reference.h"
+
+namespace flightsim {
+
+/// The state and acceleration of the mechanism at one instant (MODEL.md: generalised coordinates).
+/// q: q1..q3 in m, q4..q9 in rad; qd in m/s, rad/s; qdd in m/s², rad/s².
+struct MotionState {
+  ref::Vec9 q = ref::Vec9::Zero();
+  ref::Vec9 qd = ref::Vec9::Zero();
+  ref::Vec9 qdd = ref::Vec9::Zero();
+};
+
+/// A motion: time t (s, t >= 0) to q(t), q̇(t), q̈(t). The sampling loop only sees this callable, so a
+/// built-in scenario, a user trajectory or (later) an integrator of the forward dynamics can feed it.
+using MotionFunction = std::function<MotionState(double t)>;
+
+/// A motion with the facts the pipeline needs to sample it and to label its outputs.
+struct Motion {
+  std::string label;        ///< for report and figure titles, e.g. "paper scenario"
+  double default_duration;  ///< s, > 0: used when the user gives no duration
+  double max_duration;      ///< s, >= default_duration: a longer duration is an input error (+inf: none)
+  MotionFunction evaluate;  ///< defined for 0 <= t <= max_duration
+};
+
+}  // namespace flightsim

@@ -1,0 +1,30 @@
+// Simulation - the trajectory.csv format of INTERFACE.md ("simulate"): header and rows of samples.
+#pragma once
+
+#include <filesystem>
+#include <ostream>
+#include <span>
+#include <string>
+
+#include "runtime/simulation/sampling.h"
+
+namespace flightsim {
+
+/// Columns per row: t, q1..q9, qd1..qd9, qdd1..qdd9, L1..L6, Ld1..Ld6, F1..F6, M1..M3.
+inline constexpr int kCsvColumns = 49;
+
+/// The header line of INTERFACE.md, spelled out, without the newline.
+std::string trajectory_csv_header();
+
+/// 1-based column of the first entry of each group, for scripts that read the CSV (gnuplot).
+inline constexpr int kCsvColumnQ = 2, kCsvColumnQd = 11, kCsvColumnQdd = 20, kCsvColumnL = 29,
+                     kCsvColumnLd = 35, kCsvColumnF = 41, kCsvColumnM = 47;
+
+/// Writes the header and one line per sample; numbers are printed shortest round-trip ({} of fmt), so
+/// reading them back gives the same doubles.
+void write_trajectory_csv(std::ostream& out, std::span<const Sample> samples);
+
+/// write_trajectory_csv into `path` via write_file_atomically (never a half-written file).
+void write_trajectory_csv_file(const std::filesystem::path& path, std::span<const Sample> samples);
+
+}  // namespace flightsim

@@ -76,7 +76,8 @@ def hinge_points(geometry):
             (-k * (n1 + 2 * m1), -n1 / 2), (k * (m1 - n1), -(m1 + n1) / 2), (k * (2 * n1 + m1), -m1 / 2)]
     b_xy = [(k * (n2 + 2 * m2), n2 / 2), (k * (n2 - m2), (m2 + n2) / 2), (-k * (2 * n2 + m2), m2 / 2),
             (-k * (2 * n2 + m2), -m2 / 2), (k * (n2 - m2), -(m2 + n2) / 2), (k * (n2 + 2 * m2), -n2 / 2)]
-    to_vec = lambda xy: sp.Matrix([number(xy[0]), number(xy[1]), 0])
+    def to_vec(xy):
+        return sp.Matrix([number(xy[0]), number(xy[1]), 0])
     return [to_vec(xy) for xy in a_xy], [to_vec(xy) for xy in b_xy]
 
 
@@ -159,7 +160,7 @@ def rate_of_angular_momentum(inertia, rotation, omega, alpha):
     return j_world * alpha + omega.cross(j_world * omega)
 
 
-def body_motion(params):
+def body_motion():
     """Rotations, angular velocities and accelerations (derived) of platform and rings 1..3."""
     platform_rotations, platform_omegas = chain_angular_velocities(
         sp.eye(3), sp.zeros(3, 1), [rot_x(Q[3]), rot_y(Q[4]), rot_z(Q[5])])
@@ -179,7 +180,7 @@ def inverse_dynamics_exprs(params):
     units = [l / sp.sqrt(l.dot(l)) for l in legs]
     matrix_a = sp.Matrix.hstack(*[sp.Matrix.vstack(s, arm.cross(s)) for s, arm in zip(units, arms)])
 
-    rotations, omegas, alphas = body_motion(params)
+    rotations, omegas, alphas = body_motion()
     rings = params["turntable"]["rings"]
     inertias = [inertia_tensor(params["platform"]["inertia"])] + [inertia_tensor(r["inertia"]) for r in rings]
     h_dots = [rate_of_angular_momentum(j, r, w, a) for j, r, w, a in zip(inertias, rotations, omegas, alphas)]
@@ -204,7 +205,7 @@ def inverse_dynamics_exprs(params):
 
 
 def pose_functions(params):
-    """The kinematic functions as {name: (outputs, description)} over q1..q6 and q̇1..q̇6."""
+    """Outputs of leg_lengths (6), leg_jacobian (36, row-major) and leg_rates (6) over q1..q6, q̇1..q̇6."""
     lengths = leg_lengths_exprs(params)
     jacobian = sp.Matrix(lengths).jacobian(sp.Matrix(Q[:6]))
     rates = [time_derivative(length) for length in lengths]  # MODEL.md: L_dot_i = dL_i/dt
@@ -256,6 +257,7 @@ def unpack(vector_name, symbols, used):
 
 
 def used_symbols(replacements, reduced):
+    """Every symbol the CSE'd function reads."""
     used = set()
     for expr in [rhs for _, rhs in replacements] + list(reduced):
         used |= expr.free_symbols

@@ -24,10 +24,10 @@ struct Options {
 };
 
 void print_report(const CatalogOutput& output) {
-  fmt::print("{:<32} {:<20} {:>7} {:>7} {:>7} {:>5} {:>5} {:>7} {:>7}\n", "file", "function", "add/sub", "mul",
+  fmt::print("{:<45} {:<24} {:>7} {:>7} {:>7} {:>5} {:>5} {:>7} {:>7}\n", "file", "function", "add/sub", "mul",
              "div", "sqrt", "trig", "other", "total");
   for (const auto& r : output.report) {
-    fmt::print("{:<32} {:<20} {:>7} {:>7} {:>7} {:>5} {:>5} {:>7} {:>7}\n", r.file, r.function, r.stats.adds,
+    fmt::print("{:<45} {:<24} {:>7} {:>7} {:>7} {:>5} {:>5} {:>7} {:>7}\n", r.file, r.function, r.stats.adds,
                r.stats.muls, r.stats.divs, r.stats.sqrts, r.stats.trig, r.stats.other, r.stats.total());
   }
 }

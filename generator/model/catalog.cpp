@@ -141,6 +141,16 @@ std::vector<FunctionSpec> solver_functions(sym::Graph& g, const ModelParameters&
   };
 }
 
+/// Not emitted: the leg-force system A, b and the ring torques before the solve, so that the report
+/// can compare like with like against tools that hand the solve to a library (benchmarks/RESULTS.md).
+FunctionSpec leg_force_system_spec(sym::Graph& g, const ModelParameters& p) {
+  const Coordinates c = make_coordinates(g);
+  const BodyMotion motion = body_motion(p, c);
+  const LegForceSystem system = leg_force_system(p, legs(g, p, c), motion);
+  return {"inverse_dynamics_system", "", {input("q", c.q, "", ""), input("qd", c.qd, "", ""), input("qdd", c.qdd, "", "")},
+          {output("A", system.matrix, "", ""), output("b", system.rhs, "", ""), output("M", ring_torques(motion), "", "")}};
+}
+
 CatalogOutput emit_file(sym::Graph& g, const codegen::FileSpec& file, std::vector<FunctionSpec> specs,
                         const codegen::Templates& templates) {
   CatalogOutput out;
@@ -166,8 +176,13 @@ CatalogOutput generate_solver(const SolverOptions& options, const codegen::Templ
     file.description = "9-DOF flight simulator solver; every parameter is a runtime input (Params<T>).";
     file.structs.push_back(params_struct(options.params));
   } else {
-    specs = solver_functions(g, constant_parameters(g, options.params));
+    const ModelParameters constants = constant_parameters(g, options.params);
+    specs = solver_functions(g, constants);
     file.description = "9-DOF flight simulator solver with its parameters baked in as constants.";
+    CatalogOutput out = emit_file(g, file, std::move(specs), templates);
+    const FunctionSpec system = leg_force_system_spec(g, constants);
+    out.report.push_back({file.relative_path + " (not emitted)", system.name, codegen::build_program(g, system).stats});
+    return out;
   }
   return emit_file(g, file, std::move(specs), templates);
 }

@@ -28,9 +28,16 @@ Legs legs(sym::Graph& g, const ModelParameters& p, const Coordinates& c) {
   Legs out{{sym::Vector3(g), sym::Vector3(g), sym::Vector3(g), sym::Vector3(g), sym::Vector3(g), sym::Vector3(g)},
            {sym::Vector3(g), sym::Vector3(g), sym::Vector3(g), sym::Vector3(g), sym::Vector3(g), sym::Vector3(g)},
            sym::Vector<6>(g)};
+  // Each triangle of the semi-regular hexagon closes (MODEL.md table: a_1 + a_3 + a_5 = 0 and
+  // a_2 + a_4 + a_6 = 0 for every n1, m1), so two of the six arms R_P a_i are sums of the others:
+  // six fewer products in every function that needs the arms.
+  for (const std::size_t i : {0, 2, 3, 5}) out.arm[i] = rotation * hinges.platform[i];
+  out.arm[4] = -(out.arm[0] + out.arm[2]);
+  out.arm[1] = -(out.arm[3] + out.arm[5]);
   for (std::size_t i = 0; i < 6; ++i) {
-    out.arm[i] = rotation * hinges.platform[i];
-    const sym::Vector3 leg = position + out.arm[i] - hinges.base[i];  // MODEL.md: l_i = p + R_P a_i - b_i
+    // MODEL.md: l_i = p + R_P a_i - b_i, summed as (p - b_i) + R_P a_i: hinges with a common base
+    // coordinate then share p - b_i (the hexagons are mirror-symmetric).
+    const sym::Vector3 leg = (position - hinges.base[i]) + out.arm[i];
     const sym::Expr length = sym::norm(leg);                          // eq. 8: L_i = |l_i|
     out.length.set(static_cast<int>(i), length);
     out.unit[i] = (1.0 / length) * leg;                                // eq. 20: s_i = l_i / L_i

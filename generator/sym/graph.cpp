@@ -7,6 +7,7 @@
 
 #include <bit>
 #include <cmath>
+#include <optional>
 #include <string>
 #include <utility>
 
@@ -114,23 +115,41 @@ ExprId Graph::make(Op op, ExprId a, ExprId b) {
   return {};
 }
 
+std::optional<ExprId> Graph::common_constant_factor(ExprId a, ExprId b) const {
+  const Node& na = node(a);
+  const Node& nb = node(b);
+  if (na.op == Op::Mul && nb.op == Op::Mul && na.a == nb.a && is_constant(na.a)) return na.a;
+  return std::nullopt;
+}
+
 ExprId Graph::rewrite_add(ExprId a, ExprId b) {
   if (is_constant_value(a, 0.0)) return b;                          // 0 + x = x
   if (is_constant_value(b, 0.0)) return a;                          // x + 0 = x
   if (node(b).op == Op::Neg) return make(Op::Sub, a, node(b).a);    // x + (-y) = x - y
   if (node(a).op == Op::Neg) return make(Op::Sub, b, node(a).a);    // (-x) + y = y - x
+  if (is_constant(a) && constant_value(a) < 0.0) return make(Op::Sub, b, constant(-constant_value(a)));  // (-c) + x = x - c
+  if (is_constant(b) && constant_value(b) < 0.0) return make(Op::Sub, a, constant(-constant_value(b)));  // x + (-c) = x - c
   if (a == b) return make(Op::Mul, constant(2.0), a);               // x + x = 2x
+  if (const auto c = common_constant_factor(a, b)) {                // c x + c y = c (x + y)
+    return make(Op::Mul, *c, make(Op::Add, node(a).b, node(b).b));
+  }
   if (b < a) std::swap(a, b);                                       // canonical order
   return intern(Node{Op::Add, a, b, 0.0});
 }
 
 ExprId Graph::rewrite_sub(ExprId a, ExprId b) {
   if (is_constant_value(b, 0.0)) return a;                          // x - 0 = x
+  if (is_constant(b) && constant_value(b) < 0.0) {                  // x - (-c) = x + c
+    return make(Op::Add, a, constant(-constant_value(b)));
+  }
   if (is_constant_value(a, 0.0)) return make(Op::Neg, b);           // 0 - x = -x
   if (a == b) return constant(0.0);                                 // x - x = 0
   if (node(b).op == Op::Neg) return make(Op::Add, a, node(b).a);    // x - (-y) = x + y
   if (node(a).op == Op::Neg) {                                      // (-x) - y = -(x + y)
     return make(Op::Neg, make(Op::Add, node(a).a, b));
+  }
+  if (const auto c = common_constant_factor(a, b)) {                // c x - c y = c (x - y)
+    return make(Op::Mul, *c, make(Op::Sub, node(a).b, node(b).b));
   }
   return intern(Node{Op::Sub, a, b, 0.0});
 }
@@ -156,6 +175,19 @@ ExprId Graph::rewrite_mul(ExprId a, ExprId b) {
   }
   if (is_constant(a) && node(b).op == Op::Mul && is_constant(node(b).a)) {         // c1 (c2 x) = (c1 c2) x
     return make(Op::Mul, make(Op::Mul, a, node(b).a), node(b).b);
+  }
+  if (!is_constant(a) && !is_constant(b)) {
+    if (node(b).op == Op::Mul && is_constant(node(b).a)) std::swap(a, b);
+    if (node(a).op == Op::Mul && is_constant(node(a).a)) {
+      const ExprId c1 = node(a).a, x = node(a).b;
+      if (node(b).op == Op::Mul && is_constant(node(b).a)) {                       // (c1 x)(c2 y) = (c1 c2)(x y)
+        return make(Op::Mul, make(Op::Mul, c1, node(b).a), make(Op::Mul, x, node(b).b));
+      }
+      if (node(b).op == Op::Div && is_constant(node(b).a)) {                       // (c1 x)(c2 / y) = x ((c1 c2) / y)
+        return make(Op::Mul, x, make(Op::Div, make(Op::Mul, c1, node(b).a), node(b).b));
+      }
+      return make(Op::Mul, c1, make(Op::Mul, x, b));                                 // (c x) y = c (x y)
+    }
   }
   if (b < a) std::swap(a, b);
   return intern(Node{Op::Mul, a, b, 0.0});

@@ -19,6 +19,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <unordered_map>
@@ -85,6 +86,8 @@ class Graph {
   ExprId rewrite_div(ExprId a, ExprId b);
   ExprId rewrite_neg(ExprId a);
   ExprId rewrite_unary_function(Op op, ExprId a);
+  /// c when a = c x and b = c y for one constant c.
+  std::optional<ExprId> common_constant_factor(ExprId a, ExprId b) const;
 
   std::vector<Node> nodes_;
   std::unordered_map<Node, ExprId, NodeHash> intern_;

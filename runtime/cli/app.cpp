@@ -193,18 +193,23 @@ CLI::App* add_simulate(CLI::App& app, SimulateArgs& args) {
   CLI::App* command = app.add_subcommand(
       "simulate", "Run a motion through inverse dynamics; write the trajectory CSV and plots.");
   CLI::Option* scenario =
-      command->add_option("--scenario", args.scenario, "Built-in motion: 'paper' or 'spin'")
+      command->add_option("--scenario", args.scenario,
+                          "Built-in motion: 'paper' (MODEL.md's, 50 s) or 'spin' (360-degree ring "
+                          "turns, 60 s)")
           ->check(CLI::IsMember({"paper", "spin"}))
           ->type_name("NAME")
           ->capture_default_str();
   CLI::Option* trajectory = command->add_option(
-      "--trajectory", args.trajectory, "Motion from a file instead of a built-in scenario");
+      "--trajectory", args.trajectory,
+      "Motion from a CSV file instead: header t,q1,...,q9 (s, m, rad), at least 4 rows, "
+      "interpolated by cubic splines");
   trajectory->type_name("FILE");
   scenario->excludes(trajectory);
   command->add_option("--duration", args.duration,
-                      "Simulated time, s (> 0); default: the scenario's own (paper: 50)")
+                      "Simulated time, s (> 0); default: the motion's own (paper 50, spin 60, a "
+                      "file's time span)")
       ->type_name("S");
-  command->add_option("--rate", args.rate, "Sample rate, Hz (> 0)")
+  command->add_option("--rate", args.rate, "Sample rate, Hz (> 0; duration * rate a whole number)")
       ->type_name("HZ")
       ->capture_default_str();
   command->add_option("--out", args.out_dir, "Output directory (created if missing)")
@@ -216,6 +221,7 @@ CLI::App* add_simulate(CLI::App& app, SimulateArgs& args) {
       "Writes DIR/trajectory.csv (t, q, qd, qdd, L, Ld, F, M per sample, t from 0 to the\n"
       "duration inclusive) and figures of leg forces, ring torques and leg lengths; prints the\n"
       "extremes, limit violations and the closest approach to the gimbal singularity.\n"
+      "Exit 3 if a leg leaves the leg limits (the files are still written, to show where).\n"
       "Example (the paper's scenario, 10 s at 200 Hz):\n"
       "  flightsim simulate --scenario paper --duration 10 --rate 200 --out out");
   return command;

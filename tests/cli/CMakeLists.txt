@@ -4,6 +4,14 @@
 flightsim_add_catch_test(cli_vector_argument_test
   SOURCES vector_argument_test.cpp ${PROJECT_SOURCE_DIR}/runtime/cli/vector_argument.cpp
   LIBRARIES flightsim_params Eigen3::Eigen fmt::fmt)
+# The whole CLI in process (run_cli), so that seeded random states and command lines run fast.
+flightsim_add_catch_test(cli_app_test
+  SOURCES app_test.cpp
+    ${PROJECT_SOURCE_DIR}/runtime/cli/app.cpp
+    ${PROJECT_SOURCE_DIR}/runtime/cli/commands.cpp
+    ${PROJECT_SOURCE_DIR}/runtime/cli/leg_limit_check.cpp
+    ${PROJECT_SOURCE_DIR}/runtime/cli/vector_argument.cpp
+  LIBRARIES flightsim_runtime CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 flightsim_add_catch_test(cli_leg_limit_check_test
   SOURCES leg_limit_check_test.cpp ${PROJECT_SOURCE_DIR}/runtime/cli/leg_limit_check.cpp
   LIBRARIES flightsim_params Eigen3::Eigen fmt::fmt)

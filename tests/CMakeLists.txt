@@ -4,6 +4,10 @@ target_link_libraries(flightsim_test_main PUBLIC Catch2::Catch2)
 target_compile_features(flightsim_test_main PUBLIC cxx_std_20)
 
 # @sym-tests
+flightsim_add_catch_test(sym_test
+  SOURCES sym/graph_test.cpp sym/differentiate_test.cpp sym/scaling_test.cpp sym/evaluate_test.cpp
+          sym/substitute_test.cpp sym/simplify_test.cpp sym/linear_solve_test.cpp
+  LIBRARIES flightsim_codegen Eigen3::Eigen)
 # @codegen-tests
 # @generated-tests
 # @reference-tests

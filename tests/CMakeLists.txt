@@ -35,3 +35,8 @@ flightsim_add_catch_test(simulation_test
   LIBRARIES flightsim_runtime fmt::fmt)
 # @cli-tests
 add_subdirectory(cli)
+# @firmware-tests
+add_subdirectory(firmware)
+# @fuzz
+option(FLIGHTSIM_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (clang only; .ci/fuzz.sh)" OFF)
+add_subdirectory(fuzz)

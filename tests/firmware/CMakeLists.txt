@@ -1,0 +1,57 @@
+# Firmware readiness: the Cortex-M4F cross-build check of the float solver (only where the Arm GNU
+# toolchain is installed) and the host-side float robustness test.
+
+flightsim_add_catch_test(robustness_test
+  SOURCES robustness_test.cpp
+  LIBRARIES flightsim_generated)
+
+find_program(FLIGHTSIM_ARM_CXX arm-none-eabi-g++)
+find_program(FLIGHTSIM_ARM_NM arm-none-eabi-nm)
+find_program(FLIGHTSIM_ARM_SIZE arm-none-eabi-size)
+if(NOT (FLIGHTSIM_ARM_CXX AND FLIGHTSIM_ARM_NM AND FLIGHTSIM_ARM_SIZE))
+  message(STATUS "arm-none-eabi toolchain not found: the Cortex-M4F firmware check is not registered")
+  return()
+endif()
+
+# The target's flags (the brief's Cortex-M4F profile). EIGEN_NO_MALLOC turns any Eigen heap
+# allocation into an assertion, so an accidental dynamic-size expression shows up as an external
+# __assert_func/malloc reference; EIGEN_DONT_VECTORIZE because Eigen has no vector path for the M4F.
+set(firmware_flags
+  -std=c++14 -mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard -Os
+  -fno-exceptions -fno-rtti -fstack-usage -ffunction-sections
+  -DEIGEN_NO_MALLOC -DEIGEN_DONT_VECTORIZE -Wall -Wextra)
+list(JOIN firmware_flags "|" firmware_flags_arg)
+
+# The solver the rest of the build uses: the fresh build-tree copy, or the committed one.
+if(FLIGHTSIM_REGENERATE)
+  set(firmware_generated_dir ${CMAKE_BINARY_DIR}/generated)
+else()
+  set(firmware_generated_dir ${PROJECT_SOURCE_DIR}/generated)
+endif()
+get_target_property(firmware_eigen_dirs Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+list(JOIN firmware_eigen_dirs "|" firmware_eigen_arg)
+
+set(firmware_common_args
+  -DCXX=${FLIGHTSIM_ARM_CXX} -DNM=${FLIGHTSIM_ARM_NM} -DSIZE=${FLIGHTSIM_ARM_SIZE}
+  -DFLAGS=${firmware_flags_arg} -DSYSTEM_INCLUDES=${firmware_eigen_arg})
+
+add_test(NAME firmware.cortex_m4f_float_solver
+  COMMAND ${CMAKE_COMMAND} ${firmware_common_args}
+          -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/cortex_m4f.cpp
+          -DINCLUDES=${firmware_generated_dir}
+          -DHEADER=${firmware_generated_dir}/flightsim/default_solver.hpp -DNAMESPACE=gen_default
+          -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/cortex_m4f
+          -DTABLE=${CMAKE_BINARY_DIR}/firmware-table.md
+          -DCOMMITTED_TABLE=${CMAKE_CURRENT_SOURCE_DIR}/README-table.md
+          -DFLASH_BUDGET=32768 -DSTACK_BUDGET=1024 -DLINK_LIBRARIES=m|c|gcc
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_cortex_m4f.cmake)
+
+# The checker's self-test: the canary's planted defects must each be reported.
+add_test(NAME firmware.check_reports_double_and_heap_use
+  COMMAND ${CMAKE_COMMAND} ${firmware_common_args}
+          -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/firmware_canary.cpp
+          -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/canary
+          "-DEXPECT_PROBLEMS=software double helper: __aeabi_dmul|software double helper: __aeabi_f2d|heap allocation (malloc/free/operator new/delete): _Znaj|double arithmetic in float code:"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_cortex_m4f.cmake)
+set_tests_properties(firmware.cortex_m4f_float_solver firmware.check_reports_double_and_heap_use
+  PROPERTIES LABELS firmware TIMEOUT 300)

@@ -1,0 +1,27 @@
+// Firmware - every function of the baked default solver instantiated for float, so that the Cortex-M4F
+// cross-build check (check_cortex_m4f.cmake) can measure and inspect one symbol per function.
+//
+// Explicit instantiation definitions rather than extern "C" wrappers: the size and stack table then
+// shows the generated code itself, not wrapper copies, and the mangled names say which function is which.
+// This file must stay C++14 (the generated headers' contract) and is compiled by arm-none-eabi-g++ only.
+#include "flightsim/default_solver.hpp"
+
+namespace flightsim {
+namespace gen_default {
+
+template Vec<float, 6> leg_lengths<float>(const Vec<float, 6>& pose) noexcept;
+template Eigen::Matrix<float, 6, 6> leg_jacobian<float>(const Vec<float, 6>& pose) noexcept;
+template Vec<float, 6> leg_rates<float>(const Vec<float, 6>& pose, const Vec<float, 6>& pose_rate) noexcept;
+template Vec<float, 6> leg_accelerations<float>(const Vec<float, 6>& pose, const Vec<float, 6>& pose_rate,
+                                                const Vec<float, 6>& pose_acc) noexcept;
+template Vec<float, 6> forward_kinematics<float>(const Vec<float, 6>& legs, const Vec<float, 6>& guess) noexcept;
+template void inverse_dynamics<float>(const Vec<float, 9>& q, const Vec<float, 9>& qd, const Vec<float, 9>& qdd,
+                                      Vec<float, 6>& F, Vec<float, 3>& M) noexcept;
+template Vec<float, 9> forward_dynamics<float>(const Vec<float, 9>& q, const Vec<float, 9>& qd,
+                                               const Vec<float, 6>& F, const Vec<float, 3>& M) noexcept;
+template Eigen::Matrix<float, 9, 9> mass_matrix<float>(const Vec<float, 9>& q) noexcept;
+template Vec<float, 9> bias_forces<float>(const Vec<float, 9>& q, const Vec<float, 9>& qd) noexcept;
+template Vec<float, 1> energy<float>(const Vec<float, 9>& q, const Vec<float, 9>& qd) noexcept;
+
+}  // namespace gen_default
+}  // namespace flightsim

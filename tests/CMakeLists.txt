@@ -11,6 +11,13 @@ flightsim_add_catch_test(sym_test
 # @codegen-tests
 # @generated-tests
 # @reference-tests
+flightsim_add_catch_test(params_test
+  SOURCES params/params_test.cpp
+  LIBRARIES flightsim_params nlohmann_json::nlohmann_json)
+flightsim_add_catch_test(reference_test
+  SOURCES reference/reference_test.cpp reference/reference_dynamics_test.cpp reference/errata_test.cpp
+          reference/solver_test.cpp
+  LIBRARIES flightsim_runtime)
 # @crosscheck-tests
 # Benchmark peers vs the reference. The peer targets are created later (benchmarks/peers, and only when
 # their CAS is installed), so the TARGET checks run at the end of the top-level directory.

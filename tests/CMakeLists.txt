@@ -19,6 +19,17 @@ flightsim_add_catch_test(reference_test
           reference/solver_test.cpp
   LIBRARIES flightsim_runtime)
 # @crosscheck-tests
+# Generated vs reference vs physics; two solvers generated at build time from a committed parameter file.
+flightsim_generate_solver(crosscheck_offset_solver CONFIG crosscheck/offset_params.json NAME offset_solver
+                          NAMESPACE flightsim::gen_offset)
+flightsim_generate_solver(crosscheck_offset_solver_float CONFIG crosscheck/offset_params.json
+                          NAME offset_solver_float NAMESPACE flightsim::gen_offset_float SCALAR float)
+flightsim_add_catch_test(crosscheck_test
+  SOURCES crosscheck/kinematics_test.cpp crosscheck/dynamics_test.cpp crosscheck/trajectory_test.cpp
+          crosscheck/forward_kinematics_test.cpp crosscheck/custom_solver_test.cpp
+  LIBRARIES flightsim_runtime crosscheck_offset_solver crosscheck_offset_solver_float)
+target_compile_definitions(crosscheck_test PRIVATE
+  FLIGHTSIM_CROSSCHECK_OFFSET_PARAMS="${CMAKE_CURRENT_SOURCE_DIR}/crosscheck/offset_params.json")
 # Benchmark peers vs the reference. The peer targets are created later (benchmarks/peers, and only when
 # their CAS is installed), so the TARGET checks run at the end of the top-level directory.
 function(flightsim_add_peers_test)

@@ -1,0 +1,98 @@
+// The generated fixed-step forward kinematics (gen and gen_default) over the workspace box, and the
+// reference Newton iteration count that justifies the generator's step count kForwardKinematicsSteps.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cstdint>
+#include <vector>
+
+#include "generator/model/catalog.h"
+#include "runtime/reference/reference.h"
+#include "support/compare.h"
+#include "support/random_state.h"
+#include "support/solvers.h"
+
+namespace {
+
+using namespace flightsim;
+using test_support::WorstCase;
+
+// The generated header's promise (and the brief's): max_i |L_i(pose) − L_i| <= 1e-12 m after the fixed
+// Newton steps from the home pose. Rounding floor: L ≈ 1.1 m is evaluated to ~4 ulps ≈ 1e-15 m, so the
+// bound is met with three orders of margin once Newton has converged (quadratically: the step before
+// the last leaves ~1e-7 m, the last ~1e-13 m or less).
+constexpr double kLegTolerance = 1e-12;  // m
+constexpr int kSteps = model::kForwardKinematicsSteps;
+
+constexpr std::uint64_t kPoseSeed = 20220501;
+constexpr int kPoses = 10000;
+
+/// 10,000 seeded random poses in the box, then its 64 corners (where the rotation is largest).
+std::vector<ref::Vec6> box_poses() {
+  std::vector<ref::Vec6> poses;
+  test_support::RandomStates random(kPoseSeed);
+  for (int n = 0; n < kPoses; ++n) poses.push_back(random.pose());
+  for (int pattern = 0; pattern < 64; ++pattern) {
+    ref::Vec6 pose;
+    for (int j = 0; j < 6; ++j) pose[j] = ((pattern >> j) & 1 ? 1.0 : -1.0) * test_support::pose_box()[j];
+    poses.push_back(pose);
+  }
+  return poses;
+}
+
+template <typename Solver>
+void check_recovers_box(const Solver& solver, const std::string& label) {
+  const ref::Params p = ref::default_params();
+  WorstCase residual("forward_kinematics " + label + ", max leg-length residual over the box (m)");
+  WorstCase pose_error("forward_kinematics " + label + ", max pose error over the box (m, rad)");
+  const std::vector<ref::Vec6> poses = box_poses();
+  for (std::size_t n = 0; n < poses.size(); ++n) {
+    const ref::Vec6 legs = ref::leg_lengths(p, poses[n]);
+    const ref::Vec6 pose = solver.forward_kinematics(legs, ref::Vec6::Zero());
+    const double r = (ref::leg_lengths(p, pose) - legs).cwiseAbs().maxCoeff();
+    INFO("seed " << kPoseSeed << ", pose " << n << ": " << poses[n].transpose() << "\nrecovered "
+                 << pose.transpose() << "\nresidual " << r << " m");
+    CHECK(r <= kLegTolerance);
+    residual.update(r);
+    pose_error.update((pose - poses[n]).cwiseAbs().maxCoeff());
+  }
+  residual.report();
+  pose_error.report();
+}
+
+}  // namespace
+
+TEST_CASE("Generated forward kinematics recovers every pose of the box from home to 1e-12 m (gen and gen_default)",
+          "[crosscheck]") {
+  check_recovers_box(test_support::ParameterizedSolver<double>{gen::default_params<double>()}, "gen");
+  check_recovers_box(test_support::BakedSolver<double>{}, "gen_default");
+}
+
+TEST_CASE("The reference needs exactly the generated step count somewhere in the box, and never more",
+          "[crosscheck]") {
+  // Newton from home on the same poses: the largest iteration count must not exceed the generated steps
+  // (else the generated solver would stop short), and must equal it (else one step fewer would do, and
+  // the generated code would waste a full Newton step on every call).
+  const ref::Params p = ref::default_params();
+  const std::vector<ref::Vec6> poses = box_poses();
+  int max_iterations = 0;
+  int poses_needing_all = 0;
+  double worst_short_residual = 0;  // after kSteps − 1 steps
+  for (std::size_t n = 0; n < poses.size(); ++n) {
+    const ref::Vec6 legs = ref::leg_lengths(p, poses[n]);
+    const ref::FkResult full = ref::forward_kinematics(p, legs, ref::Vec6::Zero(), 50, kLegTolerance);
+    const ref::FkResult shorter = ref::forward_kinematics(p, legs, ref::Vec6::Zero(), kSteps - 1, kLegTolerance);
+    INFO("pose " << n << ": " << poses[n].transpose() << ", iterations " << full.iterations);
+    CHECK(full.converged);
+    CHECK_FALSE(full.singular);
+    max_iterations = std::max(max_iterations, full.iterations);
+    if (full.iterations == kSteps) ++poses_needing_all;
+    worst_short_residual = std::max(worst_short_residual, shorter.residual);
+  }
+  test_support::report("reference forward_kinematics from home, max Newton iterations over the box", max_iterations);
+  test_support::report("reference forward_kinematics, poses needing all generated steps", poses_needing_all);
+  test_support::report("reference forward_kinematics after one step fewer, max residual (m)", worst_short_residual);
+  CHECK(max_iterations <= kSteps);
+  CHECK(max_iterations == kSteps);
+  CHECK(worst_short_residual > kLegTolerance);
+}

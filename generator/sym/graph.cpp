@@ -115,6 +115,12 @@ ExprId Graph::make(Op op, ExprId a, ExprId b) {
   return {};
 }
 
+void Graph::canonical_order(ExprId& a, ExprId& b) const {
+  // Constants first (so rewrites find a product's constant factor in operand a), else by id.
+  const bool swap = is_constant(a) == is_constant(b) ? b < a : is_constant(b);
+  if (swap) std::swap(a, b);
+}
+
 std::optional<ExprId> Graph::common_constant_factor(ExprId a, ExprId b) const {
   const Node& na = node(a);
   const Node& nb = node(b);
@@ -133,7 +139,7 @@ ExprId Graph::rewrite_add(ExprId a, ExprId b) {
   if (const auto c = common_constant_factor(a, b)) {                // c x + c y = c (x + y)
     return make(Op::Mul, *c, make(Op::Add, node(a).b, node(b).b));
   }
-  if (b < a) std::swap(a, b);                                       // canonical order
+  canonical_order(a, b);
   return intern(Node{Op::Add, a, b, 0.0});
 }
 
@@ -189,7 +195,7 @@ ExprId Graph::rewrite_mul(ExprId a, ExprId b) {
       return make(Op::Mul, c1, make(Op::Mul, x, b));                                 // (c x) y = c (x y)
     }
   }
-  if (b < a) std::swap(a, b);
+  canonical_order(a, b);
   return intern(Node{Op::Mul, a, b, 0.0});
 }
 

@@ -86,6 +86,8 @@ class Graph {
   ExprId rewrite_div(ExprId a, ExprId b);
   ExprId rewrite_neg(ExprId a);
   ExprId rewrite_unary_function(Op op, ExprId a);
+  /// Canonical operand order of commutative ops: a constant first, otherwise ascending id.
+  void canonical_order(ExprId& a, ExprId& b) const;
   /// c when a = c x and b = c y for one constant c.
   std::optional<ExprId> common_constant_factor(ExprId a, ExprId b) const;
 

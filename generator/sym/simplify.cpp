@@ -6,6 +6,8 @@
 #include <optional>
 #include <utility>
 
+#include "generator/sym/traversal.h"
+
 namespace flightsim::sym {
 namespace {
 
@@ -40,64 +42,48 @@ Polynomial scaled(Polynomial p, double factor) {
 
 Polynomial atom(ExprId id) { return {{Monomial{{id.value, 1}}, 1.0}}; }
 
-class Normalizer {
- public:
-  Normalizer(const Graph& graph, int max_terms) : graph_(graph), max_terms_(static_cast<std::size_t>(max_terms)) {}
-
-  /// Normal form of `id`, or nullopt when it grows past the term limit.
-  std::optional<Polynomial> normalize(ExprId id) {
-    if (const auto found = memo_.find(id.value); found != memo_.end()) return found->second;
-    auto result = normalize_uncached(id);
-    memo_.emplace(id.value, result);
-    return result;
-  }
-
- private:
-  std::optional<Polynomial> normalize_uncached(ExprId id) {
-    const Node& n = graph_.node(id);
+/// Normal forms of every node reachable from `root`, computed children-first in ascending id order
+/// (no recursion, so a deep graph cannot overflow the stack); nullopt marks a node whose form grew
+/// past the term limit or has such a node below it.
+std::optional<Polynomial> normalize(const Graph& graph, ExprId root, std::size_t max_terms) {
+  std::vector<std::optional<Polynomial>> form(graph.size());
+  for (const ExprId id : reachable_nodes(graph, std::span(&root, 1))) {
+    const Node& n = graph.node(id);
+    const auto& a = form[n.a.value];
+    const auto& b = form[n.b.value];
     std::optional<Polynomial> out;
     switch (n.op) {
       case Op::Constant: out = Polynomial{{Monomial{}, n.payload}}; break;
       case Op::Add:
-      case Op::Sub: {
-        auto a = normalize(n.a), b = normalize(n.b);
-        if (!a || !b) return std::nullopt;
-        for (const auto& [m, c] : *b) add_term(*a, m, n.op == Op::Add ? c : -c);
-        out = std::move(a);
+      case Op::Sub:
+        if (!a || !b) break;
+        out = *a;
+        for (const auto& [m, c] : *b) add_term(*out, m, n.op == Op::Add ? c : -c);
         break;
-      }
-      case Op::Neg: {
-        auto a = normalize(n.a);
-        if (!a) return std::nullopt;
-        out = scaled(std::move(*a), -1.0);
+      case Op::Neg:
+        if (a) out = scaled(*a, -1.0);
         break;
-      }
-      case Op::Mul: {
-        auto a = normalize(n.a), b = normalize(n.b);
-        if (!a || !b) return std::nullopt;
-        out = times(*a, *b);
+      case Op::Mul:
+        if (a && b) out = times(*a, *b);
         break;
-      }
       case Op::IntPow: {
         const int exponent = static_cast<int>(n.payload);
-        if (exponent < 0 || exponent > 4) return atom(id);
-        auto base = normalize(n.a);
-        if (!base) return std::nullopt;
-        Polynomial power{{Monomial{}, 1.0}};
-        for (int i = 0; i < exponent; ++i) power = times(power, *base);
-        out = std::move(power);
+        if (exponent < 0 || exponent > 4) {
+          out = atom(id);
+        } else if (a) {
+          Polynomial power{{Monomial{}, 1.0}};
+          for (int i = 0; i < exponent; ++i) power = times(power, *a);
+          out = std::move(power);
+        }
         break;
       }
-      default: return atom(id);  // symbols, trig, sqrt, division: atoms of the normal form
+      default: out = atom(id); break;  // symbols, trig, sqrt, division: atoms of the normal form
     }
-    if (out->size() > max_terms_) return std::nullopt;
-    return out;
+    if (out && out->size() > max_terms) out.reset();
+    form[id.value] = std::move(out);
   }
-
-  const Graph& graph_;
-  std::size_t max_terms_;
-  std::map<std::uint32_t, std::optional<Polynomial>> memo_;  // shared nodes are normalized once
-};
+  return form[root.value];
+}
 
 /// Replaces cos(x)^k (k >= 2) by cos(x)^(k-2) (1 - sin(x)^2) wherever sin(x) also occurs, until no
 /// such factor is left; like terms then cancel, which is where sin^2 + cos^2 = 1 takes effect.
@@ -147,8 +133,7 @@ std::vector<ExprId> simplify_trig(Graph& graph, std::span<const ExprId> roots, i
   std::vector<ExprId> out;
   out.reserve(roots.size());
   for (const ExprId root : roots) {
-    Normalizer normalizer(graph, max_terms);
-    const auto normal = normalizer.normalize(root);
+    const auto normal = normalize(graph, root, static_cast<std::size_t>(max_terms));
     out.push_back(normal ? rebuild(graph, apply_pythagoras(graph, *normal)) : root);
   }
   return out;

@@ -14,8 +14,7 @@ void check_knots(const std::vector<double>& x, const std::vector<double>& y) {
   for (std::size_t i = 0; i < x.size(); ++i) {
     if (!std::isfinite(x[i]) || !std::isfinite(y[i]))
       throw std::invalid_argument("bug: CubicSpline given a non-finite value");
-    if (i > 0 && !(x[i] > x[i - 1]))
-      throw std::invalid_argument("bug: CubicSpline knots not strictly increasing");
+    if (i > 0 && !(x[i] > x[i - 1])) throw std::invalid_argument("bug: CubicSpline knots not strictly increasing");
   }
 }
 
@@ -72,13 +71,13 @@ SplinePoint CubicSpline::evaluate(double x) const {
   const auto last_interval = static_cast<std::ptrdiff_t>(x_.size()) - 2;
   const auto i = static_cast<std::size_t>(std::clamp<std::ptrdiff_t>(upper - x_.begin() - 1, 0, last_interval));
   const double h = x_[i + 1] - x_[i];
-  const double left = x_[i + 1] - x;   // distance to the right knot
-  const double right = x - x_[i];      // distance from the left knot
+  const double left = x_[i + 1] - x;  // distance to the right knot
+  const double right = x - x_[i];     // distance from the left knot
   const double m0 = moments_[i], m1 = moments_[i + 1];
   // s = M_i left³/6h + M_{i+1} right³/6h + (y_i − M_i h²/6) left/h + (y_{i+1} − M_{i+1} h²/6) right/h
   SplinePoint p;
-  p.value = (m0 * left * left * left + m1 * right * right * right) / (6.0 * h) +
-            (y_[i] - m0 * h * h / 6.0) * left / h + (y_[i + 1] - m1 * h * h / 6.0) * right / h;
+  p.value = (m0 * left * left * left + m1 * right * right * right) / (6.0 * h) + (y_[i] - m0 * h * h / 6.0) * left / h +
+            (y_[i + 1] - m1 * h * h / 6.0) * right / h;
   p.first = (m1 * right * right - m0 * left * left) / (2.0 * h) + (y_[i + 1] - y_[i]) / h - (m1 - m0) * h / 6.0;
   p.second = (m0 * left + m1 * right) / h;
   return p;

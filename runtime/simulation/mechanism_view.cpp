@@ -1,13 +1,13 @@
 // Simulation - 3-D line data of the mechanism for gnuplot.
 #include "runtime/simulation/mechanism_view.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <iterator>
 #include <numbers>
-
-#include <fmt/format.h>
 
 #include "runtime/reference/reference.h"
 
@@ -18,21 +18,21 @@ constexpr int kCircleSegments = 72;
 constexpr std::array<double, 3> kRingRadiusFactor{0.8, 0.65, 0.5};
 // Body axes spanning each ring's drawing plane (columns of R_k): outer X-Y, middle Y-Z, inner Z-X.
 constexpr std::array<std::array<int, 2>, 3> kRingPlaneAxes{{{0, 1}, {1, 2}, {2, 0}}};
-constexpr std::array<const char*, kMechanismParts> kPartNames{"base", "legs", "platform", "outer ring",
-                                                              "middle ring", "inner ring"};
+constexpr std::array<const char*, kMechanismParts> kPartNames{"base",       "legs",        "platform",
+                                                              "outer ring", "middle ring", "inner ring"};
 
 class LineWriter {
  public:
   void point(const ref::Vec3& p) {
     fmt::format_to(std::back_inserter(buffer_), "{:.6f} {:.6f} {:.6f}\n", p.x(), p.y(), p.z());
-    box_.x_min = std::min(box_.x_min, p.x());
-    box_.x_max = std::max(box_.x_max, p.x());
-    box_.y_min = std::min(box_.y_min, p.y());
-    box_.y_max = std::max(box_.y_max, p.y());
-    box_.z_min = std::min(box_.z_min, p.z());
-    box_.z_max = std::max(box_.z_max, p.z());
+    extend(p);
   }
-  void end_line() { buffer_.push_back('\n'); }
+  void vector(const ref::Vec3& from, const ref::Vec3& delta) {
+    fmt::format_to(std::back_inserter(buffer_), "{:.6f} {:.6f} {:.6f} {:.6f} {:.6f} {:.6f}\n", from.x(), from.y(),
+                   from.z(), delta.x(), delta.y(), delta.z());
+    extend(from);
+    extend(from + delta);
+  }
   // gnuplot separates data sets (`index`) by two blank lines.
   void begin_set(const std::string& comment) {
     fmt::format_to(std::back_inserter(buffer_), "{}# {}\n", first_ ? "" : "\n\n", comment);
@@ -41,6 +41,15 @@ class LineWriter {
   MechanismData finish() { return {fmt::to_string(buffer_), box_}; }
 
  private:
+  void extend(const ref::Vec3& p) {
+    box_.x_min = std::min(box_.x_min, p.x());
+    box_.x_max = std::max(box_.x_max, p.x());
+    box_.y_min = std::min(box_.y_min, p.y());
+    box_.y_max = std::max(box_.y_max, p.y());
+    box_.z_min = std::min(box_.z_min, p.z());
+    box_.z_max = std::max(box_.z_max, p.z());
+  }
+
   fmt::memory_buffer buffer_;
   bool first_ = true;
   ViewBox box_{1e300, -1e300, 1e300, -1e300, 1e300, -1e300};
@@ -61,11 +70,9 @@ void draw_instant(LineWriter& w, const ref::Params& params, const ref::HingePoin
   w.begin_set(when + ": " + kPartNames[0]);
   closed_polygon(w, hinges.base);
   w.begin_set(when + ": " + kPartNames[1]);
-  for (std::size_t i = 0; i < 6; ++i) {
-    if (i > 0) w.end_line();  // one blank line: a new segment of the same data set
-    w.point(hinges.base[i]);
-    w.point(top[i]);
-  }
+  // One "x y z dx dy dz" line per leg, drawn `with vectors nohead`: as 2-point scans separated by blank
+  // lines, splot would take the legs for a grid and also join their ends across scans.
+  for (std::size_t i = 0; i < 6; ++i) w.vector(hinges.base[i], top[i] - hinges.base[i]);
   w.begin_set(when + ": " + kPartNames[2]);
   closed_polygon(w, top);
   for (std::size_t k = 0; k < 3; ++k) {

@@ -29,8 +29,9 @@ struct ViewBox {
   double x_min = 0, x_max = 0, y_min = 0, y_max = 0, z_min = 0, z_max = 0;
 };
 
-/// gnuplot data (x y z per line, m) for the chosen samples: data set kMechanismParts·n + part for the
-/// n-th instant. Also returns the box around all points.
+/// gnuplot data (m) for the chosen samples: data set kMechanismParts·n + part for the n-th instant;
+/// polylines as "x y z" lines, except the legs: one "x y z dx dy dz" line each (plot `with vectors`).
+/// Also returns the box around all points.
 struct MechanismData {
   std::string text;
   ViewBox box;

@@ -1,13 +1,12 @@
 // Simulation - atomic output files and the output directory.
 #include "runtime/simulation/output_file.h"
 
+#include <fmt/format.h>
+#include <fmt/std.h>
 #include <unistd.h>
 
 #include <fstream>
 #include <system_error>
-
-#include <fmt/format.h>
-#include <fmt/std.h>
 
 #include "runtime/params/params.h"
 

@@ -1,10 +1,10 @@
 // Simulation - gnuplot scripts for the figures and running them.
 #include "runtime/simulation/plot.h"
 
+#include <fmt/format.h>
+
 #include <cstdlib>
 #include <iterator>
-
-#include <fmt/format.h>
 
 #include "runtime/simulation/mechanism_view.h"
 #include "runtime/simulation/output_file.h"
@@ -49,22 +49,28 @@ std::string mechanism_script(const FigureLabels& labels, std::span<const Sample>
   auto out = std::back_inserter(b);
   fmt::format_to(out, "{}", preamble("mechanism", "the mechanism at a few instants (cf. paper Fig. 7)", 1400, 1150));
   const double margin = 0.05;  // m, so that nothing touches the box
-  fmt::format_to(out,
-                 "set multiplot layout 2,2 title {}\nset view equal xyz\nset view 62, 32\nset xyplane at 0\n"
-                 "set xrange [{:.3f}:{:.3f}]\nset yrange [{:.3f}:{:.3f}]\nset zrange [{:.3f}:{:.3f}]\n"
-                 "set xlabel 'x (m)'\nset ylabel 'y (m)'\nset zlabel 'z (m)' rotate parallel\n"
-                 "set xtics 0.5\nset ytics 0.5\nset ztics 0.5\nset key top left font ',9' samplen 2\n",
-                 title("Base, legs, platform and rings", labels), box.x_min - margin, box.x_max + margin,
-                 box.y_min - margin, box.y_max + margin, std::min(0.0, box.z_min) - margin, box.z_max + margin);
+  fmt::format_to(
+      out,
+      "set multiplot layout 2,2 title {}\nset view equal xyz\nset view 62, 32, 1.25\nset xyplane at 0\n"
+      "set xrange [{:.3f}:{:.3f}]\nset yrange [{:.3f}:{:.3f}]\nset zrange [{:.3f}:{:.3f}]\n"
+      "set xlabel 'x (m)'\nset ylabel 'y (m)'\nset zlabel 'z (m)' rotate parallel\n"
+      "set xtics 0.5\nset ytics 0.5\nset ztics 0.5\nset key at screen 0.02, 0.95 left top font ',11' samplen 3\n",
+      title("Base, legs, platform and rings", labels), box.x_min - margin, box.x_max + margin, box.y_min - margin,
+      box.y_max + margin, std::min(0.0, box.z_min) - margin, box.z_max + margin);
+  // Legs are "x y z dx dy dz" lines (mechanism_view.h); every other part is a polyline.
   constexpr std::array<const char*, kMechanismParts> kStyle{
-      "lw 2 lc rgb '#7f7f7f' title 'base'",        "lw 2 lc rgb '#1f77b4' title 'legs'",
-      "lw 2 lc rgb '#2ca02c' title 'platform'",    "lw 2 lc rgb '#d62728' title 'outer ring'",
-      "lw 2 lc rgb '#ff7f0e' title 'middle ring'", "lw 2 lc rgb '#9467bd' title 'inner ring'"};
+      "using 1:2:3 with lines lw 2.5 lc rgb '#7f7f7f' title 'base'",
+      "using 1:2:3:4:5:6 with vectors nohead lw 2 lc rgb '#1f77b4' title 'legs'",
+      "using 1:2:3 with lines lw 2.5 lc rgb '#2ca02c' title 'platform'",
+      "using 1:2:3 with lines lw 2 lc rgb '#d62728' title 'outer ring'",
+      "using 1:2:3 with lines lw 2 lc rgb '#ff7f0e' title 'middle ring'",
+      "using 1:2:3 with lines lw 2 lc rgb '#9467bd' title 'inner ring'"};
   for (std::size_t n = 0; n < instants.size(); ++n) {
+    if (n == 1) fmt::format_to(out, "unset key\n");  // one legend, in the first view, is enough
     fmt::format_to(out, "set title 't = {:.6g} s'\nsplot", samples[instants[n]].t);
     for (std::size_t part = 0; part < kStyle.size(); ++part)
-      fmt::format_to(out, "{} 'mechanism.dat' index {} with lines {}", part == 0 ? "" : ", \\\n     ",
-                     n * kMechanismParts + part, kStyle[part]);
+      fmt::format_to(out, "{} 'mechanism.dat' index {} {}", part == 0 ? "" : ", \\\n     ", n * kMechanismParts + part,
+                     kStyle[part]);
     fmt::format_to(out, "\n");
   }
   fmt::format_to(out, "unset multiplot\n");
@@ -101,6 +107,7 @@ std::string ring_torques_script(const FigureLabels& labels) {
 std::string leg_lengths_script(const FigureLabels& labels, const std::optional<ref::LegLimits>& limits) {
   std::string script = preamble("leg_lengths", "leg lengths L1-L6 over time, with the limits", 1280, 720) +
                        fmt::format("set title {}\n", title("Leg lengths", labels)) +
+                       "set offsets 0, 0, graph 0.05, graph 0.05\n" +
                        time_series("leg length L (m)", kCsvColumnL, 6, "L");
   if (limits)
     script += fmt::format(
@@ -130,10 +137,11 @@ FigureResult make_figures(const ref::Params& params, std::span<const Sample> sam
     const ProgramResult run = run_program(gnuplot, {name + ".gp"}, dir.string());
     if (!run.started) {
       result.gnuplot_missing = true;
-      err << fmt::format("flightsim simulate: figures skipped: {}.\n  trajectory.csv and report.md are written; the "
-                         "gnuplot scripts are in {}.\n  Install gnuplot with `apt-get install gnuplot-nox`, or set "
-                         "FLIGHTSIM_GNUPLOT to the gnuplot executable.\n",
-                         run.output, dir.string());
+      err << fmt::format(
+          "flightsim simulate: figures skipped: {}.\n  trajectory.csv and report.md are written; the "
+          "gnuplot scripts are in {}.\n  Install gnuplot with `apt-get install gnuplot-nox`, or set "
+          "FLIGHTSIM_GNUPLOT to the gnuplot executable.\n",
+          run.output, dir.string());
       return result;
     }
     if (run.exit_code != 0 || !std::filesystem::exists(dir / (name + ".png"))) {

@@ -35,9 +35,9 @@ std::string leg_lengths_script(const FigureLabels& labels, const std::optional<r
 
 /// Outcome of make_figures.
 struct FigureResult {
-  std::vector<std::string> written;  ///< PNG file names produced
-  bool gnuplot_missing = false;      ///< the program could not be started at all
-  std::vector<std::string> failures; ///< one message per figure that gnuplot failed to draw
+  std::vector<std::string> written;   ///< PNG file names produced
+  bool gnuplot_missing = false;       ///< the program could not be started at all
+  std::vector<std::string> failures;  ///< one message per figure that gnuplot failed to draw
   bool ok() const { return !gnuplot_missing && failures.empty(); }
 };
 

@@ -1,11 +1,11 @@
 // Simulation - computing the run's report from samples and rendering it as markdown.
 #include "runtime/simulation/report.h"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <iterator>
 #include <numbers>
-
-#include <fmt/format.h>
 
 #include "runtime/reference/reference.h"
 
@@ -14,8 +14,12 @@ namespace {
 
 constexpr std::size_t kMaxListedViolations = 20;  // beyond this the text summarizes; the Report keeps all
 
-std::string num(double v) { return fmt::format("{:.6g}", v); }
-std::string secs(double t) { return fmt::format("{:.8g}", t); }
+std::string num(double v) {
+  return fmt::format("{:.6g}", v);
+}
+std::string secs(double t) {
+  return fmt::format("{:.8g}", t);
+}
 
 std::array<LegForceRange, 6> leg_force_ranges(std::span<const Sample> samples) {
   std::array<LegForceRange, 6> ranges{};
@@ -87,6 +91,17 @@ CouplingEffect coupling_effect(const ref::Params& params, std::span<const Sample
   return c;
 }
 
+NonFiniteSamples non_finite_samples(std::span<const Sample> samples) {
+  NonFiniteSamples n;
+  for (const Sample& s : samples) {
+    const bool finite = s.L.allFinite() && s.Ld.allFinite() && s.F.allFinite() && s.M.allFinite();
+    if (finite) continue;
+    if (n.count == 0) n.first_t = s.t;
+    ++n.count;
+  }
+  return n;
+}
+
 }  // namespace
 
 std::vector<LimitViolation> find_limit_violations(std::span<const Sample> samples, const ref::LegLimits& limits) {
@@ -125,6 +140,7 @@ Report compute_report(const ref::Params& params, std::span<const Sample> samples
   if (params.limits) r.violations = find_limit_violations(samples, *params.limits);
   r.gimbal = gimbal_approach(samples);
   r.coupling = coupling_effect(params, samples);
+  r.non_finite = non_finite_samples(samples);
   return r;
 }
 
@@ -143,8 +159,8 @@ void format_forces(fmt::memory_buffer& b, const Report& r) {
     if (f.min.value < r.leg_forces[lo].min.value) lo = i;
   }
   fmt::format_to(out, "\nLargest leg force: {} N (leg {}, t = {} s). Smallest: {} N (leg {}, t = {} s).\n\n",
-                 num(r.leg_forces[hi].max.value), hi + 1, secs(r.leg_forces[hi].max.t),
-                 num(r.leg_forces[lo].min.value), lo + 1, secs(r.leg_forces[lo].min.t));
+                 num(r.leg_forces[hi].max.value), hi + 1, secs(r.leg_forces[hi].max.t), num(r.leg_forces[lo].min.value),
+                 lo + 1, secs(r.leg_forces[lo].min.t));
   constexpr std::array<const char*, 3> kRing{"outer", "middle", "inner"};
   fmt::format_to(out, "## Ring torques (N·m, about each ring's joint axis)\n\n");
   fmt::format_to(out, "| ring | largest abs M (N·m) | signed M (N·m) | at t (s) |\n|---|---|---|---|\n");
@@ -167,15 +183,18 @@ void format_violations(fmt::memory_buffer& b, const Report& r) {
   for (const auto& v : r.violations) violating_samples += v.samples;
   fmt::format_to(out, "**Limit violations**: {} interval(s), {} leg-sample(s) outside the limits.\n\n",
                  r.violations.size(), violating_samples);
-  fmt::format_to(out, "| leg | limit | from t (s) | to t (s) | samples | worst L (m) | at t (s) |\n"
-                      "|---|---|---|---|---|---|---|\n");
+  fmt::format_to(out,
+                 "| leg | limit | from t (s) | to t (s) | samples | worst L (m) | at t (s) |\n"
+                 "|---|---|---|---|---|---|---|\n");
   for (std::size_t n = 0; n < r.violations.size() && n < kMaxListedViolations; ++n) {
     const auto& v = r.violations[n];
-    fmt::format_to(out, "| {} | {} {} m | {} | {} | {} | {} | {} |\n", v.leg, v.below_min ? "below leg_min" : "above leg_max",
-                   num(v.limit), secs(v.t_start), secs(v.t_end), v.samples, num(v.worst.value), secs(v.worst.t));
+    fmt::format_to(out, "| {} | {} {} m | {} | {} | {} | {} | {} |\n", v.leg,
+                   v.below_min ? "below leg_min" : "above leg_max", num(v.limit), secs(v.t_start), secs(v.t_end),
+                   v.samples, num(v.worst.value), secs(v.worst.t));
   }
   if (r.violations.size() > kMaxListedViolations)
-    fmt::format_to(out, "\n... and {} more interval(s) (see trajectory.csv).\n", r.violations.size() - kMaxListedViolations);
+    fmt::format_to(out, "\n... and {} more interval(s) (see trajectory.csv).\n",
+                   r.violations.size() - kMaxListedViolations);
   fmt::format_to(out, "\n");
 }
 
@@ -187,15 +206,16 @@ void format_lengths(fmt::memory_buffer& b, const Report& r) {
                    num(r.limits->leg_max));
   else
     fmt::format_to(out, "The parameters set no leg limits.\n\n");
-  fmt::format_to(out, "| leg | min L (m) | at t (s) | max L (m) | at t (s) | within limits |\n"
-                      "|---|---|---|---|---|---|\n");
+  fmt::format_to(out,
+                 "| leg | min L (m) | at t (s) | max L (m) | at t (s) | within limits |\n"
+                 "|---|---|---|---|---|---|\n");
   for (std::size_t i = 0; i < 6; ++i) {
     const auto& l = r.leg_lengths[i];
-    const char* within = !r.limits ? "n/a"
+    const char* within = !r.limits                                                                ? "n/a"
                          : (l.min.value >= r.limits->leg_min && l.max.value <= r.limits->leg_max) ? "yes"
-                                                                                                   : "**no**";
-    fmt::format_to(out, "| {} | {} | {} | {} | {} | {} |\n", i + 1, num(l.min.value), secs(l.min.t),
-                   num(l.max.value), secs(l.max.t), within);
+                                                                                                  : "**no**";
+    fmt::format_to(out, "| {} | {} | {} | {} | {} | {} |\n", i + 1, num(l.min.value), secs(l.min.t), num(l.max.value),
+                   secs(l.max.t), within);
   }
   fmt::format_to(out, "\n");
   format_violations(b, r);
@@ -222,11 +242,16 @@ std::string format_report(const Report& r) {
   fmt::memory_buffer b;
   auto out = std::back_inserter(b);
   fmt::format_to(out, "# flightsim simulation report\n\n");
-  fmt::format_to(out, "- motion: {}\n- parameters: {}\n- engine: {}\n", r.context.motion_label,
-                 r.context.params_label, r.context.engine_label);
+  fmt::format_to(out, "- motion: {}\n- parameters: {}\n- engine: {}\n", r.context.motion_label, r.context.params_label,
+                 r.context.engine_label);
   fmt::format_to(out, "- samples: {} (t = 0 s to {} s at {} Hz)\n\n", r.sample_count, secs(r.duration),
                  num(r.context.rate));
   if (r.sample_count == 0) return fmt::to_string(b);
+  if (r.non_finite.count > 0)
+    fmt::format_to(out,
+                   "**Numerical failure**: {} sample(s) with non-finite lengths, rates, forces or torques, the "
+                   "first at t = {} s (singular leg system?); extremes below may be NaN.\n\n",
+                   r.non_finite.count, secs(r.non_finite.first_t));
   format_forces(b, r);
   format_lengths(b, r);
   format_gimbal_and_coupling(b, r);

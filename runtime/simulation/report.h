@@ -35,13 +35,13 @@ struct LegLengthRange {
 
 /// A run of consecutive samples in which one leg is below leg_min (or above leg_max).
 struct LimitViolation {
-  int leg = 0;                  ///< 1..6
-  bool below_min = false;       ///< true: L < leg_min; false: L > leg_max
-  double limit = 0.0;           ///< m, the limit violated
-  double t_start = 0.0;         ///< s, first violating sample
-  double t_end = 0.0;           ///< s, last violating sample of the run
-  std::size_t samples = 0;      ///< samples in the run
-  Extreme worst;                ///< m: the shortest (below) or longest (above) length in the run
+  int leg = 0;              ///< 1..6
+  bool below_min = false;   ///< true: L < leg_min; false: L > leg_max
+  double limit = 0.0;       ///< m, the limit violated
+  double t_start = 0.0;     ///< s, first violating sample
+  double t_end = 0.0;       ///< s, last violating sample of the run
+  std::size_t samples = 0;  ///< samples in the run
+  Extreme worst;            ///< m: the shortest (below) or longest (above) length in the run
 };
 
 /// Closest approach to the gimbal singularity q8 = ±π/2 (MODEL.md: generalised coordinates).
@@ -60,6 +60,12 @@ struct CouplingEffect {
   double percent = 0.0;         ///< 100 · max_difference / max_abs_force (0 when no force)
 };
 
+/// Samples where the solver returned a non-finite number (a singular leg system): a numerical failure.
+struct NonFiniteSamples {
+  std::size_t count = 0;
+  double first_t = 0.0;  ///< s, first such sample (meaningful when count > 0)
+};
+
 /// Labels that only the caller knows.
 struct ReportContext {
   std::string motion_label;  ///< e.g. "paper scenario"
@@ -76,10 +82,11 @@ struct Report {
   std::array<LegForceRange, 6> leg_forces{};
   std::array<Extreme, 3> ring_torques{};  ///< N·m: the signed torque of largest |M_k| and its time
   std::array<LegLengthRange, 6> leg_lengths{};
-  std::optional<ref::LegLimits> limits;   ///< from the parameters
-  std::vector<LimitViolation> violations; ///< ordered by leg, then time
+  std::optional<ref::LegLimits> limits;    ///< from the parameters
+  std::vector<LimitViolation> violations;  ///< ordered by leg, then time
   GimbalApproach gimbal;
   CouplingEffect coupling;
+  NonFiniteSamples non_finite;  ///< extremes skip nothing: with count > 0 they may be NaN
 };
 
 /// The report of `samples` (non-empty, as from sample_motion). Recomputes the leg forces with

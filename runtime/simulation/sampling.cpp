@@ -1,15 +1,15 @@
 // Simulation - sampling grid validation and the sampling loop.
 #include "runtime/simulation/sampling.h"
 
-#include <cmath>
-
 #include <fmt/format.h>
+
+#include <cmath>
 
 #include "runtime/params/params.h"
 
 namespace flightsim {
 namespace {
-constexpr double kIntegerTolerance = 1e-9;   // relative: absorbs decimal inputs like 0.07 s × 100 Hz
+constexpr double kIntegerTolerance = 1e-9;     // relative: absorbs decimal inputs like 0.07 s × 100 Hz
 constexpr std::size_t kProgressStride = 1024;  // samples between progress callbacks
 }  // namespace
 

@@ -15,17 +15,17 @@ namespace flightsim {
 
 /// One row of DIR/trajectory.csv: the motion and what the solver computes from it.
 struct Sample {
-  double t = 0.0;                    ///< s
-  ref::Vec9 q, qd, qdd;              ///< MODEL.md coordinates: m, rad and their rates
-  ref::Vec6 L, Ld;                   ///< leg lengths (m) and rates (m/s)
-  ref::Vec6 F;                       ///< leg forces, N (> 0 pushes the platform away from the base)
-  ref::Vec3 M;                       ///< ring torques M1..M3, N·m
+  double t = 0.0;        ///< s
+  ref::Vec9 q, qd, qdd;  ///< MODEL.md coordinates: m, rad and their rates
+  ref::Vec6 L, Ld;       ///< leg lengths (m) and rates (m/s)
+  ref::Vec6 F;           ///< leg forces, N (> 0 pushes the platform away from the base)
+  ref::Vec3 M;           ///< ring torques M1..M3, N·m
 };
 
 /// Samples at t_k = k / rate for k = 0..count-1; the last one is the duration (up to rounding).
 struct SampleGrid {
-  double rate = 0.0;       ///< Hz, > 0
-  std::size_t count = 0;   ///< number of samples = round(duration·rate) + 1 >= 2
+  double rate = 0.0;      ///< Hz, > 0
+  std::size_t count = 0;  ///< number of samples = round(duration·rate) + 1 >= 2
   /// Time of sample k in s, computed as k / rate (not k·(1/rate), which drifts).
   double time(std::size_t k) const { return static_cast<double>(k) / rate; }
   double duration() const { return time(count - 1); }

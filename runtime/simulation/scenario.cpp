@@ -35,15 +35,15 @@ constexpr double kMiddleSwing = -40.0 * kPi / 180.0;  // rad
 // The table in scenario.h, one track per coordinate; a coordinate with one waypoint stays constant.
 std::array<Track, 9> spin_tracks() {
   return {
-      Track{{0, 0}, {36, 0}, {42, 0.06}, {54, -0.06}, {60, 0}},             // q1
-      Track{{0, 0}, {36, 0}, {48, 0.05}, {60, 0}},                          // q2
-      Track{{0, 0}, {36, 0}, {42, 0.05}, {54, -0.05}, {60, 0}},             // q3
-      Track{{0, 0}},                                                        // q4
-      Track{{0, 0}},                                                        // q5
-      Track{{0, 0}},                                                        // q6
-      Track{{0, 0}, {12, kTurn}, {36, kTurn}, {60, 2 * kTurn}},             // q7
+      Track{{0, 0}, {36, 0}, {42, 0.06}, {54, -0.06}, {60, 0}},                                    // q1
+      Track{{0, 0}, {36, 0}, {48, 0.05}, {60, 0}},                                                 // q2
+      Track{{0, 0}, {36, 0}, {42, 0.05}, {54, -0.05}, {60, 0}},                                    // q3
+      Track{{0, 0}},                                                                               // q4
+      Track{{0, 0}},                                                                               // q5
+      Track{{0, 0}},                                                                               // q6
+      Track{{0, 0}, {12, kTurn}, {36, kTurn}, {60, 2 * kTurn}},                                    // q7
       Track{{0, 0}, {12, 0}, {18, kNearSingular}, {24, 0}, {36, 0}, {48, kMiddleSwing}, {60, 0}},  // q8
-      Track{{0, 0}, {24, 0}, {36, kTurn}, {60, 2 * kTurn}},                 // q9
+      Track{{0, 0}, {24, 0}, {36, kTurn}, {60, 2 * kTurn}},                                        // q9
   };
 }
 
@@ -63,8 +63,8 @@ TrackPoint evaluate_track(const Track& track, double t) {
   const double delta = b.value - a.value;
   const double u = (t - a.t) / duration;
   const double s = u * u * u * (10.0 + u * (-15.0 + 6.0 * u));
-  const double ds = 30.0 * u * u * (1.0 - u) * (1.0 - u);            // ds/du
-  const double dds = 60.0 * u * (1.0 - u) * (1.0 - 2.0 * u);         // d²s/du²
+  const double ds = 30.0 * u * u * (1.0 - u) * (1.0 - u);     // ds/du
+  const double dds = 60.0 * u * (1.0 - u) * (1.0 - 2.0 * u);  // d²s/du²
   return {a.value + delta * s, delta * ds / duration, delta * dds / (duration * duration)};
 }
 
@@ -96,7 +96,9 @@ MotionState paper_motion(double t) {
   return state;
 }
 
-MotionState spin_motion(double t) { return evaluate_tracks(spin_tracks(), t); }
+MotionState spin_motion(double t) {
+  return evaluate_tracks(spin_tracks(), t);
+}
 
 Motion paper_scenario() {
   return {"paper scenario", kPaperDuration, std::numeric_limits<double>::infinity(), paper_motion};
@@ -111,8 +113,7 @@ Motion spin_scenario() {
 Motion builtin_scenario(std::string_view name) {
   if (name == "paper") return paper_scenario();
   if (name == "spin") return spin_scenario();
-  throw ref::InputError("--scenario: unknown scenario '" + std::string(name) +
-                        "' (expected 'paper' or 'spin')");
+  throw ref::InputError("--scenario: unknown scenario '" + std::string(name) + "' (expected 'paper' or 'spin')");
 }
 
 }  // namespace flightsim

@@ -1,14 +1,13 @@
 // Simulation - the simulate pipeline: options → motion → samples → files and messages.
 #include "runtime/simulation/simulate.h"
 
+#include <fmt/format.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
-
-#include <fmt/format.h>
 
 #include "runtime/params/params.h"
 #include "runtime/simulation/output_file.h"
@@ -23,11 +22,13 @@ namespace flightsim {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-constexpr double kProgressDelay = 2.0;     // s: short runs stay quiet
-constexpr double kProgressInterval = 0.25; // s between updates
+constexpr double kProgressDelay = 2.0;        // s: short runs stay quiet
+constexpr double kProgressInterval = 0.25;    // s between updates
 constexpr double kDurationTolerance = 1e-12;  // relative: a duration typed as the span may differ by rounding
 
-double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
 
 // Progress on an interactive stderr only: logs and pipes must not fill with carriage returns.
 class ProgressMeter {
@@ -56,7 +57,9 @@ class ProgressMeter {
   bool shown_ = false;
 };
 
-std::string engine_label(Engine engine) { return engine == Engine::Generated ? "generated" : "reference"; }
+std::string engine_label(Engine engine) {
+  return engine == Engine::Generated ? "generated" : "reference";
+}
 
 }  // namespace
 
@@ -82,10 +85,9 @@ int run_simulate(const Solver& solver, const SimulateOptions& options, std::ostr
 
   ProgressMeter progress(err);
   const auto start = Clock::now();
-  const std::vector<Sample> samples = sample_motion(
-      solver, motion.evaluate, grid, [&progress](std::size_t done, std::size_t total) {
-        progress.update("sampling", done, total);
-      });
+  const std::vector<Sample> samples =
+      sample_motion(solver, motion.evaluate, grid,
+                    [&progress](std::size_t done, std::size_t total) { progress.update("sampling", done, total); });
   const double sampling_time = seconds_since(start);
   progress.finish();
   write_trajectory_csv_file(dir / "trajectory.csv", samples);
@@ -103,13 +105,21 @@ int run_simulate(const Solver& solver, const SimulateOptions& options, std::ostr
   if (options.plots)
     make_figures(solver.params(), samples, dir, {motion.label, options.params_label}, gnuplot_program(), err);
 
+  if (report.non_finite.count > 0) {
+    err << fmt::format(
+        "flightsim simulate: numerical failure: {} sample(s) with non-finite results, the first at "
+        "t = {} s; see {}\n",
+        report.non_finite.count, report.non_finite.first_t, (dir / "report.md").string());
+    return kExitNumericalFailure;
+  }
   if (!report.violations.empty()) {
     const LimitViolation& first = report.violations.front();
-    err << fmt::format("flightsim simulate: leg lengths leave the limits in {} interval(s); first: leg {} {} {} m "
-                       "from t = {} s to {} s (worst {} m); see {}\n",
-                       report.violations.size(), first.leg, first.below_min ? "below leg_min" : "above leg_max",
-                       first.limit, first.t_start, first.t_end, first.worst.value, (dir / "report.md").string());
-    return kExitLegLimits;
+    err << fmt::format(
+        "flightsim simulate: leg lengths leave the limits in {} interval(s); first: leg {} {} {} m "
+        "from t = {} s to {} s (worst {} m); see {}\n",
+        report.violations.size(), first.leg, first.below_min ? "below leg_min" : "above leg_max", first.limit,
+        first.t_start, first.t_end, first.worst.value, (dir / "report.md").string());
+    return kExitNumericalFailure;
   }
   return kExitSuccess;
 }

@@ -1,9 +1,10 @@
 // Simulation - writing samples as trajectory.csv.
 #include "runtime/simulation/trajectory_csv.h"
 
-#include <iterator>
-
 #include <fmt/format.h>
+
+#include <array>
+#include <charconv>
 
 #include "runtime/simulation/output_file.h"
 
@@ -11,14 +12,39 @@ namespace flightsim {
 namespace {
 
 constexpr std::size_t kFlushBytes = std::size_t{1} << 20;  // write in ~1 MB chunks
+// Longest shortest-round-trip double ("-2.2250738585072014e-308") is 24 characters, plus a separator.
+constexpr std::size_t kMaxNumberChars = 25;
+constexpr std::size_t kMaxRowChars = kCsvColumns * kMaxNumberChars + 1;
 
 void append_group(std::string& header, const char* name, int count) {
   for (int i = 1; i <= count; ++i) header += fmt::format(",{}{}", name, i);
 }
 
+// std::to_chars without a precision is the shortest round-trip form, like fmt's {} but about
+// ten times faster than formatting through an iterator, which dominated the writer's time.
+char* put(char* out, double value) {
+  *out++ = ',';
+  return std::to_chars(out, out + kMaxNumberChars, value).ptr;
+}
+
 template <int N>
-void append_values(fmt::memory_buffer& buffer, const Eigen::Matrix<double, N, 1>& values) {
-  for (int i = 0; i < N; ++i) fmt::format_to(std::back_inserter(buffer), ",{}", values[i]);
+char* put(char* out, const Eigen::Matrix<double, N, 1>& values) {
+  for (int i = 0; i < N; ++i) out = put(out, values[i]);
+  return out;
+}
+
+// One CSV line into `row` (kMaxRowChars); returns one past its '\n'.
+char* format_row(char* row, const Sample& s) {
+  char* out = std::to_chars(row, row + kMaxNumberChars, s.t).ptr;
+  out = put(out, s.q);
+  out = put(out, s.qd);
+  out = put(out, s.qdd);
+  out = put(out, s.L);
+  out = put(out, s.Ld);
+  out = put(out, s.F);
+  out = put(out, s.M);
+  *out++ = '\n';
+  return out;
 }
 
 }  // namespace
@@ -36,18 +62,11 @@ std::string trajectory_csv_header() {
 }
 
 void write_trajectory_csv(std::ostream& out, std::span<const Sample> samples) {
-  fmt::memory_buffer buffer;
-  fmt::format_to(std::back_inserter(buffer), "{}\n", trajectory_csv_header());
+  std::string buffer = trajectory_csv_header() + "\n";
+  buffer.reserve(kFlushBytes + kMaxRowChars);
+  std::array<char, kMaxRowChars> row{};
   for (const Sample& s : samples) {
-    fmt::format_to(std::back_inserter(buffer), "{}", s.t);
-    append_values(buffer, s.q);
-    append_values(buffer, s.qd);
-    append_values(buffer, s.qdd);
-    append_values(buffer, s.L);
-    append_values(buffer, s.Ld);
-    append_values(buffer, s.F);
-    append_values(buffer, s.M);
-    buffer.push_back('\n');
+    buffer.append(row.data(), format_row(row.data(), s));
     if (buffer.size() >= kFlushBytes) {
       out.write(buffer.data(), static_cast<std::streamsize>(buffer.size()));
       buffer.clear();

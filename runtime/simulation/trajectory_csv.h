@@ -17,11 +17,11 @@ inline constexpr int kCsvColumns = 49;
 std::string trajectory_csv_header();
 
 /// 1-based column of the first entry of each group, for scripts that read the CSV (gnuplot).
-inline constexpr int kCsvColumnQ = 2, kCsvColumnQd = 11, kCsvColumnQdd = 20, kCsvColumnL = 29,
-                     kCsvColumnLd = 35, kCsvColumnF = 41, kCsvColumnM = 47;
+inline constexpr int kCsvColumnQ = 2, kCsvColumnQd = 11, kCsvColumnQdd = 20, kCsvColumnL = 29, kCsvColumnLd = 35,
+                     kCsvColumnF = 41, kCsvColumnM = 47;
 
-/// Writes the header and one line per sample; numbers are printed shortest round-trip ({} of fmt), so
-/// reading them back gives the same doubles.
+/// Writes the header and one line per sample; numbers are printed in the shortest form that round-trips
+/// (std::to_chars), so reading them back gives the same doubles.
 void write_trajectory_csv(std::ostream& out, std::span<const Sample> samples);
 
 /// write_trajectory_csv into `path` via write_file_atomically (never a half-written file).

@@ -1,13 +1,13 @@
 // Simulation - reading, validating and interpolating user trajectory CSV files.
 #include "runtime/simulation/trajectory_file.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <fstream>
 #include <sstream>
-
-#include <fmt/format.h>
 
 #include "runtime/params/params.h"
 #include "runtime/simulation/cubic_spline.h"
@@ -16,8 +16,7 @@ namespace flightsim {
 namespace {
 
 constexpr std::string_view kHeader = "t,q1,q2,q3,q4,q5,q6,q7,q8,q9";
-constexpr std::array<std::string_view, 10> kColumnNames{"t",  "q1", "q2", "q3", "q4",
-                                                        "q5", "q6", "q7", "q8", "q9"};
+constexpr std::array<std::string_view, 10> kColumnNames{"t", "q1", "q2", "q3", "q4", "q5", "q6", "q7", "q8", "q9"};
 
 std::vector<std::string_view> split(std::string_view text, char separator) {
   std::vector<std::string_view> parts;
@@ -37,8 +36,8 @@ std::string_view trim(std::string_view s) {
 }
 
 [[noreturn]] void fail_at(std::string_view source, std::size_t line, std::size_t column, const std::string& why) {
-  throw ref::InputError(fmt::format("{}: line {}, column {} ({}): {}", source, line, column + 1,
-                                    kColumnNames[column], why));
+  throw ref::InputError(
+      fmt::format("{}: line {}, column {} ({}): {}", source, line, column + 1, kColumnNames[column], why));
 }
 
 double parse_field(std::string_view field, std::string_view source, std::size_t line, std::size_t column) {
@@ -57,14 +56,16 @@ void check_header(std::string_view line, std::string_view source) {
   const auto fields = split(line, ',');
   for (std::size_t c = 0; c < kColumnNames.size(); ++c) {
     if (c >= fields.size())
-      throw ref::InputError(fmt::format("{}: line 1, column {}: header ends early; expected exactly '{}'",
-                                        source, c + 1, kHeader));
+      throw ref::InputError(
+          fmt::format("{}: line 1, column {}: header ends early; expected exactly '{}'", source, c + 1, kHeader));
     if (fields[c] != kColumnNames[c])
-      throw ref::InputError(fmt::format("{}: line 1, column {}: header has '{}' where '{}' belongs; expected "
-                                        "exactly '{}'", source, c + 1, fields[c], kColumnNames[c], kHeader));
+      throw ref::InputError(
+          fmt::format("{}: line 1, column {}: header has '{}' where '{}' belongs; expected "
+                      "exactly '{}'",
+                      source, c + 1, fields[c], kColumnNames[c], kHeader));
   }
-  throw ref::InputError(fmt::format("{}: line 1, column {}: header has extra columns; expected exactly '{}'",
-                                    source, kColumnNames.size() + 1, kHeader));
+  throw ref::InputError(fmt::format("{}: line 1, column {}: header has extra columns; expected exactly '{}'", source,
+                                    kColumnNames.size() + 1, kHeader));
 }
 
 void parse_row(std::string_view line, std::size_t line_number, std::string_view source, TrajectoryTable& table) {
@@ -90,7 +91,8 @@ TrajectoryTable parse_trajectory_csv(std::string_view text, std::string_view sou
   for (auto& line : lines)
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
   while (!lines.empty() && trim(lines.back()).empty()) lines.pop_back();  // trailing blank lines
-  if (lines.empty()) throw ref::InputError(fmt::format("{}: line 1: empty file; expected header '{}'", source, kHeader));
+  if (lines.empty())
+    throw ref::InputError(fmt::format("{}: line 1: empty file; expected header '{}'", source, kHeader));
   check_header(lines[0], source);
   for (std::size_t i = 1; i < lines.size(); ++i) {
     if (trim(lines[i]).empty())
@@ -98,8 +100,10 @@ TrajectoryTable parse_trajectory_csv(std::string_view text, std::string_view sou
     parse_row(lines[i], i + 1, source, table);
   }
   if (table.t.size() < kMinTrajectoryRows)
-    throw ref::InputError(fmt::format("{}: line {}, column 1 (t): only {} data rows; at least {} are needed for "
-                                      "the cubic spline", source, lines.size() + 1, table.t.size(), kMinTrajectoryRows));
+    throw ref::InputError(
+        fmt::format("{}: line {}, column 1 (t): only {} data rows; at least {} are needed for "
+                    "the cubic spline",
+                    source, lines.size() + 1, table.t.size(), kMinTrajectoryRows));
   return table;
 }
 

@@ -19,8 +19,8 @@ namespace flightsim {
 
 /// The rows of a trajectory file as read (validated, not yet interpolated).
 struct TrajectoryTable {
-  std::string source;               ///< file name, for messages and labels
-  std::vector<double> t;            ///< s, strictly increasing, size >= 4
+  std::string source;                    ///< file name, for messages and labels
+  std::vector<double> t;                 ///< s, strictly increasing, size >= 4
   std::array<std::vector<double>, 9> q;  ///< q[j][row]: coordinate j+1 at t[row]
 };
 

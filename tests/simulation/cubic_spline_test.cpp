@@ -1,10 +1,9 @@
 // Tests - not-a-knot cubic spline: exact on cubics, orders of convergence 4/3/2 on smooth data.
-#include <catch2/catch.hpp>
+#include "runtime/simulation/cubic_spline.h"
 
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <vector>
-
-#include "runtime/simulation/cubic_spline.h"
 
 namespace flightsim {
 namespace {
@@ -59,8 +58,7 @@ void check_cubic(const std::vector<double>& x) {
 
 }  // namespace
 
-TEST_CASE("The not-a-knot spline reproduces a cubic exactly, with four or many uneven knots",
-          "[simulation][spline]") {
+TEST_CASE("The not-a-knot spline reproduces a cubic exactly, with four or many uneven knots", "[simulation][spline]") {
   check_cubic({0.0, 0.7, 1.1, 3.0});
   check_cubic({-1.0, -0.2, 0.1, 0.5, 1.6, 1.7, 2.9, 3.3, 4.0, 6.0});
 }

@@ -1,12 +1,13 @@
 // Tests - the report's numbers against the same quantities recomputed from trajectory.csv read back.
-#include <catch2/catch.hpp>
+#include "runtime/simulation/report.h"
 
+#include <catch2/catch.hpp>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <sstream>
 
 #include "runtime/params/params.h"
-#include "runtime/simulation/report.h"
 #include "runtime/simulation/scenario.h"
 #include "runtime/simulation/trajectory_csv.h"
 #include "simulation/csv_reader.h"
@@ -67,9 +68,12 @@ TEST_CASE("The report's extremes equal those recomputed from trajectory.csv read
     const auto leg = static_cast<std::size_t>(i);
     const std::string name = "leg " + std::to_string(i + 1);
     check_extreme(report.leg_forces[leg].max, column_extreme(table, kCsvColumnF - 1 + i, true, false), name + " max F");
-    check_extreme(report.leg_forces[leg].min, column_extreme(table, kCsvColumnF - 1 + i, false, false), name + " min F");
-    check_extreme(report.leg_lengths[leg].max, column_extreme(table, kCsvColumnL - 1 + i, true, false), name + " max L");
-    check_extreme(report.leg_lengths[leg].min, column_extreme(table, kCsvColumnL - 1 + i, false, false), name + " min L");
+    check_extreme(report.leg_forces[leg].min, column_extreme(table, kCsvColumnF - 1 + i, false, false),
+                  name + " min F");
+    check_extreme(report.leg_lengths[leg].max, column_extreme(table, kCsvColumnL - 1 + i, true, false),
+                  name + " max L");
+    check_extreme(report.leg_lengths[leg].min, column_extreme(table, kCsvColumnL - 1 + i, false, false),
+                  name + " min L");
   }
   for (int k = 0; k < 3; ++k)
     check_extreme(report.ring_torques[static_cast<std::size_t>(k)],
@@ -87,7 +91,8 @@ TEST_CASE("The report's extremes equal those recomputed from trajectory.csv read
 
   double max_force = 0.0;
   for (const auto& row : table.rows)
-    for (int i = 0; i < 6; ++i) max_force = std::max(max_force, std::abs(row[static_cast<std::size_t>(kCsvColumnF - 1 + i)]));
+    for (int i = 0; i < 6; ++i)
+      max_force = std::max(max_force, std::abs(row[static_cast<std::size_t>(kCsvColumnF - 1 + i)]));
   CHECK(report.coupling.max_abs_force == max_force);
   CHECK(report.coupling.max_difference > 0.0);  // the paper's rings move: their Ḣ matters
   CHECK(report.coupling.percent == Approx(100.0 * report.coupling.max_difference / max_force));
@@ -109,7 +114,8 @@ TEST_CASE("The neglected coupling vanishes when nothing moves", "[simulation][re
 TEST_CASE("Consecutive samples outside the leg limits are summarized as intervals", "[simulation][report]") {
   const std::vector<double> leg2{1.0, 1.2, 1.31, 1.35, 1.32, 1.2, 0.85, 0.8, 1.0, 1.33};
   std::vector<Sample> samples;
-  for (std::size_t k = 0; k < leg2.size(); ++k) samples.push_back(sample_with_legs(0.1 * static_cast<double>(k), leg2[k]));
+  for (std::size_t k = 0; k < leg2.size(); ++k)
+    samples.push_back(sample_with_legs(0.1 * static_cast<double>(k), leg2[k]));
   const auto v = find_limit_violations(samples, {0.9, 1.3});
   REQUIRE(v.size() == 3);
   CHECK(v[0].leg == 2);
@@ -127,11 +133,24 @@ TEST_CASE("Consecutive samples outside the leg limits are summarized as interval
   CHECK(v[2].samples == 1);
 }
 
+TEST_CASE("Samples with non-finite solver results are counted as a numerical failure", "[simulation][report]") {
+  std::vector<Sample> samples;
+  for (int k = 0; k < 4; ++k) samples.push_back(sample_with_legs(0.5 * k, 1.1));
+  samples[2].F[3] = std::numeric_limits<double>::quiet_NaN();
+  samples[3].M[0] = std::numeric_limits<double>::infinity();
+  const Report report = compute_report(ref::default_params(), samples, {"m", "p", "reference", 2.0});
+  CHECK(report.non_finite.count == 2);
+  CHECK(report.non_finite.first_t == 1.0);
+  CHECK_THAT(format_report(report),
+             Catch::Matchers::Contains("Numerical failure") && Catch::Matchers::Contains("first at t = 1 s"));
+}
+
 TEST_CASE("The markdown report states every quantity with its unit", "[simulation][report]") {
   const ref::Params params = ref::default_params();
   const Solver solver(params, Engine::Reference);
   const std::vector<Sample> samples = sample_motion(solver, spin_scenario().evaluate, make_sample_grid(60.0, 10.0));
-  const std::string text = format_report(compute_report(params, samples, {"spin scenario", "p.json", "reference", 10.0}));
+  const std::string text =
+      format_report(compute_report(params, samples, {"spin scenario", "p.json", "reference", 10.0}));
   using Catch::Matchers::Contains;
   CHECK_THAT(text, Contains("spin scenario") && Contains("p.json") && Contains("max F (N)") &&
                        Contains("largest abs M (N·m)") && Contains("leg_min = 0.9 m") && Contains("No leg leaves") &&

@@ -1,12 +1,12 @@
 // Tests - sample grid, sampling loop and the trajectory.csv writer.
-#include <catch2/catch.hpp>
+#include "runtime/simulation/sampling.h"
 
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <limits>
 #include <sstream>
 
 #include "runtime/params/params.h"
-#include "runtime/simulation/sampling.h"
 #include "runtime/simulation/scenario.h"
 #include "runtime/simulation/trajectory_csv.h"
 #include "simulation/csv_reader.h"
@@ -16,9 +16,9 @@ namespace flightsim {
 namespace {
 
 // MODEL.md "Default parameters": home leg length and static leg force, quoted to 5 significant digits.
-constexpr double kHomeLeg = 1.1427;       // m
-constexpr double kStaticForce = 466.93;   // N
-constexpr double kQuotedDigits = 1e-4;    // relative, for a 5-digit quote
+constexpr double kHomeLeg = 1.1427;      // m
+constexpr double kStaticForce = 466.93;  // N
+constexpr double kQuotedDigits = 1e-4;   // relative, for a 5-digit quote
 
 const std::string kExpectedHeader =
     "t,q1,q2,q3,q4,q5,q6,q7,q8,q9,qd1,qd2,qd3,qd4,qd5,qd6,qd7,qd8,qd9,qdd1,qdd2,qdd3,qdd4,qdd5,qdd6,qdd7,qdd8,qdd9,"
@@ -59,7 +59,8 @@ TEST_CASE("Durations and rates that do not give a whole number of samples are re
   CHECK_THAT(test::input_error_message([&] { make_sample_grid(0.0, 100.0); }), Contains("--duration"));
   CHECK_THAT(test::input_error_message([&] { make_sample_grid(std::nan(""), 100.0); }), Contains("--duration"));
   CHECK_THAT(test::input_error_message([&] { make_sample_grid(1.0, 0.0); }), Contains("--rate"));
-  CHECK_THAT(test::input_error_message([&] { make_sample_grid(1.0, std::numeric_limits<double>::infinity()); }), Contains("--rate"));
+  CHECK_THAT(test::input_error_message([&] { make_sample_grid(1.0, std::numeric_limits<double>::infinity()); }),
+             Contains("--rate"));
   CHECK_THAT(test::input_error_message([&] { make_sample_grid(1e6, 1000.0); }), Contains("at most"));
 }
 

@@ -1,11 +1,11 @@
 // Tests - built-in scenarios: analytic derivatives against central differences, the spin profile's promises.
-#include <catch2/catch.hpp>
+#include "runtime/simulation/scenario.h"
 
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <numbers>
 
 #include "runtime/params/params.h"
-#include "runtime/simulation/scenario.h"
 #include "simulation/input_error.h"
 
 namespace flightsim {
@@ -15,8 +15,8 @@ namespace {
 // q̇ (needs sup|q'''|), applied to q̇ it checks q̈ (needs sup|q''''|). Bounds of those over both scenarios:
 // paper: 0.5·(π/2)³ = 1.94 and 0.5·(π/2)⁴ = 3.04; spin smoothsteps: 60Δ/T³ ≤ 0.41 and 360Δ/T⁴ ≤ 0.41.
 // Rounding adds ≈ ε·|q|/h ≤ 2.2e-16 · 4π / 1e-4 ≈ 3e-11.
-constexpr double kStep = 1e-4;                   // s
-constexpr double kDerivativeBound = 3.1;         // covers sup|q'''| and sup|q''''| above
+constexpr double kStep = 1e-4;            // s
+constexpr double kDerivativeBound = 3.1;  // covers sup|q'''| and sup|q''''| above
 constexpr double kRounding = 1e-10;
 constexpr double kDifferenceTolerance = kStep * kStep / 6.0 * kDerivativeBound + kRounding;
 // At a spin waypoint q is C² but its third derivative jumps (smoothsteps are not C³), so the central
@@ -32,8 +32,8 @@ void check_derivatives(const MotionFunction& motion, double t, double qdd_tolera
   for (int j = 0; j < 9; ++j) {
     const double qd_fd = (ahead.q[j] - behind.q[j]) / (2.0 * kStep);
     const double qdd_fd = (ahead.qd[j] - behind.qd[j]) / (2.0 * kStep);
-    INFO("t = " << t << " s, coordinate q" << j + 1 << ": qd " << s.qd[j] << " vs " << qd_fd << ", qdd "
-                << s.qdd[j] << " vs " << qdd_fd);
+    INFO("t = " << t << " s, coordinate q" << j + 1 << ": qd " << s.qd[j] << " vs " << qd_fd << ", qdd " << s.qdd[j]
+                << " vs " << qdd_fd);
     CHECK(std::abs(s.qd[j] - qd_fd) <= kDifferenceTolerance);
     CHECK(std::abs(s.qdd[j] - qdd_fd) <= qdd_tolerance);
   }
@@ -101,7 +101,8 @@ TEST_CASE("The spin scenario starts and ends at rest and holds its last pose", "
 TEST_CASE("An unknown scenario name is rejected naming --scenario", "[simulation][scenario]") {
   CHECK(builtin_scenario("paper").label == "paper scenario");
   CHECK(builtin_scenario("spin").label == "spin scenario");
-  CHECK_THAT(test::input_error_message([&] { builtin_scenario("loop"); }), Catch::Matchers::Contains("--scenario") && Catch::Matchers::Contains("loop"));
+  CHECK_THAT(test::input_error_message([&] { builtin_scenario("loop"); }),
+             Catch::Matchers::Contains("--scenario") && Catch::Matchers::Contains("loop"));
 }
 
 }  // namespace flightsim

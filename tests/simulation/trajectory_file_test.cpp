@@ -1,13 +1,13 @@
 // Tests - trajectory CSV files: spline derivatives of an analytic motion, and every kind of bad input.
-#include <catch2/catch.hpp>
-
-#include <array>
-#include <cmath>
+#include "runtime/simulation/trajectory_file.h"
 
 #include <fmt/format.h>
 
+#include <array>
+#include <catch2/catch.hpp>
+#include <cmath>
+
 #include "runtime/params/params.h"
-#include "runtime/simulation/trajectory_file.h"
 #include "simulation/input_error.h"
 #include "simulation/temp_dir.h"
 
@@ -49,7 +49,8 @@ const std::string kRow3 = "0.3,0,0,0,0,0,0,0,0,0";
 
 void check_rejected(const std::string& text, const std::string& line_and_column) {
   INFO(text);
-  CHECK_THAT(test::input_error_message([&] { parse_trajectory_csv(text, "motion.csv"); }), Catch::Matchers::StartsWith("motion.csv: " + line_and_column));
+  CHECK_THAT(test::input_error_message([&] { parse_trajectory_csv(text, "motion.csv"); }),
+             Catch::Matchers::StartsWith("motion.csv: " + line_and_column));
 }
 
 }  // namespace
@@ -81,8 +82,9 @@ TEST_CASE("A trajectory file of an analytic motion gives its derivatives within 
 
 TEST_CASE("A trajectory file accepts CRLF line ends, spaces around numbers and trailing blank lines",
           "[simulation][trajectory]") {
-  const std::string text = kHeader + "\r\n0, 1,0,0,0,0,0,0,0,0\r\n1,+2,0,0,0,0,0,0,0,0\r\n2,3,0,0,0,0,0,0,0,0\r\n"
-                                     "3,4e0,0,0,0,0,0,0,0,0\r\n\r\n\n";
+  const std::string text = kHeader +
+                           "\r\n0, 1,0,0,0,0,0,0,0,0\r\n1,+2,0,0,0,0,0,0,0,0\r\n2,3,0,0,0,0,0,0,0,0\r\n"
+                           "3,4e0,0,0,0,0,0,0,0,0\r\n\r\n\n";
   const TrajectoryTable table = parse_trajectory_csv(text, "ok.csv");
   CHECK(table.t == std::vector<double>{0, 1, 2, 3});
   CHECK(table.q[0] == std::vector<double>{1, 2, 3, 4});
@@ -103,7 +105,9 @@ TEST_CASE("Bad trajectory files are rejected naming line and column", "[simulati
     check_rejected(rows_csv(kHeader, {kRow0, kRow2, kRow1, kRow3}), "line 4, column 1 (t)");
     check_rejected(rows_csv(kHeader, {kRow0, kRow1, kRow1, kRow3}), "line 4, column 1 (t)");
   }
-  SECTION("too few rows") { check_rejected(rows_csv(kHeader, {kRow0, kRow1, kRow2}), "line 5, column 1 (t)"); }
+  SECTION("too few rows") {
+    check_rejected(rows_csv(kHeader, {kRow0, kRow1, kRow2}), "line 5, column 1 (t)");
+  }
   SECTION("non-finite value") {
     check_rejected(rows_csv(kHeader, {kRow0, "0.1,0,0,0,0,inf,0,0,0,0", kRow2, kRow3}), "line 3, column 6 (q5)");
     check_rejected(rows_csv(kHeader, {kRow0, kRow1, kRow2, "nan,0,0,0,0,0,0,0,0,0"}), "line 5, column 1 (t)");
@@ -120,7 +124,8 @@ TEST_CASE("Bad trajectory files are rejected naming line and column", "[simulati
 }
 
 TEST_CASE("An unreadable trajectory file is an input error naming it", "[simulation][trajectory]") {
-  CHECK_THAT(test::input_error_message([&] { read_trajectory_file("/nonexistent/motion.csv"); }), Catch::Matchers::Contains("--trajectory") && Catch::Matchers::Contains("/nonexistent/motion.csv"));
+  CHECK_THAT(test::input_error_message([&] { read_trajectory_file("/nonexistent/motion.csv"); }),
+             Catch::Matchers::Contains("--trajectory") && Catch::Matchers::Contains("/nonexistent/motion.csv"));
 }
 
 }  // namespace flightsim

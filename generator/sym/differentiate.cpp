@@ -19,10 +19,10 @@ ExprId tangent_rule(Graph& g, ExprId id, ExprId da, ExprId db) {
       // 1/b is one node shared by every direction of a Jacobian: one division instead of one per column.
       return g.make(Op::Mul, g.make(Op::Sub, da, g.make(Op::Mul, id, db)), g.make(Op::Div, g.constant(1.0), n.b));
     case Op::Neg: return g.make(Op::Neg, da);      // -(a+da) = -a - da
-    case Op::IntPow: {                             // (a+da)^n ≈ a^n + n a^(n-1) da
+    case Op::IntPow: {                             // (a+da)^n ≈ a^n + n (a^(n-1) da)
+      // The constant stays outermost, so sums of such terms factor (n x + n y = n (x + y)).
       const int exponent = static_cast<int>(n.payload);
-      const ExprId scale = g.make(Op::Mul, g.constant(exponent), g.int_pow(n.a, exponent - 1));
-      return g.make(Op::Mul, scale, da);
+      return g.make(Op::Mul, g.constant(exponent), g.make(Op::Mul, g.int_pow(n.a, exponent - 1), da));
     }
     case Op::Sqrt:                                 // sqrt(a+da) ≈ sqrt(a) + da (0.5 / sqrt(a))
       return g.make(Op::Mul, da, g.make(Op::Div, g.constant(0.5), id));

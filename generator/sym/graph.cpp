@@ -192,7 +192,6 @@ ExprId Graph::rewrite_mul(ExprId a, ExprId b) {
       if (node(b).op == Op::Div && is_constant(node(b).a)) {                       // (c1 x)(c2 / y) = x ((c1 c2) / y)
         return make(Op::Mul, x, make(Op::Div, make(Op::Mul, c1, node(b).a), node(b).b));
       }
-      return make(Op::Mul, c1, make(Op::Mul, x, b));                                 // (c x) y = c (x y)
     }
   }
   canonical_order(a, b);

@@ -1,1 +1,90 @@
-# benchmarks land later
+# Benchmarks: the generated solvers against the hand-written reference and the SymPy/GiNaC peers.
+# Every benchmark executable exists once per configuration (FLIGHTSIM_BENCHMARK_CONFIGS):
+#   native   -O3 -march=native  (what a user tuning for this machine gets)
+#   portable -O2                (a distribution build: baseline x86-64, SSE2 only)
+# The reference is recompiled into each configuration with the same flags, so that every variant of a
+# comparison is built alike. run_benchmarks.py builds, runs and reports; ctest only runs a smoke pass.
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/peers/CMakeLists.txt)
+  add_subdirectory(peers)
+endif()
+
+set(FLIGHTSIM_BENCHMARK_CONFIGS "native;portable" CACHE STRING
+    "Benchmark configurations to build (native: -O3 -march=native, portable: -O2)")
+# -g does not change GCC's code; it lets perf and callgrind_annotate map costs to source lines.
+set(flightsim_bench_flags_native -O3 -march=native -g)
+set(flightsim_bench_flags_portable -O2 -g)
+
+set(flightsim_bench_reference_sources
+  ${PROJECT_SOURCE_DIR}/runtime/reference/reference_dynamics.cpp
+  ${PROJECT_SOURCE_DIR}/runtime/reference/reference_forward_kinematics.cpp
+  ${PROJECT_SOURCE_DIR}/runtime/reference/reference_kinematics.cpp
+)
+set(flightsim_bench_kernel_sources
+  bench_pool.cpp
+  kernel_table.cpp
+  kernels_kinematics_generated.cpp
+  kernels_kinematics_reference.cpp
+  kernels_kinematics_peers.cpp
+  kernels_dynamics_generated.cpp
+  kernels_dynamics_reference.cpp
+  kernels_dynamics_peers.cpp
+)
+set(flightsim_bench_peers "")
+foreach(peer flightsim_peer_sympy flightsim_peer_ginac)
+  if(TARGET ${peer})
+    list(APPEND flightsim_bench_peers ${peer})
+  endif()
+endforeach()
+
+# The configuration's flags on one target; NDEBUG always (Eigen's asserts are not part of any variant).
+function(flightsim_bench_configure target cfg)
+  if(NOT DEFINED flightsim_bench_flags_${cfg})
+    message(FATAL_ERROR "FLIGHTSIM_BENCHMARK_CONFIGS: unknown configuration '${cfg}' (native or portable)")
+  endif()
+  string(REPLACE ";" " " flags_text "${flightsim_bench_flags_${cfg}}")
+  target_compile_options(${target} PRIVATE ${flightsim_bench_flags_${cfg}})
+  target_compile_definitions(${target} PRIVATE NDEBUG FLIGHTSIM_BENCH_FLAGS="${flags_text}")
+  target_compile_features(${target} PRIVATE cxx_std_20)
+  flightsim_set_warnings(${target})
+endfunction()
+
+foreach(cfg IN LISTS FLIGHTSIM_BENCHMARK_CONFIGS)
+  add_library(flightsim_bench_reference_${cfg} STATIC ${flightsim_bench_reference_sources})
+  target_link_libraries(flightsim_bench_reference_${cfg} PUBLIC flightsim_params Eigen3::Eigen)
+  flightsim_bench_configure(flightsim_bench_reference_${cfg} ${cfg})
+
+  add_library(flightsim_bench_kernels_${cfg} STATIC ${flightsim_bench_kernel_sources})
+  target_link_libraries(flightsim_bench_kernels_${cfg}
+    PUBLIC flightsim_bench_reference_${cfg}
+    PRIVATE flightsim_generated ${flightsim_bench_peers})
+  flightsim_bench_configure(flightsim_bench_kernels_${cfg} ${cfg})
+
+  foreach(area kinematics dynamics)
+    add_executable(${area}_benchmark_${cfg} ${area}_benchmark.cpp benchmark_main.cpp)
+    target_link_libraries(${area}_benchmark_${cfg} PRIVATE flightsim_bench_kernels_${cfg} benchmark::benchmark)
+    flightsim_bench_configure(${area}_benchmark_${cfg} ${cfg})
+  endforeach()
+
+  add_executable(benchmark_driver_${cfg} benchmark_driver.cpp)
+  target_link_libraries(benchmark_driver_${cfg} PRIVATE flightsim_bench_kernels_${cfg})
+  flightsim_bench_configure(benchmark_driver_${cfg} ${cfg})
+
+  add_custom_target(benchmarks_${cfg} DEPENDS kinematics_benchmark_${cfg} dynamics_benchmark_${cfg}
+                                              benchmark_driver_${cfg})
+endforeach()
+
+# Smoke runs only: every binary starts, runs each benchmark briefly and exits 0 (timings never asserted);
+# the driver's --check proves every variant computes the function it is named after.
+if(FLIGHTSIM_BUILD_TESTS)
+  foreach(cfg IN LISTS FLIGHTSIM_BENCHMARK_CONFIGS)
+    foreach(area kinematics dynamics)
+      add_test(NAME benchmark.${area}_${cfg}.smoke
+               COMMAND ${area}_benchmark_${cfg} --benchmark_min_time=0.001)
+    endforeach()
+    add_test(NAME benchmark.driver_${cfg}.variants_agree_with_reference
+             COMMAND benchmark_driver_${cfg} --check)
+    add_test(NAME benchmark.driver_${cfg}.measured_calls
+             COMMAND benchmark_driver_${cfg} --kernel leg_lengths/generated --calls 10)
+  endforeach()
+endif()

@@ -68,9 +68,13 @@ GimbalApproach gimbal_approach(std::span<const Sample> samples) {
 }
 
 // MODEL.md "Inverse dynamics": the coupled model against the paper's eq. 24/25 simplification.
-CouplingEffect coupling_effect(const ref::Params& params, std::span<const Sample> samples) {
+CouplingEffect coupling_effect(const ref::Params& params, std::span<const Sample> samples,
+                               const ProgressFunction& progress) {
+  constexpr std::size_t kProgressStride = 1024;
   CouplingEffect c;
   for (const Sample& s : samples) {
+    const auto k = static_cast<std::size_t>(&s - samples.data());
+    if (progress && k % kProgressStride == 0) progress(k, samples.size());
     const ref::Vec6 full = ref::inverse_dynamics(params, s.q, s.qd, s.qdd, ref::Coupling::Full).F;
     const ref::Vec6 paper = ref::inverse_dynamics(params, s.q, s.qd, s.qdd, ref::Coupling::PaperNeglected).F;
     for (int i = 0; i < 6; ++i) {
@@ -127,7 +131,8 @@ std::vector<LimitViolation> find_limit_violations(std::span<const Sample> sample
   return violations;
 }
 
-Report compute_report(const ref::Params& params, std::span<const Sample> samples, const ReportContext& context) {
+Report compute_report(const ref::Params& params, std::span<const Sample> samples, const ReportContext& context,
+                      const ProgressFunction& progress) {
   Report r;
   r.context = context;
   r.sample_count = samples.size();
@@ -139,7 +144,7 @@ Report compute_report(const ref::Params& params, std::span<const Sample> samples
   r.limits = params.limits;
   if (params.limits) r.violations = find_limit_violations(samples, *params.limits);
   r.gimbal = gimbal_approach(samples);
-  r.coupling = coupling_effect(params, samples);
+  r.coupling = coupling_effect(params, samples, progress);
   r.non_finite = non_finite_samples(samples);
   return r;
 }

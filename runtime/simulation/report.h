@@ -89,9 +89,11 @@ struct Report {
   NonFiniteSamples non_finite;  ///< extremes skip nothing: with count > 0 they may be NaN
 };
 
-/// The report of `samples` (non-empty, as from sample_motion). Recomputes the leg forces with
-/// ref::inverse_dynamics under Coupling::Full and Coupling::PaperNeglected at every sample.
-Report compute_report(const ref::Params& params, std::span<const Sample> samples, const ReportContext& context);
+/// The report of `samples` (as from sample_motion). Recomputes the leg forces with ref::inverse_dynamics
+/// under Coupling::Full and Coupling::PaperNeglected at every sample, the costly part, during which
+/// `progress` (may be empty) is called now and then with (samples done, samples in total).
+Report compute_report(const ref::Params& params, std::span<const Sample> samples, const ReportContext& context,
+                      const ProgressFunction& progress = {});
 
 /// Runs of consecutive samples outside `limits`, per leg (exposed for tests).
 std::vector<LimitViolation> find_limit_violations(std::span<const Sample> samples, const ref::LegLimits& limits);

@@ -41,7 +41,7 @@ class ProgressMeter {
     if (elapsed < kProgressDelay || elapsed - last_ < kProgressInterval) return;
     last_ = elapsed;
     shown_ = true;
-    err_ << fmt::format("\rflightsim simulate: {} {:3.0f}% ({} of {} samples)", stage,
+    err_ << fmt::format("\r\033[Kflightsim simulate: {} {:3.0f}% ({} of {} samples)", stage,
                         100.0 * static_cast<double>(done) / static_cast<double>(total), done, total)
          << std::flush;
   }
@@ -84,17 +84,18 @@ int run_simulate(const Solver& solver, const SimulateOptions& options, std::ostr
   ensure_output_directory(dir);
 
   ProgressMeter progress(err);
+  auto stage = [&progress](std::string_view name) {
+    return [&progress, name](std::size_t done, std::size_t total) { progress.update(name, done, total); };
+  };
   const auto start = Clock::now();
-  const std::vector<Sample> samples =
-      sample_motion(solver, motion.evaluate, grid,
-                    [&progress](std::size_t done, std::size_t total) { progress.update("sampling", done, total); });
+  const std::vector<Sample> samples = sample_motion(solver, motion.evaluate, grid, stage("sampling"));
   const double sampling_time = seconds_since(start);
-  progress.finish();
-  write_trajectory_csv_file(dir / "trajectory.csv", samples);
+  write_trajectory_csv_file(dir / "trajectory.csv", samples, stage("writing trajectory.csv"));
   const double csv_time = seconds_since(start) - sampling_time;
 
   const ReportContext context{motion.label, options.params_label, engine_label(solver.engine()), grid.rate};
-  const Report report = compute_report(solver.params(), samples, context);
+  const Report report = compute_report(solver.params(), samples, context, stage("report"));
+  progress.finish();
   const std::string text = format_report(report);
   write_file_atomically(dir / "report.md", [&text](std::ostream& file) { file << text; });
   out << text << std::flush;

@@ -61,7 +61,7 @@ std::string trajectory_csv_header() {
   return header;
 }
 
-void write_trajectory_csv(std::ostream& out, std::span<const Sample> samples) {
+void write_trajectory_csv(std::ostream& out, std::span<const Sample> samples, const ProgressFunction& progress) {
   std::string buffer = trajectory_csv_header() + "\n";
   buffer.reserve(kFlushBytes + kMaxRowChars);
   std::array<char, kMaxRowChars> row{};
@@ -70,13 +70,16 @@ void write_trajectory_csv(std::ostream& out, std::span<const Sample> samples) {
     if (buffer.size() >= kFlushBytes) {
       out.write(buffer.data(), static_cast<std::streamsize>(buffer.size()));
       buffer.clear();
+      if (progress) progress(static_cast<std::size_t>(&s - samples.data()), samples.size());
     }
   }
   out.write(buffer.data(), static_cast<std::streamsize>(buffer.size()));
 }
 
-void write_trajectory_csv_file(const std::filesystem::path& path, std::span<const Sample> samples) {
-  write_file_atomically(path, [samples](std::ostream& out) { write_trajectory_csv(out, samples); });
+void write_trajectory_csv_file(const std::filesystem::path& path, std::span<const Sample> samples,
+                               const ProgressFunction& progress) {
+  write_file_atomically(path,
+                        [samples, &progress](std::ostream& out) { write_trajectory_csv(out, samples, progress); });
 }
 
 }  // namespace flightsim

@@ -22,9 +22,11 @@ inline constexpr int kCsvColumnQ = 2, kCsvColumnQd = 11, kCsvColumnQdd = 20, kCs
 
 /// Writes the header and one line per sample; numbers are printed in the shortest form that round-trips
 /// (std::to_chars), so reading them back gives the same doubles.
-void write_trajectory_csv(std::ostream& out, std::span<const Sample> samples);
+/// `progress` (may be empty) is called now and then with (rows written, rows in total).
+void write_trajectory_csv(std::ostream& out, std::span<const Sample> samples, const ProgressFunction& progress = {});
 
 /// write_trajectory_csv into `path` via write_file_atomically (never a half-written file).
-void write_trajectory_csv_file(const std::filesystem::path& path, std::span<const Sample> samples);
+void write_trajectory_csv_file(const std::filesystem::path& path, std::span<const Sample> samples,
+                               const ProgressFunction& progress = {});
 
 }  // namespace flightsim

@@ -9,6 +9,77 @@ flightsim_add_catch_test(sym_test
           sym/substitute_test.cpp sym/simplify_test.cpp sym/linear_solve_test.cpp
   LIBRARIES flightsim_codegen Eigen3::Eigen)
 # @codegen-tests
+flightsim_add_catch_test(codegen_test
+  SOURCES codegen/schedule_test.cpp codegen/template_test.cpp codegen/emit_golden_test.cpp codegen/spec_errors_test.cpp
+  LIBRARIES flightsim_codegen)
+target_compile_definitions(codegen_test PRIVATE FLIGHTSIM_TEMPLATE_DIR="${PROJECT_SOURCE_DIR}/templates"
+                                                FLIGHTSIM_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/codegen/golden")
+# Rewrites tests/codegen/golden/ from the current emitter (review the diff before committing).
+add_custom_target(update-golden
+  COMMAND ${CMAKE_COMMAND} -E env FLIGHTSIM_UPDATE_GOLDEN=1 $<TARGET_FILE:codegen_test> "[golden]"
+  DEPENDS codegen_test
+  COMMENT "Rewriting tests/codegen/golden/ from the emitter"
+  VERBATIM)
+# Emitted code vs the interpreter: codegen-test-functions emits a header of test functions at build time.
+set(codegen_templates ${PROJECT_SOURCE_DIR}/templates/header.h.tmpl ${PROJECT_SOURCE_DIR}/templates/function.h.tmpl
+                      ${PROJECT_SOURCE_DIR}/templates/struct.h.tmpl)
+add_library(flightsim_codegen_test_functions STATIC codegen/test_functions.cpp)
+target_include_directories(flightsim_codegen_test_functions PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(flightsim_codegen_test_functions PUBLIC flightsim_codegen)
+flightsim_set_warnings(flightsim_codegen_test_functions)
+add_executable(codegen-test-functions codegen/test_functions_main.cpp)
+target_link_libraries(codegen-test-functions PRIVATE flightsim_codegen_test_functions)
+flightsim_set_warnings(codegen-test-functions)
+set(codegen_test_header_dir ${CMAKE_CURRENT_BINARY_DIR}/codegen_test_functions)
+add_custom_command(
+  OUTPUT ${codegen_test_header_dir}/flightsim_test/test_functions.hpp
+  COMMAND codegen-test-functions ${codegen_test_header_dir} ${PROJECT_SOURCE_DIR}/templates
+  # write_if_changed keeps an unchanged file's time stamp; touch it so the rule is satisfied.
+  COMMAND ${CMAKE_COMMAND} -E touch ${codegen_test_header_dir}/flightsim_test/test_functions.hpp
+  DEPENDS codegen-test-functions ${codegen_templates}
+  COMMENT "Emitting the codegen test functions"
+  VERBATIM)
+flightsim_add_catch_test(codegen_emitted_test
+  SOURCES codegen/emitted_code_test.cpp codegen/golden_compile_test.cpp
+          ${codegen_test_header_dir}/flightsim_test/test_functions.hpp
+  LIBRARIES flightsim_codegen_test_functions Eigen3::Eigen)
+target_include_directories(codegen_emitted_test PRIVATE ${codegen_test_header_dir})
+# The flightsim-codegen command line: exit codes, --report rows, --check on altered copies, determinism.
+function(flightsim_add_codegen_cli_test name exit_status)
+  cmake_parse_arguments(ARG "" "STDOUT;STDERR" "ARGS" ${ARGN})
+  set(command_line "$<TARGET_FILE:flightsim-codegen>")
+  foreach(argument IN LISTS ARG_ARGS)
+    string(APPEND command_line "|${argument}")
+  endforeach()
+  set(defines "-DCOMMAND=${command_line}" "-DEXPECT_EXIT=${exit_status}")
+  if(DEFINED ARG_STDOUT)
+    list(APPEND defines "-DEXPECT_STDOUT_REGEX=${ARG_STDOUT}")
+  endif()
+  if(DEFINED ARG_STDERR)
+    list(APPEND defines "-DEXPECT_STDERR_REGEX=${ARG_STDERR}")
+  endif()
+  add_test(NAME "codegen_cli: ${name}" COMMAND ${CMAKE_COMMAND} ${defines} -P ${CMAKE_CURRENT_SOURCE_DIR}/codegen/codegen_cli_case.cmake)
+endfunction()
+flightsim_add_codegen_cli_test("no action exits 2" 2 STDERR "nothing to do")
+flightsim_add_codegen_cli_test("an unknown flag exits 2" 2 ARGS --report --frobnicate STDERR "frobnicate")
+flightsim_add_codegen_cli_test("a missing template folder exits 2" 2 ARGS --report --templates ${CMAKE_CURRENT_BINARY_DIR}/no_such_folder)
+flightsim_add_codegen_cli_test("a folder without templates exits 2 naming the template" 2
+  ARGS --report --templates ${CMAKE_CURRENT_SOURCE_DIR}/codegen/golden STDERR "header.h.tmpl")
+flightsim_add_codegen_cli_test("--help exits 0 and lists the actions" 0 ARGS --help STDOUT "--out.*--check.*--report")
+set(codegen_cli_dir ${CMAKE_CURRENT_BINARY_DIR}/codegen_cli)
+add_test(NAME "codegen_cli: --report prints one row per function with consistent counts"
+  COMMAND ${CMAKE_COMMAND} -DGENERATOR=$<TARGET_FILE:flightsim-codegen> -DWORK_DIR=${codegen_cli_dir}/report
+          -DMIN_ROWS=22 -P ${CMAKE_CURRENT_SOURCE_DIR}/codegen/codegen_report_case.cmake)
+foreach(mode pristine modified missing extra)
+  add_test(NAME "codegen_cli: --check on a copy, case ${mode}"
+    COMMAND ${CMAKE_COMMAND} -DGENERATOR=$<TARGET_FILE:flightsim-codegen> -DWORK_DIR=${codegen_cli_dir}/check_${mode}
+            -DMODE=${mode} -P ${CMAKE_CURRENT_SOURCE_DIR}/codegen/codegen_check_case.cmake)
+endforeach()
+add_test(NAME "codegen_cli: two runs write identical bytes, equal to the committed generated/"
+  COMMAND ${CMAKE_COMMAND} -DGENERATOR=$<TARGET_FILE:flightsim-codegen> -DWORK_DIR=${codegen_cli_dir}/determinism
+          -DCOMMITTED=${PROJECT_SOURCE_DIR}/generated -DCONFIG=${CMAKE_CURRENT_SOURCE_DIR}/codegen/determinism_params.json
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/codegen/codegen_determinism_case.cmake)
+add_test(NAME generated.up_to_date COMMAND flightsim-codegen --check ${PROJECT_SOURCE_DIR}/generated)
 # @generated-tests
 # @reference-tests
 flightsim_add_catch_test(params_test

@@ -1,0 +1,40 @@
+# Determinism: `flightsim-codegen --out` twice into two fresh folders gives the same files with the
+# same bytes, and they equal the committed generated/ (compared here by CMake, independently of the
+# generator's own --check). A --config run is repeated the same way.
+# -DGENERATOR=<flightsim-codegen>  -DWORK_DIR=<scratch folder>  -DCOMMITTED=<generated/>  -DCONFIG=<params.json>
+function(run_generator folder)
+  execute_process(COMMAND "${GENERATOR}" ${ARGN} --out "${folder}" RESULT_VARIABLE status ERROR_VARIABLE err)
+  if(NOT status EQUAL 0)
+    message(FATAL_ERROR "${GENERATOR} ${ARGN} --out ${folder} exited ${status}\n${err}")
+  endif()
+endfunction()
+
+# Fails unless both folders hold the same *.hpp files with identical bytes.
+function(compare_folders a b)
+  file(GLOB_RECURSE files_a RELATIVE "${a}" "${a}/*.hpp")
+  file(GLOB_RECURSE files_b RELATIVE "${b}" "${b}/*.hpp")
+  list(SORT files_a)
+  list(SORT files_b)
+  if(NOT files_a STREQUAL files_b)
+    message(FATAL_ERROR "different files:\n  ${a}: ${files_a}\n  ${b}: ${files_b}")
+  endif()
+  if(NOT files_a)
+    message(FATAL_ERROR "no headers in ${a}")
+  endif()
+  foreach(f IN LISTS files_a)
+    execute_process(COMMAND "${CMAKE_COMMAND}" -E compare_files "${a}/${f}" "${b}/${f}" RESULT_VARIABLE differ)
+    if(differ)
+      message(FATAL_ERROR "${f} differs between ${a} and ${b}")
+    endif()
+  endforeach()
+endfunction()
+
+file(REMOVE_RECURSE "${WORK_DIR}")
+run_generator("${WORK_DIR}/first")
+run_generator("${WORK_DIR}/second")
+compare_folders("${WORK_DIR}/first" "${WORK_DIR}/second")
+compare_folders("${WORK_DIR}/first" "${COMMITTED}")
+set(custom --config "${CONFIG}" --name custom --scalar float --parameterized)
+run_generator("${WORK_DIR}/custom_first" ${custom})
+run_generator("${WORK_DIR}/custom_second" ${custom})
+compare_folders("${WORK_DIR}/custom_first" "${WORK_DIR}/custom_second")

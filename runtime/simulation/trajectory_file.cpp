@@ -133,7 +133,11 @@ Motion trajectory_motion(const TrajectoryTable& table) {
     }
     return state;
   };
-  return {"trajectory " + table.source, span, span, std::move(evaluate)};
+  // Say so in the label when sample times are not the file's own.
+  const std::string label = start == 0.0 ? "trajectory " + table.source
+                                         : fmt::format("trajectory {} (t = 0 at its first row, file time {} s)",
+                                                       table.source, start);
+  return {label, span, span, std::move(evaluate)};
 }
 
 }  // namespace flightsim

@@ -36,7 +36,8 @@ TrajectoryTable parse_trajectory_csv(std::string_view text, std::string_view sou
 /// Reads and parses the file at `path`; an unreadable file also throws ref::InputError.
 TrajectoryTable read_trajectory_file(const std::string& path);
 
-/// The table as a Motion: label "trajectory <source>", default and maximum duration = t_last − t_first.
+/// The table as a Motion: label "trajectory <source>" (plus the time shift when t_first != 0), default
+/// and maximum duration = t_last − t_first.
 /// evaluate(τ) returns the splines and their derivatives at t_first + τ (τ clamped to the span, which
 /// only absorbs the rounding of τ = k/rate at the last sample).
 Motion trajectory_motion(const TrajectoryTable& table);

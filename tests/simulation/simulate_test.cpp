@@ -165,6 +165,19 @@ TEST_CASE("A missing gnuplot skips the figures with an install hint, CSV and rep
   for (const auto& name : names) CHECK(name.find(".tmp") == std::string::npos);
 }
 
+TEST_CASE("A gnuplot that fails is reported per figure, and the run still succeeds", "[simulation][simulate][plot]") {
+  const test::TempDir dir("simulate-badgnuplot");
+  const ScopedEnv env("FLIGHTSIM_GNUPLOT", "false");  // runs, exits 1, draws nothing
+  SimulateOptions options = options_in(dir, 1.0, 10.0);
+  options.plots = true;
+  const RunResult r = run(options);
+  CHECK(r.exit_code == 0);
+  CHECK_THAT(r.err, Catch::Matchers::Contains("failed on leg_forces.gp") &&
+                        Catch::Matchers::Contains("failed on mechanism.gp") &&
+                        Catch::Matchers::Contains("apt-get install gnuplot-nox"));
+  CHECK(std::filesystem::exists(dir.path() / "out" / "report.md"));
+}
+
 TEST_CASE("With gnuplot installed the four figures are drawn", "[simulation][simulate][plot]") {
   const ProgramResult probe = run_program(gnuplot_program(), {"--version"}, ".");
   if (!probe.started) {

@@ -63,6 +63,7 @@ TEST_CASE("A trajectory file of an analytic motion gives its derivatives within 
   const Motion motion = trajectory_motion(read_trajectory_file(path));
   CHECK(motion.default_duration == Approx(250 * kRowStep));
   CHECK(motion.max_duration == motion.default_duration);
+  CHECK_THAT(motion.label, Catch::Matchers::Contains("file time 1.5 s"));
   const double h = kRowStep;
   for (int k = 0; k <= 500; ++k) {
     const double tau = k * 0.01;

@@ -134,9 +134,9 @@ Motion trajectory_motion(const TrajectoryTable& table) {
     return state;
   };
   // Say so in the label when sample times are not the file's own.
-  const std::string label = start == 0.0 ? "trajectory " + table.source
-                                         : fmt::format("trajectory {} (t = 0 at its first row, file time {} s)",
-                                                       table.source, start);
+  const std::string label =
+      start == 0.0 ? "trajectory " + table.source
+                   : fmt::format("trajectory {} (t = 0 at its first row, file time {} s)", table.source, start);
   return {label, span, span, std::move(evaluate)};
 }
 

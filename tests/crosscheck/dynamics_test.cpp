@@ -2,7 +2,9 @@
 // mass matrix, bias forces, energy, forward ∘ inverse dynamics, and the mass matrix's definiteness.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cstdint>
+#include <limits>
 #include <numbers>
 #include <vector>
 
@@ -32,11 +34,12 @@ constexpr double kDoubleTolerance = 1e-12;
 // carries ≲ 100 unit roundoffs u = 6e-8 of its largest term and the 6×6 solve multiplies that by the
 // condition number (< 5): ≲ 3e-5 relative. The brief's 1e-4 relative is three times that estimate.
 constexpr double kFloatEffortTolerance = 1e-4;
-// forward_dynamics ∘ inverse_dynamics: an LDLᵀ solve with κ(M) < 70 (measured over 20,000 states) after
-// the 6×6 leg solve (κ < 5): ≲ 70·5·eps·O(10) ≈ 1e-12 relative to max |q̈|. The brief's 1e-10.
+// forward_dynamics ∘ inverse_dynamics: an LDLᵀ solve with κ(M) < 90 (measured: ≤ 88 over the box corners
+// and the ring-angle grid of the definiteness test) after the 6×6 leg solve (κ < 5):
+// ≲ 90·5·eps·O(10) ≈ 1e-12 relative to max |q̈|. The brief's 1e-10.
 constexpr double kRoundTripTolerance = 1e-10;
 // Generated vs reference forward dynamics: the two M and right-hand sides agree to ≲ 1e-13 relative (the
-// checks above), the solve amplifies by κ(M) < 70: ≲ 1e-11 relative to max |q̈|.
+// checks above), the solve amplifies by κ(M) < 90: ≲ 1e-11 relative to max |q̈|.
 constexpr double kForwardDynamicsTolerance = 1e-11;
 // Symmetry of the generated M: each entry is a sum of O(100) rounded products, so mirrored entries may
 // differ by ~100 ulps of max |M|; 1e-12 relative allows that and catches any asymmetric term.
@@ -44,12 +47,16 @@ constexpr double kSymmetryTolerance = 1e-12;
 // Positive definiteness certified despite rounding: by Weyl's inequality a symmetric perturbation E moves
 // every eigenvalue by ≤ ‖E‖₂ ≈ 9·100·eps·λ_max ≪ 1e-12·λ_max, so λ_min > 1e-12·λ_max proves λ_min > 0.
 constexpr double kDefinitenessMargin = 1e-12;
+// A modelling slip the comparisons must resolve: errors of at least this (a million times
+// kDoubleTolerance) at every state. The slips below change efforts by O(1e-3) relative or more.
+constexpr double kSlipFloor = 1e-6;
 
 constexpr std::uint64_t kDefaultsSeed = 20220301;
 constexpr std::uint64_t kParamsSeed = 20220302;
 constexpr std::uint64_t kFloatSeed = 20220303;
 constexpr std::uint64_t kRoundTripSeed = 20220304;
 constexpr std::uint64_t kDefinitenessSeed = 20220305;
+constexpr std::uint64_t kSlipSeed = 20220306;
 constexpr int kStates = 1000;
 constexpr int kParameterSets = 10;  // × kStatesPerSet = kStates
 constexpr int kStatesPerSet = 100;
@@ -92,6 +99,22 @@ class DynamicsSweep {
 
   WorstCase forces_, torques_, mass_, bias_, energy_, forward_;
 };
+
+/// The parameter set with every off-diagonal inertia entry negated: what reading the file's entries as
+/// products of inertia (instead of URDF tensor entries, INTERFACE.md) would do.
+ref::Params products_of_inertia(ref::Params p) {
+  const auto negate_off_diagonal = [](ref::InertiaEntries& inertia) {
+    for (std::size_t j = 3; j < 6; ++j) inertia[j] = -inertia[j];
+  };
+  negate_off_diagonal(p.platform_inertia);
+  for (ref::RingParams& ring : p.rings) negate_off_diagonal(ring.inertia);
+  return p;
+}
+
+/// Largest relative error of F and M.
+double effort_error(const test_support::GeneratedEfforts<double>& actual, const ref::Efforts& expected) {
+  return std::max(relative_error(actual.F, expected.F), relative_error(actual.M, expected.M));
+}
 
 /// Box corners (all 64 sign patterns of pose_box()) and the home pose.
 std::vector<ref::Vec6> corner_poses() {
@@ -249,4 +272,35 @@ TEST_CASE("The generated mass matrix is symmetric positive definite over the box
   }
   for (int n = 0; n < kStates; ++n) check_all(random.state().q);
   worst_inverse_condition.report();
+}
+
+TEST_CASE("The inverse-dynamics comparison resolves modelling slips far beyond its tolerance", "[crosscheck]") {
+  // The paper's simplification (rings' angular momentum dropped from the leg forces, MODEL.md erratum 6)
+  // and the product-of-inertia sign convention are the two slips most likely in a hand derivation; the
+  // cross-check must see each of them at every state, not just on average.
+  test_support::RandomStates random(kSlipSeed);
+  const ref::Params p = random.params();
+  const test_support::ParameterizedSolver<double> solver{test_support::to_generated<double>(p)};
+  INFO("seed " << random.seed() << ", parameters:\n" << test_support::describe(p));
+  double smallest_coupling = std::numeric_limits<double>::infinity(), largest_coupling = 0;
+  double smallest_sign = std::numeric_limits<double>::infinity();
+  for (int n = 0; n < kStates; ++n) {
+    const State s = random.state();
+    INFO("state " << n << ":\n" << test_support::describe(s));
+    const auto efforts = solver.inverse_dynamics(s.q, s.qd, s.qdd);
+    const double coupling =
+        effort_error(efforts, ref::inverse_dynamics(p, s.q, s.qd, s.qdd, ref::Coupling::PaperNeglected));
+    const double sign = effort_error(efforts, ref::inverse_dynamics(products_of_inertia(p), s.q, s.qd, s.qdd));
+    CHECK(coupling >= kSlipFloor);
+    CHECK(sign >= kSlipFloor);
+    smallest_coupling = std::min(smallest_coupling, coupling);
+    largest_coupling = std::max(largest_coupling, coupling);
+    smallest_sign = std::min(smallest_sign, sign);
+  }
+  test_support::report("inverse_dynamics vs ref with the paper's neglected ring coupling, min relative difference",
+                       smallest_coupling);
+  test_support::report("inverse_dynamics vs ref with the paper's neglected ring coupling, max relative difference",
+                       largest_coupling);
+  test_support::report("inverse_dynamics vs ref with off-diagonal inertia signs flipped, min relative difference",
+                       smallest_sign);
 }

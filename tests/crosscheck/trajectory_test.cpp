@@ -24,16 +24,22 @@ using test_support::WorstCase;
 
 // --- Power balance (MODEL.md "Inverse dynamics": Σ F_i L̇_i + M·q̇_{7..9} = dE/dt, exact for this model).
 // dE/dt is a central difference of the generated energy along the analytic trajectory. Bounds used for the
-// step (measured along the paper scenario, then rounded up ×1.15 resp. ×3): |E| ≤ 2.62e3 J (mostly the
-// potential g0 m h) and |E'''| ≤ 311 W/s² (ring kinetic energy oscillating at π rad/s).
-constexpr double kEnergyScale = 3e3;            // J
+// step: |E| is mostly the potential g0·m·z, 2.62e3 J with the defaults and ≤ 4.3e3 J for any set that
+// RandomStates::params() draws (≤ 310 kg at ≤ 1.38 m, g0 ≤ 9.9), hence 5e3 J; |E'''| is the ring kinetic
+// energy oscillating at π rad/s, measured ≤ 293 W/s² (defaults) and ≤ 311 W/s² (offset_params.json),
+// hence 1e3 W/s².
+constexpr double kEnergyScale = 5e3;            // J
 constexpr double kEnergyThirdDerivative = 1e3;  // W/s²
-// The balanced step (3·eps·|E|/|E'''|)^(1/3) ≈ 1.3e-5 s then gives an error ≲ 8e-8 W. The actuator
+// The balanced step (3·eps·|E|/|E'''|)^(1/3) ≈ 1.5e-5 s then gives an error ≲ 1.1e-7 W. The actuator
 // power's terms Σ|F_i L̇_i| + Σ|M_k q̇_k| stay above ~1 W along the scenario (the slow and the fast sines
 // never stop together), so 1e-6 relative to that gross power (the brief's bound) is ≥ 1e-6 W, above the
 // difference error and far below any missing term (a neglected ring gyroscopic torque is O(1 W)).
 constexpr double kPowerTolerance = 1e-6;  // relative to the gross power Σ|terms| at the instant
 constexpr double kPowerSampleInterval = 0.5;  // s
+// The paper's simplification (MODEL.md erratum 6: rings' angular momentum dropped from the leg forces)
+// must violate the balance by far more than kPowerTolerance somewhere along the scenario, or the
+// balance would not be a check of the coupled model.
+constexpr double kNeglectedCouplingFloor = 100 * kPowerTolerance;
 
 // --- L̇ and L̈ against finite differences of leg_lengths along brisk_motion(). Bounds (measured over
 // t ∈ [0, 40] s, rounded up ≥ ×2.5): |L| ≤ 1.4 m (leg_max), |L'''| ≤ 0.75 m/s³, |L''''| ≤ 1.93 m/s⁴,
@@ -97,6 +103,30 @@ void check_power_balance(const Solver& solver, const std::string& label) {
   test_support::report("power balance " + label + ", min gross power (W)", smallest_gross);
 }
 
+/// Worst power-balance violation (relative to the gross power) of ref::inverse_dynamics with `coupling`,
+/// against dE/dt of the generated energy along the paper scenario.
+double reference_power_violation(const ref::Params& p, ref::Coupling coupling) {
+  const test_support::ParameterizedSolver<double> solver{test_support::to_generated<double>(p)};
+  const test_support::SineMotion paper = test_support::paper_scenario();
+  const double step = test_support::balanced_first_step(kEnergyScale, kEnergyThirdDerivative);
+  const auto energy = [&](double t) {
+    const State s = paper(t);
+    return solver.energy(s.q, s.qd);
+  };
+  double worst = 0;
+  for (int n = 0; n * kPowerSampleInterval <= test_support::kPaperDuration; ++n) {
+    const double t = n * kPowerSampleInterval;
+    const State s = paper(t);
+    const ref::Efforts efforts = ref::inverse_dynamics(p, s.q, s.qd, s.qdd, coupling);
+    const ref::Vec6 leg_power = efforts.F.cwiseProduct(ref::leg_rates(p, s.q.head<6>(), s.qd.head<6>()));
+    const ref::Vec3 ring_power = efforts.M.cwiseProduct(s.qd.tail<3>());
+    const double gross = leg_power.cwiseAbs().sum() + ring_power.cwiseAbs().sum();
+    const double net = leg_power.sum() + ring_power.sum();
+    worst = std::max(worst, std::abs(net - test_support::central_first(energy, t, step)) / gross);
+  }
+  return worst;
+}
+
 template <typename Solver>
 void check_leg_derivatives(const Solver& solver, const std::string& label) {
   const test_support::SineMotion brisk = test_support::brisk_motion();
@@ -153,6 +183,16 @@ TEST_CASE("Actuator power equals dE/dt along the paper scenario with a non-defau
   INFO("seed " << random.seed() << ", parameters:\n" << test_support::describe(p));
   check_power_balance(test_support::ParameterizedSolver<double>{test_support::to_generated<double>(p)},
                       "gen (random parameter set)");
+}
+
+TEST_CASE("The power balance resolves the paper's neglected ring coupling", "[crosscheck]") {
+  const ref::Params p = ref::default_params();
+  const double coupled = reference_power_violation(p, ref::Coupling::Full);
+  const double neglected = reference_power_violation(p, ref::Coupling::PaperNeglected);
+  test_support::report("power balance of ref (coupled), max relative violation", coupled);
+  test_support::report("power balance of ref with the paper's neglected coupling, max relative violation", neglected);
+  CHECK(coupled <= kPowerTolerance);
+  CHECK(neglected >= kNeglectedCouplingFloor);
 }
 
 TEST_CASE("Generated leg rates and accelerations are the time derivatives of the generated leg lengths",

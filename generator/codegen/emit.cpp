@@ -116,10 +116,10 @@ std::pair<std::string, std::string> namespace_lines(const std::string& qualified
     if (sep == std::string::npos) break;
     start = sep + 2;
   }
-  std::string open, close;
-  for (const std::string& p : parts) open += (open.empty() ? "" : " ") + fmt::format("namespace {} {{", p);
-  for (auto it = parts.rbegin(); it != parts.rend(); ++it) close += (close.empty() ? "" : "\n") + fmt::format("}}  // namespace {}", *it);
-  return {open, close};
+  std::vector<std::string> opens, closes;
+  for (const std::string& p : parts) opens.push_back(fmt::format("namespace {} {{", p));
+  for (auto it = parts.rbegin(); it != parts.rend(); ++it) closes.push_back(fmt::format("}}  // namespace {}", *it));
+  return {join(opens, " "), join(closes, "\n")};
 }
 
 }  // namespace

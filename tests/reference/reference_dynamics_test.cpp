@@ -1,5 +1,6 @@
 // Reference dynamics and forward kinematics: power balance, forward ∘ inverse dynamics, the mass
-// matrix against the kinetic energy, gravity against the potential, Newton–Raphson round trips.
+// matrix against the kinetic energy, gravity against the potential, velocity terms against Lagrange's
+// equations, Newton–Raphson round trips.
 #include <catch2/catch.hpp>
 
 #include <string>
@@ -30,6 +31,10 @@ constexpr double kEnergyIdentityTolerance = 1e-10;
 // kPoseStep²/6·|V'''| ≲ 1e-10·2.5e3 and rounding eps·V/kPoseStep ≈ 5e-8 N.
 constexpr double kPoseStep = 1e-5;
 constexpr double kGravityTolerance = 1e-6;  // N or N·m
+// Lagrange's velocity terms Ṁ q̇ − ∂T/∂q by central differences (step kPoseStep along q̇ and q_j):
+// M entries O(2.5e2) and T O(1e2 J) for |q̇| ~ 3, so truncation ≲ kPoseStep²/6·2.5e2·|q̇|² ≈ 4e-8 and
+// rounding ≲ eps·2.5e2·|q̇|²/kPoseStep ≈ 5e-8 (N or N·m), against velocity terms of O(10–100).
+constexpr double kLagrangeTolerance = 1e-6;
 // FK: residual tolerance 1e-12 m in L maps to ≲ ‖J⁻¹‖·1e-12 ≈ 1e-11 in the pose.
 constexpr double kFkPoseTolerance = 1e-10;
 
@@ -156,6 +161,49 @@ TEST_CASE("At rest the bias forces are the gradient of the potential energy", "[
       }
       check_close("h(q, 0) = ∂V/∂q", bias_forces(p, s.q, Vec9::Zero()), gradient, kGravityTolerance);
     }
+  }
+}
+
+TEST_CASE("The velocity terms of h agree with Lagrange's equations of the energy", "[reference]") {
+  // With T = ½ q̇ᵀ M(q) q̇, Lagrange gives h(q, q̇) − h(q, 0) = Ṁ q̇ − ∂T/∂q. The gyroscopic moments
+  // ω × (J ω) do no work, so the power balance cannot see them; this test does.
+  const unsigned seed = 25;
+  testing::RandomStates random(seed);
+  for (const Params& p : both_parameter_sets()) {
+    Params weightless = p;
+    weightless.gravity = 0.0;
+    for (int sample = 0; sample < 20; ++sample) {
+      const State s = random.state();
+      CAPTURE(seed, sample, s.q.transpose(), s.qd.transpose());
+      const Mat9 mass_rate = central_difference(
+          [&](double x) { return mass_matrix(p, (s.q + x * s.qd).eval()); }, 0.0, kPoseStep);
+      Vec9 kinetic_gradient;
+      for (int j = 0; j < 9; ++j) {
+        kinetic_gradient[j] = central_difference(
+            [&](double x) {
+              Vec9 moved = s.q;
+              moved[j] = x;
+              return energy(weightless, moved, s.qd);
+            },
+            s.q[j], kPoseStep);
+      }
+      const Vec9 velocity_terms = bias_forces(p, s.q, s.qd) - bias_forces(p, s.q, Vec9::Zero());
+      check_close("h(q, q̇) − h(q, 0) = Ṁ q̇ − ∂T/∂q", velocity_terms, (mass_rate * s.qd - kinetic_gradient).eval(),
+                  kLagrangeTolerance);
+    }
+  }
+}
+
+TEST_CASE("The paper's neglected coupling changes the leg forces only", "[reference]") {
+  const unsigned seed = 26;
+  testing::RandomStates random(seed);
+  for (int sample = 0; sample < 20; ++sample) {
+    const State s = random.state();
+    CAPTURE(seed, sample, s.q.transpose(), s.qd.transpose(), s.qdd.transpose());
+    const Efforts full = inverse_dynamics(default_params(), s.q, s.qd, s.qdd, Coupling::Full);
+    const Efforts neglected = inverse_dynamics(default_params(), s.q, s.qd, s.qdd, Coupling::PaperNeglected);
+    CHECK(neglected.M == full.M);
+    CHECK((neglected.F - full.F).cwiseAbs().maxCoeff() > 1.0);  // N: ring Ḣ of O(10 N·m) over ~0.5 m arms
   }
 }
 

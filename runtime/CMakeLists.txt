@@ -47,6 +47,7 @@ add_executable(flightsim
   cli/main.cpp
   # @cli-sources (CLI helper adds its .cpp files here)
   cli/app.cpp
+  cli/command_line.cpp
   cli/commands.cpp
   cli/leg_limit_check.cpp
   cli/vector_argument.cpp

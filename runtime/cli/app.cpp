@@ -1,16 +1,20 @@
-// flightsim command line: CLI11 definitions, help texts, argument validation and dispatch.
+// flightsim command line: parse, validate the values, run the chosen command, map errors to exit codes.
 #include "runtime/cli/app.h"
 
 #include <exception>
+#include <optional>
 #include <string>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "runtime/cli/command_line.h"
 #include "runtime/cli/commands.h"
 #include "runtime/cli/exit_codes.h"
+#include "runtime/cli/forward_options.h"
 #include "runtime/cli/vector_argument.h"
 #include "runtime/params/params.h"
+#include "runtime/simulation/closed_loop_simulate.h"
 #include "runtime/simulation/simulate.h"
 #include "runtime/solver.h"
 
@@ -18,221 +22,6 @@ namespace flightsim::cli {
 namespace {
 
 constexpr const char* kDefaultsLabel = "built-in defaults";
-
-constexpr const char* kAppDescription =
-    "flightsim: kinematics, dynamics and simulation of the 9-DOF spinning flight simulator\n"
-    "(a six-leg Stewart platform carrying a three-ring turntable; the model is MODEL.md).";
-
-constexpr const char* kAppFooter = R"(Coordinates and units (SI throughout):
-  q1,q2,q3   platform centre offset from its home position, m (base frame x, y, z)
-  q4,q5,q6   platform attitude, rad: R = Rx(q4) Ry(q5) Rz(q6)
-  q7,q8,q9   outer, middle and inner ring angles, rad
-  rates in m/s and rad/s, accelerations in m/s^2 and rad/s^2; leg lengths L in m;
-  leg forces F in N (F > 0 pushes the platform away from the base); ring torques M in N*m.
-Vectors are comma-separated numbers, e.g. --pose 0,0,0.05,0,0,0. A vector whose first
-character is '-' followed by a digit works as is; otherwise write --pose=VALUE.
-Results: one JSON object on stdout, numbers at full round-trip precision; messages on stderr.
-Exit status: 0 success; 2 bad usage or bad input (arguments, parameter file);
-  3 numerical failure: fk not converged or singular leg Jacobian, a pose whose leg
-  lengths lie outside the parameter file's "limits" (ik, fk, id and fd all check this),
-  or a non-finite result; 1 internal error (a bug in flightsim).
-Run 'flightsim COMMAND --help' for a command's options and an example.)";
-
-struct CommonArgs {
-  std::string config;
-  std::string engine = "generated";
-};
-
-struct IkArgs {
-  CommonArgs common;
-  std::string pose;
-};
-
-struct FkArgs {
-  CommonArgs common;
-  std::string legs;
-  std::string guess = "0,0,0,0,0,0";
-};
-
-struct IdArgs {
-  CommonArgs common;
-  std::string q;
-  std::string qd;
-  std::string qdd;
-};
-
-struct FdArgs {
-  CommonArgs common;
-  std::string q;
-  std::string qd;
-  std::string forces;
-  std::string torques;
-};
-
-struct SimulateArgs {
-  CommonArgs common;
-  std::string scenario = "paper";
-  std::string trajectory;
-  std::string duration;
-  std::string rate = "100";
-  std::string out_dir = "out";
-  bool no_plots = false;
-};
-
-struct Arguments {
-  IkArgs ik;
-  FkArgs fk;
-  IdArgs id;
-  FdArgs fd;
-  SimulateArgs simulate;
-};
-
-// The subcommands, owned by the CLI::App they were added to.
-struct Commands {
-  CLI::App* ik = nullptr;
-  CLI::App* fk = nullptr;
-  CLI::App* id = nullptr;
-  CLI::App* fd = nullptr;
-  CLI::App* simulate = nullptr;
-};
-
-void add_common_options(CLI::App& command, CommonArgs& args) {
-  command.add_option("--config", args.config,
-                     "Parameter file (JSON, format in INTERFACE.md); default: built-in defaults")
-      ->type_name("FILE");
-  command.add_option("--engine", args.engine,
-                     "Solver: 'generated' (symbolically generated code) or 'reference' "
-                     "(hand-written numeric model)")
-      ->check(CLI::IsMember({"generated", "reference"}))
-      ->type_name("ENGINE")
-      ->capture_default_str();
-}
-
-CLI::App* add_ik(CLI::App& app, IkArgs& args) {
-  CLI::App* command = app.add_subcommand(
-      "ik", "Inverse kinematics: the six leg lengths L1..L6 (m) of a platform pose.");
-  command->add_option("--pose", args.pose, "Platform pose q1,q2,q3 (m), q4,q5,q6 (rad)")
-      ->type_name("q1,..,q6")
-      ->required();
-  add_common_options(*command, args.common);
-  command->footer(
-      "Prints {\"L\": [L1, ..., L6]} in m. Exit 3 if a length lies outside the leg limits.\n"
-      "Example (platform raised 5 cm and pitched 0.1 rad):\n"
-      "  flightsim ik --pose 0,0,0.05,0,0.1,0");
-  return command;
-}
-
-CLI::App* add_fk(CLI::App& app, FkArgs& args) {
-  CLI::App* command = app.add_subcommand(
-      "fk", "Forward kinematics: the platform pose from six leg lengths (Newton-Raphson).");
-  command->add_option("--legs", args.legs, "Leg lengths L1..L6, m (each > 0)")
-      ->type_name("L1,..,L6")
-      ->required();
-  command->add_option("--guess", args.guess, "Starting pose q1,q2,q3 (m), q4,q5,q6 (rad)")
-      ->type_name("q1,..,q6")
-      ->capture_default_str();
-  add_common_options(*command, args.common);
-  command->footer(fmt::format(
-      "Prints {{\"pose\": [q1, ..., q6], \"iterations\": n, \"residual\": r}}: pose in m and rad,\n"
-      "r = largest leg-length error in m. Exit 3 if the legs lie outside the leg limits, the\n"
-      "leg Jacobian is singular, or the iteration does not reach {} m within {} steps.\n"
-      "Example (the home pose of the default parameters):\n"
-      "  flightsim fk --legs 1.1427,1.1427,1.1427,1.1427,1.1427,1.1427",
-      kFkTolerance, kFkMaxIterations));
-  return command;
-}
-
-CLI::App* add_id(CLI::App& app, IdArgs& args) {
-  CLI::App* command = app.add_subcommand(
-      "id", "Inverse dynamics: leg forces (N) and ring torques (N*m) for a motion state.");
-  command->add_option("--q", args.q, "Coordinates q1..q9 (m, m, m, then rad)")
-      ->type_name("q1,..,q9")
-      ->required();
-  command->add_option("--qd", args.qd, "Rates q1'..q9' (m/s, then rad/s)")
-      ->type_name("9 numbers")
-      ->required();
-  command->add_option("--qdd", args.qdd, "Accelerations q1''..q9'' (m/s^2, then rad/s^2)")
-      ->type_name("9 numbers")
-      ->required();
-  add_common_options(*command, args.common);
-  command->footer(
-      "Prints {\"F\": [F1, ..., F6], \"M\": [M1, M2, M3]}: F in N (> 0 pushes the platform\n"
-      "away from the base), M in N*m about the outer, middle and inner ring axes.\n"
-      "Exit 3 if q1..q6 put a leg outside the leg limits or a result is not finite.\n"
-      "Example (holding the home pose at rest):\n"
-      "  flightsim id --q 0,0,0,0,0,0,0,0,0 --qd 0,0,0,0,0,0,0,0,0 --qdd 0,0,0,0,0,0,0,0,0");
-  return command;
-}
-
-CLI::App* add_fd(CLI::App& app, FdArgs& args) {
-  CLI::App* command = app.add_subcommand(
-      "fd", "Forward dynamics: accelerations q1''..q9'' under given leg forces and ring torques.");
-  command->add_option("--q", args.q, "Coordinates q1..q9 (m, m, m, then rad)")
-      ->type_name("q1,..,q9")
-      ->required();
-  command->add_option("--qd", args.qd, "Rates q1'..q9' (m/s, then rad/s)")
-      ->type_name("9 numbers")
-      ->required();
-  command->add_option("--F", args.forces, "Leg forces F1..F6, N (> 0 pushes the platform up)")
-      ->type_name("F1,..,F6")
-      ->required();
-  command->add_option("--M", args.torques, "Ring torques M1,M2,M3, N*m (outer, middle, inner)")
-      ->type_name("M1,M2,M3")
-      ->required();
-  add_common_options(*command, args.common);
-  command->footer(
-      "Prints {\"qdd\": [q1'', ..., q9'']} in m/s^2 and rad/s^2.\n"
-      "Exit 3 if q1..q6 put a leg outside the leg limits or a result is not finite.\n"
-      "Example (the static leg forces of the default parameters at home):\n"
-      "  flightsim fd --q 0,0,0,0,0,0,0,0,0 --qd 0,0,0,0,0,0,0,0,0 \\\n"
-      "               --F 466.93,466.93,466.93,466.93,466.93,466.93 --M 0,0,0");
-  return command;
-}
-
-CLI::App* add_simulate(CLI::App& app, SimulateArgs& args) {
-  CLI::App* command = app.add_subcommand(
-      "simulate", "Run a motion through inverse dynamics; write the trajectory CSV and plots.");
-  CLI::Option* scenario =
-      command->add_option("--scenario", args.scenario,
-                          "Built-in motion: 'paper' (MODEL.md's, 50 s) or 'spin' (360-degree ring "
-                          "turns, 60 s)")
-          ->check(CLI::IsMember({"paper", "spin"}))
-          ->type_name("NAME")
-          ->capture_default_str();
-  CLI::Option* trajectory = command->add_option(
-      "--trajectory", args.trajectory,
-      "Motion from a CSV file instead: header t,q1,...,q9 (s, m, rad), at least 4 rows, "
-      "interpolated by cubic splines");
-  trajectory->type_name("FILE");
-  scenario->excludes(trajectory);
-  command->add_option("--duration", args.duration,
-                      "Simulated time, s (> 0); default: the motion's own (paper 50, spin 60, a "
-                      "file's time span)")
-      ->type_name("S");
-  command->add_option("--rate", args.rate, "Sample rate, Hz (> 0; duration * rate a whole number)")
-      ->type_name("HZ")
-      ->capture_default_str();
-  command->add_option("--out", args.out_dir, "Output directory (created if missing)")
-      ->type_name("DIR")
-      ->capture_default_str();
-  command->add_flag("--no-plots", args.no_plots, "Write the CSV only, no figures");
-  add_common_options(*command, args.common);
-  command->footer(
-      "Writes DIR/trajectory.csv (t, q, qd, qdd, L, Ld, F, M per sample, t from 0 to the\n"
-      "duration inclusive) and figures of leg forces, ring torques and leg lengths; prints the\n"
-      "extremes, limit violations and the closest approach to the gimbal singularity.\n"
-      "Exit 3 if a leg leaves the leg limits (the files are still written, to show where).\n"
-      "Example (the paper's scenario, 10 s at 200 Hz):\n"
-      "  flightsim simulate --scenario paper --duration 10 --rate 200 --out out");
-  return command;
-}
-
-// CLI11's own wording, our prefix, and a pointer to the help of the command being parsed.
-std::string failure_message(const CLI::App* app, const CLI::Error& error) {
-  const auto selected = app->get_subcommands();
-  const std::string command = selected.empty() ? "flightsim" : "flightsim " + selected.front()->get_name();
-  return fmt::format("flightsim: error: {}\nRun '{} --help' for usage.\n", error.what(), command);
-}
 
 Solver make_solver(const CommonArgs& args) {
   const ref::Params params =
@@ -253,7 +42,8 @@ int run_fk_command(const FkArgs& args, std::ostream& out, std::ostream& err) {
   return run_fk(make_solver(args.common), legs, guess, out, err);
 }
 
-int run_simulate_command(const SimulateArgs& args, std::ostream& out, std::ostream& err) {
+int run_simulate_command(const SimulateArgs& args, const ForwardArgs& forward, std::ostream& out,
+                         std::ostream& err) {
   SimulateOptions options;
   options.scenario = args.scenario;
   if (!args.trajectory.empty()) {
@@ -266,10 +56,13 @@ int run_simulate_command(const SimulateArgs& args, std::ostream& out, std::ostre
   options.out_dir = args.out_dir;
   options.plots = !args.no_plots;
   options.params_label = args.common.config.empty() ? kDefaultsLabel : args.common.config;
-  return run_simulate(make_solver(args.common), options, out, err);
+  const std::optional<ClosedLoopOptions> closed_loop = closed_loop_options(forward);
+  const Solver solver = make_solver(args.common);
+  if (closed_loop) return run_closed_loop_simulate(solver, options, *closed_loop, out, err);
+  return run_simulate(solver, options, out, err);
 }
 
-int dispatch(const Commands& commands, const Arguments& args, std::ostream& out,
+int dispatch(const Commands& commands, const Arguments& args, const ForwardArgs& forward, std::ostream& out,
              std::ostream& err) {
   if (commands.ik->parsed()) {
     const ref::Vec6 pose = parse_vector(args.ik.pose, "--pose", 6);
@@ -292,7 +85,7 @@ int dispatch(const Commands& commands, const Arguments& args, std::ostream& out,
     return run_fd(make_solver(args.fd.common), q, qd, forces, torques, out, err);
   }
   if (commands.simulate->parsed()) {
-    return run_simulate_command(args.simulate, out, err);
+    return run_simulate_command(args.simulate, forward, out, err);
   }
   err << "flightsim: error: a command is required (ik, fk, id, fd or simulate)\n"
          "Run 'flightsim --help' for usage.\n";
@@ -303,22 +96,18 @@ int dispatch(const Commands& commands, const Arguments& args, std::ostream& out,
 
 int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
   try {
-    CLI::App app{kAppDescription, "flightsim"};
-    app.footer(kAppFooter);
-    // At most one command; "none" is reported by dispatch, so that an unknown command word is
-    // reported as such ("not expected: frob") instead of as a missing command.
-    app.require_subcommand(0, 1);
-    app.failure_message(failure_message);
+    CLI::App app{"", "flightsim"};
     Arguments args;
-    const Commands commands{add_ik(app, args.ik), add_fk(app, args.fk), add_id(app, args.id),
-                            add_fd(app, args.fd), add_simulate(app, args.simulate)};
+    const Commands commands = define_command_line(app, args);
+    ForwardArgs forward;
+    add_forward_options(*commands.simulate, forward);
     try {
       app.parse(argc, argv);
     } catch (const CLI::ParseError& error) {
       // CLI11 has its own exit codes (106 for a missing option, ...); INTERFACE.md has 2.
       return app.exit(error, out, err) == 0 ? kExitOk : kExitBadInput;
     }
-    return dispatch(commands, args, out, err);
+    return dispatch(commands, args, forward, out, err);
   } catch (const ref::InputError& error) {
     err << "flightsim: error: " << error.what() << '\n';
     return kExitBadInput;

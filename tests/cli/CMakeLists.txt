@@ -8,6 +8,7 @@ flightsim_add_catch_test(cli_vector_argument_test
 flightsim_add_catch_test(cli_app_test
   SOURCES app_test.cpp
     ${PROJECT_SOURCE_DIR}/runtime/cli/app.cpp
+    ${PROJECT_SOURCE_DIR}/runtime/cli/command_line.cpp
     ${PROJECT_SOURCE_DIR}/runtime/cli/commands.cpp
     ${PROJECT_SOURCE_DIR}/runtime/cli/leg_limit_check.cpp
     ${PROJECT_SOURCE_DIR}/runtime/cli/vector_argument.cpp
@@ -114,7 +115,7 @@ flightsim_add_cli_test("fk starts from --guess" EXIT 0
 
 # --- help: exit 0, units and an example for every command
 flightsim_add_cli_test("help lists the commands, units and exit statuses" EXIT 0 ARGS --help
-  STDOUT "ik.*fk.*id.*fd.*simulate.*rad.*N\\*m.*Exit status")
+  STDOUT "ik.*fk.*id.*fd.*simulate.*rad.*N·m.*Exit status")
 foreach(command ik fk id fd simulate)
   flightsim_add_cli_test("${command} help shows options and an example" EXIT 0
     ARGS ${command} --help STDOUT "--config.*--engine.*Example.*flightsim ${command} ")

@@ -173,6 +173,21 @@ TEST_CASE("help exits 0 and prints to stdout; errors exit 2 and print to stderr 
   CHECK(missing.err.find("--qd is required") != std::string::npos);
 }
 
+TEST_CASE("an empty file or directory name is rejected rather than read as the default", "[cli]") {
+  // run_cli_case.cmake cannot pass an empty argument (CMake drops empty list elements), so here.
+  const std::vector<std::vector<std::string>> command_lines{
+      {"ik", "--pose", "0,0,0,0,0,0", "--config", ""},
+      {"simulate", "--out", "", "--no-plots"},
+      {"simulate", "--trajectory", "", "--no-plots"}};
+  for (const auto& arguments : command_lines) {
+    const CliRun result = run(arguments);
+    CAPTURE(arguments, result.out, result.err);
+    CHECK(result.exit_status == flightsim::cli::kExitBadInput);
+    CHECK(result.out.empty());
+    CHECK(result.err.find("must not be empty") != std::string::npos);
+  }
+}
+
 TEST_CASE("no random command line ends in an internal error or prints a non-finite number", "[cli]") {
   // Command lines are built as a command plus each of its options with probability 0.8, every
   // value drawn from a list that hits each parser path (good and bad vectors of each length,

@@ -8,6 +8,7 @@ flightsim_add_catch_test(cli_vector_argument_test
 flightsim_add_catch_test(cli_app_test
   SOURCES app_test.cpp
     ${PROJECT_SOURCE_DIR}/runtime/cli/app.cpp
+    ${PROJECT_SOURCE_DIR}/runtime/cli/forward_options.cpp
     ${PROJECT_SOURCE_DIR}/runtime/cli/command_line.cpp
     ${PROJECT_SOURCE_DIR}/runtime/cli/commands.cpp
     ${PROJECT_SOURCE_DIR}/runtime/cli/leg_limit_check.cpp
@@ -151,7 +152,7 @@ flightsim_add_cli_test("a config file that does not exist is rejected" EXIT 2 ST
   ARGS ik --config ${fixtures}/does_not_exist.json --pose ${zeros6}
   STDERR "does_not_exist\\.json: cannot open")
 flightsim_add_cli_test("a config path that is a directory is rejected" EXIT 2 STDOUT_EMPTY
-  ARGS ik --config ${fixtures} --pose ${zeros6} STDERR "fixtures")
+  ARGS ik --config ${fixtures} --pose ${zeros6} STDERR "fixtures: ")
 
 # --- numerical failures: exit 3, the reason on stderr, nothing on stdout
 # Legs 0.5 and 5 m alternate: |L2 - L1| exceeds the longest platform plus base side (0.9 + 1.3 m),

@@ -81,6 +81,26 @@ add_test(NAME "codegen_cli: two runs write identical bytes, equal to the committ
           -P ${CMAKE_CURRENT_SOURCE_DIR}/codegen/codegen_determinism_case.cmake)
 add_test(NAME generated.up_to_date COMMAND flightsim-codegen --check ${PROJECT_SOURCE_DIR}/generated)
 # @generated-tests
+# One strict C++14 translation unit per generated header, including only that header (Eigen-only,
+# no exceptions, no RTTI); linked into generated_test, which runs their instantiations.
+add_library(flightsim_generated_standalone OBJECT
+  generated/standalone_default_solver.cpp generated/standalone_solver.cpp generated/standalone_linear_solve.cpp)
+set_target_properties(flightsim_generated_standalone PROPERTIES CXX_STANDARD 14 CXX_STANDARD_REQUIRED ON
+                                                                CXX_EXTENSIONS OFF)
+target_compile_options(flightsim_generated_standalone PRIVATE
+  -Wall -Wextra -Werror -fno-exceptions -fno-rtti -Wconversion -Wshadow)
+target_link_libraries(flightsim_generated_standalone PRIVATE flightsim_generated)
+if(FLIGHTSIM_REGENERATE)
+  set(compiled_generated_dir ${CMAKE_BINARY_DIR}/generated)
+else()
+  set(compiled_generated_dir ${PROJECT_SOURCE_DIR}/generated)
+endif()
+flightsim_add_catch_test(generated_test
+  SOURCES generated/compile_test.cpp generated/standalone_test.cpp generated/branch_free_test.cpp
+          generated/linear_solve_accuracy_test.cpp
+  LIBRARIES flightsim_generated flightsim_generated_standalone Eigen3::Eigen)
+target_compile_definitions(generated_test PRIVATE FLIGHTSIM_GENERATED_DIR="${compiled_generated_dir}"
+                                                  FLIGHTSIM_COMMITTED_GENERATED_DIR="${PROJECT_SOURCE_DIR}/generated")
 # @reference-tests
 flightsim_add_catch_test(params_test
   SOURCES params/params_test.cpp

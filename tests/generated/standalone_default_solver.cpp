@@ -1,0 +1,34 @@
+// Contract test: flightsim/default_solver.hpp compiles alone (Eigen only) as C++14 with -Werror, no
+// exceptions and no RTTI, and every function instantiates for float and double.
+#include "flightsim/default_solver.hpp"
+
+namespace {
+
+namespace gen = flightsim::gen_default;
+
+/// 0 when every result at the home pose is finite, else the number of non-finite results.
+template <typename T>
+int non_finite_results() {
+  const gen::Vec<T, 6> pose = gen::Vec<T, 6>::Zero();
+  const gen::Vec<T, 9> q = gen::Vec<T, 9>::Zero();
+  gen::Vec<T, 6> f;
+  gen::Vec<T, 3> m;
+  gen::inverse_dynamics(q, q, q, f, m);
+  int bad = 0;
+  bad += gen::leg_lengths(pose).allFinite() ? 0 : 1;
+  bad += gen::leg_jacobian(pose).allFinite() ? 0 : 1;
+  bad += gen::leg_rates(pose, pose).allFinite() ? 0 : 1;
+  bad += gen::leg_accelerations(pose, pose, pose).allFinite() ? 0 : 1;
+  bad += gen::forward_kinematics(gen::leg_lengths(pose), pose).allFinite() ? 0 : 1;
+  bad += f.allFinite() && m.allFinite() ? 0 : 1;
+  bad += gen::forward_dynamics(q, q, f, m).allFinite() ? 0 : 1;
+  bad += gen::mass_matrix(q).allFinite() ? 0 : 1;
+  bad += gen::bias_forces(q, q).allFinite() ? 0 : 1;
+  bad += gen::energy(q, q).allFinite() ? 0 : 1;
+  return bad;
+}
+
+}  // namespace
+
+int standalone_default_solver_probe();
+int standalone_default_solver_probe() { return non_finite_results<float>() + non_finite_results<double>(); }

@@ -12,7 +12,6 @@ import os
 import platform
 import re
 import resource
-import shutil
 import statistics
 import subprocess
 import sys
@@ -23,8 +22,7 @@ REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 HERE = os.path.join(REPO, "benchmarks")
 sys.path.insert(0, HERE)
 sys.dont_write_bytecode = True  # no __pycache__ in the source tree
-from run_benchmarks_report import (AREAS, CONFIGS, FUNCTIONS, LU6_FLOPS, PEER_FUNCTIONS,  # noqa: E402
-                                   write_plot, write_results)
+from run_benchmarks_report import AREAS, CONFIGS, write_plot, write_results  # noqa: E402
 
 
 def log(message):
@@ -210,14 +208,9 @@ def uniform_op_counts(header_path):
 
 
 def codegen_report(build_dir):
-    """{function: total} of flightsim-codegen --report for flightsim/default_solver.hpp."""
+    """[(file, function, total)] of `flightsim-codegen --report` (every committed header)."""
     out = run([os.path.join(build_dir, "bin", "flightsim-codegen"), "--report"], stdout=subprocess.PIPE).stdout
-    report = {}
-    for line in out.splitlines()[1:]:
-        cols = line.split()
-        if len(cols) == 9 and cols[0] == "flightsim/default_solver.hpp":
-            report[cols[1]] = int(cols[8])
-    return report
+    return [(c[0], c[1], int(c[8])) for c in (line.split() for line in out.splitlines()[1:]) if len(c) == 9]
 
 
 def peer_reported_ops(build_dir):
@@ -237,8 +230,12 @@ def op_counts(build_dir):
                "ginac": os.path.join(build_dir, "peers/ginac/ginac_solver.hpp")}
     uniform = {k: uniform_op_counts(p) for k, p in headers.items() if os.path.exists(p)}
     reported = peer_reported_ops(build_dir)
-    reported["generated"] = codegen_report(build_dir)
-    return {"uniform": uniform, "reported": reported}
+    rows = codegen_report(build_dir)
+    reported["generated"] = {f: total for file, f, total in rows if file == "flightsim/default_solver.hpp"}
+    files = {}
+    for file, _, _ in rows:
+        files[file] = files.get(file, 0) + 1
+    return {"uniform": uniform, "reported": reported, "codegen_files": files}
 
 
 # --- generation cost ----------------------------------------------------------------------------------
@@ -274,11 +271,18 @@ def generation_cost(build_dir, runs):
                 wall = time.perf_counter() - start
                 after = resource.getrusage(resource.RUSAGE_CHILDREN)
                 cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
-                samples.setdefault(name, {"wall": [], "cpu": []})
+                samples.setdefault(name, {"wall": [], "cpu": [], "bytes": output_bytes(out)})
                 samples[name]["wall"].append(wall)
                 samples[name]["cpu"].append(cpu)
                 log(f"generation round {r + 1} {name}: {wall:.2f} s wall, {cpu:.2f} s CPU")
-    return {k: {"wall": summarize(v["wall"]), "cpu": summarize(v["cpu"])} for k, v in samples.items()}
+    return {k: {"wall": summarize(v["wall"]), "cpu": summarize(v["cpu"]), "bytes": v["bytes"]}
+            for k, v in samples.items()}
+
+
+def output_bytes(directory):
+    """Total size of the generated headers (*.hpp) under `directory`."""
+    return sum(os.path.getsize(os.path.join(root, f)) for root, _, files in os.walk(directory)
+               for f in files if f.endswith(".hpp"))
 
 
 # --- machine --------------------------------------------------------------------------------------------

@@ -10,10 +10,14 @@ VARIANTS = ("generated", "generated_float", "generated_param", "reference", "sym
 FUNCTIONS = ("leg_lengths", "leg_jacobian", "leg_rates", "forward_kinematics",
              "inverse_dynamics", "forward_dynamics", "mass_matrix")
 PEER_FUNCTIONS = ("leg_lengths", "leg_jacobian", "leg_rates", "inverse_dynamics")
-NOTES_BEGIN = "<!-- lead-notes:begin (run_benchmarks.py keeps everything up to the end marker) -->"
-NOTES_END = "<!-- lead-notes:end -->"
-NOTES_PLACEHOLDER = ("_Placeholder for the lead: generator changes tried for speed, and what each bought "
-                     "(function, before → after ns/call and instructions/call)._")
+# Hand-written sections of RESULTS.md: the script rewrites everything else and keeps what lies between
+# `<!-- keep:NAME:begin -->` and `<!-- keep:NAME:end -->`, or writes the placeholder when there is none.
+KEPT_SECTIONS = {
+    "analysis": ("Why goals were missed", "_Placeholder: analysis of the missed goals (emitted code, callgrind "
+                 "annotate), written after a run; details and generator proposals go to the lead._"),
+    "lead-notes": ("What was tried and what it bought", "_Placeholder for the lead: generator changes tried for "
+                   "speed, and what each bought (function, before → after ns/call and instructions/call)._"),
+}
 # Flops of Eigen's PartialPivLU<6x6> factorisation plus one solve, which the peers call but do not count
 # (their op counts cover the CSE'd expressions only): LU sum_k (5-k) div + (5-k)^2 mul and sub; the two
 # triangular solves 15 mul + 15 sub each and 6 div.
@@ -61,11 +65,16 @@ def instructions(data, config, function, variant):
 
 # --- sections -------------------------------------------------------------------------------------------
 
+def mhz(data):
+    values = sorted({c.get("mhz_per_cpu") for c in data["contexts"].values()} - {None})
+    return "/".join(str(v) for v in values) or "?"
+
+
 def setup_section(data):
     m = data["machine"]
     lines = ["## Setup", "", "| | |", "|---|---|",
              f"| date | {m['date']} |", f"| commit | `{m['commit']}` (benchmarks built from the working tree) |",
-             f"| CPU | {m['cpu']}, {m['cpus']} logical CPUs, SIMD: {m['simd']} (from /proc/cpuinfo) |",
+             f"| CPU | {m['cpu']}, {m['cpus']} logical CPUs at {mhz(data)} MHz, SIMD: {m['simd']} (/proc/cpuinfo) |",
              f"| load average | {m['load'][0]:.1f} at start, {m['load_end'][0]:.1f} at end (shared machine) |",
              f"| compiler | {m['compiler']}, C++20, `-DNDEBUG` |"]
     lines += [f"| `{c}` flags | `{flags}` |" for c, flags in CONFIGS.items()]
@@ -214,20 +223,21 @@ def ops_section(data):
 
 def generation_section(data):
     gen = data["generation"]
-    what = {"flightsim-codegen": "the whole model: default_solver.hpp, solver.hpp, linear_solve.hpp "
-                                 "(11 functions in two variants + solves)",
+    files = data["ops"].get("codegen_files", {})
+    what = {"flightsim-codegen": "the whole model: " + ", ".join(f"{os.path.basename(f)} ({n} functions)"
+                                                               for f, n in files.items()),
             "sympy": "leg_lengths, leg_jacobian, leg_rates, inverse_dynamics (+ FK wrapper)",
             "ginac": "leg_lengths, leg_jacobian, leg_rates, inverse_dynamics (+ FK wrapper)"}
     base = gen.get("ginac", {}).get("wall", {}).get("median")
     lines = ["## Generation cost (whole process)", "",
              "Wall and CPU (user + sys) time of one process writing into a fresh directory; rounds interleaved, "
              "generators under 1 s run 4× as often (their wall time is mostly the machine's scheduling noise).", "",
-             "| generator | generates | runs | wall s: median (min–max) | CPU s (median) | wall / GiNaC's "
-             "| CPU / GiNaC's |", "|---|---|---|---|---|---|---|"]
+             "| generator | generates | output | runs | wall s: median (min–max) | CPU s (median) | wall / GiNaC's "
+             "| CPU / GiNaC's |", "|---|---|---|---|---|---|---|---|"]
     cpu_base = gen.get("ginac", {}).get("cpu", {}).get("median")
     for name, s in gen.items():
         w = s["wall"]
-        lines.append(f"| {name} | {what.get(name, '')} | {w['n']} | {w['median']:.3f} ({w['min']:.3f}–{w['max']:.3f}) "
+        lines.append(f"| {name} | {what.get(name, '')} | {s['bytes'] / 1024:.0f} KiB | {w['n']} | {w['median']:.3f} ({w['min']:.3f}–{w['max']:.3f}) "
                      f"| {s['cpu']['median']:.3f} | {fmt_ratio(ratio(w['median'], base))} "
                      f"| {fmt_ratio(ratio(s['cpu']['median'], cpu_base))} |")
     lines.append("")
@@ -250,24 +260,35 @@ def check_section(data):
     return lines
 
 
-def preserved_notes(path):
+def kept_sections(path):
+    """{name: text} of the hand-written sections of an existing RESULTS.md (placeholders otherwise)."""
+    text = ""
     if os.path.exists(path):
         with open(path) as f:
             text = f.read()
-        if NOTES_BEGIN in text and NOTES_END in text:
-            return text.split(NOTES_BEGIN, 1)[1].split(NOTES_END, 1)[0].strip("\n")
-    return NOTES_PLACEHOLDER
+    kept = {}
+    for name, (_, placeholder) in KEPT_SECTIONS.items():
+        begin, end = f"<!-- keep:{name}:begin -->", f"<!-- keep:{name}:end -->"
+        kept[name] = text.split(begin, 1)[1].split(end, 1)[0].strip("\n") if begin in text and end in text \
+            else placeholder
+    return kept
 
 
 def write_results(data, path):
-    notes = preserved_notes(path)
+    kept = kept_sections(path)
     lines = ["# Benchmark results", "",
-             "Written by `benchmarks/run_benchmarks.py` (do not edit by hand, except the section between the "
-             "lead-notes markers, which the script keeps). Chart: `results/ns_per_call.png`. The machine is "
-             "shared and oversubscribed: read the medians and the callgrind counts, not single runs.", ""]
-    lines += setup_section(data) + goal_section(data) + timing_section(data) + callgrind_section(data)
-    lines += ops_section(data) + generation_section(data) + check_section(data)
-    lines += ["## What was tried and what it bought", "", NOTES_BEGIN, notes, NOTES_END, ""]
+             "Written by `benchmarks/run_benchmarks.py`. Do not edit by hand, except between `keep:` markers: "
+             "the script rewrites everything else and keeps those sections. Chart: `results/ns_per_call.png`. "
+             "The machine is shared and oversubscribed: read the medians and the callgrind counts, not single "
+             "runs.", ""]
+    lines += setup_section(data) + goal_section(data)
+    title, _ = KEPT_SECTIONS["analysis"]
+    lines += [f"## {title}", "", "<!-- keep:analysis:begin -->", kept["analysis"], "<!-- keep:analysis:end -->", ""]
+    lines += timing_section(data) + callgrind_section(data) + ops_section(data) + generation_section(data)
+    lines += check_section(data)
+    title, _ = KEPT_SECTIONS["lead-notes"]
+    lines += [f"## {title}", "", "<!-- keep:lead-notes:begin -->", kept["lead-notes"], "<!-- keep:lead-notes:end -->",
+              ""]
     with open(path, "w") as f:
         f.write("\n".join(lines))
 

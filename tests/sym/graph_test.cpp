@@ -90,18 +90,15 @@ TEST_CASE("Constant operands fold to one constant node, sin and cos included", "
   Graph g;
   const Expr half = sym::constant(g, 0.5);
   const Expr five_quarters = sym::constant(g, 1.25);
-  const auto check_constant = [](const std::string& what, const Expr& e, double expected) {
-    INFO(what << ": " << sym::to_string(e.graph(), e.id()) << " expected " << expected);
-    REQUIRE(e.node().op == Op::Constant);
-    CHECK(e.node().payload == expected);  // folding uses the same evaluate_op as the interpreter
-  };
-  check_constant("2 + 3", sym::constant(g, 2.0) + sym::constant(g, 3.0), 5.0);
-  check_constant("0.5 * 1.25 - 4", half * five_quarters - 4.0, 0.5 * 1.25 - 4.0);
-  check_constant("sin(0.5)", sym::sin(half), std::sin(0.5));
-  check_constant("cos(1.25)", sym::cos(five_quarters), std::cos(1.25));
-  check_constant("sqrt(0.5)", sym::sqrt(half), std::sqrt(0.5));
-  check_constant("1.25^-3", sym::pow(five_quarters, -3), std::pow(1.25, -3.0));
-  check_constant("copysign(0.5, -1.25)", sym::copysign(half, -five_quarters), -0.5);
+  // Folding uses the same evaluate_op as the interpreter, so the folded node is exactly the constant.
+  const auto folded = [&g](double value) { return sym::constant(g, value); };
+  check_same_node("2 + 3", sym::constant(g, 2.0) + sym::constant(g, 3.0), folded(5.0));
+  check_same_node("0.5 * 1.25 - 4", half * five_quarters - 4.0, folded(0.5 * 1.25 - 4.0));
+  check_same_node("sin(0.5)", sym::sin(half), folded(std::sin(0.5)));
+  check_same_node("cos(1.25)", sym::cos(five_quarters), folded(std::cos(1.25)));
+  check_same_node("sqrt(0.5)", sym::sqrt(half), folded(std::sqrt(0.5)));
+  check_same_node("1.25^-3", sym::pow(five_quarters, -3), folded(std::pow(1.25, -3.0)));
+  check_same_node("copysign(0.5, -1.25)", sym::copysign(half, -five_quarters), folded(-0.5));
   check_same_node("-0 and +0", sym::constant(g, -0.0), sym::constant(g, 0.0));
   const std::size_t size = g.size();
   check_same_node("sin(0.5) again", sym::sin(half), sym::constant(g, std::sin(0.5)));

@@ -28,18 +28,26 @@ constexpr double kValueTolerance = 1e-12;
 
 double uniform(std::mt19937& rng, double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); }
 
-/// Simplifies `input` and checks the result is the node `expected`; reports all three as text.
-void check_simplified(const std::string& what, const Expr& input, const Expr& expected) {
+/// How a simplified expression is compared with its expectation.
+enum class Match {
+  Node,   ///< the very same node (hash-consing makes this structural equality)
+  Value,  ///< equal values at kPoints random points of `symbols`
+};
+
+/// Simplifies `input` and compares the result with `expected`; reports input, result and expectation
+/// (as text, and at the failing point for value comparisons).
+void check_simplified(const std::string& what, const Expr& input, const Expr& expected, Match match,
+                      const std::vector<Expr>& symbols = {}, int max_terms = 256) {
   Graph& g = input.graph();
   const ExprId id = input.id();
-  const ExprId result = sym::simplify_trig(g, std::span(&id, 1))[0];
+  const ExprId result = sym::simplify_trig(g, std::span(&id, 1), max_terms)[0];
+  const ExprId want = expected.id();
   INFO(what << "\n  input    " << sym::to_string(g, id) << "\n  result   " << sym::to_string(g, result)
-            << "\n  expected " << sym::to_string(g, expected.id()));
-  CHECK(result == expected.id());
-}
-
-/// Values of `a` and `b` at random points of the given symbols (angles in [-pi, pi], others in [-2, 2]).
-void check_same_values(const std::string& what, Graph& g, ExprId a, ExprId b, const std::vector<Expr>& symbols) {
+            << "\n  expected " << sym::to_string(g, want));
+  if (match == Match::Node) {
+    CHECK(result == want);
+    return;
+  }
   std::mt19937 rng(kSeed);
   for (int k = 0; k < kPoints; ++k) {
     sym::Bindings at;
@@ -48,10 +56,10 @@ void check_same_values(const std::string& what, Graph& g, ExprId a, ExprId b, co
       at[s.id()] = uniform(rng, -3.0, 3.0);
       point += " " + g.symbol_name(s.id()) + "=" + std::to_string(at[s.id()]);
     }
-    const double va = sym::evaluate(g, std::span(&a, 1), at)[0];
-    const double vb = sym::evaluate(g, std::span(&b, 1), at)[0];
-    INFO(what << " at" << point << " (seed " << kSeed << "): original " << va << ", simplified " << vb);
-    CHECK(std::abs(va - vb) <= kValueTolerance * std::max(1.0, std::abs(va)));
+    const double value = sym::evaluate(g, std::span(&result, 1), at)[0];
+    const double expected_value = sym::evaluate(g, std::span(&want, 1), at)[0];
+    INFO("at" << point << " (seed " << kSeed << "): result " << value << ", expected " << expected_value);
+    CHECK(std::abs(value - expected_value) <= kValueTolerance * std::max(1.0, std::abs(expected_value)));
   }
 }
 
@@ -72,7 +80,7 @@ TEST_CASE("vee(dRx/dt Rx^T) simplifies to exactly (qd, 0, 0), and likewise for R
     const sym::Vector3 omega = sym::simplify_trig(angular_velocity(rotations[axis], q, qd));
     for (int i = 0; i < 3; ++i) {
       check_simplified("axis " + std::to_string(axis) + " component " + std::to_string(i), omega[i],
-                       i == axis ? qd : zero);
+                       i == axis ? qd : zero, Match::Node);
     }
   }
 }
@@ -82,18 +90,19 @@ TEST_CASE("Without the rewrite the angular velocity is c^2 qd + s^2 qd, not qd",
   const Expr q = sym::symbol(g, "q"), qd = sym::symbol(g, "qd");
   const sym::Vector3 raw = angular_velocity(sym::rot_x(q), q, qd);
   CHECK_FALSE(raw[0].same_as(qd));  // the test above is not passing trivially
-  check_same_values("raw omega_x vs qd", g, raw[0].id(), qd.id(), {q, qd});
+  check_simplified("raw omega_x", raw[0], qd, Match::Node);
 }
 
 TEST_CASE("sin^2 + cos^2 of one argument becomes 1, also inside a polynomial", "[sym]") {
   Graph g;
   const Expr x = sym::symbol(g, "x"), y = sym::symbol(g, "y");
   const Expr s = sym::sin(x * y), c = sym::cos(x * y);
-  check_simplified("sin^2 + cos^2", sym::pow(s, 2) + sym::pow(c, 2), sym::constant(g, 1.0));
-  check_simplified("y sin^2 + y cos^2", y * sym::pow(s, 2) + sym::pow(c, 2) * y, y);
+  check_simplified("sin^2 + cos^2", sym::pow(s, 2) + sym::pow(c, 2), sym::constant(g, 1.0), Match::Node);
+  check_simplified("y sin^2 + y cos^2", y * sym::pow(s, 2) + sym::pow(c, 2) * y, y, Match::Node);
   check_simplified("cos^4 + 2 sin^2 cos^2 + sin^4", sym::pow(c, 4) + 2.0 * sym::pow(s, 2) * sym::pow(c, 2) + sym::pow(s, 4),
-                   sym::constant(g, 1.0));
-  check_simplified("(x + y)^2 - x^2 - 2 x y", sym::pow(x + y, 2) - sym::pow(x, 2) - 2.0 * x * y, sym::pow(y, 2));
+                   sym::constant(g, 1.0), Match::Node);
+  check_simplified("(x + y)^2 - x^2 - 2 x y", sym::pow(x + y, 2) - sym::pow(x, 2) - 2.0 * x * y, sym::pow(y, 2),
+                   Match::Node);
 }
 
 TEST_CASE("The angular velocity of Rx(a) Ry(b) keeps its value through simplification", "[sym]") {
@@ -102,15 +111,14 @@ TEST_CASE("The angular velocity of Rx(a) Ry(b) keeps its value through simplific
   const sym::Matrix3 r = sym::rot_x(a) * sym::rot_y(b);
   const sym::RateMap rates{{a.id(), ad.id()}, {b.id(), bd.id()}};
   const sym::Vector3 raw = sym::vee(sym::time_derivative(r, rates) * r.transpose());
-  const sym::Vector3 simplified = sym::simplify_trig(raw);
   // MODEL.md, Kinematics: omega = ex ad + Rx(a) ey bd = (ad, cos(a) bd, sin(a) bd).
   const Expr expected[] = {ad, sym::cos(a) * bd, sym::sin(a) * bd};
   for (int i = 0; i < 3; ++i) {
-    check_same_values("component " + std::to_string(i) + " vs raw", g, raw[i].id(), simplified[i].id(), {a, b, ad, bd});
-    check_same_values("component " + std::to_string(i) + " vs ex ad + Rx ey bd", g, expected[i].id(),
-                      simplified[i].id(), {a, b, ad, bd});
+    check_simplified("component " + std::to_string(i) + " vs unsimplified", raw[i], raw[i], Match::Value, {a, b, ad, bd});
+    check_simplified("component " + std::to_string(i) + " vs ex ad + Rx ey bd", raw[i], expected[i], Match::Value,
+                     {a, b, ad, bd});
   }
-  check_simplified("x component", raw[0], ad);
+  check_simplified("x component", raw[0], ad, Match::Node);
 }
 
 TEST_CASE("Expressions without the identity keep their value, and oversized ones are returned unchanged", "[sym]") {
@@ -122,17 +130,14 @@ TEST_CASE("Expressions without the identity keep their value, and oversized ones
       (x + y) * (x - y) * sym::cos(x) + sym::pow(sym::cos(x), 3) * sym::sin(y),
       sym::pow(sym::cos(x), 2) * (3.0 + y) - sym::pow(x - z, 3),
   };
-  for (std::size_t k = 0; k < cases.size(); ++k) {
-    const ExprId id = cases[k].id();
-    const ExprId result = sym::simplify_trig(g, std::span(&id, 1))[0];
-    check_same_values("case " + std::to_string(k) + ": " + sym::to_string(g, id), g, id, result, {x, y, z});
-  }
+  for (std::size_t k = 0; k < cases.size(); ++k)
+    check_simplified("case " + std::to_string(k), cases[k], cases[k], Match::Value, {x, y, z});
   const Expr w = sym::symbol(g, "w");
   // 495 monomials of degree <= 8 in four symbols: over the default limit of 256.
   const Expr big = sym::pow(x + y + z + w + 1.0, 4) * sym::pow(x - y + 2.0 * z - w + 3.0, 4);
-  check_simplified("over the term limit", big, big);
-  const ExprId big_id = big.id();
-  CHECK(sym::simplify_trig(g, std::span(&big_id, 1), 10)[0] == big_id);
+  check_simplified("over the term limit", big, big, Match::Node);
+  check_simplified("over a term limit of 10", sym::pow(x + y + z + 1.0, 3), sym::pow(x + y + z + 1.0, 3), Match::Node,
+                   {}, 10);
 }
 
 TEST_CASE("A sum nested 100000 levels deep is returned unchanged without overflowing the stack", "[sym]") {
@@ -142,5 +147,5 @@ TEST_CASE("A sum nested 100000 levels deep is returned unchanged without overflo
   const Expr x = sym::symbol(g, "x"), y = sym::symbol(g, "y");
   Expr sum = x;
   for (int k = 0; k < 100000; ++k) sum = sum + y * sym::sin(x + static_cast<double>(k));
-  check_simplified("deep sum", sum, sum);
+  check_simplified("deep sum", sum, sum, Match::Node);
 }

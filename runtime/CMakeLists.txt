@@ -24,6 +24,11 @@ add_library(flightsim_runtime STATIC
   solver.cpp
   generated_engine.cpp
   # @simulation-sources (simulation helper adds its .cpp files here)
+  simulation/closed_loop.cpp
+  simulation/closed_loop_csv.cpp
+  simulation/closed_loop_simulate.cpp
+  simulation/tracking_plot.cpp
+  simulation/tracking_report.cpp
   simulation/cubic_spline.cpp
   simulation/mechanism_view.cpp
   simulation/output_file.cpp
@@ -46,6 +51,7 @@ flightsim_set_warnings(flightsim_runtime)
 add_executable(flightsim
   cli/main.cpp
   # @cli-sources (CLI helper adds its .cpp files here)
+  cli/forward_options.cpp
   cli/app.cpp
   cli/command_line.cpp
   cli/commands.cpp

@@ -1,0 +1,71 @@
+// Simulation - the gnuplot script of the tracking-error figure and running it.
+#include "runtime/simulation/tracking_plot.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+#include "runtime/simulation/closed_loop_csv.h"
+#include "runtime/simulation/output_file.h"
+#include "runtime/simulation/run_program.h"
+
+namespace flightsim {
+namespace {
+
+constexpr std::size_t kMaxQuotedOutput = 800;  // characters of gnuplot's complaint shown on failure
+
+// gnuplot single-quoted string: no escapes except '' for a quote, so any label is safe.
+std::string gp_quoted(std::string_view text) {
+  std::string q = "'";
+  for (const char c : text) q += (c == '\'') ? std::string("''") : std::string(1, c);
+  return q + "'";
+}
+
+}  // namespace
+
+std::string tracking_error_script(const FigureLabels& labels, double duration, double transient) {
+  const double window = std::min(duration, transient);
+  return fmt::format(
+      "# flightsim simulate --dynamics forward: tracking errors e = q_ref - q over time.\n"
+      "# Re-plot from this directory with: gnuplot tracking_error.gp\n"
+      "set terminal pngcairo size 1280,1000 noenhanced font 'Sans,12'\nset output 'tracking_error.png'\n"
+      "set datafile separator comma\nset grid\nset border lw 1.2\nset key outside right top vertical\n"
+      "set multiplot layout 2,1 title {0}\n"
+      "set title 'e over the first {1:.6g} s (m for q1-q3, rad for q4-q9)'\n"
+      "set xlabel 'time t (s)'\nset ylabel 'e = q_ref - q'\nset xrange [0:{1:.17g}]\n"
+      "plot for [i=1:9] 'trajectory.csv' skip 1 using 1:(column({2}+i-1)) with lines lw 1.6 title sprintf('e%d', i)\n"
+      "set title 'abs(e) over the whole run, log scale (values below {3:.0e} drawn at it)'\n"
+      "set xrange [0:{4:.17g}]\nset logscale y\nset format y '1e%T'\nset yrange [{3:.17g}:*]\n"
+      "set ylabel 'abs(e)'\n"
+      "plot for [i=1:9] 'trajectory.csv' skip 1 using 1:(abs(column({2}+i-1)) > {3:.17g} ? abs(column({2}+i-1)) : "
+      "{3:.17g}) with lines lw 1.6 title sprintf('|e%d|', i)\n"
+      "unset multiplot\n",
+      gp_quoted(fmt::format("Tracking errors - {} (parameters: {})", labels.motion, labels.params)), window,
+      kCsvColumnError, kErrorPlotFloor, duration);
+}
+
+FigureResult make_tracking_figure(const std::filesystem::path& dir, const FigureLabels& labels, double duration,
+                                  double transient, const std::string& gnuplot, std::ostream& err) {
+  const std::string text = tracking_error_script(labels, duration, transient);
+  write_file_atomically(dir / "tracking_error.gp", [&text](std::ostream& out) { out << text; });
+  std::error_code ignored;
+  std::filesystem::remove(dir / "tracking_error.png", ignored);  // a stale PNG must not pass for a new one
+  FigureResult result;
+  const ProgramResult run = run_program(gnuplot, {"tracking_error.gp"}, dir.string());
+  if (!run.started) {
+    result.gnuplot_missing = true;
+    err << fmt::format("flightsim simulate: tracking_error.png skipped: {}; the script is in {}.\n", run.output,
+                       dir.string());
+  } else if (run.exit_code != 0 || !std::filesystem::exists(dir / "tracking_error.png")) {
+    result.failures.push_back("tracking_error.png");
+    err << fmt::format("flightsim simulate: gnuplot ('{}') failed on tracking_error.gp (exit status {}):\n{}\n",
+                       gnuplot, run.exit_code,
+                       run.output.size() <= kMaxQuotedOutput ? run.output
+                                                             : run.output.substr(0, kMaxQuotedOutput) + "...");
+  } else {
+    result.written.push_back("tracking_error.png");
+  }
+  return result;
+}
+
+}  // namespace flightsim

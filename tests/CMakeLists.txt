@@ -70,7 +70,7 @@ set(codegen_cli_dir ${CMAKE_CURRENT_BINARY_DIR}/codegen_cli)
 add_test(NAME "codegen_cli: --report prints one row per function with consistent counts"
   COMMAND ${CMAKE_COMMAND} -DGENERATOR=$<TARGET_FILE:flightsim-codegen> -DWORK_DIR=${codegen_cli_dir}/report
           -DMIN_ROWS=22 -P ${CMAKE_CURRENT_SOURCE_DIR}/codegen/codegen_report_case.cmake)
-foreach(mode pristine modified missing extra)
+foreach(mode pristine modified missing extra pruned)
   add_test(NAME "codegen_cli: --check on a copy, case ${mode}"
     COMMAND ${CMAKE_COMMAND} -DGENERATOR=$<TARGET_FILE:flightsim-codegen> -DWORK_DIR=${codegen_cli_dir}/check_${mode}
             -DMODE=${mode} -P ${CMAKE_CURRENT_SOURCE_DIR}/codegen/codegen_check_case.cmake)

@@ -3,6 +3,7 @@
 #   MODE=modified  one line replaced: exit 1, the file named stale with the line number and both lines
 #   MODE=missing   one file deleted: exit 1, the file named missing
 #   MODE=extra     an extra .hpp added: exit 1, the file named extra
+#   MODE=pruned    an extra .hpp added, then `--out DIR --prune`: the extra file is gone, exit 0
 # -DGENERATOR=<flightsim-codegen>  -DWORK_DIR=<scratch folder>  -DMODE=<mode>
 set(target flightsim/linear_solve.hpp)
 set(line_number 40)
@@ -40,6 +41,15 @@ elseif(MODE STREQUAL "missing")
 elseif(MODE STREQUAL "extra")
   file(WRITE "${WORK_DIR}/flightsim/left_over.hpp" "// no longer generated\n")
   set(expect_stderr "extra: flightsim/left_over.hpp")
+elseif(MODE STREQUAL "pruned")
+  file(WRITE "${WORK_DIR}/flightsim/left_over.hpp" "// no longer generated\n")
+  file(WRITE "${WORK_DIR}/flightsim/notes.txt" "not a header: --prune keeps it\n")
+  execute_process(COMMAND "${GENERATOR}" --out "${WORK_DIR}" --prune RESULT_VARIABLE status ERROR_VARIABLE err)
+  if(NOT status EQUAL 0 OR EXISTS "${WORK_DIR}/flightsim/left_over.hpp" OR NOT EXISTS "${WORK_DIR}/flightsim/notes.txt")
+    message(FATAL_ERROR "--out --prune exited ${status}; left_over.hpp must be gone, notes.txt kept\n${err}")
+  endif()
+  set(expect_exit 0)
+  set(expect_stderr "")
 else()
   message(FATAL_ERROR "unknown MODE ${MODE}")
 endif()

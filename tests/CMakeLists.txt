@@ -67,6 +67,14 @@ flightsim_add_codegen_cli_test("a folder without templates exits 2 naming the te
   ARGS --report --templates ${CMAKE_CURRENT_SOURCE_DIR}/codegen/golden STDERR "header.h.tmpl")
 flightsim_add_codegen_cli_test("--help exits 0 and lists the actions" 0 ARGS --help STDOUT "--out.*--check.*--report")
 set(codegen_cli_dir ${CMAKE_CURRENT_BINARY_DIR}/codegen_cli)
+# --namespace and --name become C++ and a file path: invalid ones must be rejected, not emitted.
+set(codegen_cli_params ${CMAKE_CURRENT_SOURCE_DIR}/codegen/determinism_params.json)
+flightsim_add_codegen_cli_test("a --namespace that is not a C++ name exits 2" 2
+  ARGS --config ${codegen_cli_params} --namespace flightsim::1st --out ${codegen_cli_dir}/bad_namespace STDERR "namespace")
+flightsim_add_codegen_cli_test("a --namespace with an empty part exits 2" 2
+  ARGS --config ${codegen_cli_params} --namespace flightsim:: --out ${codegen_cli_dir}/empty_namespace STDERR "namespace")
+flightsim_add_codegen_cli_test("a --name that leaves the output folder exits 2" 2
+  ARGS --config ${codegen_cli_params} --name ../escaped --out ${codegen_cli_dir}/bad_name/out STDERR "name")
 add_test(NAME "codegen_cli: --report prints one row per function with consistent counts"
   COMMAND ${CMAKE_COMMAND} -DGENERATOR=$<TARGET_FILE:flightsim-codegen> -DWORK_DIR=${codegen_cli_dir}/report
           -DMIN_ROWS=22 -P ${CMAKE_CURRENT_SOURCE_DIR}/codegen/codegen_report_case.cmake)

@@ -146,6 +146,12 @@ function(flightsim_add_peers_test)
 endfunction()
 cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL flightsim_add_peers_test)
 # @simulation-tests
+# Closed-loop forward dynamics (simulate --dynamics forward); forward_cli_test runs the built CLI.
+flightsim_add_catch_test(forward_simulation_test
+  SOURCES simulation/forward_dynamics_test.cpp simulation/closed_loop_test.cpp simulation/forward_cli_test.cpp
+  LIBRARIES flightsim_runtime fmt::fmt)
+target_compile_definitions(forward_simulation_test PRIVATE FLIGHTSIM_CLI="$<TARGET_FILE:flightsim>")
+add_dependencies(forward_simulation_test flightsim)
 flightsim_add_catch_test(simulation_test
   SOURCES simulation/scenario_test.cpp simulation/cubic_spline_test.cpp simulation/trajectory_file_test.cpp
           simulation/sampling_test.cpp simulation/report_test.cpp simulation/simulate_test.cpp

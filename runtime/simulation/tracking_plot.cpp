@@ -30,6 +30,10 @@ std::string tracking_error_script(const FigureLabels& labels, double duration, d
       "# Re-plot from this directory with: gnuplot tracking_error.gp\n"
       "set terminal pngcairo size 1280,1000 noenhanced font 'Sans,12'\nset output 'tracking_error.png'\n"
       "set datafile separator comma\nset grid\nset border lw 1.2\nset key outside right top vertical\n"
+      // Nine distinct colours: gnuplot's default cycle has eight, so e9 would repeat e1's.
+      "set linetype 1 lc rgb '#1f77b4'\nset linetype 2 lc rgb '#ff7f0e'\nset linetype 3 lc rgb '#2ca02c'\n"
+      "set linetype 4 lc rgb '#d62728'\nset linetype 5 lc rgb '#9467bd'\nset linetype 6 lc rgb '#8c564b'\n"
+      "set linetype 7 lc rgb '#e377c2'\nset linetype 8 lc rgb '#7f7f7f'\nset linetype 9 lc rgb '#17becf'\n"
       "set multiplot layout 2,1 title {0}\n"
       "set title 'e over the first {1:.6g} s (m for q1-q3, rad for q4-q9)'\n"
       "set xlabel 'time t (s)'\nset ylabel 'e = q_ref - q'\nset xrange [0:{1:.17g}]\n"

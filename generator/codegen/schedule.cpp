@@ -75,6 +75,27 @@ std::vector<ExprId> emission_order(const sym::Graph& graph, const std::vector<Ex
   return order;
 }
 
+bool is_temp_name(const std::string& name) {
+  return name.size() > 1 && name[0] == 't' && name.find_first_not_of("0123456789", 1) == std::string::npos;
+}
+
+/// Every name the emitted body declares must be unique in the function: locals of the unpacked
+/// inputs, temporaries t<N>, the scalar type T, and the parameter names (outputs too: a single output
+/// is also the local that is returned).
+void check_names(const FunctionSpec& spec, const Program& program) {
+  std::map<std::string, std::string> declared;  // name -> what declares it
+  const auto declare = [&spec, &declared](const std::string& name, const std::string& what) {
+    if (name == "T" || is_temp_name(name)) {
+      throw Error(fmt::format("function {}: {} '{}' clashes with a name the generated code reserves", spec.name, what, name));
+    }
+    const auto [it, inserted] = declared.emplace(name, what);
+    if (!inserted) throw Error(fmt::format("function {}: {} '{}' clashes with {} of the same name", spec.name, what, name, it->second));
+  };
+  for (const Argument& a : spec.inputs) declare(a.name, "input argument");
+  for (const Argument& a : spec.outputs) declare(a.name, "output argument");
+  for (const InputSlot& in : program.inputs) declare(in.local_name, "input local");
+}
+
 }  // namespace
 
 int multiplications_for_power(int exponent) {
@@ -126,6 +147,7 @@ Program build_program(const sym::Graph& graph, const FunctionSpec& spec) {
     }
     if (!any) program.unused_arguments.push_back(in.name);
   }
+  check_names(spec, program);
   for (const ExprId id : emission_order(graph, reachable)) {
     const sym::Node& n = graph.node(id);
     if (n.op == Op::Constant || n.op == Op::Symbol) continue;

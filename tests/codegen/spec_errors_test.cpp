@@ -95,7 +95,7 @@ TEST_CASE("An output needing another function's input is rejected naming functio
   // available to the other.
   Graph g;
   const Expr x = sym::symbol(g, "x"), gain = sym::symbol(g, "gain");
-  const codegen::FunctionSpec with_gain{"scaled", "declares gain", {input_of("x", {x}), input_of("k", {gain})},
+  const codegen::FunctionSpec with_gain{"scaled", "declares gain", {input_of("in", {x}), input_of("k", {gain})},
                                         {output_of("y", {x * gain})}};
   CHECK_NOTHROW(codegen::build_program(g, with_gain));
   const codegen::FunctionSpec without{"unscaled", "forgot gain", {input_of("x", {x})},

@@ -98,7 +98,7 @@ TEST_CASE("An output needing another function's input is rejected naming functio
   const codegen::FunctionSpec with_gain{"scaled", "declares gain", {input_of("in", {x}), input_of("k", {gain})},
                                         {output_of("y", {x * gain})}};
   CHECK_NOTHROW(codegen::build_program(g, with_gain));
-  const codegen::FunctionSpec without{"unscaled", "forgot gain", {input_of("x", {x})},
+  const codegen::FunctionSpec without{"unscaled", "forgot gain", {input_of("in", {x})},
                                       {output_of("y", {x + 1.0, x * gain})}};
   check_rejected(g, without, {"unscaled", "y[1]", "'gain'"});
 }

@@ -1,7 +1,10 @@
 // flightsim-codegen: writes, checks or reports the generated solvers.
 //
 // Exit status: 0 success; 1 --check found stale files; 2 bad usage or input (message names it).
+#include <algorithm>
+#include <cctype>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <string>
 
@@ -32,7 +35,30 @@ void print_report(const CatalogOutput& output) {
   }
 }
 
+bool is_identifier(const std::string& s) {
+  if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
+  return std::all_of(s.begin(), s.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
+}
+
+/// --namespace becomes C++ and --name a file name: reject what would not compile or would leave --out.
+void check_names(const Options& o) {
+  for (std::size_t start = 0;;) {
+    const std::size_t sep = o.namespace_name.find("::", start);
+    const std::string part = o.namespace_name.substr(start, sep == std::string::npos ? std::string::npos : sep - start);
+    if (!is_identifier(part)) {
+      throw flightsim::codegen::Error("--namespace '" + o.namespace_name + "': '" + part +
+                                      "' is not a C++ identifier (expected e.g. acme::rig)");
+    }
+    if (sep == std::string::npos) break;
+    start = sep + 2;
+  }
+  if (!is_identifier(o.name)) {
+    throw flightsim::codegen::Error("--name '" + o.name + "': expected a C identifier-like file name without folders or .hpp");
+  }
+}
+
 CatalogOutput generate(const Options& o) {
+  check_names(o);
   const auto templates = flightsim::codegen::load_templates(o.templates_dir);
   if (o.config.empty()) return flightsim::model::generate_committed(templates);
   const flightsim::ref::Params params = flightsim::ref::load_params_file(o.config);

@@ -205,7 +205,10 @@ ExprId Graph::rewrite_div(ExprId a, ExprId b) {
   if (a == b) return constant(1.0);                                                 // x / x = 1
   if (is_constant(b)) {                                                             // x / 2^k = 2^-k x (exact)
     int exponent = 0;
-    if (std::abs(std::frexp(constant_value(b), &exponent)) == 0.5) return make(Op::Mul, constant(1.0 / constant_value(b)), a);
+    const double reciprocal = 1.0 / constant_value(b);
+    if (std::abs(std::frexp(constant_value(b), &exponent)) == 0.5 && std::isfinite(reciprocal)) {
+      return make(Op::Mul, constant(reciprocal), a);
+    }
   }
   if (node(a).op == Op::Neg) return make(Op::Neg, make(Op::Div, node(a).a, b));     // (-x)/y = -(x/y)
   if (node(b).op == Op::Neg) return make(Op::Neg, make(Op::Div, a, node(b).a));     // x/(-y) = -(x/y)

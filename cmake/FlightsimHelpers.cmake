@@ -3,6 +3,11 @@
 # The project's warning set; -Werror when FLIGHTSIM_WERROR is ON.
 function(flightsim_set_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion)
+  # GCC 12 reports -Wrestrict false positives inside libstdc++'s own string concatenation
+  # (GCC bug 105329); they are not about our code, so they must not fail a -Werror build.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    target_compile_options(${target} PRIVATE -Wno-restrict)
+  endif()
   if(FLIGHTSIM_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()

@@ -47,10 +47,10 @@ function(flightsim_bench_configure target cfg)
   target_compile_definitions(${target} PRIVATE NDEBUG FLIGHTSIM_BENCH_FLAGS="${flags_text}")
   target_compile_features(${target} PRIVATE cxx_std_20)
   flightsim_set_warnings(${target})
-  if(cfg STREQUAL "native" AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-    # GCC 12 inlines its AVX-512 intrinsics into Eigen's Householder code and then warns that the
-    # intrinsic's own undefined placeholder "may be used uninitialized": not our code, not an error.
-    target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized)
+  if(cfg STREQUAL "native")
+    # -march=native code depends on the CPU: on AVX-512 machines GCC 12 warns about its own
+    # intrinsics inlined into Eigen (maybe-uninitialized, array-bounds). Shown, but never an error.
+    target_compile_options(${target} PRIVATE -Wno-error)
   endif()
 endfunction()
 

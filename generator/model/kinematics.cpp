@@ -31,7 +31,7 @@ Legs legs(sym::Graph& g, const ModelParameters& p, const Coordinates& c) {
   // Each triangle of the semi-regular hexagon closes (MODEL.md table: a_1 + a_3 + a_5 = 0 and
   // a_2 + a_4 + a_6 = 0 for every n1, m1), so two of the six arms R_P a_i are sums of the others:
   // six fewer products in every function that needs the arms.
-  for (const std::size_t i : {0, 2, 3, 5}) out.arm[i] = rotation * hinges.platform[i];
+  for (const std::size_t i : {0u, 2u, 3u, 5u}) out.arm[i] = rotation * hinges.platform[i];
   out.arm[4] = -(out.arm[0] + out.arm[2]);
   out.arm[1] = -(out.arm[3] + out.arm[5]);
   for (std::size_t i = 0; i < 6; ++i) {

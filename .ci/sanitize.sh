@@ -10,7 +10,11 @@ if [ "${CI:-}" = true ] && [ "$(id -u)" -eq 0 ]; then
 fi
 
 build=${SANITIZE_BUILD_DIR:-build-asan}
-cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DFLIGHTSIM_SANITIZE=ON -DFLIGHTSIM_BUILD_BENCHMARKS=OFF >/dev/null
+# -O1 (the optimisation ASan documents) compiles the long straight-line generated functions about
+# twice as fast as Release's -O3 (crosscheck/dynamics_test.cpp: 63 s -> 28 s); -g1 keeps file:line
+# in the reports. No NDEBUG: Eigen's own index and size assertions stay on as one more checker.
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE= -DCMAKE_CXX_FLAGS="-O1 -g1" -DFLIGHTSIM_SANITIZE=ON \
+  -DFLIGHTSIM_BUILD_BENCHMARKS=OFF >/dev/null
 cmake --build "$build" -j2
 
 # halt_on_error/abort_on_error: a finding fails the test instead of scrolling past in its log.

@@ -6,6 +6,7 @@
 // to the hand-written ref:: model at 1e-12); comparing like with like isolates float rounding.
 #include <algorithm>
 #include <array>
+#include <cfenv>
 #include <cmath>
 #include <cstddef>
 #include <initializer_list>
@@ -280,6 +281,27 @@ TEST_CASE("Float results agree with double along the paper's scenario", "[firmwa
 TEST_CASE("Float results agree with double at every corner of the workspace box", "[firmware][robustness]") {
   const auto states = box_states();
   for (const FunctionCase& f : kFunctions) check_float_agreement(f, states);
+}
+
+TEST_CASE("Valid inputs raise no invalid, divide-by-zero or overflow floating-point exception",
+          "[firmware][robustness]") {
+  // A raised flag on valid inputs would mean a NaN or Inf intermediate that happens to cancel out: on a
+  // target that traps on FP exceptions (or checks the sticky FPSCR bits) that would be a false alarm.
+  for (const auto& states : {paper_states(), box_states()}) {
+    for (const FunctionCase& f : kFunctions) {
+      for (const auto& [label, state] : states) {
+        const Vector inputs = f.inputs_at(state);
+        std::feclearexcept(FE_ALL_EXCEPT);
+        const Vector single = f.as_float(inputs.cast<float>().cast<double>());
+        const Vector reference = f.as_double(inputs);
+        const int raised = std::fetestexcept(FE_INVALID | FE_DIVBYZERO | FE_OVERFLOW);
+        INFO(f.name << " at " << label << ": raised FE_INVALID " << ((raised & FE_INVALID) != 0) << ", FE_DIVBYZERO "
+                    << ((raised & FE_DIVBYZERO) != 0) << ", FE_OVERFLOW " << ((raised & FE_OVERFLOW) != 0));
+        CHECK(raised == 0);
+        CHECK((single.allFinite() && reference.allFinite()));
+      }
+    }
+  }
 }
 
 TEST_CASE("A NaN input turns every output that depends on it into NaN and leaves the others unchanged",

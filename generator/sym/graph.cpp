@@ -179,18 +179,26 @@ ExprId Graph::rewrite_mul(ExprId a, ExprId b) {
   if (is_constant(a) && constant_value(a) < 0.0) {                                  // (-c) x = -(c x): c x and
     return make(Op::Neg, make(Op::Mul, constant(-constant_value(a)), b));          // (-c) x share one product
   }
+  // Operand ids are copied out before any make(): make may grow nodes_ and invalidate node() references,
+  // and nested make() calls are sequenced explicitly so that node creation order is the same everywhere.
   if (is_constant(a) && node(b).op == Op::Mul && is_constant(node(b).a)) {         // c1 (c2 x) = (c1 c2) x
-    return make(Op::Mul, make(Op::Mul, a, node(b).a), node(b).b);
+    const ExprId c2 = node(b).a, x = node(b).b;
+    const ExprId c = make(Op::Mul, a, c2);
+    return make(Op::Mul, c, x);
   }
   if (!is_constant(a) && !is_constant(b)) {
     if (node(b).op == Op::Mul && is_constant(node(b).a)) std::swap(a, b);
     if (node(a).op == Op::Mul && is_constant(node(a).a)) {
       const ExprId c1 = node(a).a, x = node(a).b;
-      if (node(b).op == Op::Mul && is_constant(node(b).a)) {                       // (c1 x)(c2 y) = (c1 c2)(x y)
-        return make(Op::Mul, make(Op::Mul, c1, node(b).a), make(Op::Mul, x, node(b).b));
+      const ExprId c2 = node(b).a, y = node(b).b;
+      if (node(b).op == Op::Mul && is_constant(c2)) {                              // (c1 x)(c2 y) = (c1 c2)(x y)
+        const ExprId c = make(Op::Mul, c1, c2);
+        const ExprId xy = make(Op::Mul, x, y);
+        return make(Op::Mul, c, xy);
       }
-      if (node(b).op == Op::Div && is_constant(node(b).a)) {                       // (c1 x)(c2 / y) = x ((c1 c2) / y)
-        return make(Op::Mul, x, make(Op::Div, make(Op::Mul, c1, node(b).a), node(b).b));
+      if (node(b).op == Op::Div && is_constant(c2)) {                              // (c1 x)(c2 / y) = x ((c1 c2) / y)
+        const ExprId c = make(Op::Mul, c1, c2);
+        return make(Op::Mul, x, make(Op::Div, c, y));
       }
     }
   }

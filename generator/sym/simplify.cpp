@@ -93,7 +93,7 @@ Polynomial apply_pythagoras(Graph& graph, Polynomial p) {
     changed = false;
     for (const auto& [m, c] : p) {
       for (std::size_t k = 0; k < m.size(); ++k) {
-        const Node& factor = graph.node(ExprId{m[k].first});
+        const Node factor = graph.node(ExprId{m[k].first});  // a copy: make() below may grow the node array
         if (factor.op != Op::Cos || m[k].second < 2) continue;
         const ExprId sine = graph.make(Op::Sin, factor.a);
         bool sine_present = false;

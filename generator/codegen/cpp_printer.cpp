@@ -36,6 +36,9 @@ void append_operand(std::string& out, const Program& program, const Operand& ope
       return;
     }
     case Operand::Kind::Input: out += program.inputs[static_cast<std::size_t>(operand.index)].local_name; return;
+    case Operand::Kind::CallResult:
+      out += program.call_results[static_cast<std::size_t>(operand.index)].local_name;
+      return;
     case Operand::Kind::Literal: fmt::format_to(std::back_inserter(out), FMT_COMPILE("T({})"), operand.literal); return;
   }
 }

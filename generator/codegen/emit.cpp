@@ -42,6 +42,20 @@ std::string doc_comment(const FunctionSpec& spec, const Program& program) {
   return join(lines, "\n");
 }
 
+/// A call: its built arguments, the call, then the result elements the caller reads as scalars.
+void append_call(std::string& out, const Program& program, std::size_t index) {
+  const CallStatement& call = program.calls[index];
+  auto line = std::back_inserter(out);
+  fmt::format_to(line, "// Call {}: {}\n", index + 1, call.callee);
+  for (const ArgumentLocal& local : call.locals) {
+    fmt::format_to(line, "{} {};\n", local.cpp_type, local.name);
+    for (const ArgumentFill& fill : local.fills) fmt::format_to(line, "{} = {};\n", fill.access, operand_text(program, fill.value));
+  }
+  fmt::format_to(line, "const {} {} = {}({});\n", call.result_type, call.result_name, call.callee, join(call.arguments, ", "));
+  for (const CallResultSlot& slot : program.call_results)
+    if (slot.call == index) fmt::format_to(line, "const T {} = {};\n", slot.local_name, slot.access);
+}
+
 std::string body_text(const FunctionSpec& spec, const Program& program) {
   std::string out;
   out.reserve(64 * (program.instructions.size() + program.inputs.size() + program.outputs.size()));
@@ -50,13 +64,20 @@ std::string body_text(const FunctionSpec& spec, const Program& program) {
   fmt::format_to(line, "// Inputs ({})\n", program.inputs.size());
   for (const InputSlot& in : program.inputs) fmt::format_to(line, "const T {} = {};\n", in.local_name, in.access);
   fmt::format_to(line, "// Intermediates ({})\n", program.instructions.size());
-  for (const Instruction& ins : program.instructions) {
+  std::size_t next_call = 0;
+  const auto calls_before = [&](std::size_t position) {
+    for (; next_call < program.calls.size() && program.calls[next_call].position == position; ++next_call)
+      append_call(out, program, next_call);
+  };
+  for (std::size_t i = 0; i < program.instructions.size(); ++i) {
+    calls_before(i);
     out += "const T ";
-    append_operand(out, program, {Operand::Kind::Temp, ins.temp, 0.0});
+    append_operand(out, program, {Operand::Kind::Temp, program.instructions[i].temp, 0.0});
     out += " = ";
-    append_expression(out, program, ins);
+    append_expression(out, program, program.instructions[i]);
     out += ";\n";
   }
+  calls_before(program.instructions.size());
   out += "// Outputs\n";
   const bool by_value = spec.outputs.size() == 1;
   if (by_value) fmt::format_to(line, "{} {};\n", spec.outputs[0].cpp_type, spec.outputs[0].name);

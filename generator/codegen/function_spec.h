@@ -21,11 +21,24 @@ struct Argument {
   std::vector<std::string> element_names;    ///< inputs only: local variable names (q1, n1, ...)
 };
 
+/// A call of another function generated earlier into the same file, instead of inlining its body:
+/// one copy of code that several functions need (the 6x6 solve, a Newton step) keeps firmware small.
+/// The caller reads the callee's single output through `result`, whose elements are fresh symbols;
+/// `arguments` (one per callee input, in the callee's order) hold expressions of the caller. An
+/// argument whose elements are exactly an input of the caller or an earlier call's result is passed
+/// by name; any other is built into a local named after the argument.
+struct Call {
+  std::string callee;
+  std::vector<Argument> arguments;
+  Argument result;                           ///< name = the local holding the returned value
+};
+
 struct FunctionSpec {
   std::string name;                          ///< snake_case C++ name
   std::string doc;                           ///< paragraph for the doc comment (may be multi-line)
   std::vector<Argument> inputs;
   std::vector<Argument> outputs;             ///< one output is returned by value, several are out-params
+  std::vector<Call> calls = {};              ///< in execution order; later calls may read earlier results
 };
 
 /// Input or output argument for a column vector (rows x 1) or a matrix, accessed as `name(i)` or

@@ -38,16 +38,27 @@ void count(OpStats& stats, const sym::Node& node) {
   }
 }
 
-/// The output element (function.argument[k]) whose value needs `symbol`, for error messages.
-std::string output_needing(const sym::Graph& graph, const FunctionSpec& spec, ExprId symbol) {
-  for (const Argument& out : spec.outputs) {
-    for (std::size_t k = 0; k < out.elements.size(); ++k) {
-      const ExprId root = out.elements[k];
-      for (const ExprId id : sym::reachable_nodes(graph, std::span(&root, 1)))
-        if (id == symbol) return fmt::format("{}[{}]", out.name, k);
-    }
+/// Values that a segment of the body computes, each labelled for error messages
+/// ("output F[2]", "argument residual[0] of call 1 (solve_6x6)").
+struct LabelledRoots {
+  std::vector<std::string> labels;
+  std::vector<ExprId> roots;
+};
+
+/// The label of the first root whose value needs `symbol`.
+std::string root_needing(const sym::Graph& graph, const LabelledRoots& values, ExprId symbol) {
+  for (std::size_t k = 0; k < values.roots.size(); ++k) {
+    for (const ExprId id : sym::reachable_nodes(graph, std::span(&values.roots[k], 1)))
+      if (id == symbol) return values.labels[k];
   }
   return "?";
+}
+
+void add_roots(LabelledRoots& values, const Argument& argument, const std::string& label_format) {
+  for (std::size_t k = 0; k < argument.elements.size(); ++k) {
+    values.labels.push_back(fmt::format(fmt::runtime(label_format), argument.name, k));
+    values.roots.push_back(argument.elements[k]);
+  }
 }
 
 /// Order of emission: ascending ids, with each sin/cos pair of one argument made adjacent.
@@ -81,7 +92,7 @@ bool is_temp_name(const std::string& name) {
 
 /// Every name the emitted body declares must be unique in the function: locals of the unpacked
 /// inputs, temporaries t<N>, the scalar type T, and the parameter names (outputs too: a single output
-/// is also the local that is returned).
+/// is also the local that is returned), and the locals that calls build and return.
 void check_names(const FunctionSpec& spec, const Program& program) {
   std::map<std::string, std::string> declared;  // name -> what declares it
   const auto declare = [&spec, &declared](const std::string& name, const std::string& what) {
@@ -94,6 +105,37 @@ void check_names(const FunctionSpec& spec, const Program& program) {
   for (const Argument& a : spec.inputs) declare(a.name, "input argument");
   for (const Argument& a : spec.outputs) declare(a.name, "output argument");
   for (const InputSlot& in : program.inputs) declare(in.local_name, "input local");
+  for (const CallStatement& call : program.calls) {
+    for (const ArgumentLocal& local : call.locals) declare(local.name, "argument local of a call to " + call.callee);
+    declare(call.result_name, "result of a call to " + call.callee);
+  }
+  for (const CallResultSlot& slot : program.call_results) declare(slot.local_name, "call result local");
+}
+
+/// The text passing `argument` to a call when it is exactly one of the caller's inputs or an earlier
+/// call's result; empty when it must be built.
+std::string passed_by_name(const FunctionSpec& spec, std::size_t call, const Argument& argument) {
+  for (const Argument& in : spec.inputs)
+    if (in.elements == argument.elements) return in.name;
+  for (std::size_t earlier = 0; earlier < call; ++earlier)
+    if (spec.calls[earlier].result.elements == argument.elements) return spec.calls[earlier].result.name;
+  return {};
+}
+
+/// What segment `i` of the body must compute: the built arguments of call i, or (after the last call)
+/// the outputs.
+LabelledRoots segment_roots(const FunctionSpec& spec, std::size_t i) {
+  LabelledRoots values;
+  if (i == spec.calls.size()) {
+    for (const Argument& out : spec.outputs) add_roots(values, out, "output {}[{}]");
+    return values;
+  }
+  const Call& call = spec.calls[i];
+  for (const Argument& argument : call.arguments) {
+    if (passed_by_name(spec, i, argument).empty())
+      add_roots(values, argument, fmt::format("argument {{}}[{{}}] of call {} ({})", i + 1, call.callee));
+  }
+  return values;
 }
 
 }  // namespace
@@ -103,7 +145,7 @@ int multiplications_for_power(int exponent) {
   return (std::bit_width(n) - 1) + (std::popcount(n) - 1);  // squarings + extra multiplications
 }
 
-Program build_program(const sym::Graph& graph, const FunctionSpec& spec) {
+Program build_program(const sym::Graph& graph, const FunctionSpec& spec, const CalleeStats& callees) {
   Program program;
   program.function_name = spec.name;
   std::map<ExprId, std::pair<std::string, std::string>> input_of;  // symbol -> (local, access)
@@ -115,31 +157,58 @@ Program build_program(const sym::Graph& graph, const FunctionSpec& spec) {
       input_of.emplace(in.elements[k], std::pair{in.element_names[k], in.element_access[k]});
     }
   }
-  std::vector<ExprId> roots;
-  for (const Argument& out : spec.outputs) roots.insert(roots.end(), out.elements.begin(), out.elements.end());
-  const std::vector<ExprId> reachable = sym::reachable_nodes(graph, roots);
+  std::map<ExprId, std::pair<std::size_t, std::size_t>> result_of;  // symbol -> (call, element)
+  for (std::size_t c = 0; c < spec.calls.size(); ++c) {
+    const Argument& result = spec.calls[c].result;
+    for (std::size_t k = 0; k < result.elements.size(); ++k) {
+      const ExprId element = result.elements[k];
+      if (graph.node(element).op != Op::Symbol || input_of.contains(element) || result_of.contains(element)) {
+        throw Error(fmt::format("function {}: result {}[{}] of call {} ({}) is not a fresh symbol", spec.name,
+                                result.name, k, c + 1, spec.calls[c].callee));
+      }
+      result_of.emplace(element, std::pair{c, k});
+    }
+  }
+
+  // Each node belongs to the first segment that reaches it; a segment may read inputs and the results
+  // of the calls before it.
+  const std::size_t segments = spec.calls.size() + 1;
+  std::vector<std::vector<ExprId>> segment_nodes(segments);
+  std::vector<bool> claimed(graph.size(), false);
+  std::vector<bool> used(graph.size(), false);  // symbols read by instructions or outputs
+  for (std::size_t s = 0; s < segments; ++s) {
+    const LabelledRoots values = segment_roots(spec, s);
+    for (const ExprId id : sym::reachable_nodes(graph, values.roots)) {
+      if (claimed[id.value]) continue;
+      claimed[id.value] = true;
+      segment_nodes[s].push_back(id);
+      if (graph.node(id).op != Op::Symbol) continue;
+      const auto result = result_of.find(id);
+      if (!input_of.contains(id) && (result == result_of.end() || result->second.first >= s)) {
+        throw Error(fmt::format("function {}: {} depends on symbol '{}', which is not an input{}", spec.name,
+                                root_needing(graph, values, id), graph.symbol_name(id),
+                                result == result_of.end() ? "" : " before the call that returns it"));
+      }
+      used[id.value] = true;
+    }
+  }
 
   std::vector<Operand> operand_of(graph.size());
   std::vector<bool> has_operand(graph.size(), false);
-  std::vector<bool> used_input(graph.size(), false);
   const auto set_operand = [&](ExprId id, Operand operand) {
     operand_of[id.value] = operand;
     has_operand[id.value] = true;
   };
-  for (const ExprId id : reachable) {
-    const sym::Node& n = graph.node(id);
-    if (n.op == Op::Constant) set_operand(id, {Operand::Kind::Literal, 0, n.payload});
-    if (n.op != Op::Symbol) continue;
-    if (!input_of.contains(id)) {
-      throw Error(fmt::format("function {}: output {} depends on symbol '{}', which is not an input", spec.name,
-                              output_needing(graph, spec, id), graph.symbol_name(id)));
-    }
-    used_input[id.value] = true;
-  }
+  const auto passed_to_a_call = [&spec](const Argument& in) {
+    for (std::size_t c = 0; c < spec.calls.size(); ++c)
+      for (const Argument& argument : spec.calls[c].arguments)
+        if (passed_by_name(spec, c, argument) == in.name) return true;
+    return false;
+  };
   for (const Argument& in : spec.inputs) {
-    bool any = false;
+    bool any = passed_to_a_call(in);
     for (const ExprId element : in.elements) {
-      if (!used_input[element.value]) continue;
+      if (!used[element.value]) continue;
       any = true;
       if (has_operand[element.value]) continue;  // an input listed twice
       set_operand(element, {Operand::Kind::Input, static_cast<int>(program.inputs.size()), 0.0});
@@ -147,20 +216,53 @@ Program build_program(const sym::Graph& graph, const FunctionSpec& spec) {
     }
     if (!any) program.unused_arguments.push_back(in.name);
   }
-  check_names(spec, program);
-  for (const ExprId id : emission_order(graph, reachable)) {
-    const sym::Node& n = graph.node(id);
-    if (n.op == Op::Constant || n.op == Op::Symbol) continue;
-    Instruction instruction;
-    instruction.temp = static_cast<int>(program.instructions.size());
-    instruction.op = n.op;
-    instruction.a = operand_of[n.a.value];
-    if (sym::traits(n.op).arity == 2) instruction.b = operand_of[n.b.value];
-    if (n.op == Op::IntPow) instruction.exponent = static_cast<int>(n.payload);
-    set_operand(id, {Operand::Kind::Temp, instruction.temp, 0.0});
-    program.instructions.push_back(instruction);
-    count(program.stats, n);
+  for (std::size_t c = 0; c < spec.calls.size(); ++c) {
+    const Argument& result = spec.calls[c].result;
+    for (std::size_t k = 0; k < result.elements.size(); ++k) {
+      if (!used[result.elements[k].value]) continue;
+      set_operand(result.elements[k], {Operand::Kind::CallResult, static_cast<int>(program.call_results.size()), 0.0});
+      program.call_results.push_back({result.element_names[k], result.element_access[k], c});
+    }
   }
+
+  for (std::size_t s = 0; s < segments; ++s) {
+    for (const ExprId id : segment_nodes[s])
+      if (graph.node(id).op == Op::Constant) set_operand(id, {Operand::Kind::Literal, 0, graph.node(id).payload});
+    for (const ExprId id : emission_order(graph, segment_nodes[s])) {
+      const sym::Node& n = graph.node(id);
+      if (n.op == Op::Constant || n.op == Op::Symbol) continue;
+      Instruction instruction;
+      instruction.temp = static_cast<int>(program.instructions.size());
+      instruction.op = n.op;
+      instruction.a = operand_of[n.a.value];
+      if (sym::traits(n.op).arity == 2) instruction.b = operand_of[n.b.value];
+      if (n.op == Op::IntPow) instruction.exponent = static_cast<int>(n.payload);
+      set_operand(id, {Operand::Kind::Temp, instruction.temp, 0.0});
+      program.instructions.push_back(instruction);
+      count(program.stats, n);
+    }
+    if (s == spec.calls.size()) break;
+    const Call& call = spec.calls[s];
+    const auto callee = callees.find(call.callee);
+    if (callee == callees.end()) {
+      throw Error(fmt::format("function {}: calls {}, which is not generated before it", spec.name, call.callee));
+    }
+    CallStatement statement{program.instructions.size(), call.callee, {}, {}, call.result.cpp_type, call.result.name};
+    for (const Argument& argument : call.arguments) {
+      std::string text = passed_by_name(spec, s, argument);
+      if (text.empty()) {
+        ArgumentLocal local{argument.cpp_type, argument.name, {}};
+        for (std::size_t k = 0; k < argument.elements.size(); ++k)
+          local.fills.push_back({argument.element_access[k], operand_of[argument.elements[k].value]});
+        statement.locals.push_back(std::move(local));
+        text = argument.name;
+      }
+      statement.arguments.push_back(std::move(text));
+    }
+    program.calls.push_back(std::move(statement));
+    program.stats += callee->second;
+  }
+  check_names(spec, program);
   for (const Argument& out : spec.outputs)
     for (std::size_t k = 0; k < out.elements.size(); ++k)
       program.outputs.push_back({out.element_access[k], operand_of[out.elements[k].value]});

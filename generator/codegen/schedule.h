@@ -9,8 +9,13 @@
 // - Temporaries are numbered t0, t1, ... by position in this function only: no global counter, so
 //   output is deterministic and independent of what was generated before.
 // - Leaves are never temporaries: inputs are read from unpacked locals, constants printed as literals.
+// - With calls (FunctionSpec::calls), the body is cut into segments: segment i computes what call i
+//   needs that no earlier segment computed, then the call runs; the last segment computes the outputs.
+//   A node is computed once, in the first segment that needs it.
 #pragma once
 
+#include <cstddef>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -20,9 +25,9 @@
 namespace flightsim::codegen {
 
 struct Operand {
-  enum class Kind { Temp, Input, Literal };
+  enum class Kind { Temp, Input, Literal, CallResult };
   Kind kind = Kind::Literal;
-  int index = 0;        ///< temp number or input slot
+  int index = 0;        ///< temp number, input slot or call-result slot
   double literal = 0.0;
 };
 
@@ -39,6 +44,36 @@ struct InputSlot {
   std::string access;      ///< e.g. pose(0)
 };
 
+/// An element of a call's result that the caller reads, unpacked right after the call.
+struct CallResultSlot {
+  std::string local_name;  ///< e.g. x1
+  std::string access;      ///< e.g. step(0)
+  std::size_t call = 0;    ///< index in Program::calls
+};
+
+/// One element of a call argument that is built in a local before the call: `access = value;`.
+struct ArgumentFill {
+  std::string access;      ///< e.g. jacobian(2, 3)
+  Operand value;
+};
+
+/// A call argument built in a local (it is not already an input or an earlier result).
+struct ArgumentLocal {
+  std::string cpp_type;
+  std::string name;
+  std::vector<ArgumentFill> fills;
+};
+
+/// A call of another generated function, emitted just before instructions[position].
+struct CallStatement {
+  std::size_t position = 0;
+  std::string callee;
+  std::vector<ArgumentLocal> locals;         ///< built first
+  std::vector<std::string> arguments;        ///< C++ argument expressions, in the callee's order
+  std::string result_type;
+  std::string result_name;
+};
+
 struct OutputSlot {
   std::string access;      ///< e.g. result(3) or F(2)
   Operand value;
@@ -53,6 +88,10 @@ struct OpStats {
   int trig = 0;        ///< sin and cos calls
   int other = 0;       ///< negations and copysign
   int total() const { return adds + muls + divs + sqrts + trig + other; }
+  OpStats& operator+=(const OpStats& o) {
+    adds += o.adds, muls += o.muls, divs += o.divs, sqrts += o.sqrts, trig += o.trig, other += o.other;
+    return *this;
+  }
 };
 
 struct Program {
@@ -60,13 +99,19 @@ struct Program {
   std::vector<InputSlot> inputs;     ///< only the inputs the outputs depend on, in declaration order
   std::vector<std::string> unused_arguments;
   std::vector<Instruction> instructions;
+  std::vector<CallStatement> calls;        ///< ascending position
+  std::vector<CallResultSlot> call_results;
   std::vector<OutputSlot> outputs;
-  OpStats stats;
+  OpStats stats;                           ///< including every callee's count, once per call
 };
 
-/// Schedules `spec`. Throws Error naming the function, the output element and the symbol when an
-/// output depends on a symbol that is not one of the declared inputs.
-Program build_program(const sym::Graph& graph, const FunctionSpec& spec);
+/// Operation counts of the functions a program may call, by name.
+using CalleeStats = std::map<std::string, OpStats>;
+
+/// Schedules `spec`. Throws Error naming the function, the output element (or call argument) and
+/// the symbol when a value depends on a symbol that is neither a declared input nor the result of an
+/// earlier call, and when a callee is not in `callees` (it must be generated before its callers).
+Program build_program(const sym::Graph& graph, const FunctionSpec& spec, const CalleeStats& callees = {});
 
 /// Multiplications square-and-multiply needs for x^n (n >= 2).
 int multiplications_for_power(int exponent);

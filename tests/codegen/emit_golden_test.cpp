@@ -35,7 +35,11 @@ codegen::Argument vector_input(const char* name, const std::vector<Expr>& symbol
 
 std::string emit(const Graph& g, const codegen::FileSpec& file, const std::vector<codegen::FunctionSpec>& specs) {
   std::vector<codegen::Program> programs;
-  for (const codegen::FunctionSpec& spec : specs) programs.push_back(codegen::build_program(g, spec));
+  codegen::CalleeStats callees;
+  for (const codegen::FunctionSpec& spec : specs) {
+    programs.push_back(codegen::build_program(g, spec, callees));
+    callees.emplace(spec.name, programs.back().stats);
+  }
   return codegen::emit_header(file, specs, programs, codegen::load_templates(FLIGHTSIM_TEMPLATE_DIR)).text;
 }
 
@@ -70,11 +74,14 @@ std::string templated_functions() {
   return emit(g, file, specs);
 }
 
-/// A fixed scalar type, a parameter struct with defaults, and a function reading the struct.
+/// A fixed scalar type, a parameter struct with defaults, a function reading the struct, and a function
+/// calling it twice (the struct and an input passed by name, then an argument built from the result).
 std::string fixed_scalar_with_struct() {
   Graph g;
   const Expr gain = sym::symbol(g, "gain"), off0 = sym::symbol(g, "offsets_0"), off1 = sym::symbol(g, "offsets_1");
   const Expr x0 = sym::symbol(g, "x0"), x1 = sym::symbol(g, "x1");
+  const Expr once0 = sym::symbol(g, "once0"), once1 = sym::symbol(g, "once1");
+  const Expr twice0 = sym::symbol(g, "twice0"), twice1 = sym::symbol(g, "twice1");
   codegen::Argument params;
   params.name = "params";
   params.cpp_type = "Gains<T>";
@@ -88,6 +95,13 @@ std::string fixed_scalar_with_struct() {
        "gain x + offsets.",
        {params, vector_input("x", {x0, x1}, "input", "m")},
        {codegen::eigen_argument("y", 2, 1, ids_of({gain * x0 + off0, gain * x1 + off1}), "output", "m")}},
+      {"apply_gain_twice",
+       "apply_gain of (2 y0, x1) with y = apply_gain(x), plus y.",
+       {params, vector_input("x", {x0, x1}, "input", "m")},
+       {codegen::eigen_argument("z", 2, 1, ids_of({twice0 + once0, twice1 + once1}), "output", "m")},
+       {{"apply_gain", {params, vector_input("x", {x0, x1}, "", "")}, vector_input("once", {once0, once1}, "", "")},
+        {"apply_gain", {params, codegen::eigen_argument("scaled", 2, 1, ids_of({once0 * 2.0, x1}), "", "")},
+         vector_input("twice", {twice0, twice1}, "", "")}}},
   };
   const codegen::StructSpec gains{"Gains",
                                   "A gain and two offsets.",

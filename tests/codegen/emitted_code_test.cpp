@@ -68,6 +68,8 @@ Values call_emitted(const std::string& name, const std::vector<Values>& in) {
   if (name == "copysign_ops") return flat(gen::copysign_ops(to_eigen<T, 2, 1>(in[0])));
   constexpr int n = flightsim::codegen_test::kSolveSize;
   if (name == "householder_solve") return flat(gen::householder_solve(to_eigen<T, n, n>(in[0]), to_eigen<T, n, 1>(in[1])));
+  if (name == "scaled") return flat(gen::scaled(to_eigen<T, 3, 1>(in[0])));
+  if (name == "composed") return flat(gen::composed(to_eigen<T, 3, 1>(in[0]), to_eigen<T, 3, 1>(in[1])));
   FAIL("no caller for emitted function " << name);
   return {};
 }
@@ -97,10 +99,26 @@ std::vector<Values> draw_inputs(const codegen::FunctionSpec& spec, std::mt19937&
   return inputs;
 }
 
-Values interpret(const sym::Graph& g, const codegen::FunctionSpec& spec, const std::vector<Values>& in) {
+const codegen::FunctionSpec& spec_named(const std::vector<codegen::FunctionSpec>& specs, const std::string& name) {
+  for (const codegen::FunctionSpec& spec : specs)
+    if (spec.name == name) return spec;
+  FAIL("no spec named " << name);
+  return specs.front();
+}
+
+/// The interpreter's value of a spec's single output; calls are evaluated as their callee's graph at
+/// the argument values, independently of how the scheduler and emitter lay them out.
+Values interpret(const sym::Graph& g, const std::vector<codegen::FunctionSpec>& specs, const codegen::FunctionSpec& spec,
+                 const std::vector<Values>& in) {
   sym::Bindings at;
   for (std::size_t arg = 0; arg < spec.inputs.size(); ++arg)
     for (std::size_t k = 0; k < in[arg].size(); ++k) at[spec.inputs[arg].elements[k]] = in[arg][k];
+  for (const codegen::Call& call : spec.calls) {
+    std::vector<Values> arguments;
+    for (const codegen::Argument& argument : call.arguments) arguments.push_back(sym::evaluate(g, argument.elements, at));
+    const Values result = interpret(g, specs, spec_named(specs, call.callee), arguments);
+    for (std::size_t k = 0; k < result.size(); ++k) at[call.result.elements[k]] = result[k];
+  }
   return sym::evaluate(g, spec.outputs.at(0).elements, at);
 }
 
@@ -133,14 +151,14 @@ void check_function(const std::string& name, const char* scalar, const std::vect
 TEMPLATE_TEST_CASE("Every emitted test function equals the interpreter at random inputs", "[generated]", float, double) {
   sym::Graph g;
   const std::vector<codegen::FunctionSpec> specs = flightsim::codegen_test::test_function_specs(g);
-  REQUIRE(specs.size() == 7);
+  REQUIRE(specs.size() == 9);
   std::mt19937 rng(kSeed);
   for (const codegen::FunctionSpec& spec : specs) {
     REQUIRE(spec.outputs.size() == 1);  // every test function returns its result by value
     for (int point = 0; point < kPoints; ++point) {
       const std::vector<Values> inputs = draw_inputs<TestType>(spec, rng);
       check_function(spec.name, std::is_same_v<TestType, float> ? "float" : "double", inputs,
-                     call_emitted<TestType>(spec.name, inputs), interpret(g, spec, inputs), kTolerance<TestType>);
+                     call_emitted<TestType>(spec.name, inputs), interpret(g, specs, spec, inputs), kTolerance<TestType>);
     }
   }
 }

@@ -152,3 +152,45 @@ TEST_CASE("Names that would clash in the emitted C++ are rejected instead of emi
   }
   CHECK(emit_error(g, with_names("no_clash", "in", {"theta", "x"}, "y")).empty());
 }
+
+TEST_CASE("Calls are checked: known callee, results used only after their call, fresh result symbols",
+          "[schedule]") {
+  Graph g;
+  const Expr x = sym::symbol(g, "x"), r1 = sym::symbol(g, "r1"), r2 = sym::symbol(g, "r2");
+  const codegen::CalleeStats callees{{"square", codegen::OpStats{0, 1, 0, 0, 0, 0}}};
+  const auto caller = [&](const char* name, std::vector<codegen::Call> calls, std::vector<Expr> outputs) {
+    return codegen::FunctionSpec{name, "calls square", {input_of("in", {x})}, {output_of("y", outputs)}, std::move(calls)};
+  };
+  const auto rejected = [&](const codegen::FunctionSpec& spec, const std::vector<std::string>& fragments) {
+    std::string message = "<no exception>";
+    try {
+      codegen::build_program(g, spec, callees);
+    } catch (const codegen::Error& e) {
+      message = e.what();
+    }
+    for (const std::string& fragment : fragments) {
+      INFO("function " << spec.name << ": message [" << message << "] should contain [" << fragment << "]");
+      CHECK(message.find(fragment) != std::string::npos);
+    }
+  };
+  const codegen::Call square_x{"square", {input_of("in", {x})}, input_of("r", {r1})};
+  const codegen::FunctionSpec fine = caller("fine", {square_x, {"square", {output_of("arg", {r1 + 1.0})}, input_of("s", {r2})}},
+                                            {r1 * r2});
+  const codegen::Program program = codegen::build_program(g, fine, callees);
+  CHECK(program.calls.size() == 2);
+  CHECK(program.calls[0].arguments == std::vector<std::string>{"in"});   // an input, passed by name
+  CHECK(program.calls[1].arguments == std::vector<std::string>{"arg"});  // built from the first result
+  CHECK(program.stats.muls == 3);                                        // r1 * r2 and one per call
+  CHECK(program.stats.adds == 1);
+
+  rejected(caller("unknown_callee", {{"cube", {input_of("in", {x})}, input_of("r", {r1})}}, {r1}),
+           {"unknown_callee", "calls cube", "not generated before it"});
+  rejected(caller("result_too_early", {{"square", {output_of("arg", {r2 * 2.0})}, input_of("r", {r1})},
+                                       {"square", {input_of("in", {x})}, input_of("s", {r2})}},
+                  {r1}),
+           {"result_too_early", "argument arg[0] of call 1 (square)", "'r2'", "before the call that returns it"});
+  rejected(caller("result_is_input", {{"square", {input_of("in", {x})}, input_of("r", {x})}}, {x}),
+           {"result_is_input", "result r[0] of call 1 (square)", "not a fresh symbol"});
+  rejected(caller("result_name_clash", {{"square", {input_of("in", {x})}, input_of("in", {r1})}}, {r1}),
+           {"result_name_clash", "'in'"});
+}

@@ -41,6 +41,18 @@ codegen::Argument output(const char* name, const sym::Matrix<R, C>& m, const cha
   return codegen::eigen_argument(name, R, C, ids_of(m), doc, units);
 }
 
+/// N fresh symbols prefix0.. standing for a call's returned elements.
+template <int N>
+sym::Vector<N> result_symbols(sym::Graph& g, const std::string& prefix) {
+  return symbols<N, 1>(g, prefix);
+}
+
+/// A call result (or an argument that is exactly one): the symbols, unpacked under their names.
+template <int N>
+codegen::Argument result_argument(const char* name, const sym::Vector<N>& elements) {
+  return input(name, elements, "", "");
+}
+
 }  // namespace
 
 std::vector<codegen::FunctionSpec> test_function_specs(sym::Graph& g) {
@@ -62,6 +74,17 @@ std::vector<codegen::FunctionSpec> test_function_specs(sym::Graph& g) {
   const sym::Vector3 powers(g, {sym::pow(p, -1), sym::pow(p, -2) * q, sym::pow(p, -5) + sym::pow(q, -3)});
   const sym::Vector3 signs(g, {sym::copysign(p, q), sym::copysign(sym::constant(g, 1.0), p) * q,
                                sym::copysign(sym::sqrt(p * p + 1.0), p * q)});
+  // Calls: `scaled` is called with an input passed by name, then with the previous result, then
+  // rotated_norm gets an input by name and an argument built from both results.
+  const sym::Vector3 first = result_symbols<3>(g, "first"), second = result_symbols<3>(g, "second");
+  const sym::Vector<1> called_norm = result_symbols<1>(g, "called_norm");
+  const sym::Vector3 built = first + sym::constant(g, 0.5) * second - v;
+  const sym::Vector<1> composed(g, {called_norm[0] + first[0] * second[1]});
+  const std::vector<codegen::Call> calls{
+      {"scaled", {input("v", v, "", "")}, result_argument("first", first)},
+      {"scaled", {result_argument("first", first)}, result_argument("second", second)},
+      {"rotated_norm", {input("angles", angles, "", ""), output("w", built, "", "")},
+       result_argument("norm_of_w", called_norm)}};
   return {
       {"rotation_product", "Rx(a) Ry(b) Rz(c).", {input("angles", angles, "a, b, c", "rad")},
        {output("rotation", r, "the product", "-")}},
@@ -79,6 +102,12 @@ std::vector<codegen::FunctionSpec> test_function_specs(sym::Graph& g) {
       {"householder_solve", "x with A x = b by the unrolled Householder QR.",
        {input("A", a, "system matrix", "-"), input("b", b, "right-hand side", "-")},
        {output("x", sym::householder_solve(a, b), "solution", "-")}},
+      {"scaled", "(2 v0, 3 v1 + v2, v0 - v2).", {input("v", v, "vector", "-")},
+       {output("scaled_v", sym::Vector3(g, {v[0] * 2.0, v[1] * 3.0 + v[2], v[0] - v[2]}), "three values", "-")}},
+      {"composed", "Calls of scaled and rotated_norm: |R w| + s1[0] s2[1], w = s1 + s2 / 2 - v, s2 = scaled(s1 = scaled(v)).",
+       {input("angles", angles, "a, b, c", "rad"), input("v", v, "vector", "m")},
+       {output("value", composed, "one value", "-")},
+       calls},
   };
 }
 

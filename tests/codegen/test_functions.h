@@ -21,7 +21,9 @@ inline constexpr int kSolveSize = 4;
 /// - divisions(in[3]) -> (x / y, (x - z) / (y z + 3), 1 / (x^2 + y^2 + 0.5));
 /// - negative_powers(in[2]) -> (x^-1, x^-2 y, x^-5 + y^-3);
 /// - copysign_ops(in[2]) -> (copysign(x, y), copysign(1, x) y, copysign(sqrt(x^2 + 1), x y));
-/// - householder_solve(A[4x4], b[4]) -> x with A x = b.
+/// - householder_solve(A[4x4], b[4]) -> x with A x = b;
+/// - scaled(v[3]) -> (2 v0, 3 v1 + v2, v0 - v2);
+/// - composed(angles[3], v[3]) -> by three calls (see its doc): input, earlier result and built arguments.
 std::vector<codegen::FunctionSpec> test_function_specs(sym::Graph& graph);
 
 /// The header the test functions are emitted into: flightsim_test/test_functions.hpp, namespace

@@ -17,7 +17,11 @@ int main(int argc, char** argv) {
     flightsim::sym::Graph graph;
     const std::vector<flightsim::codegen::FunctionSpec> specs = flightsim::codegen_test::test_function_specs(graph);
     std::vector<flightsim::codegen::Program> programs;
-    for (const auto& spec : specs) programs.push_back(flightsim::codegen::build_program(graph, spec));
+    flightsim::codegen::CalleeStats callees;
+    for (const auto& spec : specs) {
+      programs.push_back(flightsim::codegen::build_program(graph, spec, callees));
+      callees.emplace(spec.name, programs.back().stats);
+    }
     const auto file = flightsim::codegen::emit_header(flightsim::codegen_test::test_functions_file(), specs, programs,
                                                       flightsim::codegen::load_templates(argv[2]));
     flightsim::codegen::write_if_changed(argv[1], {file});

@@ -63,4 +63,38 @@ inline Vec<T, 2> apply_gain(const Gains<T>& params, const Vec<T, 2>& x) noexcept
   return y;
 }
 
+
+/// apply_gain of (2 y0, x1) with y = apply_gain(x), plus y.
+///
+/// Inputs:
+///   params [-, m]: gain and offsets
+///   x [m]: input
+/// Returns:
+///   z [m]: output
+/// Operations after CSE: 11 (add/sub 6, mul 5, div 0, sqrt 0, sin/cos 0, neg/copysign 0).
+inline Vec<T, 2> apply_gain_twice(const Gains<T>& params, const Vec<T, 2>& x) noexcept {
+  // Inputs (1)
+  const T x1 = x(1);
+  // Intermediates (3)
+  // Call 1: apply_gain
+  const Vec<T, 2> once = apply_gain(params, x);
+  const T once0 = once(0);
+  const T once1 = once(1);
+  const T t0 = T(2) * once0;
+  // Call 2: apply_gain
+  Vec<T, 2> scaled;
+  scaled(0) = t0;
+  scaled(1) = x1;
+  const Vec<T, 2> twice = apply_gain(params, scaled);
+  const T twice0 = twice(0);
+  const T twice1 = twice(1);
+  const T t1 = once0 + twice0;
+  const T t2 = once1 + twice1;
+  // Outputs
+  Vec<T, 2> z;
+  z(0) = t1;
+  z(1) = t2;
+  return z;
+}
+
 }  // namespace golden_fixed

@@ -39,6 +39,7 @@ add_library(flightsim_model STATIC
   model/geometry.cpp
   model/kinematics.cpp
   model/dynamics.cpp
+  model/linear_solve_specs.cpp
   model/catalog.cpp
 )
 add_library(flightsim::model ALIAS flightsim_model)

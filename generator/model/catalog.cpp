@@ -1,11 +1,15 @@
 // flightsim::model - building the function specs of the catalog and emitting them.
 #include "generator/model/catalog.h"
 
+#include <set>
+
 #include <fmt/format.h>
 
 #include "generator/model/dynamics.h"
 #include "generator/model/kinematics.h"
+#include "generator/model/linear_solve_specs.h"
 #include "generator/sym/linear_solve.h"
+#include "generator/sym/traversal.h"
 #include "generator/sym/substitute.h"
 
 namespace flightsim::model {
@@ -46,28 +50,61 @@ sym::Vector<N> symbol_vector(sym::Graph& g, const char* name) {
   return v;
 }
 
-/// forward_kinematics: kForwardKinematicsSteps Newton steps pose <- pose - J(pose)^-1 (L(pose) - legs),
-/// unrolled by substituting each step's pose for the pose symbols of L and J.
-sym::Vector<6> newton_forward_kinematics(sym::Graph& g, const Legs& legs_at_q, const sym::Matrix<6, 6>& jacobian,
-                                         const Coordinates& c, const sym::Vector<6>& measured,
-                                         const sym::Vector<6>& guess) {
-  std::vector<sym::ExprId> roots = ids_of(legs_at_q.length);
-  const auto jacobian_ids = ids_of(jacobian);
-  roots.insert(roots.end(), jacobian_ids.begin(), jacobian_ids.end());
-  sym::Vector<6> pose = guess;
-  for (int step = 0; step < kForwardKinematicsSteps; ++step) {
-    sym::Substitution at_pose;
-    for (int i = 0; i < 6; ++i) at_pose.emplace(c.q[i].id(), pose[i].id());
-    const auto values = sym::substitute(g, roots, at_pose);
-    sym::Vector<6> residual(g);
-    sym::Matrix<6, 6> j(g);
-    for (int i = 0; i < 6; ++i) {
-      residual.set(i, sym::Expr(g, values[static_cast<std::size_t>(i)]) - measured[i]);
-      for (int k = 0; k < 6; ++k) j.set(i, k, sym::Expr(g, values[static_cast<std::size_t>(6 + 6 * i + k)]));
-    }
-    pose = pose - sym::householder_solve(j, residual);
+/// Argument of a call or a result: the given elements under `name`, locals named after their symbols
+/// when they are symbols.
+template <int R, int C = 1>
+Argument call_result(sym::Graph& g, const std::string& name, const std::string& element_prefix) {
+  const std::vector<sym::ExprId> ids = fresh_symbols(g, element_prefix, R * C);
+  return eigen_argument(name, R, C, ids, "", "", names_of(g, ids));
+}
+
+template <int R, int C = 1>
+sym::Matrix<R, C> matrix_of(sym::Graph& g, const Argument& argument) {
+  sym::Matrix<R, C> m(g);
+  for (int i = 0; i < R; ++i)
+    for (int k = 0; k < C; ++k) m.set(i, k, sym::Expr(g, argument.elements[static_cast<std::size_t>(C * i + k)]));
+  return m;
+}
+
+template <int N>
+sym::Vector<N> vector_of(sym::Graph& g, const Argument& argument) {
+  return matrix_of<N, 1>(g, argument);
+}
+
+/// One Newton-Raphson step pose <- pose - J(pose)^-1 (L(pose) - legs), written as calls of leg_lengths,
+/// leg_jacobian and solve_6x6: one copy of each in firmware, shared with inverse_dynamics' solve.
+FunctionSpec forward_kinematics_step(sym::Graph& g, const sym::Vector<6>& pose, const sym::Vector<6>& measured,
+                                     const Argument& legs_in, const Argument& pose_in) {
+  const Argument lengths = call_result<6>(g, "lengths", "length");
+  const Argument jacobian = call_result<6, 6>(g, "jacobian", "jacobian_");
+  const Argument delta = call_result<6>(g, "delta", "dq");
+  return {"forward_kinematics_step",
+          "One Newton-Raphson step towards the pose with the given leg lengths: pose - J(pose)^-1 (L(pose) - legs).",
+          {legs_in, pose_in},
+          {output("next_pose", pose - vector_of<6>(g, delta), "pose q1..q6 after the step", "m, rad")},
+          {{"leg_lengths", {pose_in}, lengths},
+           {"leg_jacobian", {pose_in}, jacobian},
+           {"solve_6x6", {jacobian, output("residual", vector_of<6>(g, lengths) - measured, "", "")}, delta}}};
+}
+
+/// forward_kinematics: kForwardKinematicsSteps calls of forward_kinematics_step, from `guess`.
+FunctionSpec forward_kinematics(sym::Graph& g, const Argument& legs_in, const Argument& guess_in) {
+  std::vector<codegen::Call> steps;
+  Argument pose = guess_in;
+  for (int step = 1; step <= kForwardKinematicsSteps; ++step) {
+    Argument next = call_result<6>(g, fmt::format("step{}", step), fmt::format("p{}_", step));
+    steps.push_back({"forward_kinematics_step", {legs_in, pose}, next});
+    pose = std::move(next);
   }
-  return pose;
+  return {"forward_kinematics",
+          fmt::format("Pose with the given leg lengths: {} Newton-Raphson steps from `guess`, each a branch-free\n"
+                      "Householder solve with the analytic Jacobian. From the home pose (guess = 0) every pose with\n"
+                      "|q1|,|q2| <= 0.1 m, |q3| <= 0.08 m, |q4..q6| <= 0.25 rad converges to 1e-12 m in leg length\n"
+                      "(default parameters). Convergence is not checked here: compare leg_lengths(result) with `legs`.",
+                      kForwardKinematicsSteps),
+          {legs_in, guess_in},
+          {output("pose", vector_of<6>(g, pose), "pose q1..q6", "m, rad")},
+          std::move(steps)};
 }
 
 /// Every solver function, built in `g` from parameters `p` (symbols or constants).
@@ -81,7 +118,8 @@ std::vector<FunctionSpec> solver_functions(sym::Graph& g, const ModelParameters&
   const sym::Vector<6> measured = symbol_vector<6>(g, "L"), guess = symbol_vector<6>(g, "guess");
   const BodyMotion motion = body_motion(p, c);
   const LegForceSystem system = leg_force_system(p, legs_at_q, motion);
-  const sym::Vector<6> forces = sym::householder_solve(system.matrix, system.rhs);
+  const Argument forces = call_result<6>(g, "leg_forces", "force");
+  const codegen::Call solve_forces{"solve_6x6", {output("A", system.matrix, "", ""), output("b", system.rhs, "", "")}, forces};
   const sym::Vector3 torques = ring_torques(motion);
   const sym::Vector<9> q_force = generalized_forces(p, c, motion);
   const sym::Matrix<9, 9> mass = sym::jacobian(q_force, c.qdd);
@@ -107,7 +145,9 @@ std::vector<FunctionSpec> solver_functions(sym::Graph& g, const ModelParameters&
   const Argument qdd_in = input("qdd", c.qdd, "accelerations qdd1..qdd9", "m/s^2, rad/s^2");
   const Argument f_in = input("F", leg_force_in, "leg forces F1..F6, > 0 pushes the platform away", "N");
   const Argument m_in = input("M", ring_torque_in, "ring motor torques M1..M3", "N m");
+  const Argument legs_in = input("legs", measured, "measured leg lengths L1..L6", "m");
   return {
+      solve_6x6_spec(g),
       {"leg_lengths", "Leg lengths L_i = |p + R_P a_i - b_i| (MODEL.md, Kinematics).", {pose_in},
        {output("lengths", legs_at_q.length, "leg lengths L1..L6", "m")}},
       {"leg_jacobian", "Leg Jacobian dL/d(q1..q6), derived symbolically.", {pose_in},
@@ -116,24 +156,20 @@ std::vector<FunctionSpec> solver_functions(sym::Graph& g, const ModelParameters&
        {output("rates", rates, "leg rates Ld1..Ld6", "m/s")}},
       {"leg_accelerations", "Leg accelerations d2L/dt2, the second time derivative of leg_lengths.",
        {pose_in, rate_in, acc_in}, {output("accelerations", accelerations, "Ldd1..Ldd6", "m/s^2")}},
-      {"forward_kinematics",
-       fmt::format("Pose with the given leg lengths: {} Newton-Raphson steps from `guess`, each a branch-free\n"
-                   "Householder solve with the analytic Jacobian. From the home pose (guess = 0) every pose with\n"
-                   "|q1|,|q2| <= 0.1 m, |q3| <= 0.08 m, |q4..q6| <= 0.25 rad converges to 1e-12 m in leg length\n"
-                   "(default parameters). Convergence is not checked here: compare leg_lengths(result) with `legs`.",
-                   kForwardKinematicsSteps),
-       {input("legs", measured, "measured leg lengths L1..L6", "m"), input("guess", guess, "starting pose", "m, rad")},
-       {output("pose", newton_forward_kinematics(g, legs_at_q, jacobian, c, measured, guess), "pose q1..q6", "m, rad")}},
+      forward_kinematics_step(g, pose, measured, legs_in, pose_in),
+      forward_kinematics(g, legs_in, input("guess", guess, "starting pose", "m, rad")),
       {"inverse_dynamics",
        "Coupled Newton-Euler inverse dynamics (MODEL.md): leg forces from the 6x6 system of eq. 25 with the\n"
        "rings' reaction (branch-free Householder solve), and ring torques carrying the outboard rings.",
-       {q_in, qd_in, qdd_in}, {output("F", forces, "leg forces F1..F6", "N"), output("M", torques, "ring torques M1..M3", "N m")}},
+       {q_in, qd_in, qdd_in},
+       {output("F", vector_of<6>(g, forces), "leg forces F1..F6", "N"), output("M", torques, "ring torques M1..M3", "N m")},
+       {solve_forces}},
+      {"mass_matrix", "Mass matrix M(q) = dQ/dqdd of the generalised forces (symmetric positive definite).", {q_in},
+       {output("mass", mass, "9x9 mass matrix in q coordinates", "kg, kg m, kg m^2")}},
       {"forward_dynamics",
        "Accelerations qdd from M(q) qdd + h(q, qd) = (J_L^T F ; M1, M2, M3) (MODEL.md, Forward dynamics),\n"
        "solved by a branch-free LDL^T factorisation of the mass matrix.",
        {q_in, qd_in, f_in, m_in}, {output("qdd", qdd, "accelerations qdd1..qdd9", "m/s^2, rad/s^2")}},
-      {"mass_matrix", "Mass matrix M(q) = dQ/dqdd of the generalised forces (symmetric positive definite).", {q_in},
-       {output("mass", mass, "9x9 mass matrix in q coordinates", "kg, kg m, kg m^2")}},
       {"bias_forces", "Velocity and gravity terms h(q, qd) = Q(q, qd, 0).", {q_in, qd_in},
        {output("bias", bias, "h1..h9", "N, N m")}},
       {"energy", "Total energy E (kinetic + potential, MODEL.md power balance).", {q_in, qd_in},
@@ -151,12 +187,38 @@ FunctionSpec leg_force_system_spec(sym::Graph& g, const ModelParameters& p) {
           {output("A", system.matrix, "", ""), output("b", system.rhs, "", ""), output("M", ring_torques(motion), "", "")}};
 }
 
+/// Adds the Params<T> input to every function that reads a parameter, directly or through a call, and
+/// passes it on in those calls (the linear solves read none).
+void add_parameter_input(const sym::Graph& g, std::vector<FunctionSpec>& specs, const Argument& params) {
+  std::vector<bool> is_parameter(g.size(), false);
+  for (const sym::ExprId id : params.elements) is_parameter[id.value] = true;
+  std::set<std::string> readers;
+  for (FunctionSpec& spec : specs) {
+    std::vector<sym::ExprId> roots;
+    for (const Argument& out : spec.outputs) roots.insert(roots.end(), out.elements.begin(), out.elements.end());
+    for (const codegen::Call& call : spec.calls)
+      for (const Argument& argument : call.arguments) roots.insert(roots.end(), argument.elements.begin(), argument.elements.end());
+    bool reads = false;
+    for (const sym::ExprId id : sym::reachable_nodes(g, roots)) reads = reads || is_parameter[id.value];
+    for (codegen::Call& call : spec.calls) {
+      if (!readers.contains(call.callee)) continue;
+      call.arguments.insert(call.arguments.begin(), params);
+      reads = true;
+    }
+    if (!reads) continue;
+    spec.inputs.insert(spec.inputs.begin(), params);
+    readers.insert(spec.name);
+  }
+}
+
 CatalogOutput emit_file(sym::Graph& g, const codegen::FileSpec& file, std::vector<FunctionSpec> specs,
                         const codegen::Templates& templates) {
   CatalogOutput out;
   std::vector<codegen::Program> programs;
+  codegen::CalleeStats emitted;  // a function may call only those before it
   for (const FunctionSpec& spec : specs) {
-    programs.push_back(codegen::build_program(g, spec));
+    programs.push_back(codegen::build_program(g, spec, emitted));
+    emitted.emplace(spec.name, programs.back().stats);
     out.report.push_back({file.relative_path, spec.name, programs.back().stats});
   }
   out.files.push_back(codegen::emit_header(file, specs, programs, templates));
@@ -172,7 +234,7 @@ CatalogOutput generate_solver(const SolverOptions& options, const codegen::Templ
   if (options.parameterized) {
     const SymbolicParameters symbolic = symbolic_parameters(g);
     specs = solver_functions(g, symbolic.values);
-    for (FunctionSpec& spec : specs) spec.inputs.insert(spec.inputs.begin(), symbolic.argument);
+    add_parameter_input(g, specs, symbolic.argument);
     file.description = "9-DOF flight simulator solver; every parameter is a runtime input (Params<T>).";
     file.structs.push_back(params_struct(options.params));
   } else {
@@ -189,32 +251,9 @@ CatalogOutput generate_solver(const SolverOptions& options, const codegen::Templ
 
 CatalogOutput generate_linear_solve(const codegen::Templates& templates) {
   sym::Graph g;
-  const auto system = [&g](int n) {
-    std::vector<sym::ExprId> a, b;
-    for (int i = 0; i < n; ++i)
-      for (int j = 0; j < n; ++j) a.push_back(g.symbol(fmt::format("a{}{}", i, j)));
-    for (int i = 0; i < n; ++i) b.push_back(g.symbol(fmt::format("b{}", i)));
-    return std::pair{a, b};
-  };
-  const auto [a6, b6] = system(6);
-  const auto x6 = sym::detail::householder_solve(g, 6, a6, b6);
-  const auto [a9, b9] = system(9);
-  const auto x9 = sym::detail::ldlt_solve(g, 9, a9, b9);
-  const auto names = [&g](const std::vector<sym::ExprId>& ids) { return names_of(g, ids); };
-  std::vector<FunctionSpec> specs{
-      {"solve_6x6",
-       "x with A x = b for a general nonsingular 6x6 A: Householder QR, unrolled; the reflector signs are\n"
-       "chosen with copysign, so there is no pivoting branch. Singular A gives non-finite x.",
-       {eigen_argument("A", 6, 6, a6, "system matrix", "-", names(a6)), eigen_argument("b", 6, 1, b6, "right-hand side", "-", names(b6))},
-       {eigen_argument("x", 6, 1, x6, "solution", "-")}},
-      {"solve_spd_9x9",
-       "x with A x = b for a symmetric positive definite 9x9 A (only the lower triangle is read): LDL^T,\n"
-       "unrolled, no pivoting and no square roots.",
-       {eigen_argument("A", 9, 9, a9, "system matrix", "-", names(a9)), eigen_argument("b", 9, 1, b9, "right-hand side", "-", names(b9))},
-       {eigen_argument("x", 9, 1, x9, "solution", "-")}},
-  };
+  std::vector<FunctionSpec> specs{solve_6x6_spec(g), solve_spd_9x9_spec(g)};
   const codegen::FileSpec file{"flightsim/linear_solve.hpp", "flightsim::gen_linear",
-                               "Branch-free solves of small dense linear systems (as inlined in the solvers).",
+                               "Branch-free solves of small dense linear systems (as used by the solvers).",
                                "generator/sym/linear_solve.cpp", "", {}};
   return emit_file(g, file, std::move(specs), templates);
 }

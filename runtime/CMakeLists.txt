@@ -22,6 +22,7 @@ add_library(flightsim_runtime STATIC
   reference/reference_forward_kinematics.cpp
   reference/reference_kinematics.cpp
   solver.cpp
+  conditioning.cpp
   generated_engine.cpp
   # @simulation-sources (simulation helper adds its .cpp files here)
   simulation/closed_loop.cpp
@@ -47,16 +48,19 @@ target_link_libraries(flightsim_runtime
   PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
 flightsim_set_warnings(flightsim_runtime)
 
-# --- flightsim: the CLI
-add_executable(flightsim
-  cli/main.cpp
-  # @cli-sources (CLI helper adds its .cpp files here)
-  cli/forward_options.cpp
+# --- flightsim: the CLI (a library, so that its tests link what the executable runs)
+add_library(flightsim_cli STATIC
   cli/app.cpp
   cli/command_line.cpp
   cli/commands.cpp
+  cli/forward_options.cpp
   cli/leg_limit_check.cpp
   cli/vector_argument.cpp
 )
-target_link_libraries(flightsim PRIVATE flightsim_runtime CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
+target_link_libraries(flightsim_cli
+  PUBLIC flightsim_runtime
+  PRIVATE CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
+flightsim_set_warnings(flightsim_cli)
+add_executable(flightsim cli/main.cpp)
+target_link_libraries(flightsim PRIVATE flightsim_cli)
 flightsim_set_warnings(flightsim)

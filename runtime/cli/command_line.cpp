@@ -23,9 +23,10 @@ Vectors are comma-separated numbers, e.g. --pose 0,0,0.05,0,0,0. A vector whose 
 character is '-' followed by a digit works as is; otherwise write --pose=VALUE.
 Results: one JSON object on stdout, numbers at full round-trip precision; messages on stderr.
 Exit status: 0 success; 2 bad usage or bad input (arguments, parameter file);
-  3 numerical failure: fk not converged or singular leg Jacobian, a pose whose leg
-  lengths lie outside the parameter file's "limits" (ik, fk, id and fd all check this),
+  3 numerical failure: fk not converged or singular leg Jacobian (fk, id), a pose whose
+  leg lengths lie outside the parameter file's "limits" (ik, fk, id and fd all check this),
   or a non-finite result; 1 internal error (a bug in flightsim).
+Results near a singularity (id, fd) carry a "warnings" array and a warning on stderr.
 Run 'flightsim COMMAND --help' for a command's options and an example.)";
 
 // CLI11 would accept "--config ''" and the empty name would then mean "defaults": refuse it.
@@ -96,7 +97,10 @@ CLI::App* add_id(CLI::App& app, IdArgs& args) {
   command->footer(
       "Prints {\"F\": [F1, ..., F6], \"M\": [M1, M2, M3]}: F in N (> 0 pushes the platform\n"
       "away from the base), M in N·m about the outer, middle and inner ring axes.\n"
-      "Exit 3 if q1..q6 put a leg outside the leg limits or a result is not finite.\n"
+      "Near a leg singularity (leg Jacobian condition number > 1e3) or the gimbal singularity\n"
+      "(|cos q8| < 1e-3) the result gets a \"warnings\" array, also printed on stderr.\n"
+      "Exit 3 if q1..q6 put a leg outside the leg limits, the leg Jacobian is numerically\n"
+      "singular (condition number > 1/(6 eps)), or a result is not finite.\n"
       "Example (holding the home pose at rest):\n"
       "  flightsim id --q 0,0,0,0,0,0,0,0,0 --qd 0,0,0,0,0,0,0,0,0 --qdd 0,0,0,0,0,0,0,0,0");
   return command;
@@ -119,7 +123,8 @@ CLI::App* add_fd(CLI::App& app, FdArgs& args) {
       ->required();
   add_common_options(*command, args.common);
   command->footer(
-      "Prints {\"qdd\": [q1'', ..., q9'']} in m/s² and rad/s².\n"
+      "Prints {\"qdd\": [q1'', ..., q9'']} in m/s² and rad/s², with \"warnings\" near a\n"
+      "singularity as for id (q'' stays well defined there: the mass matrix is positive definite).\n"
       "Exit 3 if q1..q6 put a leg outside the leg limits or a result is not finite.\n"
       "Example (the static leg forces of the default parameters at home):\n"
       "  flightsim fd --q 0,0,0,0,0,0,0,0,0 --qd 0,0,0,0,0,0,0,0,0 \\\n"

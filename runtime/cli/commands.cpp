@@ -12,6 +12,7 @@
 
 #include "runtime/cli/exit_codes.h"
 #include "runtime/cli/leg_limit_check.h"
+#include "runtime/conditioning.h"
 
 namespace flightsim::cli {
 namespace {
@@ -67,6 +68,16 @@ std::string iterations_text(int iterations) {
 
 void print(std::ostream& out, const Json& result) { out << result.dump() << '\n'; }
 
+/// A valid result near a singularity keeps exit status 0 but is flagged twice: a "warnings" array
+/// in the JSON (only when there is a warning, so ordinary results keep INTERFACE.md's keys) and
+/// one line per warning on stderr.
+void print_flagged(std::ostream& out, std::ostream& err, std::string_view command, Json result,
+                   const std::vector<std::string>& warnings) {
+  for (const std::string& warning : warnings) err << fmt::format("flightsim {}: warning: {}\n", command, warning);
+  if (!warnings.empty()) result["warnings"] = warnings;
+  print(out, result);
+}
+
 }  // namespace
 
 int run_ik(const Solver& solver, const ref::Vec6& pose, std::ostream& out, std::ostream& err) {
@@ -119,6 +130,11 @@ int run_id(const Solver& solver, const ref::Vec9& q, const ref::Vec9& qd, const 
   if (const auto violation = pose_limit_violation(solver, q)) {
     return numerical_failure(err, "id", *violation);
   }
+  // At a singular pose the solve still returns finite numbers (rounding keeps the pivots non-zero),
+  // so the conditioning, not finiteness, decides whether the leg forces mean anything.
+  if (const auto singular = singular_leg_jacobian(solver, q.head<6>())) {
+    return numerical_failure(err, "id", *singular);
+  }
   const ref::Efforts efforts = solver.inverse_dynamics(q, qd, qdd);
   if (const auto bad = first_non_finite("F", efforts.F)) {
     return non_finite_failure(err, "id", *bad);
@@ -126,7 +142,8 @@ int run_id(const Solver& solver, const ref::Vec9& q, const ref::Vec9& qd, const 
   if (const auto bad = first_non_finite("M", efforts.M)) {
     return non_finite_failure(err, "id", *bad);
   }
-  print(out, Json{{"F", to_array(efforts.F)}, {"M", to_array(efforts.M)}});
+  print_flagged(out, err, "id", Json{{"F", to_array(efforts.F)}, {"M", to_array(efforts.M)}},
+                singularity_warnings(solver, q));
   return kExitOk;
 }
 
@@ -139,7 +156,9 @@ int run_fd(const Solver& solver, const ref::Vec9& q, const ref::Vec9& qd, const 
   if (const auto bad = first_non_finite("qdd", qdd)) {
     return non_finite_failure(err, "fd", *bad);
   }
-  print(out, Json{{"qdd", to_array(qdd)}});
+  // fd maps F through J_L^T and solves with the mass matrix (SPD everywhere), so no singularity makes
+  // q̈ meaningless; the warnings still tell the user where the state is.
+  print_flagged(out, err, "fd", Json{{"qdd", to_array(qdd)}}, singularity_warnings(solver, q));
   return kExitOk;
 }
 

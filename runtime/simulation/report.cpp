@@ -7,6 +7,7 @@
 #include <iterator>
 #include <numbers>
 
+#include "runtime/conditioning.h"
 #include "runtime/reference/reference.h"
 
 namespace flightsim {
@@ -65,6 +66,15 @@ GimbalApproach gimbal_approach(std::span<const Sample> samples) {
     if (c < g.min_abs_cos_q8) g = {c, s.t, s.q[7]};
   }
   return g;
+}
+
+LegConditioning leg_conditioning(const ref::Params& params, std::span<const Sample> samples) {
+  LegConditioning worst;
+  for (const Sample& s : samples) {
+    const double condition = condition_number(ref::leg_jacobian(params, s.q.head<6>()));
+    if (condition > worst.max_condition || std::isnan(condition)) worst = {condition, s.t};
+  }
+  return worst;
 }
 
 // MODEL.md "Inverse dynamics": the coupled model against the paper's eq. 24/25 simplification.
@@ -144,6 +154,7 @@ Report compute_report(const ref::Params& params, std::span<const Sample> samples
   r.limits = params.limits;
   if (params.limits) r.violations = find_limit_violations(samples, *params.limits);
   r.gimbal = gimbal_approach(samples);
+  r.conditioning = leg_conditioning(params, samples);
   r.coupling = coupling_effect(params, samples, progress);
   r.non_finite = non_finite_samples(samples);
   return r;
@@ -232,6 +243,17 @@ void format_gimbal_and_coupling(fmt::memory_buffer& b, const Report& r) {
   fmt::format_to(out, "## Gimbal singularity (q8 = ±90°)\n\n");
   fmt::format_to(out, "Closest approach: min |cos q8| = {} at t = {} s, where q8 = {} rad ({}°).\n\n",
                  num(g.min_abs_cos_q8), secs(g.t), num(g.q8), num(g.q8 * 180.0 / std::numbers::pi));
+  if (g.min_abs_cos_q8 < kGimbalCosine)
+    fmt::format_to(out, "**Near the gimbal singularity** (|cos q8| < {}): the outer and inner ring axes nearly align "
+                        "there, and ring rates for a given cabin rotation grow like 1 / |cos q8|.\n\n",
+                   num(kGimbalCosine));
+  const auto& k = r.conditioning;
+  fmt::format_to(out, "## Leg singularity\n\n");
+  fmt::format_to(out, "Largest leg-Jacobian condition number: {} at t = {} s{}.\n\n", num(k.max_condition), secs(k.t),
+                 k.max_condition > kNearSingularCondition
+                     ? fmt::format(" — **near a leg singularity** (> {}): leg forces around that time are amplified "
+                                   "and sensitive to errors in the pose", num(kNearSingularCondition))
+                     : fmt::format(" (well conditioned: warnings start above {})", num(kNearSingularCondition)));
   const auto& c = r.coupling;
   fmt::format_to(out, "## Coupling the paper neglects\n\n");
   fmt::format_to(out,

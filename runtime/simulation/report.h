@@ -1,4 +1,4 @@
-// Simulation - the run's summary: extremes, leg-limit violations, gimbal approach, neglected coupling.
+// Simulation - the run's summary: extremes, leg-limit violations, singularities, neglected coupling.
 //
 // compute_report works on samples in memory (tests feed it directly); format_report renders the
 // markdown that run_simulate prints on stdout and writes to DIR/report.md. Legs and rings are
@@ -51,6 +51,12 @@ struct GimbalApproach {
   double q8 = 0.0;              ///< rad, at that sample
 };
 
+/// Worst conditioning of the leg Jacobian along the run (runtime/conditioning.h).
+struct LegConditioning {
+  double max_condition = 0.0;  ///< max over samples of cond(J_L), 2-norm, m and rad columns
+  double t = 0.0;              ///< s
+};
+
 /// How much the terms the paper neglects (ref::Coupling::PaperNeglected) change the leg forces.
 struct CouplingEffect {
   double max_difference = 0.0;  ///< N: max over samples and legs of |F_full − F_paper|
@@ -85,6 +91,7 @@ struct Report {
   std::optional<ref::LegLimits> limits;    ///< from the parameters
   std::vector<LimitViolation> violations;  ///< ordered by leg, then time
   GimbalApproach gimbal;
+  LegConditioning conditioning;
   CouplingEffect coupling;
   NonFiniteSamples non_finite;  ///< extremes skip nothing: with count > 0 they may be NaN
 };

@@ -2,21 +2,18 @@
 # exit status (INTERFACE.md: 0 ok, 2 bad input, 3 numerical failure), the JSON on stdout and stderr.
 
 flightsim_add_catch_test(cli_vector_argument_test
-  SOURCES vector_argument_test.cpp ${PROJECT_SOURCE_DIR}/runtime/cli/vector_argument.cpp
-  LIBRARIES flightsim_params Eigen3::Eigen fmt::fmt)
+  SOURCES vector_argument_test.cpp
+  LIBRARIES flightsim_cli fmt::fmt)
 # The whole CLI in process (run_cli), so that seeded random states and command lines run fast.
 flightsim_add_catch_test(cli_app_test
   SOURCES app_test.cpp
-    ${PROJECT_SOURCE_DIR}/runtime/cli/app.cpp
-    ${PROJECT_SOURCE_DIR}/runtime/cli/forward_options.cpp
-    ${PROJECT_SOURCE_DIR}/runtime/cli/command_line.cpp
-    ${PROJECT_SOURCE_DIR}/runtime/cli/commands.cpp
-    ${PROJECT_SOURCE_DIR}/runtime/cli/leg_limit_check.cpp
-    ${PROJECT_SOURCE_DIR}/runtime/cli/vector_argument.cpp
-  LIBRARIES flightsim_runtime CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
+  LIBRARIES flightsim_cli fmt::fmt nlohmann_json::nlohmann_json)
 flightsim_add_catch_test(cli_leg_limit_check_test
-  SOURCES leg_limit_check_test.cpp ${PROJECT_SOURCE_DIR}/runtime/cli/leg_limit_check.cpp
-  LIBRARIES flightsim_params Eigen3::Eigen fmt::fmt)
+  SOURCES leg_limit_check_test.cpp
+  LIBRARIES flightsim_cli fmt::fmt)
+flightsim_add_catch_test(cli_conditioning_test
+  SOURCES conditioning_test.cpp
+  LIBRARIES flightsim_cli)
 
 # flightsim_add_cli_test(<name> EXIT <status> [ARGS <argument>...]
 #   [STDOUT <regex>] [STDERR <regex>] [STDOUT_EMPTY] [SETUP <argument>...]
@@ -200,3 +197,15 @@ flightsim_add_cli_test("simulate writes the trajectory CSV" EXIT 0
   ARGS simulate --duration 0.1 --rate 50 --no-plots --out ${sim_out}/short
   REMOVE ${sim_out}/short FILE ${sim_out}/short/trajectory.csv
   FILE_REGEX "^t,q1,q2,q3,q4,q5,q6,q7,q8,q9,qd1,[^\n]*,L1,[^\n]*,M1,M2,M3\n0(\\.0)?,")
+
+# Singularities (runtime/cli/conditioning.h): the torsion singularity q6 = pi/2 of the default machine
+# lies outside its stroke limits, so it is reached with a file that has none.
+flightsim_add_cli_test("id at a singular leg Jacobian fails numerically" EXIT 3 STDOUT_EMPTY
+  ARGS id --config ${fixtures}/no_limits.json --q 0,0,0,0,0,1.5707963267948966,0,0,0 --qd ${zeros9} --qdd ${zeros9}
+  STDERR "id: numerical failure: singular leg Jacobian \\(condition number")
+flightsim_add_cli_test("id near a singular leg Jacobian prints flagged forces" EXIT 0
+  ARGS id --config ${fixtures}/no_limits.json --q 0,0,0,0,0,1.5706,0,0,0 --qd ${zeros9} --qdd ${zeros9}
+  STDOUT "\"F\":.*\"warnings\":.\"near a leg singularity" STDERR "id: warning: near a leg singularity")
+flightsim_add_cli_test("fd at the gimbal singularity prints flagged accelerations" EXIT 0
+  ARGS fd --q 0,0,0,0,0,0,0,1.5707963267948966,0 --qd ${zeros9} --F 466.93,466.93,466.93,466.93,466.93,466.93 --M 0,0,0
+  STDOUT "\"qdd\":.*\"warnings\":.\"near the gimbal singularity" STDERR "fd: warning: near the gimbal singularity")

@@ -1,15 +1,9 @@
 # Fuzzing of the user-input parsers: the corpus replay test (always, with the project's compiler) and,
 # with FLIGHTSIM_BUILD_FUZZERS=ON and clang, one libFuzzer executable per parser (.ci/fuzz.sh runs them).
 
-# The fuzz entry points need every fuzzed parser; vector_argument.cpp belongs to the CLI executable,
-# not to a library, so it is compiled in here as tests/cli does.
-set(fuzz_parser_sources
-  ${PROJECT_SOURCE_DIR}/runtime/cli/vector_argument.cpp
-)
-
 flightsim_add_catch_test(fuzz_replay_test
-  SOURCES replay_test.cpp fuzz_inputs.cpp ${fuzz_parser_sources}
-  LIBRARIES flightsim_runtime fmt::fmt)
+  SOURCES replay_test.cpp fuzz_inputs.cpp
+  LIBRARIES flightsim_cli fmt::fmt)
 target_compile_definitions(fuzz_replay_test PRIVATE FLIGHTSIM_FUZZ_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
 if(NOT FLIGHTSIM_BUILD_FUZZERS)
@@ -24,7 +18,7 @@ endif()
 set(fuzz_sanitizers -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
 add_library(flightsim_fuzz_parsers OBJECT
   fuzz_inputs.cpp
-  ${fuzz_parser_sources}
+  ${PROJECT_SOURCE_DIR}/runtime/cli/vector_argument.cpp
   ${PROJECT_SOURCE_DIR}/runtime/params/hexagon.cpp
   ${PROJECT_SOURCE_DIR}/runtime/params/json_locator.cpp
   ${PROJECT_SOURCE_DIR}/runtime/params/params.cpp

@@ -7,6 +7,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "runtime/conditioning.h"
 #include "runtime/params/params.h"
 #include "runtime/simulation/scenario.h"
 #include "runtime/simulation/trajectory_csv.h"
@@ -99,6 +100,27 @@ TEST_CASE("The report's extremes equal those recomputed from trajectory.csv read
   CHECK(report.sample_count == 501);
   CHECK(report.duration == 10.0);
   CHECK(report.violations.empty());  // the paper scenario stays inside 0.90 – 1.40 m
+  // The paper's poses stay far from any leg singularity (cond 3.1 at home, < 10 over the workspace box).
+  CHECK(report.conditioning.max_condition > 3.0);
+  CHECK(report.conditioning.max_condition < 10.0);
+  CHECK(format_report(report).find("(well conditioned: warnings start above 1000)") != std::string::npos);
+}
+
+TEST_CASE("A run that turns the platform towards its torsion singularity is flagged", "[simulation][report]") {
+  ref::Params params = ref::default_params();
+  params.limits.reset();  // q6 = pi/2 lies beyond the default stroke limits
+  const Solver solver(params, Engine::Reference);
+  const MotionFunction yaw_up = [](double t) {
+    MotionState m;
+    m.q(5) = t;  // reaches 1.57 rad, 8e-4 rad short of pi/2
+    m.qd(5) = 1.0;
+    return m;
+  };
+  const std::vector<Sample> samples = sample_motion(solver, yaw_up, make_sample_grid(1.57, 100.0));
+  const Report report = compute_report(params, samples, {"yaw", "no limits", "reference", 100.0});
+  CHECK(report.conditioning.max_condition > kNearSingularCondition);
+  CHECK(report.conditioning.t == samples.back().t);
+  CHECK(format_report(report).find("**near a leg singularity**") != std::string::npos);
 }
 
 TEST_CASE("The neglected coupling vanishes when nothing moves", "[simulation][report]") {

@@ -18,6 +18,25 @@ namespace {
 
 std::string describe_constant(double value) { return std::to_string(value); }
 
+/// splitmix64's finalizer: every input bit affects every output bit.
+constexpr std::uint64_t mix64(std::uint64_t x) {
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+
+/// Order-sensitive combination, so Sub(x, y) and Sub(y, x) hash differently.
+constexpr std::uint64_t combine(std::uint64_t seed, std::uint64_t value) {
+  return mix64(seed ^ (value + 0x9e3779b97f4a7c15ULL + (seed << 6) + (seed >> 2)));
+}
+
+/// FNV-1a: spelled out because std::hash<std::string> may differ between standard libraries.
+std::uint64_t hash_name(const std::string& name) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (const char c : name) h = (h ^ static_cast<unsigned char>(c)) * 0x100000001b3ULL;
+  return mix64(h);
+}
+
 }  // namespace
 
 bool Node::operator==(const Node& other) const {
@@ -37,6 +56,7 @@ std::size_t NodeHash::operator()(const Node& node) const {
 ExprId Graph::intern(const Node& node) {
   if (const auto found = intern_.find(node); found != intern_.end()) return found->second;
   const ExprId id{static_cast<std::uint32_t>(nodes_.size())};
+  structural_hashes_.push_back(hash_of_new(node));
   nodes_.push_back(node);
   intern_.emplace(node, id);
   return id;
@@ -47,8 +67,8 @@ ExprId Graph::symbol(std::string_view name) {
   if (const auto found = symbols_by_name_.find(key); found != symbols_by_name_.end()) return found->second;
   FLIGHTSIM_CHECK(!name.empty(), "symbol names must not be empty");
   const double index = static_cast<double>(symbol_names_.size());
+  symbol_names_.push_back(key);  // before intern: the structural hash reads the name
   const ExprId id = intern(Node{Op::Symbol, {}, {}, index});
-  symbol_names_.push_back(key);
   symbol_ids_.push_back(id);
   symbols_by_name_.emplace(key, id);
   return id;
@@ -115,9 +135,49 @@ ExprId Graph::make(Op op, ExprId a, ExprId b) {
   return {};
 }
 
+std::uint64_t Graph::hash_of_new(const Node& node) const {
+  const bool is_symbol = node.op == Op::Symbol;
+  const std::uint64_t payload = is_symbol ? hash_name(symbol_names_[static_cast<std::size_t>(node.payload)])
+                                          : std::bit_cast<std::uint64_t>(node.payload);
+  std::uint64_t h = combine(static_cast<std::uint64_t>(node.op), payload);
+  const int arity = traits(node.op).arity;
+  if (arity >= 1) h = combine(h, structural_hash(node.a));
+  if (arity == 2) h = combine(h, structural_hash(node.b));
+  return h;
+}
+
+std::strong_ordering Graph::compare_own_fields(ExprId a, ExprId b) const {
+  const Node& na = node(a);
+  const Node& nb = node(b);
+  if (const auto by_op = na.op <=> nb.op; by_op != 0) return by_op;
+  if (na.op == Op::Symbol) return symbol_name(a).compare(symbol_name(b)) <=> 0;
+  return std::bit_cast<std::uint64_t>(na.payload) <=> std::bit_cast<std::uint64_t>(nb.payload);
+}
+
+std::strong_ordering Graph::structural_compare(ExprId a, ExprId b) const {
+  if (a == b) return std::strong_ordering::equal;  // hash-consing: same structure, same node
+  if (const auto by_hash = structural_hash(a) <=> structural_hash(b); by_hash != 0) return by_hash;
+  // A collision (rare): lexicographic over (own fields, operand a, operand b), with an explicit
+  // stack because a chain of colliding operands must not recurse as deep as the graph.
+  std::vector<std::pair<ExprId, ExprId>> pending{{a, b}};
+  while (!pending.empty()) {
+    const auto [x, y] = pending.back();
+    pending.pop_back();
+    if (x == y) continue;
+    if (const auto by_hash = structural_hash(x) <=> structural_hash(y); by_hash != 0) return by_hash;
+    if (const auto by_fields = compare_own_fields(x, y); by_fields != 0) return by_fields;
+    const int arity = traits(node(x).op).arity;
+    if (arity == 2) pending.emplace_back(node(x).b, node(y).b);
+    if (arity >= 1) pending.emplace_back(node(x).a, node(y).a);  // on top: compared first
+  }
+  FLIGHTSIM_CHECK(false, "structural_compare: distinct nodes with the same structure");
+  return std::strong_ordering::equal;
+}
+
 void Graph::canonical_order(ExprId& a, ExprId& b) const {
-  // Constants first (so rewrites find a product's constant factor in operand a), else by id.
-  const bool swap = is_constant(a) == is_constant(b) ? b < a : is_constant(b);
+  // Constants first (so rewrites find a product's constant factor in operand a), else by structure:
+  // never by id, which records the (compiler-dependent) construction order.
+  const bool swap = is_constant(a) == is_constant(b) ? structural_compare(b, a) < 0 : is_constant(b);
   if (swap) std::swap(a, b);
 }
 

@@ -8,7 +8,10 @@
 //   again; the existing id is returned. So `a == b` on ids is structural equality, and common
 //   subexpressions are shared by construction (a graph is the CSE'd form of its expression trees).
 // - Ids are topological: children are interned before their parents, so ascending id order is a
-//   valid evaluation order, and it depends only on construction order (deterministic output).
+//   valid evaluation order. But ids record construction order, which model code does not fix (C++
+//   leaves the evaluation order of `a*b - c*d`'s operands unspecified: GCC and clang differ), so no
+//   decision that reaches the output may depend on ids: commutative operands are put in structural
+//   order (`structural_compare`), and passes walk the DAG from their roots in operand order.
 // - Nodes are immutable and never removed. A generator run builds one graph per output file and
 //   exits, so there is nothing to collect.
 // - No global state: two graphs never interfere, and passes keep their scratch data in vectors
@@ -78,6 +81,13 @@ class Graph {
   /// The symbol of that name, if one exists (no creation).
   bool find_symbol(std::string_view name, ExprId& out) const;
 
+  /// Hash of the expression's structure: op, payload (a symbol's name, not its index) and the
+  /// operands' structural hashes. Unlike the id it does not depend on construction order.
+  std::uint64_t structural_hash(ExprId id) const { return structural_hashes_[id.value]; }
+  /// A total order of expressions by structure alone: by structural hash, ties (collisions) broken
+  /// by a full comparison, so equal only for the same node and independent of ids.
+  std::strong_ordering structural_compare(ExprId a, ExprId b) const;
+
  private:
   ExprId intern(const Node& node);
   ExprId rewrite_add(ExprId a, ExprId b);
@@ -86,12 +96,17 @@ class Graph {
   ExprId rewrite_div(ExprId a, ExprId b);
   ExprId rewrite_neg(ExprId a);
   ExprId rewrite_unary_function(Op op, ExprId a);
-  /// Canonical operand order of commutative ops: a constant first, otherwise ascending id.
+  /// Structural hash of a node about to be interned (its operands already have theirs).
+  std::uint64_t hash_of_new(const Node& node) const;
+  /// Order of op and payload only (a symbol by its name), the first key of structural_compare's tie-break.
+  std::strong_ordering compare_own_fields(ExprId a, ExprId b) const;
+  /// Canonical operand order of commutative ops: a constant first, otherwise structural order.
   void canonical_order(ExprId& a, ExprId& b) const;
   /// c when a = c x and b = c y for one constant c.
   std::optional<ExprId> common_constant_factor(ExprId a, ExprId b) const;
 
   std::vector<Node> nodes_;
+  std::vector<std::uint64_t> structural_hashes_;  // parallel to nodes_
   std::unordered_map<Node, ExprId, NodeHash> intern_;
   std::vector<std::string> symbol_names_;
   std::vector<ExprId> symbol_ids_;

@@ -55,7 +55,9 @@ TEST_CASE("Commutative operands are put in one canonical order, others are not",
   CHECK_FALSE((s.x / s.y).same_as(s.y / s.x));
   CHECK_FALSE(sym::copysign(s.x, s.y).same_as(sym::copysign(s.y, s.x)));
   const sym::Node sum = (s.y + s.x).node();
-  CHECK(sum.a < sum.b);
+  CHECK((s.g.structural_compare(sum.a, sum.b) < 0));  // structure, not ids, decides the order
+  const sym::Node scaled = (s.x * 3.0).node();
+  CHECK(scaled.a == sym::constant(s.g, 3.0).id());  // a constant factor comes first
 }
 
 TEST_CASE("Construction applies the additive and multiplicative identities", "[sym]") {

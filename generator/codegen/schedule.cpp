@@ -61,7 +61,8 @@ void add_roots(LabelledRoots& values, const Argument& argument, const std::strin
   }
 }
 
-/// Order of emission: ascending ids, with each sin/cos pair of one argument made adjacent.
+/// Order of emission: `reachable` (a segment's nodes in post-order from its roots), with each
+/// sin/cos pair of one argument made adjacent.
 std::vector<ExprId> emission_order(const sym::Graph& graph, const std::vector<ExprId>& reachable) {
   std::map<ExprId, ExprId> sin_of, cos_of;  // argument -> node
   for (const ExprId id : reachable) {

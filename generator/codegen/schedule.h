@@ -4,8 +4,11 @@
 // - It contains exactly the nodes reachable from the spec's outputs (dead nodes are dropped), each
 //   once: a node shared by several outputs or several parents is one temporary (this is where the
 //   graph's structural CSE becomes CSE of the emitted code, across all outputs of the function).
-// - Instructions are in ascending ExprId order, which is topological, except that cos(x) is moved
-//   right after sin(x) (or vice versa) so the compiler can fuse them into one sincos call.
+// - Instructions (of each segment, see calls below) are in depth-first post-order from the roots
+//   (in declaration order, operand a before operand b), which is topological, except that cos(x) is
+//   moved right after sin(x) (or vice versa) so the compiler can fuse them into one sincos call. The
+//   order follows the DAG's structure only, never ExprIds, which depend on the (compiler-dependent)
+//   order model code built nodes in.
 // - Temporaries are numbered t0, t1, ... by position in this function only: no global counter, so
 //   output is deterministic and independent of what was generated before.
 // - Leaves are never temporaries: inputs are read from unpacked locals, constants printed as literals.

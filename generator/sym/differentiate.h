@@ -2,8 +2,8 @@
 //
 // The primitive is one Jacobian-vector product (JVP): given tangents of some symbols ("seeds"), it
 // computes the tangent of every node reachable from the roots, visiting each shared node once, in
-// ascending id order (children before parents). Cost is linear in the number of reachable nodes, no
-// matter how exponential the expression would be as a tree. Everything else is built on it:
+// the post-order of reachable_nodes (children before parents). Cost is linear in the number of
+// reachable nodes, no matter how exponential the expression would be as a tree. Everything else is built on it:
 // - derivative(f, x): a JVP with x seeded by 1;
 // - jacobian(f, xs): one JVP per input;
 // - time_derivative(f, rates): a JVP with each coordinate seeded by its rate symbol, the chain rule

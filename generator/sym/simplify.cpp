@@ -11,15 +11,44 @@
 namespace flightsim::sym {
 namespace {
 
-using Monomial = std::vector<std::pair<std::uint32_t, int>>;  // (atom id, exponent), sorted by atom
-using Polynomial = std::map<Monomial, double>;                 // monomial -> coefficient
+using Factor = std::pair<ExprId, int>;  // (atom, exponent)
+using Monomial = std::vector<Factor>;   // sorted by the atoms' structural order, no zero exponent
 
-Monomial multiply(const Monomial& a, const Monomial& b) {
-  std::map<std::uint32_t, int> exponents(a.begin(), a.end());
-  for (const auto& [atom, exponent] : b) exponents[atom] += exponent;
+/// Monomials, and so the terms of a polynomial, in structural order, never in id order: the order
+/// of the terms decides how `rebuild` associates the sum and in which order coefficients add up.
+struct MonomialLess {
+  explicit MonomialLess(const Graph& g) : graph(&g) {}
+  const Graph* graph;
+  bool operator()(const Monomial& a, const Monomial& b) const {
+    for (std::size_t k = 0; k < a.size() && k < b.size(); ++k) {
+      if (const auto by_atom = graph->structural_compare(a[k].first, b[k].first); by_atom != 0) return by_atom < 0;
+      if (a[k].second != b[k].second) return a[k].second < b[k].second;
+    }
+    return a.size() < b.size();
+  }
+};
+
+using Polynomial = std::map<Monomial, double, MonomialLess>;  // monomial -> coefficient
+
+/// Merges the two sorted factor lists, adding the exponents of a common atom.
+Monomial multiply(const Graph& graph, const Monomial& a, const Monomial& b) {
   Monomial out;
-  for (const auto& [atom, exponent] : exponents)
-    if (exponent != 0) out.emplace_back(atom, exponent);
+  auto i = a.begin();
+  auto j = b.begin();
+  while (i != a.end() && j != b.end()) {
+    const auto order = graph.structural_compare(i->first, j->first);
+    if (order < 0) {
+      out.push_back(*i++);
+    } else if (order > 0) {
+      out.push_back(*j++);
+    } else {
+      if (i->second + j->second != 0) out.emplace_back(i->first, i->second + j->second);
+      ++i;
+      ++j;
+    }
+  }
+  out.insert(out.end(), i, a.end());
+  out.insert(out.end(), j, b.end());
   return out;
 }
 
@@ -28,10 +57,10 @@ void add_term(Polynomial& p, const Monomial& m, double coefficient) {
   if (sum == 0.0) p.erase(m);
 }
 
-Polynomial times(const Polynomial& a, const Polynomial& b) {
-  Polynomial out;
+Polynomial times(const Graph& graph, const Polynomial& a, const Polynomial& b) {
+  Polynomial out(a.key_comp());
   for (const auto& [ma, ca] : a)
-    for (const auto& [mb, cb] : b) add_term(out, multiply(ma, mb), ca * cb);
+    for (const auto& [mb, cb] : b) add_term(out, multiply(graph, ma, mb), ca * cb);
   return out;
 }
 
@@ -40,9 +69,15 @@ Polynomial scaled(Polynomial p, double factor) {
   return p;
 }
 
-Polynomial atom(ExprId id) { return {{Monomial{{id.value, 1}}, 1.0}}; }
+Polynomial monomial(const Graph& graph, Monomial m, double coefficient) {
+  Polynomial p(MonomialLess{graph});
+  p.emplace(std::move(m), coefficient);
+  return p;
+}
 
-/// Normal forms of every node reachable from `root`, computed children-first in ascending id order
+Polynomial atom(const Graph& graph, ExprId id) { return monomial(graph, Monomial{{id, 1}}, 1.0); }
+
+/// Normal forms of every node reachable from `root`, computed children-first (post-order)
 /// (no recursion, so a deep graph cannot overflow the stack); nullopt marks a node whose form grew
 /// past the term limit or has such a node below it.
 std::optional<Polynomial> normalize(const Graph& graph, ExprId root, std::size_t max_terms) {
@@ -53,7 +88,7 @@ std::optional<Polynomial> normalize(const Graph& graph, ExprId root, std::size_t
     const auto& b = form[n.b.value];
     std::optional<Polynomial> out;
     switch (n.op) {
-      case Op::Constant: out = Polynomial{{Monomial{}, n.payload}}; break;
+      case Op::Constant: out = monomial(graph, Monomial{}, n.payload); break;
       case Op::Add:
       case Op::Sub:
         if (!a || !b) break;
@@ -64,20 +99,20 @@ std::optional<Polynomial> normalize(const Graph& graph, ExprId root, std::size_t
         if (a) out = scaled(*a, -1.0);
         break;
       case Op::Mul:
-        if (a && b) out = times(*a, *b);
+        if (a && b) out = times(graph, *a, *b);
         break;
       case Op::IntPow: {
         const int exponent = static_cast<int>(n.payload);
         if (exponent < 0 || exponent > 4) {
-          out = atom(id);
+          out = atom(graph, id);
         } else if (a) {
-          Polynomial power{{Monomial{}, 1.0}};
-          for (int i = 0; i < exponent; ++i) power = times(power, *a);
+          Polynomial power = monomial(graph, Monomial{}, 1.0);
+          for (int i = 0; i < exponent; ++i) power = times(graph, power, *a);
           out = std::move(power);
         }
         break;
       }
-      default: out = atom(id); break;  // symbols, trig, sqrt, division: atoms of the normal form
+      default: out = atom(graph, id); break;  // symbols, trig, sqrt, division: atoms of the normal form
     }
     if (out && out->size() > max_terms) out.reset();
     form[id.value] = std::move(out);
@@ -93,12 +128,12 @@ Polynomial apply_pythagoras(Graph& graph, Polynomial p) {
     changed = false;
     for (const auto& [m, c] : p) {
       for (std::size_t k = 0; k < m.size(); ++k) {
-        const Node factor = graph.node(ExprId{m[k].first});  // a copy: make() below may grow the node array
+        const Node factor = graph.node(m[k].first);  // a copy: make() below may grow the node array
         if (factor.op != Op::Cos || m[k].second < 2) continue;
         const ExprId sine = graph.make(Op::Sin, factor.a);
         bool sine_present = false;
         for (const auto& [other, unused] : p)
-          for (const auto& [a, e] : other) sine_present = sine_present || a == sine.value;
+          for (const auto& [a, e] : other) sine_present = sine_present || a == sine;
         if (!sine_present) continue;
         Monomial rest = m;
         rest[k].second -= 2;
@@ -107,7 +142,7 @@ Polynomial apply_pythagoras(Graph& graph, Polynomial p) {
         const Monomial original = m;
         p.erase(original);
         add_term(p, rest, coefficient);                                          // c rest * 1
-        add_term(p, multiply(rest, Monomial{{sine.value, 2}}), -coefficient);  // - c rest sin^2
+        add_term(p, multiply(graph, rest, Monomial{{sine, 2}}), -coefficient);  // - c rest sin^2
         changed = true;
         break;
       }
@@ -121,7 +156,7 @@ ExprId rebuild(Graph& graph, const Polynomial& p) {
   ExprId sum = graph.constant(0.0);
   for (const auto& [m, c] : p) {
     ExprId term = graph.constant(c);
-    for (const auto& [a, e] : m) term = graph.make(Op::Mul, term, graph.int_pow(ExprId{a}, e));
+    for (const auto& [a, e] : m) term = graph.make(Op::Mul, term, graph.int_pow(a, e));
     sum = graph.make(Op::Add, sum, term);
   }
   return sum;

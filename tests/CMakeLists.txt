@@ -7,6 +7,7 @@ target_compile_features(flightsim_test_main PUBLIC cxx_std_20)
 flightsim_add_catch_test(sym_test
   SOURCES sym/graph_test.cpp sym/differentiate_test.cpp sym/scaling_test.cpp sym/evaluate_test.cpp
           sym/substitute_test.cpp sym/simplify_test.cpp sym/linear_solve_test.cpp sym/rewrite_soundness_test.cpp
+          sym/order_independence_test.cpp
   LIBRARIES flightsim_codegen Eigen3::Eigen)
 # @codegen-tests
 flightsim_add_catch_test(codegen_test

@@ -1,23 +1,27 @@
 #!/usr/bin/env bash
 # CI - the generator's output must not depend on how or where the generator was built (issue 6.6):
-# builds flightsim-codegen at -O0 and at -O2 in two build directories (and with clang as well, when
-# installed), runs each from its own working directory with its own copy of the templates, and
+# builds flightsim-codegen at -O0 and at -O2 with GCC and at -O2 with clang, each in its own build
+# directory, runs each from its own working directory with its own copy of the templates, and
 # requires byte-identical headers, for the committed solvers and for a --config solver.
-# Usage: bash .ci/determinism.sh     (env: DETERMINISM_CLANG=1 adds a clang build, see below)
+# Usage: bash .ci/determinism.sh     (env: DETERMINISM_CLANG=0 skips the clang build)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$PWD
 
 if [ "${CI:-}" = true ] && [ "$(id -u)" -eq 0 ]; then
-  bash .ci/install-deps
+  bash .ci/install-deps clang-14
 fi
 
 variants=("gcc-O0:g++:-O0" "gcc-O2:g++:-O2")
-# Off by default: a clang-built generator emits the same DAG in another order today, because model
-# code like `a*b - c*d` creates nodes in an unspecified operand evaluation order (known bug; the
-# next step is an id-independent schedule order). DETERMINISM_CLANG=1 shows the difference.
-if [ "${DETERMINISM_CLANG:-0}" != 0 ] && command -v clang++-14 >/dev/null; then
-  variants+=("clang-O2:clang++-14:-O2")   # another compiler: catches unspecified evaluation order
+# Another compiler evaluates operands in another order (`a*b - c*d` creates its products in an
+# unspecified order), so the graph numbers nodes differently: the output must not care.
+clang=$(command -v clang++-14 || command -v clang++ || true)
+if [ "${DETERMINISM_CLANG:-1}" != 0 ]; then
+  if [ -n "$clang" ]; then
+    variants+=("clang-O2:$clang:-O2")
+  else
+    echo "NOTE: clang++ not found, skipping the clang build (install clang-14)"
+  fi
 fi
 
 scratch=$(mktemp -d)

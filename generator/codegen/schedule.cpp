@@ -61,8 +61,8 @@ void add_roots(LabelledRoots& values, const Argument& argument, const std::strin
   }
 }
 
-/// Order of emission: `reachable` (a segment's nodes in post-order from its roots), with each
-/// sin/cos pair of one argument made adjacent.
+/// Order of emission: `reachable` (a segment's nodes in post-order), with each sin/cos pair of one
+/// argument made adjacent.
 std::vector<ExprId> emission_order(const sym::Graph& graph, const std::vector<ExprId>& reachable) {
   std::map<ExprId, ExprId> sin_of, cos_of;  // argument -> node
   for (const ExprId id : reachable) {
@@ -179,7 +179,10 @@ Program build_program(const sym::Graph& graph, const FunctionSpec& spec, const C
   std::vector<bool> used(graph.size(), false);  // symbols read by instructions or outputs
   for (std::size_t s = 0; s < segments; ++s) {
     const LabelledRoots values = segment_roots(spec, s);
-    for (const ExprId id : sym::reachable_nodes(graph, values.roots)) {
+    // Last root first: on the Cortex-M4F build (tests/firmware) fewer values stay live, e.g. 30.7 KiB
+    // of flash for all solvers instead of 32.6 KiB first root first (mass_matrix 3.7 instead of 4.6).
+    const std::vector<ExprId> last_root_first(values.roots.rbegin(), values.roots.rend());
+    for (const ExprId id : sym::reachable_nodes(graph, last_root_first)) {
       if (claimed[id.value]) continue;
       claimed[id.value] = true;
       segment_nodes[s].push_back(id);

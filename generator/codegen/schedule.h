@@ -5,7 +5,7 @@
 //   once: a node shared by several outputs or several parents is one temporary (this is where the
 //   graph's structural CSE becomes CSE of the emitted code, across all outputs of the function).
 // - Instructions (of each segment, see calls below) are in depth-first post-order from the roots
-//   (in declaration order, operand a before operand b), which is topological, except that cos(x) is
+//   (the last root first, operand a before operand b), which is topological, except that cos(x) is
 //   moved right after sin(x) (or vice versa) so the compiler can fuse them into one sincos call. The
 //   order follows the DAG's structure only, never ExprIds, which depend on the (compiler-dependent)
 //   order model code built nodes in.

@@ -52,14 +52,14 @@ inline Vec<T, 2> apply_gain(const Gains<T>& params, const Vec<T, 2>& x) noexcept
   const T x0 = x(0);
   const T x1 = x(1);
   // Intermediates (4)
-  const T t0 = gain * x0;
-  const T t1 = offsets_0 + t0;
-  const T t2 = gain * x1;
-  const T t3 = offsets_1 + t2;
+  const T t0 = gain * x1;
+  const T t1 = offsets_1 + t0;
+  const T t2 = x0 * gain;
+  const T t3 = t2 + offsets_0;
   // Outputs
   Vec<T, 2> y;
-  y(0) = t1;
-  y(1) = t3;
+  y(0) = t3;
+  y(1) = t1;
   return y;
 }
 
@@ -88,12 +88,12 @@ inline Vec<T, 2> apply_gain_twice(const Gains<T>& params, const Vec<T, 2>& x) no
   const Vec<T, 2> twice = apply_gain(params, scaled);
   const T twice0 = twice(0);
   const T twice1 = twice(1);
-  const T t1 = once0 + twice0;
-  const T t2 = once1 + twice1;
+  const T t1 = once1 + twice1;
+  const T t2 = twice0 + once0;
   // Outputs
   Vec<T, 2> z;
-  z(0) = t1;
-  z(1) = t2;
+  z(0) = t2;
+  z(1) = t1;
   return z;
 }
 

@@ -34,16 +34,16 @@ inline Vec<T, 2> rotate_2d(const Vec<T, 1>& angle, const Vec<T, 2>& v) noexcept 
   // Intermediates (8)
   const T t0 = std::cos(theta);
   const T t1 = std::sin(theta);
-  const T t2 = y * t1;
-  const T t3 = x * t0;
-  const T t4 = t3 - t2;
-  const T t5 = y * t0;
-  const T t6 = x * t1;
-  const T t7 = t5 + t6;
+  const T t2 = y * t0;
+  const T t3 = x * t1;
+  const T t4 = t2 + t3;
+  const T t5 = x * t0;
+  const T t6 = y * t1;
+  const T t7 = t5 - t6;
   // Outputs
   Vec<T, 2> rotated;
-  rotated(0) = t4;
-  rotated(1) = t7;
+  rotated(0) = t7;
+  rotated(1) = t4;
   return rotated;
 }
 
@@ -62,19 +62,19 @@ inline Vec<T, 1> mixed_ops(const Vec<T, 3>& in) noexcept {
   const T v = in(1);
   const T w = in(2);
   // Intermediates (13)
-  const T t0 = ((w * w) * (w * w)) * w;
-  const T t1 = v * v;
-  const T t2 = T(1) + t1;
-  const T t3 = std::sqrt(t2);
-  const T t4 = T(1) / ((u * u) * u);
-  const T t5 = T(2.5) * t4;
-  const T t6 = w * w;
-  const T t7 = T(0.1) + t6;
-  const T t8 = std::copysign(u, v);
-  const T t9 = t8 / t7;
-  const T t10 = t9 - t5;
-  const T t11 = t3 + t10;
-  const T t12 = t11 - t0;
+  const T t0 = v * v;
+  const T t1 = T(1) + t0;
+  const T t2 = std::sqrt(t1);
+  const T t3 = std::copysign(u, v);
+  const T t4 = w * w;
+  const T t5 = T(0.1) + t4;
+  const T t6 = t3 / t5;
+  const T t7 = T(1) / ((u * u) * u);
+  const T t8 = T(2.5) * t7;
+  const T t9 = t6 - t8;
+  const T t10 = t2 + t9;
+  const T t11 = ((w * w) * (w * w)) * w;
+  const T t12 = t10 - t11;
   // Outputs
   Vec<T, 1> value;
   value(0) = t12;
@@ -99,15 +99,15 @@ inline void split_outputs(const Vec<T, 2>& a, const Vec<T, 1>& unused, Vec<T, 2>
   const T a0 = a(0);
   const T a1 = a(1);
   // Intermediates (3)
-  const T t0 = a0 + a1;
+  const T t0 = a1 * a0;
   const T t1 = a0 - a1;
-  const T t2 = a0 * a1;
+  const T t2 = a1 + a0;
   // Outputs
-  sum_and_difference(0) = t0;
+  sum_and_difference(0) = t2;
   sum_and_difference(1) = t1;
   outer(0, 0) = a0;
-  outer(0, 1) = t2;
-  outer(1, 0) = t2;
+  outer(0, 1) = t0;
+  outer(1, 0) = t0;
   outer(1, 1) = T(0.1);
 }
 

@@ -9,6 +9,7 @@ import argparse
 import datetime
 import json
 import os
+import pickle
 import platform
 import re
 import resource
@@ -189,7 +190,7 @@ def uniform_op_counts(header_path):
     Eigen's PartialPivLU."""
     with open(header_path) as f:
         bodies = function_bodies(f.read())
-    result = {}
+    own, callees = {}, {}
     for name, body in bodies.items():
         counts = dict.fromkeys(("add", "mul", "div", "sqrt", "trig", "neg", "call"), 0)
         for statement in body.split(";"):
@@ -199,11 +200,28 @@ def uniform_op_counts(header_path):
             if lhs.rstrip().endswith(("-", "+")):  # `x -= y`: one more operation
                 counts["add"] += 1
             count_statement(re.sub(r"\bT\(([^()]*)\)", r"\1", rhs), counts)
-        # Unary minus is shown but not totalled: compilers fold it into the neighbouring add or mul
-        # (b + -a is b - a exactly), and the printers differ most in where they write it.
-        counts["total"] = sum(v for k, v in counts.items() if k != "neg")
-        counts["lu"] = "PartialPivLU" in body
-        result[name] = counts
+        own[name] = counts
+        # Calls of other functions of the same header (forward_kinematics -> forward_kinematics_step):
+        # their operations count once per call, as flightsim-codegen --report counts them.
+        callees[name] = [c for c in re.findall(r"\b(\w+)\(", body) if c in bodies and c != name]
+    result = {}
+
+    def with_callees(name):
+        if name not in result:
+            counts = dict(own[name])
+            for callee in callees[name]:
+                for key, value in with_callees(callee).items():
+                    if key not in ("total", "lu"):
+                        counts[key] += value
+            # Unary minus is shown but not totalled: compilers fold it into the neighbouring add or mul
+            # (b + -a is b - a exactly), and the printers differ most in where they write it.
+            counts["total"] = sum(v for k, v in counts.items() if k != "neg")
+            counts["lu"] = "PartialPivLU" in bodies[name]
+            result[name] = counts
+        return result[name]
+
+    for name in bodies:
+        with_callees(name)
     return result
 
 
@@ -320,6 +338,8 @@ def main():
     parser.add_argument("--quick", action="store_true", help="2 repetitions, 0.01 s, 1 generation run (trial runs)")
     parser.add_argument("--skip-build", action="store_true")
     parser.add_argument("--results", default=os.path.join(HERE, "RESULTS.md"))
+    parser.add_argument("--report-only", action="store_true",
+                        help="rewrite RESULTS.md from the last run's saved data, recounting operations only")
     args = parser.parse_args()
     if args.quick:
         args.repetitions, args.min_time, args.generation_runs, args.callgrind_calls = 2, "0.01", 1, 50
@@ -327,6 +347,14 @@ def main():
     build_dir = os.path.abspath(args.build_dir)
     raw_dir = os.path.join(build_dir, "benchmark-results")
     os.makedirs(raw_dir, exist_ok=True)
+    saved = os.path.join(raw_dir, "data.pickle")  # pickle: the timing tables are keyed by tuples
+    if args.report_only:
+        with open(saved, "rb") as f:
+            data = pickle.load(f)
+        data["ops"] = op_counts(build_dir)
+        write_results(data, args.results)
+        log(f"wrote {args.results} from {saved}")
+        return
     if not args.skip_build:
         build(build_dir, args.jobs)
     machine = machine_info(build_dir)
@@ -339,6 +367,8 @@ def main():
     data["ops"] = op_counts(build_dir)
     data["generation"] = generation_cost(build_dir, args.generation_runs)
     data["machine"]["load_end"] = os.getloadavg()
+    with open(saved, "wb") as f:
+        pickle.dump(data, f)
 
     os.makedirs(os.path.join(HERE, "results"), exist_ok=True)
     write_plot(data, os.path.join(HERE, "results", "ns_per_call.png"))

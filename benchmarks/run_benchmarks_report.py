@@ -216,7 +216,7 @@ def ops_section(data):
     others = [f for f in FUNCTIONS if f not in PEER_FUNCTIONS and f in gen]
     if others:
         lines += ["", "Generated only: " + ", ".join(f"`{f}` {gen[f]['total']}" for f in others) +
-                  " (same ruler; forward_kinematics unrolls its Newton steps)."]
+                  " (same ruler; forward_kinematics counted with its five calls of forward_kinematics_step)."]
     lines.append("")
     return lines
 

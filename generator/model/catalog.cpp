@@ -50,8 +50,8 @@ sym::Vector<N> symbol_vector(sym::Graph& g, const char* name) {
   return v;
 }
 
-/// Argument of a call or a result: the given elements under `name`, locals named after their symbols
-/// when they are symbols.
+/// A call's result: R x C fresh symbols element_prefix1.., held in the caller's local `name` and
+/// unpacked under the symbols' names where the caller reads them.
 template <int R, int C = 1>
 Argument call_result(sym::Graph& g, const std::string& name, const std::string& element_prefix) {
   const std::vector<sym::ExprId> ids = fresh_symbols(g, element_prefix, R * C);

@@ -22,25 +22,29 @@ double leg_jacobian_condition(const Solver& solver, const ref::Vec6& pose) {
   return condition_number(solver.leg_jacobian(pose));
 }
 
-std::optional<std::string> singular_leg_jacobian(const Solver& solver, const ref::Vec6& pose) {
-  const double condition = leg_jacobian_condition(solver, pose);
+StateConditioning conditioning_of(const Solver& solver, const ref::Vec9& q) {
+  return {leg_jacobian_condition(solver, q.head<6>()), q(7)};
+}
+
+std::optional<std::string> singular_leg_jacobian(const StateConditioning& state) {
+  const double condition = state.leg_condition;
   if (condition <= kSingularCondition) return std::nullopt;
   return fmt::format("singular leg Jacobian (condition number {:.3g} > {:.3g}): the pose is a singularity "
                      "of the platform, where leg forces are not determined",
                      condition, kSingularCondition);
 }
 
-std::vector<std::string> singularity_warnings(const Solver& solver, const ref::Vec9& q) {
+std::vector<std::string> singularity_warnings(const StateConditioning& state) {
   std::vector<std::string> warnings;
-  const double condition = leg_jacobian_condition(solver, q.head<6>());
+  const double condition = state.leg_condition;
   if (condition > kNearSingularCondition) {
     warnings.push_back(fmt::format("near a leg singularity: leg Jacobian condition number {:.3g} > {:.3g}; "
                                    "leg forces are amplified and sensitive to errors in the pose",
                                    condition, kNearSingularCondition));
   }
-  const double cosine = std::abs(std::cos(q(7)));
+  const double cosine = std::abs(std::cos(state.q8));
   if (cosine < kGimbalCosine) {
-    const double distance = std::abs(std::abs(std::remainder(q(7), std::numbers::pi)) - std::numbers::pi / 2);
+    const double distance = std::abs(std::abs(std::remainder(state.q8, std::numbers::pi)) - std::numbers::pi / 2);
     warnings.push_back(fmt::format("near the gimbal singularity: q8 is {:.3g} rad from ±pi/2 (|cos q8| = {:.3g} < {:.3g}); "
                                    "outer and inner ring axes nearly align",
                                    distance, cosine, kGimbalCosine));

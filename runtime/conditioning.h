@@ -31,11 +31,18 @@ double condition_number(const ref::Mat6& matrix);
 /// condition_number of the leg Jacobian at `pose`.
 double leg_jacobian_condition(const Solver& solver, const ref::Vec6& pose);
 
-/// Warnings for a valid but ill-conditioned state q (9 coordinates): near a leg singularity
-/// (condition number in (kNearSingularCondition, kSingularCondition]) and near the gimbal singularity.
-std::vector<std::string> singularity_warnings(const Solver& solver, const ref::Vec9& q);
+/// What the checks below read of a state, computed once (one SVD of the leg Jacobian).
+struct StateConditioning {
+  double leg_condition = 1.0;  ///< leg_jacobian_condition at q1..q6
+  double q8 = 0.0;             ///< middle ring angle, rad
+};
+StateConditioning conditioning_of(const Solver& solver, const ref::Vec9& q);
 
-/// A failure message when the leg Jacobian at q1..q6 is numerically singular, else nullopt.
-std::optional<std::string> singular_leg_jacobian(const Solver& solver, const ref::Vec6& pose);
+/// Warnings for a valid but ill-conditioned state: near a leg singularity (condition number in
+/// (kNearSingularCondition, kSingularCondition]) and near the gimbal singularity.
+std::vector<std::string> singularity_warnings(const StateConditioning& state);
+
+/// A failure message when the leg Jacobian is numerically singular, else nullopt.
+std::optional<std::string> singular_leg_jacobian(const StateConditioning& state);
 
 }  // namespace flightsim

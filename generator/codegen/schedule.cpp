@@ -273,4 +273,14 @@ Program build_program(const sym::Graph& graph, const FunctionSpec& spec, const C
   return program;
 }
 
+std::vector<Program> build_programs(const sym::Graph& graph, const std::vector<FunctionSpec>& specs) {
+  std::vector<Program> programs;
+  CalleeStats earlier;
+  for (const FunctionSpec& spec : specs) {
+    programs.push_back(build_program(graph, spec, earlier));
+    earlier.emplace(spec.name, programs.back().stats);
+  }
+  return programs;
+}
+
 }  // namespace flightsim::codegen

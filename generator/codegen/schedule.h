@@ -116,6 +116,9 @@ using CalleeStats = std::map<std::string, OpStats>;
 /// earlier call, and when a callee is not in `callees` (it must be generated before its callers).
 Program build_program(const sym::Graph& graph, const FunctionSpec& spec, const CalleeStats& callees = {});
 
+/// Schedules the functions of one file in order, each able to call those before it.
+std::vector<Program> build_programs(const sym::Graph& graph, const std::vector<FunctionSpec>& specs);
+
 /// Multiplications square-and-multiply needs for x^n (n >= 2).
 int multiplications_for_power(int exponent);
 

@@ -214,13 +214,8 @@ void add_parameter_input(const sym::Graph& g, std::vector<FunctionSpec>& specs, 
 CatalogOutput emit_file(sym::Graph& g, const codegen::FileSpec& file, std::vector<FunctionSpec> specs,
                         const codegen::Templates& templates) {
   CatalogOutput out;
-  std::vector<codegen::Program> programs;
-  codegen::CalleeStats emitted;  // a function may call only those before it
-  for (const FunctionSpec& spec : specs) {
-    programs.push_back(codegen::build_program(g, spec, emitted));
-    emitted.emplace(spec.name, programs.back().stats);
-    out.report.push_back({file.relative_path, spec.name, programs.back().stats});
-  }
+  const std::vector<codegen::Program> programs = codegen::build_programs(g, specs);
+  for (std::size_t i = 0; i < specs.size(); ++i) out.report.push_back({file.relative_path, specs[i].name, programs[i].stats});
   out.files.push_back(codegen::emit_header(file, specs, programs, templates));
   return out;
 }

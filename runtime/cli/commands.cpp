@@ -132,7 +132,8 @@ int run_id(const Solver& solver, const ref::Vec9& q, const ref::Vec9& qd, const 
   }
   // At a singular pose the solve still returns finite numbers (rounding keeps the pivots non-zero),
   // so the conditioning, not finiteness, decides whether the leg forces mean anything.
-  if (const auto singular = singular_leg_jacobian(solver, q.head<6>())) {
+  const StateConditioning conditioning = conditioning_of(solver, q);
+  if (const auto singular = singular_leg_jacobian(conditioning)) {
     return numerical_failure(err, "id", *singular);
   }
   const ref::Efforts efforts = solver.inverse_dynamics(q, qd, qdd);
@@ -143,7 +144,7 @@ int run_id(const Solver& solver, const ref::Vec9& q, const ref::Vec9& qd, const 
     return non_finite_failure(err, "id", *bad);
   }
   print_flagged(out, err, "id", Json{{"F", to_array(efforts.F)}, {"M", to_array(efforts.M)}},
-                singularity_warnings(solver, q));
+                singularity_warnings(conditioning));
   return kExitOk;
 }
 
@@ -158,7 +159,7 @@ int run_fd(const Solver& solver, const ref::Vec9& q, const ref::Vec9& qd, const 
   }
   // fd maps F through J_L^T and solves with the mass matrix (SPD everywhere), so no singularity makes
   // q̈ meaningless; the warnings still tell the user where the state is.
-  print_flagged(out, err, "fd", Json{{"qdd", to_array(qdd)}}, singularity_warnings(solver, q));
+  print_flagged(out, err, "fd", Json{{"qdd", to_array(qdd)}}, singularity_warnings(conditioning_of(solver, q)));
   return kExitOk;
 }
 

@@ -16,13 +16,6 @@ namespace {
 
 constexpr std::size_t kMaxQuotedOutput = 800;  // characters of gnuplot's complaint shown on failure
 
-// gnuplot single-quoted string: no escapes except '' for a quote, so any label is safe.
-std::string gp_quoted(std::string_view text) {
-  std::string q = "'";
-  for (const char c : text) q += (c == '\'') ? std::string("''") : std::string(1, c);
-  return q + "'";
-}
-
 std::string preamble(std::string_view name, std::string_view what, int width, int height) {
   return fmt::format(
       "# flightsim simulate: {1}.\n# Re-plot from this directory with: gnuplot {0}.gp\n"
@@ -31,7 +24,7 @@ std::string preamble(std::string_view name, std::string_view what, int width, in
 }
 
 std::string title(std::string_view what, const FigureLabels& labels) {
-  return gp_quoted(fmt::format("{} - {} (parameters: {})", what, labels.motion, labels.params));
+  return gnuplot_quoted(fmt::format("{} - {} (parameters: {})", what, labels.motion, labels.params));
 }
 
 // One curve per column first_column .. first_column+count-1 of trajectory.csv against t.
@@ -40,7 +33,7 @@ std::string time_series(std::string_view ylabel, int first_column, int count, st
       "set datafile separator comma\nset xlabel 'time t (s)'\nset ylabel {}\nset grid\n"
       "set key outside right top vertical\nset border lw 1.2\n"
       "plot for [i=1:{}] 'trajectory.csv' skip 1 using 1:(column({}+i-1)) with lines lw 1.6 title sprintf('{}%d', i)",
-      gp_quoted(ylabel), count, first_column, curve_prefix);
+      gnuplot_quoted(ylabel), count, first_column, curve_prefix);
 }
 
 std::string mechanism_script(const FigureLabels& labels, std::span<const Sample> samples,
@@ -87,6 +80,21 @@ std::string excerpt(const std::string& output) {
 
 }  // namespace
 
+std::string gnuplot_quoted(std::string_view text) {
+  std::string q = "'";
+  for (const char c : text) q += (c == '\'') ? std::string("''") : std::string(1, c);
+  return q + "'";
+}
+
+FigureRun draw_figure(const std::filesystem::path& dir, const std::string& name, const std::string& gnuplot) {
+  const std::filesystem::path png = dir / (name + ".png");
+  std::error_code ignored;
+  std::filesystem::remove(png, ignored);
+  const ProgramResult run = run_program(gnuplot, {name + ".gp"}, dir.string());
+  const bool drawn = run.started && run.exit_code == 0 && std::filesystem::exists(png);
+  return {run.started, drawn, drawn ? std::string() : run.started ? excerpt(run.output) : run.output, run.exit_code};
+}
+
 std::string gnuplot_program() {
   const char* configured = std::getenv("FLIGHTSIM_GNUPLOT");
   return (configured != nullptr && *configured != '\0') ? std::string(configured) : std::string("gnuplot");
@@ -132,22 +140,20 @@ FigureResult make_figures(const ref::Params& params, std::span<const Sample> sam
 
   FigureResult result;
   for (const auto& [name, text] : scripts) {
-    std::error_code ignored;
-    std::filesystem::remove(dir / (name + ".png"), ignored);  // a stale PNG must not pass for a new one
-    const ProgramResult run = run_program(gnuplot, {name + ".gp"}, dir.string());
+    const FigureRun run = draw_figure(dir, name, gnuplot);
     if (!run.started) {
       result.gnuplot_missing = true;
       err << fmt::format(
           "flightsim simulate: figures skipped: {}.\n  trajectory.csv and report.md are written; the "
           "gnuplot scripts are in {}.\n  Install gnuplot with `apt-get install gnuplot-nox`, or set "
           "FLIGHTSIM_GNUPLOT to the gnuplot executable.\n",
-          run.output, dir.string());
+          run.message, dir.string());
       return result;
     }
-    if (run.exit_code != 0 || !std::filesystem::exists(dir / (name + ".png"))) {
+    if (!run.drawn) {
       result.failures.push_back(name + ".png");
       err << fmt::format("flightsim simulate: gnuplot ('{}') failed on {}.gp (exit status {}):\n{}\n", gnuplot, name,
-                         run.exit_code, excerpt(run.output));
+                         run.exit_code, run.message);
       continue;
     }
     result.written.push_back(name + ".png");

@@ -11,6 +11,7 @@
 #include <ostream>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "runtime/params/params.h"
@@ -40,6 +41,19 @@ struct FigureResult {
   std::vector<std::string> failures;  ///< one message per figure that gnuplot failed to draw
   bool ok() const { return !gnuplot_missing && failures.empty(); }
 };
+
+/// gnuplot single-quoted string: no escapes except '' for a quote, so any label is safe.
+std::string gnuplot_quoted(std::string_view text);
+
+/// One figure drawn: DIR/NAME.gp already written; a stale DIR/NAME.png is removed first, so that only
+/// a PNG of this run counts as drawn.
+struct FigureRun {
+  bool started = false;  ///< gnuplot could be executed
+  bool drawn = false;    ///< it exited 0 and wrote DIR/NAME.png
+  std::string message;   ///< when not drawn: why it could not start, or the start of gnuplot's output
+  int exit_code = -1;
+};
+FigureRun draw_figure(const std::filesystem::path& dir, const std::string& name, const std::string& gnuplot);
 
 /// Writes the scripts and mechanism.dat into `dir` (which already holds trajectory.csv of `samples`)
 /// and runs `gnuplot` on each. Messages about a missing or failing gnuplot, with the install hint

@@ -7,21 +7,8 @@
 
 #include "runtime/simulation/closed_loop_csv.h"
 #include "runtime/simulation/output_file.h"
-#include "runtime/simulation/run_program.h"
 
 namespace flightsim {
-namespace {
-
-constexpr std::size_t kMaxQuotedOutput = 800;  // characters of gnuplot's complaint shown on failure
-
-// gnuplot single-quoted string: no escapes except '' for a quote, so any label is safe.
-std::string gp_quoted(std::string_view text) {
-  std::string q = "'";
-  for (const char c : text) q += (c == '\'') ? std::string("''") : std::string(1, c);
-  return q + "'";
-}
-
-}  // namespace
 
 std::string tracking_error_script(const FigureLabels& labels, double duration, double transient) {
   const double window = std::min(duration, transient);
@@ -44,7 +31,7 @@ std::string tracking_error_script(const FigureLabels& labels, double duration, d
       "plot for [i=1:9] 'trajectory.csv' skip 1 using 1:(abs(column({2}+i-1)) > {3:.17g} ? abs(column({2}+i-1)) : "
       "{3:.17g}) with lines lw 1.6 title sprintf('|e%d|', i)\n"
       "unset multiplot\n",
-      gp_quoted(fmt::format("Tracking errors - {} (parameters: {})", labels.motion, labels.params)), window,
+      gnuplot_quoted(fmt::format("Tracking errors - {} (parameters: {})", labels.motion, labels.params)), window,
       kCsvColumnError, kErrorPlotFloor, duration);
 }
 
@@ -52,20 +39,16 @@ FigureResult make_tracking_figure(const std::filesystem::path& dir, const Figure
                                   double transient, const std::string& gnuplot, std::ostream& err) {
   const std::string text = tracking_error_script(labels, duration, transient);
   write_file_atomically(dir / "tracking_error.gp", [&text](std::ostream& out) { out << text; });
-  std::error_code ignored;
-  std::filesystem::remove(dir / "tracking_error.png", ignored);  // a stale PNG must not pass for a new one
   FigureResult result;
-  const ProgramResult run = run_program(gnuplot, {"tracking_error.gp"}, dir.string());
+  const FigureRun run = draw_figure(dir, "tracking_error", gnuplot);
   if (!run.started) {
     result.gnuplot_missing = true;
-    err << fmt::format("flightsim simulate: tracking_error.png skipped: {}; the script is in {}.\n", run.output,
+    err << fmt::format("flightsim simulate: tracking_error.png skipped: {}; the script is in {}.\n", run.message,
                        dir.string());
-  } else if (run.exit_code != 0 || !std::filesystem::exists(dir / "tracking_error.png")) {
+  } else if (!run.drawn) {
     result.failures.push_back("tracking_error.png");
     err << fmt::format("flightsim simulate: gnuplot ('{}') failed on tracking_error.gp (exit status {}):\n{}\n",
-                       gnuplot, run.exit_code,
-                       run.output.size() <= kMaxQuotedOutput ? run.output
-                                                             : run.output.substr(0, kMaxQuotedOutput) + "...");
+                       gnuplot, run.exit_code, run.message);
   } else {
     result.written.push_back("tracking_error.png");
   }

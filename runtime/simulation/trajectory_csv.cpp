@@ -14,7 +14,8 @@ namespace {
 constexpr std::size_t kFlushBytes = std::size_t{1} << 20;  // write in ~1 MB chunks
 // Longest shortest-round-trip double ("-2.2250738585072014e-308") is 24 characters, plus a separator.
 constexpr std::size_t kMaxNumberChars = 25;
-constexpr std::size_t kMaxRowChars = kCsvColumns * kMaxNumberChars + 1;
+constexpr int kMaxExtraColumns = 9;  // write_trajectory_csv_with
+constexpr std::size_t kMaxRowChars = (kCsvColumns + kMaxExtraColumns) * kMaxNumberChars + 1;
 
 void append_group(std::string& header, const char* name, int count) {
   for (int i = 1; i <= count; ++i) header += fmt::format(",{}{}", name, i);
@@ -33,8 +34,9 @@ char* put(char* out, const Eigen::Matrix<double, N, 1>& values) {
   return out;
 }
 
-// One CSV line into `row` (kMaxRowChars); returns one past its '\n'.
-char* format_row(char* row, const Sample& s) {
+// One CSV line into `row` (kMaxRowChars), `extra` (may be null) after the sample's columns; returns one
+// past its '\n'.
+char* format_row(char* row, const Sample& s, const ref::Vec9* extra) {
   char* out = std::to_chars(row, row + kMaxNumberChars, s.t).ptr;
   out = put(out, s.q);
   out = put(out, s.qd);
@@ -43,6 +45,7 @@ char* format_row(char* row, const Sample& s) {
   out = put(out, s.Ld);
   out = put(out, s.F);
   out = put(out, s.M);
+  if (extra != nullptr) out = put(out, *extra);
   *out++ = '\n';
   return out;
 }
@@ -61,19 +64,33 @@ std::string trajectory_csv_header() {
   return header;
 }
 
-void write_trajectory_csv(std::ostream& out, std::span<const Sample> samples, const ProgressFunction& progress) {
-  std::string buffer = trajectory_csv_header() + "\n";
+namespace {
+
+void write_rows(std::ostream& out, std::span<const Sample> samples, const std::string& header,
+                std::span<const ref::Vec9> extra, const ProgressFunction& progress) {
+  std::string buffer = header + "\n";
   buffer.reserve(kFlushBytes + kMaxRowChars);
   std::array<char, kMaxRowChars> row{};
-  for (const Sample& s : samples) {
-    buffer.append(row.data(), format_row(row.data(), s));
+  for (std::size_t k = 0; k < samples.size(); ++k) {
+    buffer.append(row.data(), format_row(row.data(), samples[k], extra.empty() ? nullptr : &extra[k]));
     if (buffer.size() >= kFlushBytes) {
       out.write(buffer.data(), static_cast<std::streamsize>(buffer.size()));
       buffer.clear();
-      if (progress) progress(static_cast<std::size_t>(&s - samples.data()), samples.size());
+      if (progress) progress(k, samples.size());
     }
   }
   out.write(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+}
+
+}  // namespace
+
+void write_trajectory_csv(std::ostream& out, std::span<const Sample> samples, const ProgressFunction& progress) {
+  write_rows(out, samples, trajectory_csv_header(), {}, progress);
+}
+
+void write_trajectory_csv_with(std::ostream& out, std::span<const Sample> samples, const std::string& extra_header,
+                               std::span<const ref::Vec9> extra, const ProgressFunction& progress) {
+  write_rows(out, samples, trajectory_csv_header() + extra_header, extra, progress);
 }
 
 void write_trajectory_csv_file(const std::filesystem::path& path, std::span<const Sample> samples,

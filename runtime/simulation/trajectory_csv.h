@@ -25,6 +25,11 @@ inline constexpr int kCsvColumnQ = 2, kCsvColumnQd = 11, kCsvColumnQdd = 20, kCs
 /// `progress` (may be empty) is called now and then with (rows written, rows in total).
 void write_trajectory_csv(std::ostream& out, std::span<const Sample> samples, const ProgressFunction& progress = {});
 
+/// write_trajectory_csv with nine more columns per row: `extra_header` (",e1,...,e9") after the header
+/// and extra[k] after row k. Precondition: extra.size() == samples.size().
+void write_trajectory_csv_with(std::ostream& out, std::span<const Sample> samples, const std::string& extra_header,
+                               std::span<const ref::Vec9> extra, const ProgressFunction& progress = {});
+
 /// write_trajectory_csv into `path` via write_file_atomically (never a half-written file).
 void write_trajectory_csv_file(const std::filesystem::path& path, std::span<const Sample> samples,
                                const ProgressFunction& progress = {});

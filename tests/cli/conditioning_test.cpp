@@ -5,9 +5,11 @@
 
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
@@ -35,6 +37,14 @@ ref::Vec9 state(const ref::Vec6& pose, double q8) {
   q.head<6>() = pose;
   q(7) = q8;
   return q;
+}
+
+std::vector<std::string> warnings_at(const Solver& solver, const ref::Vec9& q) {
+  return flightsim::singularity_warnings(flightsim::conditioning_of(solver, q));
+}
+
+std::optional<std::string> singular_at(const Solver& solver, const ref::Vec6& pose) {
+  return flightsim::singular_leg_jacobian(flightsim::conditioning_of(solver, state(pose, 0.0)));
 }
 
 struct Printed {
@@ -79,7 +89,7 @@ TEST_CASE("The leg Jacobian is well conditioned over the workspace box and at ho
     worst = std::max(worst, flightsim::leg_jacobian_condition(solver, pose));
   }
   CHECK(worst < 10.0);  // far below the warning threshold: no false flags in normal use
-  CHECK(flightsim::singularity_warnings(solver, state(ref::Vec6::Zero(), 0.3)).empty());
+  CHECK(warnings_at(solver, state(ref::Vec6::Zero(), 0.3)).empty());
 }
 
 TEST_CASE("Turning the platform towards q6 = pi/2 raises the condition number like 1/distance", "[cli]") {
@@ -89,8 +99,8 @@ TEST_CASE("Turning the platform towards q6 = pi/2 raises the condition number li
   const double at_1e4 = flightsim::leg_jacobian_condition(solver, yawed(kQuarterTurn - 1e-4)) * 1e-4;
   CHECK(at_1e4 == Approx(at_1e2).epsilon(0.05));
   CHECK(flightsim::leg_jacobian_condition(solver, yawed(kQuarterTurn)) > flightsim::kSingularCondition);
-  CHECK(flightsim::singular_leg_jacobian(solver, yawed(kQuarterTurn)).has_value());
-  CHECK_FALSE(flightsim::singular_leg_jacobian(solver, yawed(kQuarterTurn - 1e-4)).has_value());
+  CHECK(singular_at(solver, yawed(kQuarterTurn)).has_value());
+  CHECK_FALSE(singular_at(solver, yawed(kQuarterTurn - 1e-4)).has_value());
 }
 
 TEST_CASE("id refuses the singular pose, and flags a near-singular one while printing its forces", "[cli]") {
@@ -128,7 +138,7 @@ TEST_CASE("id and fd flag the gimbal singularity but still print the (well-defin
   const Solver solver(ref::default_params(), Engine::Generated);
   for (const double q8 : {kQuarterTurn, -kQuarterTurn, 3 * kQuarterTurn - 1e-5}) {
     CAPTURE(q8);
-    const auto warnings = flightsim::singularity_warnings(solver, state(ref::Vec6::Zero(), q8));
+    const auto warnings = warnings_at(solver, state(ref::Vec6::Zero(), q8));
     REQUIRE(warnings.size() == 1);
     CHECK(warnings[0].find("near the gimbal singularity") != std::string::npos);
     for (const Printed& printed : {id_at(solver, state(ref::Vec6::Zero(), q8)), fd_at(solver, state(ref::Vec6::Zero(), q8))}) {
@@ -140,5 +150,5 @@ TEST_CASE("id and fd flag the gimbal singularity but still print the (well-defin
     }
   }
   // 2e-3 rad away (|cos q8| = 2e-3) is not flagged: the threshold is |cos q8| < 1e-3.
-  CHECK(flightsim::singularity_warnings(solver, state(ref::Vec6::Zero(), kQuarterTurn - 2e-3)).empty());
+  CHECK(warnings_at(solver, state(ref::Vec6::Zero(), kQuarterTurn - 2e-3)).empty());
 }

@@ -34,13 +34,9 @@ codegen::Argument vector_input(const char* name, const std::vector<Expr>& symbol
 }
 
 std::string emit(const Graph& g, const codegen::FileSpec& file, const std::vector<codegen::FunctionSpec>& specs) {
-  std::vector<codegen::Program> programs;
-  codegen::CalleeStats callees;
-  for (const codegen::FunctionSpec& spec : specs) {
-    programs.push_back(codegen::build_program(g, spec, callees));
-    callees.emplace(spec.name, programs.back().stats);
-  }
-  return codegen::emit_header(file, specs, programs, codegen::load_templates(FLIGHTSIM_TEMPLATE_DIR)).text;
+  return codegen::emit_header(file, specs, codegen::build_programs(g, specs),
+                              codegen::load_templates(FLIGHTSIM_TEMPLATE_DIR))
+      .text;
 }
 
 /// Three templated functions: a by-value vector result with a sin/cos pair, every scalar op kind

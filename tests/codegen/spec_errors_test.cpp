@@ -51,11 +51,13 @@ std::string emit_error(const Graph& g, const codegen::FunctionSpec& spec) {
   return "";
 }
 
-/// Schedules `spec` and checks it is rejected with a codegen::Error whose message has every fragment.
-void check_rejected(const Graph& g, const codegen::FunctionSpec& spec, const std::vector<std::string>& fragments) {
+/// Schedules `spec` (which may call `callees`) and checks it is rejected with a codegen::Error whose
+/// message has every fragment.
+void check_rejected(const Graph& g, const codegen::FunctionSpec& spec, const std::vector<std::string>& fragments,
+                    const codegen::CalleeStats& callees = {}) {
   std::string message = "<no exception>";
   try {
-    codegen::build_program(g, spec);
+    codegen::build_program(g, spec, callees);
   } catch (const codegen::Error& e) {
     message = e.what();
   }
@@ -162,16 +164,7 @@ TEST_CASE("Calls are checked: known callee, results used only after their call, 
     return codegen::FunctionSpec{name, "calls square", {input_of("in", {x})}, {output_of("y", outputs)}, std::move(calls)};
   };
   const auto rejected = [&](const codegen::FunctionSpec& spec, const std::vector<std::string>& fragments) {
-    std::string message = "<no exception>";
-    try {
-      codegen::build_program(g, spec, callees);
-    } catch (const codegen::Error& e) {
-      message = e.what();
-    }
-    for (const std::string& fragment : fragments) {
-      INFO("function " << spec.name << ": message [" << message << "] should contain [" << fragment << "]");
-      CHECK(message.find(fragment) != std::string::npos);
-    }
+    check_rejected(g, spec, fragments, callees);
   };
   const codegen::Call square_x{"square", {input_of("in", {x})}, input_of("r", {r1})};
   const codegen::FunctionSpec fine = caller("fine", {square_x, {"square", {output_of("arg", {r1 + 1.0})}, input_of("s", {r2})}},

@@ -16,13 +16,8 @@ int main(int argc, char** argv) {
   try {
     flightsim::sym::Graph graph;
     const std::vector<flightsim::codegen::FunctionSpec> specs = flightsim::codegen_test::test_function_specs(graph);
-    std::vector<flightsim::codegen::Program> programs;
-    flightsim::codegen::CalleeStats callees;
-    for (const auto& spec : specs) {
-      programs.push_back(flightsim::codegen::build_program(graph, spec, callees));
-      callees.emplace(spec.name, programs.back().stats);
-    }
-    const auto file = flightsim::codegen::emit_header(flightsim::codegen_test::test_functions_file(), specs, programs,
+    const auto file = flightsim::codegen::emit_header(flightsim::codegen_test::test_functions_file(), specs,
+                                                      flightsim::codegen::build_programs(graph, specs),
                                                       flightsim::codegen::load_templates(argv[2]));
     flightsim::codegen::write_if_changed(argv[1], {file});
   } catch (const std::exception& e) {

@@ -16,31 +16,35 @@ flightsim_set_warnings(flightsim_params)
 target_compile_definitions(flightsim_params PUBLIC
   FLIGHTSIM_DEFAULT_PARAMS_FILE="${CMAKE_CURRENT_SOURCE_DIR}/params/default_params.json")
 
-# --- flightsim_runtime: reference model, solver facade, simulation
+# --- flightsim_runtime: reference model, engine, motion sources, outputs, the simulate pipeline
 add_library(flightsim_runtime STATIC
   reference/reference_dynamics.cpp
   reference/reference_forward_kinematics.cpp
   reference/reference_kinematics.cpp
-  solver.cpp
-  conditioning.cpp
-  generated_engine.cpp
-  # @simulation-sources (simulation helper adds its .cpp files here)
-  simulation/closed_loop.cpp
-  simulation/closed_loop_csv.cpp
-  simulation/closed_loop_simulate.cpp
-  simulation/tracking_plot.cpp
-  simulation/tracking_report.cpp
-  simulation/cubic_spline.cpp
-  simulation/mechanism_view.cpp
-  simulation/output_file.cpp
-  simulation/plot.cpp
-  simulation/report.cpp
-  simulation/run_program.cpp
-  simulation/sampling.cpp
-  simulation/scenario.cpp
-  simulation/simulate.cpp
-  simulation/trajectory_csv.cpp
-  simulation/trajectory_file.cpp
+  # engine: the Solver facade over the generated or the reference engine, conditioning
+  engine/conditioning.cpp
+  engine/generated_engine.cpp
+  engine/solver.cpp
+  # motion: motion sources (scenarios, trajectory files, the closed-loop integrator) and sampling
+  motion/closed_loop.cpp
+  motion/cubic_spline.cpp
+  motion/sampling.cpp
+  motion/scenario.cpp
+  motion/trajectory_file.cpp
+  # output: trajectory.csv, the report, the figures
+  output/closed_loop_csv.cpp
+  output/mechanism_view.cpp
+  output/plot.cpp
+  output/report.cpp
+  output/tracking_plot.cpp
+  output/tracking_report.cpp
+  output/trajectory_csv.cpp
+  # io: files and child processes
+  io/output_file.cpp
+  io/run_program.cpp
+  # pipeline: flightsim simulate, motion source -> samples -> outputs
+  pipeline/closed_loop_simulate.cpp
+  pipeline/simulate.cpp
 )
 add_library(flightsim::runtime ALIAS flightsim_runtime)
 target_link_libraries(flightsim_runtime

@@ -3,13 +3,11 @@ add_library(flightsim_test_main OBJECT main.cpp)
 target_link_libraries(flightsim_test_main PUBLIC Catch2::Catch2)
 target_compile_features(flightsim_test_main PUBLIC cxx_std_20)
 
-# @sym-tests
 flightsim_add_catch_test(sym_test
   SOURCES sym/graph_test.cpp sym/differentiate_test.cpp sym/scaling_test.cpp sym/evaluate_test.cpp
           sym/substitute_test.cpp sym/simplify_test.cpp sym/linear_solve_test.cpp sym/rewrite_soundness_test.cpp
           sym/order_independence_test.cpp
   LIBRARIES flightsim_codegen Eigen3::Eigen)
-# @codegen-tests
 flightsim_add_catch_test(codegen_test
   SOURCES codegen/schedule_test.cpp codegen/template_test.cpp codegen/emit_golden_test.cpp codegen/spec_errors_test.cpp
   LIBRARIES flightsim_codegen)
@@ -89,7 +87,6 @@ add_test(NAME "codegen_cli: two runs write identical bytes, equal to the committ
           -DCOMMITTED=${PROJECT_SOURCE_DIR}/generated -DCONFIG=${CMAKE_CURRENT_SOURCE_DIR}/codegen/determinism_params.json
           -P ${CMAKE_CURRENT_SOURCE_DIR}/codegen/codegen_determinism_case.cmake)
 add_test(NAME generated.up_to_date COMMAND flightsim-codegen --check ${PROJECT_SOURCE_DIR}/generated)
-# @generated-tests
 # One strict C++14 translation unit per generated header, including only that header (Eigen-only,
 # no exceptions, no RTTI); linked into generated_test, which runs their instantiations.
 add_library(flightsim_generated_standalone OBJECT
@@ -110,15 +107,16 @@ flightsim_add_catch_test(generated_test
   LIBRARIES flightsim_generated flightsim_generated_standalone Eigen3::Eigen)
 target_compile_definitions(generated_test PRIVATE FLIGHTSIM_GENERATED_DIR="${compiled_generated_dir}"
                                                   FLIGHTSIM_COMMITTED_GENERATED_DIR="${PROJECT_SOURCE_DIR}/generated")
-# @reference-tests
 flightsim_add_catch_test(params_test
   SOURCES params/params_test.cpp
   LIBRARIES flightsim_params nlohmann_json::nlohmann_json)
 flightsim_add_catch_test(reference_test
   SOURCES reference/reference_test.cpp reference/reference_dynamics_test.cpp reference/errata_test.cpp
-          reference/solver_test.cpp
   LIBRARIES flightsim_runtime)
-# @crosscheck-tests
+# runtime/engine: the Solver facade and the singularity measures
+flightsim_add_catch_test(engine_test
+  SOURCES engine/solver_test.cpp engine/conditioning_test.cpp
+  LIBRARIES flightsim_runtime)
 # Generated vs reference vs physics; two solvers generated at build time from a committed parameter file.
 flightsim_generate_solver(crosscheck_offset_solver CONFIG crosscheck/offset_params.json NAME offset_solver
                           NAMESPACE flightsim::gen_offset)
@@ -146,21 +144,20 @@ function(flightsim_add_peers_test)
   endif()
 endfunction()
 cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL flightsim_add_peers_test)
-# @simulation-tests
-# Closed-loop forward dynamics (simulate --dynamics forward); forward_cli_test runs the built CLI.
-flightsim_add_catch_test(forward_simulation_test
-  SOURCES simulation/forward_dynamics_test.cpp simulation/closed_loop_test.cpp simulation/forward_cli_test.cpp
+# runtime/motion: scenarios, trajectory files, splines, sampling, the closed-loop integrator
+flightsim_add_catch_test(motion_test
+  SOURCES motion/scenario_test.cpp motion/cubic_spline_test.cpp motion/trajectory_file_test.cpp
+          motion/sampling_test.cpp motion/forward_dynamics_test.cpp motion/closed_loop_test.cpp
   LIBRARIES flightsim_runtime fmt::fmt)
-target_compile_definitions(forward_simulation_test PRIVATE FLIGHTSIM_CLI="$<TARGET_FILE:flightsim>")
-add_dependencies(forward_simulation_test flightsim)
-flightsim_add_catch_test(simulation_test
-  SOURCES simulation/scenario_test.cpp simulation/cubic_spline_test.cpp simulation/trajectory_file_test.cpp
-          simulation/sampling_test.cpp simulation/report_test.cpp simulation/simulate_test.cpp
+# runtime/output: the report
+flightsim_add_catch_test(output_test
+  SOURCES output/report_test.cpp
   LIBRARIES flightsim_runtime fmt::fmt)
-# @cli-tests
+# runtime/pipeline: run_simulate end to end
+flightsim_add_catch_test(pipeline_test
+  SOURCES pipeline/simulate_test.cpp
+  LIBRARIES flightsim_runtime fmt::fmt)
 add_subdirectory(cli)
-# @firmware-tests
 add_subdirectory(firmware)
-# @fuzz
 option(FLIGHTSIM_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (clang only; .ci/fuzz.sh)" OFF)
 add_subdirectory(fuzz)

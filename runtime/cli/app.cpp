@@ -14,9 +14,9 @@
 #include "runtime/cli/forward_options.h"
 #include "runtime/cli/vector_argument.h"
 #include "runtime/params/params.h"
-#include "runtime/simulation/closed_loop_simulate.h"
-#include "runtime/simulation/simulate.h"
-#include "runtime/solver.h"
+#include "runtime/pipeline/closed_loop_simulate.h"
+#include "runtime/pipeline/simulate.h"
+#include "runtime/engine/solver.h"
 
 namespace flightsim::cli {
 namespace {

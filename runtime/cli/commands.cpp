@@ -12,7 +12,7 @@
 
 #include "runtime/cli/exit_codes.h"
 #include "runtime/cli/leg_limit_check.h"
-#include "runtime/conditioning.h"
+#include "runtime/engine/conditioning.h"
 
 namespace flightsim::cli {
 namespace {

@@ -5,7 +5,7 @@
 
 #include <ostream>
 
-#include "runtime/solver.h"
+#include "runtime/engine/solver.h"
 
 namespace flightsim::cli {
 

@@ -5,7 +5,7 @@
 #include <optional>
 #include <string>
 
-#include "runtime/simulation/closed_loop.h"
+#include "runtime/motion/closed_loop.h"
 
 namespace CLI {
 class App;

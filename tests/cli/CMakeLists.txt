@@ -11,9 +11,15 @@ flightsim_add_catch_test(cli_app_test
 flightsim_add_catch_test(cli_leg_limit_check_test
   SOURCES leg_limit_check_test.cpp
   LIBRARIES flightsim_cli fmt::fmt)
-flightsim_add_catch_test(cli_conditioning_test
-  SOURCES conditioning_test.cpp
-  LIBRARIES flightsim_cli)
+flightsim_add_catch_test(cli_singularity_flags_test
+  SOURCES singularity_flags_test.cpp
+  LIBRARIES flightsim_cli nlohmann_json::nlohmann_json)
+# simulate --dynamics forward through the built executable.
+flightsim_add_catch_test(cli_forward_test
+  SOURCES forward_cli_test.cpp
+  LIBRARIES flightsim_runtime fmt::fmt)
+target_compile_definitions(cli_forward_test PRIVATE FLIGHTSIM_CLI="$<TARGET_FILE:flightsim>")
+add_dependencies(cli_forward_test flightsim)
 
 # flightsim_add_cli_test(<name> EXIT <status> [ARGS <argument>...]
 #   [STDOUT <regex>] [STDERR <regex>] [STDOUT_EMPTY] [SETUP <argument>...]
@@ -198,7 +204,7 @@ flightsim_add_cli_test("simulate writes the trajectory CSV" EXIT 0
   REMOVE ${sim_out}/short FILE ${sim_out}/short/trajectory.csv
   FILE_REGEX "^t,q1,q2,q3,q4,q5,q6,q7,q8,q9,qd1,[^\n]*,L1,[^\n]*,M1,M2,M3\n0(\\.0)?,")
 
-# Singularities (runtime/cli/conditioning.h): the torsion singularity q6 = pi/2 of the default machine
+# Singularities (runtime/engine/conditioning.h): the torsion singularity q6 = pi/2 of the default machine
 # lies outside its stroke limits, so it is reached with a file that has none.
 flightsim_add_cli_test("id at a singular leg Jacobian fails numerically" EXIT 3 STDOUT_EMPTY
   ARGS id --config ${fixtures}/no_limits.json --q 0,0,0,0,0,1.5707963267948966,0,0,0 --qd ${zeros9} --qdd ${zeros9}

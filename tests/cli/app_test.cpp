@@ -16,7 +16,7 @@
 
 #include "runtime/cli/commands.h"
 #include "runtime/cli/exit_codes.h"
-#include "runtime/solver.h"
+#include "runtime/engine/solver.h"
 
 namespace {
 

@@ -23,8 +23,8 @@ add_library(flightsim_fuzz_parsers OBJECT
   ${PROJECT_SOURCE_DIR}/runtime/params/json_locator.cpp
   ${PROJECT_SOURCE_DIR}/runtime/params/params.cpp
   ${PROJECT_SOURCE_DIR}/runtime/params/params_checks.cpp
-  ${PROJECT_SOURCE_DIR}/runtime/simulation/cubic_spline.cpp
-  ${PROJECT_SOURCE_DIR}/runtime/simulation/trajectory_file.cpp
+  ${PROJECT_SOURCE_DIR}/runtime/motion/cubic_spline.cpp
+  ${PROJECT_SOURCE_DIR}/runtime/motion/trajectory_file.cpp
 )
 target_include_directories(flightsim_fuzz_parsers PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_features(flightsim_fuzz_parsers PUBLIC cxx_std_20)

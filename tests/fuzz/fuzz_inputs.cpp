@@ -10,7 +10,7 @@
 
 #include "runtime/cli/vector_argument.h"
 #include "runtime/params/params.h"
-#include "runtime/simulation/trajectory_file.h"
+#include "runtime/motion/trajectory_file.h"
 
 namespace flightsim::fuzz {
 namespace {

@@ -1,0 +1,98 @@
+// Adapter from ref::Params / ref:: value types to the generated parameterized solver.
+#include "runtime/engine/generated_engine.h"
+
+#include <cmath>
+
+#include <Eigen/SVD>
+
+#include "flightsim/solver.hpp"
+
+namespace flightsim::generated_engine {
+namespace {
+
+template <int N>
+gen::Vec<double, N> vec(const double* values) {
+  gen::Vec<double, N> v;
+  for (int i = 0; i < N; ++i) v(i) = values[i];
+  return v;
+}
+
+/// The file's values in the generated Params<double> aggregate (field for field, INTERFACE.md order).
+gen::Params<double> to_generated(const ref::Params& p) {
+  gen::Params<double> g = gen::default_params<double>();
+  g.n1 = p.n1;
+  g.m1 = p.m1;
+  g.n2 = p.n2;
+  g.m2 = p.m2;
+  g.h = p.h;
+  g.gravity = p.gravity;
+  g.platform_mass = p.platform_mass;
+  g.platform_inertia = vec<6>(p.platform_inertia.data());
+  g.center_offset = vec<3>(p.center_offset.data());
+  g.outer_mass = p.rings[0].mass;
+  g.outer_inertia = vec<6>(p.rings[0].inertia.data());
+  g.middle_mass = p.rings[1].mass;
+  g.middle_inertia = vec<6>(p.rings[1].inertia.data());
+  g.inner_mass = p.rings[2].mass;
+  g.inner_inertia = vec<6>(p.rings[2].inertia.data());
+  if (p.limits) {
+    g.leg_min = p.limits->leg_min;
+    g.leg_max = p.limits->leg_max;
+  }
+  return g;
+}
+
+bool numerically_singular(const ref::Mat6& jacobian) {
+  const Eigen::JacobiSVD<ref::Mat6> svd(jacobian);
+  const auto& sigma = svd.singularValues();
+  return !(sigma[5] > ref::kFkSingularRatio * sigma[0]);
+}
+
+}  // namespace
+
+ref::Vec6 leg_lengths(const ref::Params& p, const ref::Vec6& pose) { return gen::leg_lengths(to_generated(p), pose); }
+
+ref::Mat6 leg_jacobian(const ref::Params& p, const ref::Vec6& pose) { return gen::leg_jacobian(to_generated(p), pose); }
+
+ref::Vec6 leg_rates(const ref::Params& p, const ref::Vec6& pose, const ref::Vec6& pose_rate) {
+  return gen::leg_rates(to_generated(p), pose, pose_rate);
+}
+
+ref::Vec6 leg_accelerations(const ref::Params& p, const ref::Vec6& pose, const ref::Vec6& pose_rate,
+                            const ref::Vec6& pose_acc) {
+  return gen::leg_accelerations(to_generated(p), pose, pose_rate, pose_acc);
+}
+
+ref::Efforts inverse_dynamics(const ref::Params& p, const ref::Vec9& q, const ref::Vec9& qd, const ref::Vec9& qdd) {
+  ref::Efforts efforts;
+  gen::inverse_dynamics(to_generated(p), q, qd, qdd, efforts.F, efforts.M);
+  return efforts;
+}
+
+ref::Vec9 forward_dynamics(const ref::Params& p, const ref::Vec9& q, const ref::Vec9& qd, const ref::Vec6& F,
+                           const ref::Vec3& M) {
+  return gen::forward_dynamics(to_generated(p), q, qd, F, M);
+}
+
+ref::FkResult forward_kinematics(const ref::Params& p, const ref::Vec6& legs, const ref::Vec6& guess,
+                                 int max_iterations, double tolerance) {
+  const gen::Params<double> params = to_generated(p);
+  ref::FkResult result;
+  result.pose = guess;
+  for (;;) {
+    const ref::Vec6 error = gen::leg_lengths(params, result.pose) - legs;
+    result.residual = error.cwiseAbs().maxCoeff();
+    result.converged = result.residual <= tolerance;
+    if (result.converged || !std::isfinite(result.residual) || result.iterations >= max_iterations) break;
+    const ref::Mat6 jacobian = gen::leg_jacobian(params, result.pose);
+    if (numerically_singular(jacobian)) {
+      result.singular = true;
+      break;
+    }
+    result.pose -= jacobian.colPivHouseholderQr().solve(error);
+    ++result.iterations;
+  }
+  return result;
+}
+
+}  // namespace flightsim::generated_engine

@@ -1,0 +1,50 @@
+// Solver facade: dispatches every query to the chosen engine.
+#include "runtime/engine/solver.h"
+
+#include <utility>
+
+#include "runtime/engine/generated_engine.h"
+
+namespace flightsim {
+
+Solver::Solver(ref::Params params, Engine engine) : params_(std::move(params)), engine_(engine) {}
+
+const ref::Params& Solver::params() const { return params_; }
+
+Engine Solver::engine() const { return engine_; }
+
+ref::Vec6 Solver::leg_lengths(const ref::Vec6& pose) const { return engine_ == Engine::Generated ? generated_engine::leg_lengths(params_, pose)
+                                     : ref::leg_lengths(params_, pose); }
+
+ref::Mat6 Solver::leg_jacobian(const ref::Vec6& pose) const { return engine_ == Engine::Generated ? generated_engine::leg_jacobian(params_, pose)
+                                     : ref::leg_jacobian(params_, pose); }
+
+ref::Vec6 Solver::leg_rates(const ref::Vec6& pose, const ref::Vec6& pose_rate) const {
+  return engine_ == Engine::Generated ? generated_engine::leg_rates(params_, pose, pose_rate)
+                                     : ref::leg_rates(params_, pose, pose_rate);
+}
+
+ref::Vec6 Solver::leg_accelerations(const ref::Vec6& pose, const ref::Vec6& pose_rate,
+                                    const ref::Vec6& pose_acc) const {
+  return engine_ == Engine::Generated ? generated_engine::leg_accelerations(params_, pose, pose_rate, pose_acc)
+                                     : ref::leg_accelerations(params_, pose, pose_rate, pose_acc);
+}
+
+ref::Efforts Solver::inverse_dynamics(const ref::Vec9& q, const ref::Vec9& qd, const ref::Vec9& qdd) const {
+  return engine_ == Engine::Generated ? generated_engine::inverse_dynamics(params_, q, qd, qdd)
+                                     : ref::inverse_dynamics(params_, q, qd, qdd);
+}
+
+ref::Vec9 Solver::forward_dynamics(const ref::Vec9& q, const ref::Vec9& qd, const ref::Vec6& F,
+                                   const ref::Vec3& M) const {
+  return engine_ == Engine::Generated ? generated_engine::forward_dynamics(params_, q, qd, F, M)
+                                     : ref::forward_dynamics(params_, q, qd, F, M);
+}
+
+ref::FkResult Solver::forward_kinematics(const ref::Vec6& legs, const ref::Vec6& guess, int max_iterations,
+                                         double tolerance) const {
+  return engine_ == Engine::Generated ? generated_engine::forward_kinematics(params_, legs, guess, max_iterations, tolerance)
+                                     : ref::forward_kinematics(params_, legs, guess, max_iterations, tolerance);
+}
+
+}  // namespace flightsim

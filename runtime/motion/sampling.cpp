@@ -1,0 +1,63 @@
+// Simulation - sampling grid validation and the sampling loop.
+#include "runtime/motion/sampling.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "runtime/params/params.h"
+
+namespace flightsim {
+namespace {
+constexpr double kIntegerTolerance = 1e-9;     // relative: absorbs decimal inputs like 0.07 s × 100 Hz
+constexpr std::size_t kProgressStride = 1024;  // samples between progress callbacks
+}  // namespace
+
+SampleGrid make_sample_grid(double duration, double rate) {
+  if (!std::isfinite(rate) || !(rate > 0.0))
+    throw ref::InputError(fmt::format("--rate: must be a positive finite number of Hz, got {}", rate));
+  if (!std::isfinite(duration) || !(duration > 0.0))
+    throw ref::InputError(fmt::format("--duration: must be a positive finite number of seconds, got {}", duration));
+  const double intervals = duration * rate;
+  const double rounded = std::round(intervals);
+  if (std::abs(intervals - rounded) > kIntegerTolerance * std::max(1.0, rounded) || rounded < 1.0)
+    throw ref::InputError(fmt::format(
+        "--duration/--rate: duration × rate = {} s × {} Hz = {} is not a whole number of sample intervals, so "
+        "samples at t = k/rate cannot end at the duration; choose e.g. --duration {}",
+        duration, rate, intervals, std::max(1.0, rounded) / rate));
+  if (rounded + 1.0 > static_cast<double>(kMaxSamples))
+    throw ref::InputError(fmt::format("--duration/--rate: {} s at {} Hz gives {} samples; at most {} are allowed",
+                                      duration, rate, rounded + 1.0, kMaxSamples));
+  return {rate, static_cast<std::size_t>(rounded) + 1};
+}
+
+Sample evaluate_sample(const Solver& solver, double t, const MotionState& state) {
+  Sample sample;
+  sample.t = t;
+  sample.q = state.q;
+  sample.qd = state.qd;
+  sample.qdd = state.qdd;
+  const ref::Vec6 pose = state.q.head<6>();
+  const ref::Vec6 pose_rate = state.qd.head<6>();
+  sample.L = solver.leg_lengths(pose);
+  sample.Ld = solver.leg_rates(pose, pose_rate);
+  const ref::Efforts efforts = solver.inverse_dynamics(state.q, state.qd, state.qdd);
+  sample.F = efforts.F;
+  sample.M = efforts.M;
+  return sample;
+}
+
+std::vector<Sample> sample_motion(const Solver& solver, const MotionFunction& motion, const SampleGrid& grid,
+                                  const ProgressFunction& progress) {
+  std::vector<Sample> samples;
+  samples.reserve(grid.count);
+  for (std::size_t k = 0; k < grid.count; ++k) {
+    const double t = grid.time(k);
+    samples.push_back(evaluate_sample(solver, t, motion(t)));
+    if (progress && k % kProgressStride == 0) progress(k, grid.count);
+  }
+  if (progress) progress(grid.count, grid.count);
+  return samples;
+}
+
+}  // namespace flightsim

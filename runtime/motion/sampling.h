@@ -1,0 +1,53 @@
+// Simulation - the sampling loop: a motion evaluated on a uniform time grid through the solver.
+//
+// The loop only sees a MotionFunction and a Solver, so the same loop and the CSV writer serve the
+// built-in scenarios, user trajectories and, later, motions integrated from the forward dynamics.
+#pragma once
+
+#include <cstddef>
+#include <functional>
+#include <vector>
+
+#include "runtime/motion/motion.h"
+#include "runtime/engine/solver.h"
+
+namespace flightsim {
+
+/// One row of DIR/trajectory.csv: the motion and what the solver computes from it.
+struct Sample {
+  double t = 0.0;        ///< s
+  ref::Vec9 q, qd, qdd;  ///< MODEL.md coordinates: m, rad and their rates
+  ref::Vec6 L, Ld;       ///< leg lengths (m) and rates (m/s)
+  ref::Vec6 F;           ///< leg forces, N (> 0 pushes the platform away from the base)
+  ref::Vec3 M;           ///< ring torques M1..M3, N·m
+};
+
+/// Samples at t_k = k / rate for k = 0..count-1; the last one is the duration (up to rounding).
+struct SampleGrid {
+  double rate = 0.0;      ///< Hz, > 0
+  std::size_t count = 0;  ///< number of samples = round(duration·rate) + 1 >= 2
+  /// Time of sample k in s, computed as k / rate (not k·(1/rate), which drifts).
+  double time(std::size_t k) const { return static_cast<double>(k) / rate; }
+  double duration() const { return time(count - 1); }
+};
+
+/// Upper bound on samples per run, to keep memory (≈ 400 B per sample) and the CSV (≈ 1 kB per row) sane.
+inline constexpr std::size_t kMaxSamples = 2'000'000;
+
+/// The grid for `duration` s at `rate` Hz. Throws ref::InputError naming --duration / --rate when
+/// either is not positive and finite, when duration·rate is not an integer (relative tolerance 1e-9,
+/// so that 0.07 s at 100 Hz (7.000000000000001) is accepted and 0.105 s at 100 Hz is not), or the grid would exceed
+/// kMaxSamples.
+SampleGrid make_sample_grid(double duration, double rate);
+
+/// One sample: pose = q1..q6, L and L̇ from the solver's kinematics, F and M from its inverse dynamics.
+Sample evaluate_sample(const Solver& solver, double t, const MotionState& state);
+
+/// Called now and then with (samples done, samples in total); may be empty.
+using ProgressFunction = std::function<void(std::size_t done, std::size_t total)>;
+
+/// Evaluates `motion` at every grid time. Postcondition: result.size() == grid.count, result[k].t == grid.time(k).
+std::vector<Sample> sample_motion(const Solver& solver, const MotionFunction& motion, const SampleGrid& grid,
+                                  const ProgressFunction& progress = {});
+
+}  // namespace flightsim

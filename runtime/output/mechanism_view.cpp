@@ -1,0 +1,113 @@
+// Simulation - 3-D line data of the mechanism for gnuplot.
+#include "runtime/output/mechanism_view.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <iterator>
+#include <numbers>
+
+#include "runtime/reference/reference.h"
+
+namespace flightsim {
+namespace {
+
+constexpr int kCircleSegments = 72;
+constexpr std::array<double, 3> kRingRadiusFactor{0.8, 0.65, 0.5};
+// Body axes spanning each ring's drawing plane (columns of R_k): outer X-Y, middle Y-Z, inner Z-X.
+constexpr std::array<std::array<int, 2>, 3> kRingPlaneAxes{{{0, 1}, {1, 2}, {2, 0}}};
+constexpr std::array<const char*, kMechanismParts> kPartNames{"base",       "legs",        "platform",
+                                                              "outer ring", "middle ring", "inner ring"};
+
+class LineWriter {
+ public:
+  void point(const ref::Vec3& p) {
+    fmt::format_to(std::back_inserter(buffer_), "{:.6f} {:.6f} {:.6f}\n", p.x(), p.y(), p.z());
+    extend(p);
+  }
+  void vector(const ref::Vec3& from, const ref::Vec3& delta) {
+    fmt::format_to(std::back_inserter(buffer_), "{:.6f} {:.6f} {:.6f} {:.6f} {:.6f} {:.6f}\n", from.x(), from.y(),
+                   from.z(), delta.x(), delta.y(), delta.z());
+    extend(from);
+    extend(from + delta);
+  }
+  // gnuplot separates data sets (`index`) by two blank lines.
+  void begin_set(const std::string& comment) {
+    fmt::format_to(std::back_inserter(buffer_), "{}# {}\n", first_ ? "" : "\n\n", comment);
+    first_ = false;
+  }
+  MechanismData finish() { return {fmt::to_string(buffer_), box_}; }
+
+ private:
+  void extend(const ref::Vec3& p) {
+    box_.x_min = std::min(box_.x_min, p.x());
+    box_.x_max = std::max(box_.x_max, p.x());
+    box_.y_min = std::min(box_.y_min, p.y());
+    box_.y_max = std::max(box_.y_max, p.y());
+    box_.z_min = std::min(box_.z_min, p.z());
+    box_.z_max = std::max(box_.z_max, p.z());
+  }
+
+  fmt::memory_buffer buffer_;
+  bool first_ = true;
+  ViewBox box_{1e300, -1e300, 1e300, -1e300, 1e300, -1e300};
+};
+
+void closed_polygon(LineWriter& w, const std::array<ref::Vec3, 6>& points) {
+  for (const auto& p : points) w.point(p);
+  w.point(points.front());
+}
+
+void draw_instant(LineWriter& w, const ref::Params& params, const ref::HingePoints& hinges, const Sample& s,
+                  double platform_radius) {
+  const ref::BodyMotion motion = ref::body_motion(params, s.q, s.qd, s.qdd);
+  const ref::Vec3 p(s.q[0], s.q[1], params.h + s.q[2]);  // MODEL.md: p = (q1, q2, h + q3)
+  std::array<ref::Vec3, 6> top;
+  for (std::size_t i = 0; i < 6; ++i) top[i] = p + motion.rotation[0] * hinges.platform[i];
+  const std::string when = fmt::format("t = {} s", s.t);
+  w.begin_set(when + ": " + kPartNames[0]);
+  closed_polygon(w, hinges.base);
+  w.begin_set(when + ": " + kPartNames[1]);
+  // One "x y z dx dy dz" line per leg, drawn `with vectors nohead`: as 2-point scans separated by blank
+  // lines, splot would take the legs for a grid and also join their ends across scans.
+  for (std::size_t i = 0; i < 6; ++i) w.vector(hinges.base[i], top[i] - hinges.base[i]);
+  w.begin_set(when + ": " + kPartNames[2]);
+  closed_polygon(w, top);
+  for (std::size_t k = 0; k < 3; ++k) {
+    w.begin_set(when + ": " + kPartNames[k + 3]);
+    const ref::Mat3& r = motion.rotation[k + 1];
+    const ref::Vec3 u = r.col(kRingPlaneAxes[k][0]);
+    const ref::Vec3 v = r.col(kRingPlaneAxes[k][1]);
+    const double radius = kRingRadiusFactor[k] * platform_radius;
+    for (int n = 0; n <= kCircleSegments; ++n) {
+      const double angle = 2.0 * std::numbers::pi * n / kCircleSegments;
+      w.point(motion.center + radius * (std::cos(angle) * u + std::sin(angle) * v));
+    }
+  }
+}
+
+}  // namespace
+
+std::vector<std::size_t> mechanism_instants(std::size_t sample_count) {
+  std::vector<std::size_t> instants;
+  const double last = static_cast<double>(sample_count - 1);
+  for (const double fraction : {0.125, 0.375, 0.625, 0.875}) {
+    const auto k = static_cast<std::size_t>(std::lround(fraction * last));
+    if (instants.empty() || instants.back() != k) instants.push_back(k);
+  }
+  return instants;
+}
+
+MechanismData mechanism_data(const ref::Params& params, std::span<const Sample> samples,
+                             std::span<const std::size_t> instants) {
+  const ref::HingePoints hinges = ref::hinge_points(params);
+  double platform_radius = 0.0;
+  for (const auto& a : hinges.platform) platform_radius = std::max(platform_radius, a.norm());
+  LineWriter writer;
+  for (const std::size_t k : instants) draw_instant(writer, params, hinges, samples[k], platform_radius);
+  return writer.finish();
+}
+
+}  // namespace flightsim

@@ -1,0 +1,42 @@
+// Simulation - the 3-D picture of the mechanism (base, legs, platform, three rings) at a few instants.
+//
+// Geometry only: the points come from ref::hinge_points, ref::body_motion's rotations and the turntable
+// centre c (MODEL.md "Geometry", "Kinematics"). Each ring is drawn as a circle in a plane that contains
+// its own joint axis, so its turning shows: outer ring in its X-Y plane (joint axis X), middle ring in
+// its Y-Z plane (axis Y), inner ring in its Z-X plane (axis Z); radii 0.8, 0.65, 0.5 × the platform's
+// circumradius so the nested rings stay apart.
+#pragma once
+
+#include <cstddef>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "runtime/params/params.h"
+#include "runtime/motion/sampling.h"
+
+namespace flightsim {
+
+/// Parts drawn per instant, in this order; one gnuplot data set (index) each.
+inline constexpr int kMechanismParts = 6;  // base, legs, platform, outer, middle, inner
+
+/// Indices of the samples to draw: those nearest to 1/8, 3/8, 5/8, 7/8 of the run (distinct, sorted).
+/// Precondition: sample_count >= 1.
+std::vector<std::size_t> mechanism_instants(std::size_t sample_count);
+
+/// Axis-aligned box around everything drawn, m.
+struct ViewBox {
+  double x_min = 0, x_max = 0, y_min = 0, y_max = 0, z_min = 0, z_max = 0;
+};
+
+/// gnuplot data (m) for the chosen samples: data set kMechanismParts·n + part for the n-th instant;
+/// polylines as "x y z" lines, except the legs: one "x y z dx dy dz" line each (plot `with vectors`).
+/// Also returns the box around all points.
+struct MechanismData {
+  std::string text;
+  ViewBox box;
+};
+MechanismData mechanism_data(const ref::Params& params, std::span<const Sample> samples,
+                             std::span<const std::size_t> instants);
+
+}  // namespace flightsim

@@ -1,0 +1,64 @@
+// Simulation - figures of a run, drawn by gnuplot from scripts written next to trajectory.csv.
+//
+// DIR receives leg_forces.gp, ring_torques.gp, leg_lengths.gp, mechanism.gp and mechanism.dat; they are
+// kept on purpose so that users can edit and re-plot (`cd DIR && gnuplot leg_forces.gp`). Each script
+// reads trajectory.csv (or mechanism.dat) by relative path and writes the PNG of the same name.
+// Missing or failing gnuplot is not an error of the run: the caller still has its CSV and report.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <ostream>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "runtime/params/params.h"
+#include "runtime/motion/sampling.h"
+
+namespace flightsim {
+
+/// What the figures' titles name.
+struct FigureLabels {
+  std::string motion;  ///< e.g. "paper scenario"
+  std::string params;  ///< e.g. "built-in defaults" or the parameter file name
+};
+
+/// The gnuplot executable: $FLIGHTSIM_GNUPLOT when set and non-empty, else "gnuplot" (looked up on PATH).
+std::string gnuplot_program();
+
+/// Script texts (exposed for tests; each begins with a comment saying how to re-run it).
+std::string leg_forces_script(const FigureLabels& labels);
+std::string ring_torques_script(const FigureLabels& labels);
+/// Draws leg_min and leg_max as dashed lines when `limits` is set.
+std::string leg_lengths_script(const FigureLabels& labels, const std::optional<ref::LegLimits>& limits);
+
+/// Outcome of make_figures.
+struct FigureResult {
+  std::vector<std::string> written;   ///< PNG file names produced
+  bool gnuplot_missing = false;       ///< the program could not be started at all
+  std::vector<std::string> failures;  ///< one message per figure that gnuplot failed to draw
+  bool ok() const { return !gnuplot_missing && failures.empty(); }
+};
+
+/// gnuplot single-quoted string: no escapes except '' for a quote, so any label is safe.
+std::string gnuplot_quoted(std::string_view text);
+
+/// One figure drawn: DIR/NAME.gp already written; a stale DIR/NAME.png is removed first, so that only
+/// a PNG of this run counts as drawn.
+struct FigureRun {
+  bool started = false;  ///< gnuplot could be executed
+  bool drawn = false;    ///< it exited 0 and wrote DIR/NAME.png
+  std::string message;   ///< when not drawn: why it could not start, or the start of gnuplot's output
+  int exit_code = -1;
+};
+FigureRun draw_figure(const std::filesystem::path& dir, const std::string& name, const std::string& gnuplot);
+
+/// Writes the scripts and mechanism.dat into `dir` (which already holds trajectory.csv of `samples`)
+/// and runs `gnuplot` on each. Messages about a missing or failing gnuplot, with the install hint
+/// `apt-get install gnuplot-nox`, go to `err`. Throws ref::InputError only when a script cannot be written.
+FigureResult make_figures(const ref::Params& params, std::span<const Sample> samples, const std::filesystem::path& dir,
+                          const FigureLabels& labels, const std::string& gnuplot, std::ostream& err);
+
+}  // namespace flightsim

@@ -1,0 +1,58 @@
+// Simulation - the gnuplot script of the tracking-error figure and running it.
+#include "runtime/output/tracking_plot.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+#include "runtime/output/closed_loop_csv.h"
+#include "runtime/io/output_file.h"
+
+namespace flightsim {
+
+std::string tracking_error_script(const FigureLabels& labels, double duration, double transient) {
+  const double window = std::min(duration, transient);
+  return fmt::format(
+      "# flightsim simulate --dynamics forward: tracking errors e = q_ref - q over time.\n"
+      "# Re-plot from this directory with: gnuplot tracking_error.gp\n"
+      "set terminal pngcairo size 1280,1000 noenhanced font 'Sans,12'\nset output 'tracking_error.png'\n"
+      "set datafile separator comma\nset grid\nset border lw 1.2\nset key outside right top vertical\n"
+      // Nine distinct colours: gnuplot's default cycle has eight, so e9 would repeat e1's.
+      "set linetype 1 lc rgb '#1f77b4'\nset linetype 2 lc rgb '#ff7f0e'\nset linetype 3 lc rgb '#2ca02c'\n"
+      "set linetype 4 lc rgb '#d62728'\nset linetype 5 lc rgb '#9467bd'\nset linetype 6 lc rgb '#8c564b'\n"
+      "set linetype 7 lc rgb '#e377c2'\nset linetype 8 lc rgb '#7f7f7f'\nset linetype 9 lc rgb '#17becf'\n"
+      "set multiplot layout 2,1 title {0}\n"
+      "set title 'e over the first {1:.6g} s (m for q1-q3, rad for q4-q9)'\n"
+      "set xlabel 'time t (s)'\nset ylabel 'e = q_ref - q'\nset xrange [0:{1:.17g}]\n"
+      "plot for [i=1:9] 'trajectory.csv' skip 1 using 1:(column({2}+i-1)) with lines lw 1.6 title sprintf('e%d', i)\n"
+      "set title 'abs(e) over the whole run, log scale (values below {3:.0e} drawn at it)'\n"
+      "set xrange [0:{4:.17g}]\nset logscale y\nset format y '1e%T'\nset yrange [{3:.17g}:*]\n"
+      "set ylabel 'abs(e)'\n"
+      "plot for [i=1:9] 'trajectory.csv' skip 1 using 1:(abs(column({2}+i-1)) > {3:.17g} ? abs(column({2}+i-1)) : "
+      "{3:.17g}) with lines lw 1.6 title sprintf('|e%d|', i)\n"
+      "unset multiplot\n",
+      gnuplot_quoted(fmt::format("Tracking errors - {} (parameters: {})", labels.motion, labels.params)), window,
+      kCsvColumnError, kErrorPlotFloor, duration);
+}
+
+FigureResult make_tracking_figure(const std::filesystem::path& dir, const FigureLabels& labels, double duration,
+                                  double transient, const std::string& gnuplot, std::ostream& err) {
+  const std::string text = tracking_error_script(labels, duration, transient);
+  write_file_atomically(dir / "tracking_error.gp", [&text](std::ostream& out) { out << text; });
+  FigureResult result;
+  const FigureRun run = draw_figure(dir, "tracking_error", gnuplot);
+  if (!run.started) {
+    result.gnuplot_missing = true;
+    err << fmt::format("flightsim simulate: tracking_error.png skipped: {}; the script is in {}.\n", run.message,
+                       dir.string());
+  } else if (!run.drawn) {
+    result.failures.push_back("tracking_error.png");
+    err << fmt::format("flightsim simulate: gnuplot ('{}') failed on tracking_error.gp (exit status {}):\n{}\n",
+                       gnuplot, run.exit_code, run.message);
+  } else {
+    result.written.push_back("tracking_error.png");
+  }
+  return result;
+}
+
+}  // namespace flightsim

@@ -1,0 +1,102 @@
+// Simulation - writing samples as trajectory.csv.
+#include "runtime/output/trajectory_csv.h"
+
+#include <fmt/format.h>
+
+#include <array>
+#include <charconv>
+
+#include "runtime/io/output_file.h"
+
+namespace flightsim {
+namespace {
+
+constexpr std::size_t kFlushBytes = std::size_t{1} << 20;  // write in ~1 MB chunks
+// Longest shortest-round-trip double ("-2.2250738585072014e-308") is 24 characters, plus a separator.
+constexpr std::size_t kMaxNumberChars = 25;
+constexpr int kMaxExtraColumns = 9;  // write_trajectory_csv_with
+constexpr std::size_t kMaxRowChars = (kCsvColumns + kMaxExtraColumns) * kMaxNumberChars + 1;
+
+void append_group(std::string& header, const char* name, int count) {
+  for (int i = 1; i <= count; ++i) header += fmt::format(",{}{}", name, i);
+}
+
+// std::to_chars without a precision is the shortest round-trip form, like fmt's {} but about
+// ten times faster than formatting through an iterator, which dominated the writer's time.
+char* put(char* out, double value) {
+  *out++ = ',';
+  return std::to_chars(out, out + kMaxNumberChars, value).ptr;
+}
+
+template <int N>
+char* put(char* out, const Eigen::Matrix<double, N, 1>& values) {
+  for (int i = 0; i < N; ++i) out = put(out, values[i]);
+  return out;
+}
+
+// One CSV line into `row` (kMaxRowChars), `extra` (may be null) after the sample's columns; returns one
+// past its '\n'.
+char* format_row(char* row, const Sample& s, const ref::Vec9* extra) {
+  char* out = std::to_chars(row, row + kMaxNumberChars, s.t).ptr;
+  out = put(out, s.q);
+  out = put(out, s.qd);
+  out = put(out, s.qdd);
+  out = put(out, s.L);
+  out = put(out, s.Ld);
+  out = put(out, s.F);
+  out = put(out, s.M);
+  if (extra != nullptr) out = put(out, *extra);
+  *out++ = '\n';
+  return out;
+}
+
+}  // namespace
+
+std::string trajectory_csv_header() {
+  std::string header = "t";
+  append_group(header, "q", 9);
+  append_group(header, "qd", 9);
+  append_group(header, "qdd", 9);
+  append_group(header, "L", 6);
+  append_group(header, "Ld", 6);
+  append_group(header, "F", 6);
+  append_group(header, "M", 3);
+  return header;
+}
+
+namespace {
+
+void write_rows(std::ostream& out, std::span<const Sample> samples, const std::string& header,
+                std::span<const ref::Vec9> extra, const ProgressFunction& progress) {
+  std::string buffer = header + "\n";
+  buffer.reserve(kFlushBytes + kMaxRowChars);
+  std::array<char, kMaxRowChars> row{};
+  for (std::size_t k = 0; k < samples.size(); ++k) {
+    buffer.append(row.data(), format_row(row.data(), samples[k], extra.empty() ? nullptr : &extra[k]));
+    if (buffer.size() >= kFlushBytes) {
+      out.write(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+      buffer.clear();
+      if (progress) progress(k, samples.size());
+    }
+  }
+  out.write(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+}
+
+}  // namespace
+
+void write_trajectory_csv(std::ostream& out, std::span<const Sample> samples, const ProgressFunction& progress) {
+  write_rows(out, samples, trajectory_csv_header(), {}, progress);
+}
+
+void write_trajectory_csv_with(std::ostream& out, std::span<const Sample> samples, const std::string& extra_header,
+                               std::span<const ref::Vec9> extra, const ProgressFunction& progress) {
+  write_rows(out, samples, trajectory_csv_header() + extra_header, extra, progress);
+}
+
+void write_trajectory_csv_file(const std::filesystem::path& path, std::span<const Sample> samples,
+                               const ProgressFunction& progress) {
+  write_file_atomically(path,
+                        [samples, &progress](std::ostream& out) { write_trajectory_csv(out, samples, progress); });
+}
+
+}  // namespace flightsim

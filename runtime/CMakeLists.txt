@@ -1,4 +1,5 @@
-# Runtime: parameter files, the numeric reference, the solver facade, simulation and the flightsim CLI.
+# Runtime: parameter files, the numeric reference, the engine facade, motion sources, outputs, the simulate
+# pipeline and the flightsim CLI (one folder per layer; see README "How it is built").
 # Include root is the project root: #include "runtime/params/params.h".
 
 # --- flightsim_params: parameter type and JSON loader (no generated code; the generator links it too)
@@ -32,7 +33,6 @@ add_library(flightsim_runtime STATIC
   motion/scenario.cpp
   motion/trajectory_file.cpp
   # output: trajectory.csv, the report, the figures
-  output/closed_loop_csv.cpp
   output/mechanism_view.cpp
   output/plot.cpp
   output/report.cpp
@@ -43,7 +43,6 @@ add_library(flightsim_runtime STATIC
   io/output_file.cpp
   io/run_program.cpp
   # pipeline: flightsim simulate, motion source -> samples -> outputs
-  pipeline/closed_loop_simulate.cpp
   pipeline/simulate.cpp
 )
 add_library(flightsim::runtime ALIAS flightsim_runtime)
@@ -56,6 +55,7 @@ flightsim_set_warnings(flightsim_runtime)
 add_library(flightsim_cli STATIC
   cli/app.cpp
   cli/command_line.cpp
+  cli/command_table.cpp
   cli/commands.cpp
   cli/forward_options.cpp
   cli/leg_limit_check.cpp

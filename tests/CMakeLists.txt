@@ -149,9 +149,9 @@ flightsim_add_catch_test(motion_test
   SOURCES motion/scenario_test.cpp motion/cubic_spline_test.cpp motion/trajectory_file_test.cpp
           motion/sampling_test.cpp motion/forward_dynamics_test.cpp motion/closed_loop_test.cpp
   LIBRARIES flightsim_runtime fmt::fmt)
-# runtime/output: the report
+# runtime/output: the report, the CSV columns and the tracking section
 flightsim_add_catch_test(output_test
-  SOURCES output/report_test.cpp
+  SOURCES output/report_test.cpp output/tracking_output_test.cpp
   LIBRARIES flightsim_runtime fmt::fmt)
 # runtime/pipeline: run_simulate end to end
 flightsim_add_catch_test(pipeline_test

@@ -47,7 +47,9 @@ void add_common_options(CLI::App& command, CommonArgs& args) {
       ->capture_default_str();
 }
 
-CLI::App* add_ik(CLI::App& app, IkArgs& args) {
+}  // namespace
+
+CLI::App* define_ik(CLI::App& app, IkArgs& args) {
   CLI::App* command = app.add_subcommand(
       "ik", "Inverse kinematics: the six leg lengths L1..L6 (m) of a platform pose.");
   command->add_option("--pose", args.pose, "Platform pose q1,q2,q3 (m), q4,q5,q6 (rad)")
@@ -61,7 +63,7 @@ CLI::App* add_ik(CLI::App& app, IkArgs& args) {
   return command;
 }
 
-CLI::App* add_fk(CLI::App& app, FkArgs& args) {
+CLI::App* define_fk(CLI::App& app, FkArgs& args) {
   CLI::App* command = app.add_subcommand(
       "fk", "Forward kinematics: the platform pose from six leg lengths (Newton-Raphson).");
   command->add_option("--legs", args.legs, "Leg lengths L1..L6, m (each > 0)")
@@ -81,7 +83,7 @@ CLI::App* add_fk(CLI::App& app, FkArgs& args) {
   return command;
 }
 
-CLI::App* add_id(CLI::App& app, IdArgs& args) {
+CLI::App* define_id(CLI::App& app, IdArgs& args) {
   CLI::App* command = app.add_subcommand(
       "id", "Inverse dynamics: leg forces (N) and ring torques (N·m) for a motion state.");
   command->add_option("--q", args.q, "Coordinates q1..q9 (m, m, m, then rad)")
@@ -106,7 +108,7 @@ CLI::App* add_id(CLI::App& app, IdArgs& args) {
   return command;
 }
 
-CLI::App* add_fd(CLI::App& app, FdArgs& args) {
+CLI::App* define_fd(CLI::App& app, FdArgs& args) {
   CLI::App* command = app.add_subcommand(
       "fd", "Forward dynamics: accelerations q1''..q9'' under given leg forces and ring torques.");
   command->add_option("--q", args.q, "Coordinates q1..q9 (m, m, m, then rad)")
@@ -132,7 +134,7 @@ CLI::App* add_fd(CLI::App& app, FdArgs& args) {
   return command;
 }
 
-CLI::App* add_simulate(CLI::App& app, SimulateArgs& args) {
+CLI::App* define_simulate(CLI::App& app, SimulateArgs& args) {
   CLI::App* command = app.add_subcommand(
       "simulate", "Run a motion through inverse dynamics; write the trajectory CSV and plots.");
   CLI::Option* scenario =
@@ -168,8 +170,11 @@ CLI::App* add_simulate(CLI::App& app, SimulateArgs& args) {
       "Exit 3 if a leg leaves the leg limits (the files are still written, to show where).\n"
       "Example (the paper's scenario, 10 s at 200 Hz):\n"
       "  flightsim simulate --scenario paper --duration 10 --rate 200 --out out");
+  add_forward_options(*command, args.forward);
   return command;
 }
+
+namespace {
 
 // CLI11's own wording, our prefix, and a pointer to the help of the command being parsed.
 std::string failure_message(const CLI::App* app, const CLI::Error& error) {
@@ -180,15 +185,13 @@ std::string failure_message(const CLI::App* app, const CLI::Error& error) {
 
 }  // namespace
 
-Commands define_command_line(CLI::App& app, Arguments& args) {
+void define_command_line(CLI::App& app) {
   app.description(kAppDescription);
   app.footer(kAppFooter);
   // At most one command; "none" is reported by the caller, so that an unknown command word is
   // reported as such ("not expected: frob") instead of as a missing command.
   app.require_subcommand(0, 1);
   app.failure_message(failure_message);
-  return Commands{add_ik(app, args.ik), add_fk(app, args.fk), add_id(app, args.id),
-                  add_fd(app, args.fd), add_simulate(app, args.simulate)};
 }
 
 }  // namespace flightsim::cli

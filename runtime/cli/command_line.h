@@ -1,9 +1,11 @@
 // The flightsim command line's definition: subcommands, options, help texts (CLI11).
-// Options are bound to plain strings here; app.cpp parses and validates their values, so that
+// Options are bound to plain strings here; the commands (command_table.cpp) parse their values, so that
 // every bad value gets the same strict checks and messages (vector_argument.h).
 #pragma once
 
 #include <string>
+
+#include "runtime/cli/forward_options.h"
 
 namespace CLI {
 class App;
@@ -56,6 +58,7 @@ struct SimulateArgs {
   std::string rate = "100";  ///< Hz
   std::string out_dir = "out";
   bool no_plots = false;
+  ForwardArgs forward;  ///< --dynamics and the closed-loop options
 };
 
 /// The values of all commands; only the chosen command's fields are filled by parsing.
@@ -67,18 +70,16 @@ struct Arguments {
   SimulateArgs simulate;
 };
 
-/// The subcommands, owned by the CLI::App they were added to; `parsed()` tells which one ran.
-struct Commands {
-  CLI::App* ik = nullptr;
-  CLI::App* fk = nullptr;
-  CLI::App* id = nullptr;
-  CLI::App* fd = nullptr;
-  CLI::App* simulate = nullptr;
-};
+/// Sets up `app` as the flightsim command line: description and footer (units, exit statuses), at most
+/// one subcommand, CLI11 errors prefixed "flightsim: error:". The commands are added by command_table.h.
+void define_command_line(CLI::App& app);
 
-/// Sets up `app` as the flightsim command line: description and footer (units, exit statuses),
-/// at most one subcommand, CLI11 errors prefixed "flightsim: error:", and the five subcommands
-/// with their options bound to `args`. `args` must outlive parsing with `app`.
-Commands define_command_line(CLI::App& app, Arguments& args);
+/// Each adds its subcommand to `app` with its options bound to `args` (which must outlive parsing) and
+/// its help footer (units, exit statuses, an example); returns the subcommand, owned by `app`.
+CLI::App* define_ik(CLI::App& app, IkArgs& args);
+CLI::App* define_fk(CLI::App& app, FkArgs& args);
+CLI::App* define_id(CLI::App& app, IdArgs& args);
+CLI::App* define_fd(CLI::App& app, FdArgs& args);
+CLI::App* define_simulate(CLI::App& app, SimulateArgs& args);
 
 }  // namespace flightsim::cli

@@ -29,7 +29,7 @@ int run_fk(const Solver& solver, const ref::Vec6& legs, const ref::Vec6& guess, 
 /// id: leg forces F1..F6 (N, > 0 pushes the platform away from the base) and ring torques
 /// M1..M3 (N·m) for state q, q̇, q̈ (9 each; m, rad and their rates).
 /// Prints {"F": [6], "M": [3]}, plus "warnings": [...] (also on `err`) near a leg or gimbal
-/// singularity (runtime/conditioning.h); returns kExitNumericalFailure if q1..q6 put a leg outside the leg
+/// singularity (runtime/engine/conditioning.h); returns kExitNumericalFailure if q1..q6 put a leg outside the leg
 /// limits, the leg Jacobian is numerically singular, or a result is non-finite.
 int run_id(const Solver& solver, const ref::Vec9& q, const ref::Vec9& qd, const ref::Vec9& qdd,
            std::ostream& out, std::ostream& err);

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
 #include <utility>
 
 #include "runtime/cli/vector_argument.h"
@@ -29,12 +30,12 @@ double parse_gain(const std::string& text, const char* flag, double fallback) {
   return text.empty() ? fallback : parse_number(text, flag);
 }
 
+// Parsing only: the range 1..kMaxSubsteps is check_closed_loop_options' to decide.
 int parse_substeps(const std::string& text) {
   if (text.empty()) return kDefaultSubsteps;
   const double value = parse_number(text, "--substeps");
-  if (value != std::floor(value) || value < 1.0 || value > kMaxSubsteps)
-    throw ref::InputError(
-        fmt::format("--substeps: must be a whole number from 1 to {}, got '{}'", kMaxSubsteps, text));
+  if (value != std::floor(value) || std::abs(value) > std::numeric_limits<int>::max())
+    throw ref::InputError(fmt::format("--substeps: must be a whole number, got '{}'", text));
   return static_cast<int>(value);
 }
 
@@ -77,11 +78,6 @@ std::optional<ClosedLoopOptions> closed_loop_options(const ForwardArgs& args) {
   options.gains.kd = parse_gain(args.kd, "--kd", kDefaultKd);
   options.substeps = parse_substeps(args.substeps);
   if (!args.perturb.empty()) options.perturbation = parse_vector(args.perturb, "--perturb", 9);
-  // Gains are validated here too, so that a negative one is reported before the motion is loaded.
-  for (const auto& [flag, value] : {std::pair{"--kp", options.gains.kp}, std::pair{"--kd", options.gains.kd}})
-    if (value < 0.0)
-      throw ref::InputError(fmt::format("{}: must be >= 0, got {}; a negative gain makes the tracking error grow",
-                                        flag, value));
   return options;
 }
 

@@ -28,9 +28,9 @@ void add_forward_options(CLI::App& simulate, ForwardArgs& args);
 
 /// nullopt for --dynamics inverse, where giving any forward-only option is an input error naming it.
 /// For --dynamics forward the ClosedLoopOptions of the options given, defaults of closed_loop.h for
-/// the others. Throws ref::InputError naming the option when a value is not a (finite) number, a gain
-/// is negative, --substeps is not a whole number in 1..kMaxSubsteps, or --perturb has not 9 elements.
-/// (Stability of --substeps at the sample rate is checked later, by check_closed_loop_options.)
+/// the others. Throws ref::InputError naming the option when a value is not a (finite) number,
+/// --substeps is not a whole number, or --perturb has not 9 elements. The values themselves (signs,
+/// ranges, stability at the sample rate) are checked once, by check_closed_loop_options.
 std::optional<ClosedLoopOptions> closed_loop_options(const ForwardArgs& args);
 
 }  // namespace flightsim::cli

@@ -1,4 +1,4 @@
-// Simulation - atomic output files and the output directory.
+// IO - atomic output files and the output directory.
 #include "runtime/io/output_file.h"
 
 #include <fmt/format.h>

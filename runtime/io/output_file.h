@@ -1,4 +1,4 @@
-// Simulation - writing an output file all at once or not at all (temp file in the same directory + rename).
+// IO - writing an output file all at once or not at all (temp file in the same directory + rename).
 #pragma once
 
 #include <filesystem>

@@ -1,4 +1,4 @@
-// Simulation - fork/exec with output capture; exec failures reported through a close-on-exec pipe.
+// IO - fork/exec with output capture; exec failures reported through a close-on-exec pipe.
 #include "runtime/io/run_program.h"
 
 #include <fcntl.h>

@@ -1,4 +1,4 @@
-// Simulation - running an external program (gnuplot) in a given directory and capturing its output.
+// IO - running an external program (gnuplot) in a given directory and capturing its output.
 #pragma once
 
 #include <string>

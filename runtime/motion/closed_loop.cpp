@@ -1,4 +1,4 @@
-// Simulation - RK4 integration of the forward dynamics and the computed-torque tracking loop.
+// Motion - RK4 integration of the forward dynamics and the computed-torque tracking loop.
 #include "runtime/motion/closed_loop.h"
 
 #include <fmt/format.h>
@@ -43,18 +43,10 @@ void check_gain(double value, const char* flag, const char* unit) {
         value));
 }
 
-Sample make_sample(const Solver& solver, double t, const ref::Vec9& q, const ref::Vec9& qd,
-                   const ref::Efforts& efforts) {
-  Sample s;
-  s.t = t;
-  s.q = q;
-  s.qd = qd;
-  s.qdd = solver.forward_dynamics(q, qd, efforts.F, efforts.M);
-  s.L = solver.leg_lengths(q.head<6>());
-  s.Ld = solver.leg_rates(q.head<6>(), qd.head<6>());
-  s.F = efforts.F;
-  s.M = efforts.M;
-  return s;
+// The simulated state's sample: q̈ is what the plant does under the applied efforts.
+Sample simulated_sample(const Solver& solver, double t, const ref::Vec9& q, const ref::Vec9& qd,
+                        const ref::Efforts& efforts) {
+  return make_sample(solver, t, {q, qd, solver.forward_dynamics(q, qd, efforts.F, efforts.M)}, efforts);
 }
 
 }  // namespace
@@ -118,26 +110,29 @@ void check_closed_loop_options(const ClosedLoopOptions& options, double rate) {
   }
 }
 
-ClosedLoopRun simulate_closed_loop(const Solver& solver, const MotionFunction& reference, const SampleGrid& grid,
-                                   const ClosedLoopOptions& options, const ProgressFunction& progress) {
+std::size_t rk4_steps(const ClosedLoopOptions& options, std::size_t samples) {
+  return (samples - 1) * static_cast<std::size_t>(options.substeps);
+}
+
+Run simulate_closed_loop(const Solver& solver, const MotionFunction& reference, const SampleGrid& grid,
+                         const ClosedLoopOptions& options, const ProgressFunction& progress) {
   const EffortLaw law = tracking_law(solver, reference, options.gains);
   const MotionState start = reference(grid.time(0));
   MechanismState x = make_state(start.q + options.perturbation, start.qd);
 
-  ClosedLoopRun run;
+  Run run;
   run.samples.reserve(grid.count);
-  run.errors.reserve(grid.count);
+  run.tracking_errors.reserve(grid.count);
   for (std::size_t k = 0; k < grid.count; ++k) {
     const double t = grid.time(k);
     const ref::Vec9 q = x.head<9>();
     const ref::Vec9 qd = x.tail<9>();
-    run.samples.push_back(make_sample(solver, t, q, qd, law(t, q, qd)));
-    run.errors.push_back(reference(t).q - q);
+    run.samples.push_back(simulated_sample(solver, t, q, qd, law(t, q, qd)));
+    run.tracking_errors.push_back(reference(t).q - q);
     if (k + 1 < grid.count) {
       // Steps end exactly on the next grid time, so sample times never drift from k / rate.
       const double h = (grid.time(k + 1) - t) / options.substeps;
       x = integrate_forward_dynamics(solver, law, t, x, h, options.substeps);
-      run.rk4_steps += static_cast<std::size_t>(options.substeps);
     }
     if (progress && k % kProgressStride == 0) progress(k, grid.count);
   }

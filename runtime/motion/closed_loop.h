@@ -1,4 +1,4 @@
-// Simulation - closed-loop forward dynamics: the mechanism integrated with fixed-step RK4 under a
+// Motion - the closed-loop source: the mechanism integrated with fixed-step RK4 under a
 // computed-torque controller that tracks a prescribed motion (`flightsim simulate --dynamics forward`).
 //
 // Plant (MODEL.md "Forward dynamics"): M(q) q̈ + h(q, q̇) = (J_Lᵀ F ; M1, M2, M3), solved for q̈ by
@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "runtime/motion/motion.h"
+#include "runtime/motion/run.h"
 #include "runtime/motion/sampling.h"
 #include "runtime/engine/solver.h"
 
@@ -73,24 +74,21 @@ int min_stable_substeps(const TrackingGains& gains, double rate);
 /// (a position error then persists). An error shrinks roughly like e^{−rate·t}.
 double slowest_error_decay_rate(const TrackingGains& gains);
 
-/// Throws ref::InputError naming --kp, --kd, --substeps or --perturb when a gain is negative or not
-/// finite, substeps is outside 1..kMaxSubsteps or below min_stable_substeps, or a perturbation is not finite.
+/// The one check of the closed-loop options (the CLI only parses them). Throws ref::InputError naming
+/// --kp, --kd, --substeps or --perturb when a gain is negative or not finite, substeps is outside
+/// 1..kMaxSubsteps or below min_stable_substeps, or a perturbation is not finite.
 void check_closed_loop_options(const ClosedLoopOptions& options, double rate);
 
-/// A closed-loop run on a sample grid.
-struct ClosedLoopRun {
-  /// Per grid time: the simulated q, q̇, q̈ = forward_dynamics(q, q̇, F, M), L and L̇ of that pose, and
-  /// the efforts F, M the controller applied.
-  std::vector<Sample> samples;
-  std::vector<ref::Vec9> errors;  ///< q_ref − q per sample (m, rad)
-  std::size_t rk4_steps = 0;      ///< RK4 steps taken ((samples − 1) · substeps)
-};
+/// RK4 steps of a closed-loop run over `samples` (>= 1) grid times: (samples − 1) · substeps.
+std::size_t rk4_steps(const ClosedLoopOptions& options, std::size_t samples);
 
 /// Integrates the closed loop over `grid` from q(0) = q_ref(0) + perturbation, q̇(0) = q̇_ref(0), with
-/// options.substeps RK4 steps between samples. Preconditions: check_closed_loop_options passed. A state
-/// that becomes non-finite stays so; those samples are non-finite (the report counts them).
+/// options.substeps RK4 steps between samples. Preconditions: check_closed_loop_options passed.
+/// Per grid time the Run holds the simulated q, q̇, q̈ = forward_dynamics(q, q̇, F, M), L and L̇ of that
+/// pose and the efforts F, M the controller applied, and the tracking error q_ref − q. A state that
+/// becomes non-finite stays so; those samples are non-finite (the report counts them).
 /// `progress` (may be empty) is called now and then with (samples done, samples in total).
-ClosedLoopRun simulate_closed_loop(const Solver& solver, const MotionFunction& reference, const SampleGrid& grid,
+Run simulate_closed_loop(const Solver& solver, const MotionFunction& reference, const SampleGrid& grid,
                                    const ClosedLoopOptions& options, const ProgressFunction& progress = {});
 
 }  // namespace flightsim

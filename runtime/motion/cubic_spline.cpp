@@ -1,4 +1,4 @@
-// Simulation - not-a-knot cubic spline: moment (s'') equations solved by the Thomas algorithm.
+// Motion - not-a-knot cubic spline: moment (s'') equations solved by the Thomas algorithm.
 #include "runtime/motion/cubic_spline.h"
 
 #include <algorithm>

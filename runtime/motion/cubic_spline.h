@@ -1,4 +1,4 @@
-// Simulation - not-a-knot cubic spline interpolation with first and second derivatives.
+// Motion - not-a-knot cubic spline interpolation with first and second derivatives.
 //
 // Used to turn a user's sampled trajectory into q, q̇, q̈ at arbitrary times. Not-a-knot (third
 // derivative continuous at the second and second-to-last knots) instead of natural: a natural spline

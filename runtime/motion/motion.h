@@ -1,4 +1,4 @@
-// Simulation - a prescribed motion: the nine coordinates and their derivatives as a function of time.
+// Motion - a prescribed motion: the nine coordinates and their derivatives as a function of time.
 #pragma once
 
 #include <functional>
@@ -16,8 +16,9 @@ struct MotionState {
   ref::Vec9 qdd = ref::Vec9::Zero();
 };
 
-/// A motion: time t (s, t >= 0) to q(t), q̇(t), q̈(t). The sampling loop only sees this callable, so a
-/// built-in scenario, a user trajectory or (later) an integrator of the forward dynamics can feed it.
+/// A motion: time t (s, t >= 0) to q(t), q̇(t), q̈(t). Built-in scenarios and trajectory files are such
+/// callables; the sampling loop (sampling.h) and the closed loop (closed_loop.h, as its reference) only
+/// see this type.
 using MotionFunction = std::function<MotionState(double t)>;
 
 /// A motion with the facts the pipeline needs to sample it and to label its outputs.

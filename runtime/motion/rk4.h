@@ -1,4 +1,4 @@
-// Simulation - the classical fourth-order Runge–Kutta step for first-order systems ẋ = f(t, x).
+// Motion - the classical fourth-order Runge–Kutta step for first-order systems ẋ = f(t, x).
 //
 // Fixed step on purpose: the closed-loop run samples on a uniform grid and the tests state error bounds
 // in powers of the step (local error O(h⁵), global O(h⁴) for smooth f). RK4 is not symplectic, so on a

@@ -1,4 +1,4 @@
-// Simulation - sampling grid validation and the sampling loop.
+// Motion - sampling grid validation, the sample of a state, the inverse-dynamics sampling loop.
 #include "runtime/motion/sampling.h"
 
 #include <fmt/format.h>
@@ -31,7 +31,7 @@ SampleGrid make_sample_grid(double duration, double rate) {
   return {rate, static_cast<std::size_t>(rounded) + 1};
 }
 
-Sample evaluate_sample(const Solver& solver, double t, const MotionState& state) {
+Sample make_sample(const Solver& solver, double t, const MotionState& state, const ref::Efforts& efforts) {
   Sample sample;
   sample.t = t;
   sample.q = state.q;
@@ -41,10 +41,13 @@ Sample evaluate_sample(const Solver& solver, double t, const MotionState& state)
   const ref::Vec6 pose_rate = state.qd.head<6>();
   sample.L = solver.leg_lengths(pose);
   sample.Ld = solver.leg_rates(pose, pose_rate);
-  const ref::Efforts efforts = solver.inverse_dynamics(state.q, state.qd, state.qdd);
   sample.F = efforts.F;
   sample.M = efforts.M;
   return sample;
+}
+
+Sample evaluate_sample(const Solver& solver, double t, const MotionState& state) {
+  return make_sample(solver, t, state, solver.inverse_dynamics(state.q, state.qd, state.qdd));
 }
 
 std::vector<Sample> sample_motion(const Solver& solver, const MotionFunction& motion, const SampleGrid& grid,

@@ -1,7 +1,8 @@
-// Simulation - the sampling loop: a motion evaluated on a uniform time grid through the solver.
+// Motion - samples on a uniform time grid, and the inverse-dynamics source: a prescribed motion
+// (a built-in scenario or a trajectory file) evaluated at each grid time through the solver.
 //
-// The loop only sees a MotionFunction and a Solver, so the same loop and the CSV writer serve the
-// built-in scenarios, user trajectories and, later, motions integrated from the forward dynamics.
+// The closed-loop source (closed_loop.h) fills the same Sample from its integrated state, so every
+// output reads one row type whatever produced it.
 #pragma once
 
 #include <cstddef>
@@ -40,7 +41,10 @@ inline constexpr std::size_t kMaxSamples = 2'000'000;
 /// kMaxSamples.
 SampleGrid make_sample_grid(double duration, double rate);
 
-/// One sample: pose = q1..q6, L and L̇ from the solver's kinematics, F and M from its inverse dynamics.
+/// The sample of `state` under `efforts` at time t: L and L̇ of the pose q1..q6 from the solver's kinematics.
+Sample make_sample(const Solver& solver, double t, const MotionState& state, const ref::Efforts& efforts);
+
+/// The inverse-dynamics sample: make_sample with the efforts solver.inverse_dynamics(q, q̇, q̈).
 Sample evaluate_sample(const Solver& solver, double t, const MotionState& state);
 
 /// Called now and then with (samples done, samples in total); may be empty.

@@ -1,4 +1,4 @@
-// Simulation - the built-in paper and spin motions (see scenario.h for both profiles).
+// Motion - the built-in paper and spin motions (see scenario.h for both profiles).
 #include "runtime/motion/scenario.h"
 
 #include <array>

@@ -1,4 +1,4 @@
-// Simulation - the built-in motions ("paper", "spin") with analytic velocities and accelerations.
+// Motion - the built-in motions ("paper", "spin") with analytic velocities and accelerations.
 //
 // paper (MODEL.md "The paper's scenario"): slow sines of period 50 s on the platform (q1..q5, q6 = 0)
 // and fast sines of period 4 s on the rings (q7..q9). Default duration 50 s; defined for any t.

@@ -1,4 +1,4 @@
-// Simulation - reading, validating and interpolating user trajectory CSV files.
+// Motion - reading, validating and interpolating user trajectory CSV files.
 #include "runtime/motion/trajectory_file.h"
 
 #include <fmt/format.h>

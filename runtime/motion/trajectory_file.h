@@ -1,4 +1,4 @@
-// Simulation - user trajectories: a CSV of sampled q1..q9 turned into a smooth motion.
+// Motion - user trajectories: a CSV of sampled q1..q9 turned into a smooth motion.
 //
 // File format: a header line exactly `t,q1,q2,q3,q4,q5,q6,q7,q8,q9`, then at least four rows of ten
 // numbers (t in s, q in m and rad as MODEL.md), t strictly increasing, every value finite. Spaces

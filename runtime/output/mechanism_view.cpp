@@ -1,4 +1,4 @@
-// Simulation - 3-D line data of the mechanism for gnuplot.
+// Output - 3-D line data of the mechanism for gnuplot.
 #include "runtime/output/mechanism_view.h"
 
 #include <fmt/format.h>

@@ -1,4 +1,4 @@
-// Simulation - the 3-D picture of the mechanism (base, legs, platform, three rings) at a few instants.
+// Output - the 3-D picture of the mechanism (base, legs, platform, three rings) at a few instants.
 //
 // Geometry only: the points come from ref::hinge_points, ref::body_motion's rotations and the turntable
 // centre c (MODEL.md "Geometry", "Kinematics"). Each ring is drawn as a circle in a plane that contains

@@ -1,4 +1,4 @@
-// Simulation - gnuplot scripts for the figures and running them.
+// Output - gnuplot scripts for the figures and running them.
 #include "runtime/output/plot.h"
 
 #include <fmt/format.h>
@@ -7,6 +7,7 @@
 #include <iterator>
 
 #include "runtime/output/mechanism_view.h"
+#include "runtime/output/tracking_plot.h"
 #include "runtime/io/output_file.h"
 #include "runtime/io/run_program.h"
 #include "runtime/output/trajectory_csv.h"
@@ -125,17 +126,21 @@ std::string leg_lengths_script(const FigureLabels& labels, const std::optional<r
   return script + "\n";
 }
 
-FigureResult make_figures(const ref::Params& params, std::span<const Sample> samples, const std::filesystem::path& dir,
-                          const FigureLabels& labels, const std::string& gnuplot, std::ostream& err) {
+FigureResult make_figures(const ref::Params& params, const Run& run, const std::filesystem::path& dir,
+                          const FigureLabels& labels, double tracking_window, const std::string& gnuplot,
+                          std::ostream& err) {
+  const std::span<const Sample> samples = run.samples;
   const std::vector<std::size_t> instants = mechanism_instants(samples.size());
   const MechanismData mechanism = mechanism_data(params, samples, instants);
   write_text(dir / "mechanism.dat", mechanism.text);
-  const std::array<std::pair<std::string, std::string>, 4> scripts{{
+  std::vector<std::pair<std::string, std::string>> scripts{
       {"leg_forces", leg_forces_script(labels)},
       {"ring_torques", ring_torques_script(labels)},
       {"leg_lengths", leg_lengths_script(labels, params.limits)},
       {"mechanism", mechanism_script(labels, samples, instants, mechanism.box)},
-  }};
+  };
+  if (run.has_tracking())
+    scripts.emplace_back("tracking_error", tracking_error_script(labels, samples.back().t, tracking_window));
   for (const auto& [name, text] : scripts) write_text(dir / (name + ".gp"), text);
 
   FigureResult result;

@@ -1,6 +1,7 @@
-// Simulation - figures of a run, drawn by gnuplot from scripts written next to trajectory.csv.
+// Output - the figures of a run, the one place that runs gnuplot, on scripts written next to trajectory.csv.
 //
-// DIR receives leg_forces.gp, ring_torques.gp, leg_lengths.gp, mechanism.gp and mechanism.dat; they are
+// DIR receives leg_forces.gp, ring_torques.gp, leg_lengths.gp, mechanism.gp and mechanism.dat, and for a
+// run with tracking errors tracking_error.gp (tracking_plot.h); they are
 // kept on purpose so that users can edit and re-plot (`cd DIR && gnuplot leg_forces.gp`). Each script
 // reads trajectory.csv (or mechanism.dat) by relative path and writes the PNG of the same name.
 // Missing or failing gnuplot is not an error of the run: the caller still has its CSV and report.
@@ -15,6 +16,7 @@
 #include <vector>
 
 #include "runtime/params/params.h"
+#include "runtime/motion/run.h"
 #include "runtime/motion/sampling.h"
 
 namespace flightsim {
@@ -55,10 +57,12 @@ struct FigureRun {
 };
 FigureRun draw_figure(const std::filesystem::path& dir, const std::string& name, const std::string& gnuplot);
 
-/// Writes the scripts and mechanism.dat into `dir` (which already holds trajectory.csv of `samples`)
-/// and runs `gnuplot` on each. Messages about a missing or failing gnuplot, with the install hint
+/// Writes the scripts and mechanism.dat into `dir` (which already holds trajectory.csv of `run`) and
+/// runs `gnuplot` on each; a run with tracking errors adds tracking_error.png, whose top panel spans
+/// the first `tracking_window` s. Messages about a missing or failing gnuplot, with the install hint
 /// `apt-get install gnuplot-nox`, go to `err`. Throws ref::InputError only when a script cannot be written.
-FigureResult make_figures(const ref::Params& params, std::span<const Sample> samples, const std::filesystem::path& dir,
-                          const FigureLabels& labels, const std::string& gnuplot, std::ostream& err);
+FigureResult make_figures(const ref::Params& params, const Run& run, const std::filesystem::path& dir,
+                          const FigureLabels& labels, double tracking_window, const std::string& gnuplot,
+                          std::ostream& err);
 
 }  // namespace flightsim

@@ -1,4 +1,4 @@
-// Simulation - computing the run's report from samples and rendering it as markdown.
+// Output - computing the run's report from samples and rendering it as markdown.
 #include "runtime/output/report.h"
 
 #include <fmt/format.h>
@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "runtime/engine/conditioning.h"
+#include "runtime/output/report_numbers.h"
 #include "runtime/reference/reference.h"
 
 namespace flightsim {
@@ -15,21 +16,19 @@ namespace {
 
 constexpr std::size_t kMaxListedViolations = 20;  // beyond this the text summarizes; the Report keeps all
 
-std::string num(double v) {
-  return fmt::format("{:.6g}", v);
-}
-std::string secs(double t) {
-  return fmt::format("{:.8g}", t);
-}
+using report_numbers::num;
+using report_numbers::secs;
 
-std::array<LegForceRange, 6> leg_force_ranges(std::span<const Sample> samples) {
-  std::array<LegForceRange, 6> ranges{};
+// Per leg the smallest and largest value of one per-leg field of the samples (F or L), with their times.
+template <typename Range>
+std::array<Range, 6> leg_ranges(std::span<const Sample> samples, ref::Vec6 Sample::*field) {
+  std::array<Range, 6> ranges{};
   for (int i = 0; i < 6; ++i) {
     auto& r = ranges[static_cast<std::size_t>(i)];
-    r.max = r.min = {samples.front().F[i], samples.front().t};
+    r.max = r.min = {(samples.front().*field)[i], samples.front().t};
     for (const Sample& s : samples) {
-      if (s.F[i] > r.max.value) r.max = {s.F[i], s.t};
-      if (s.F[i] < r.min.value) r.min = {s.F[i], s.t};
+      if ((s.*field)[i] > r.max.value) r.max = {(s.*field)[i], s.t};
+      if ((s.*field)[i] < r.min.value) r.min = {(s.*field)[i], s.t};
     }
   }
   return ranges;
@@ -44,19 +43,6 @@ std::array<Extreme, 3> ring_torque_extremes(std::span<const Sample> samples) {
       if (std::abs(s.M[k]) > std::abs(e.value)) e = {s.M[k], s.t};
   }
   return extremes;
-}
-
-std::array<LegLengthRange, 6> leg_length_ranges(std::span<const Sample> samples) {
-  std::array<LegLengthRange, 6> ranges{};
-  for (int i = 0; i < 6; ++i) {
-    auto& r = ranges[static_cast<std::size_t>(i)];
-    r.max = r.min = {samples.front().L[i], samples.front().t};
-    for (const Sample& s : samples) {
-      if (s.L[i] > r.max.value) r.max = {s.L[i], s.t};
-      if (s.L[i] < r.min.value) r.min = {s.L[i], s.t};
-    }
-  }
-  return ranges;
 }
 
 GimbalApproach gimbal_approach(std::span<const Sample> samples) {
@@ -148,9 +134,9 @@ Report compute_report(const ref::Params& params, std::span<const Sample> samples
   r.sample_count = samples.size();
   if (samples.empty()) return r;
   r.duration = samples.back().t;
-  r.leg_forces = leg_force_ranges(samples);
+  r.leg_forces = leg_ranges<LegForceRange>(samples, &Sample::F);
   r.ring_torques = ring_torque_extremes(samples);
-  r.leg_lengths = leg_length_ranges(samples);
+  r.leg_lengths = leg_ranges<LegLengthRange>(samples, &Sample::L);
   r.limits = params.limits;
   if (params.limits) r.violations = find_limit_violations(samples, *params.limits);
   r.gimbal = gimbal_approach(samples);
@@ -282,6 +268,7 @@ std::string format_report(const Report& r) {
   format_forces(b, r);
   format_lengths(b, r);
   format_gimbal_and_coupling(b, r);
+  if (r.tracking) fmt::format_to(out, "{}", format_tracking_report(*r.tracking));
   return fmt::to_string(b);
 }
 

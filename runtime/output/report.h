@@ -1,4 +1,6 @@
-// Simulation - the run's summary: extremes, leg-limit violations, singularities, neglected coupling.
+// Output - the run's report, the one for every motion source: extremes, leg-limit violations,
+// singularities, neglected coupling, and the optional tracking section of a closed-loop run
+// (tracking_report.h).
 //
 // compute_report works on samples in memory (tests feed it directly); format_report renders the
 // markdown that run_simulate prints on stdout and writes to DIR/report.md. Legs and rings are
@@ -14,14 +16,10 @@
 
 #include "runtime/params/params.h"
 #include "runtime/motion/sampling.h"
+#include "runtime/output/extreme.h"
+#include "runtime/output/tracking_report.h"
 
 namespace flightsim {
-
-/// A value and the sample time where it occurs.
-struct Extreme {
-  double value = 0.0;
-  double t = 0.0;  ///< s
-};
 
 /// Largest and smallest force of one leg, N.
 struct LegForceRange {
@@ -51,7 +49,7 @@ struct GimbalApproach {
   double q8 = 0.0;              ///< rad, at that sample
 };
 
-/// Worst conditioning of the leg Jacobian along the run (runtime/conditioning.h).
+/// Worst conditioning of the leg Jacobian along the run (runtime/engine/conditioning.h).
 struct LegConditioning {
   double max_condition = 0.0;  ///< max over samples of cond(J_L), 2-norm, m and rad columns
   double t = 0.0;              ///< s
@@ -94,6 +92,7 @@ struct Report {
   LegConditioning conditioning;
   CouplingEffect coupling;
   NonFiniteSamples non_finite;  ///< extremes skip nothing: with count > 0 they may be NaN
+  std::optional<TrackingSummary> tracking;  ///< set for a run with tracking errors: the last section
 };
 
 /// The report of `samples` (as from sample_motion). Recomputes the leg forces with ref::inverse_dynamics
@@ -105,7 +104,8 @@ Report compute_report(const ref::Params& params, std::span<const Sample> samples
 /// Runs of consecutive samples outside `limits`, per leg (exposed for tests).
 std::vector<LimitViolation> find_limit_violations(std::span<const Sample> samples, const ref::LegLimits& limits);
 
-/// The report as markdown, units on every number; the same text goes to stdout and DIR/report.md.
+/// The report as markdown, units on every number, the tracking section last when there is one; the same
+/// text goes to stdout and DIR/report.md.
 std::string format_report(const Report& report);
 
 }  // namespace flightsim

@@ -1,12 +1,11 @@
-// Simulation - the gnuplot script of the tracking-error figure and running it.
+// Output - the gnuplot script of the tracking-error figure.
 #include "runtime/output/tracking_plot.h"
 
 #include <fmt/format.h>
 
 #include <algorithm>
 
-#include "runtime/output/closed_loop_csv.h"
-#include "runtime/io/output_file.h"
+#include "runtime/output/trajectory_csv.h"
 
 namespace flightsim {
 
@@ -33,26 +32,6 @@ std::string tracking_error_script(const FigureLabels& labels, double duration, d
       "unset multiplot\n",
       gnuplot_quoted(fmt::format("Tracking errors - {} (parameters: {})", labels.motion, labels.params)), window,
       kCsvColumnError, kErrorPlotFloor, duration);
-}
-
-FigureResult make_tracking_figure(const std::filesystem::path& dir, const FigureLabels& labels, double duration,
-                                  double transient, const std::string& gnuplot, std::ostream& err) {
-  const std::string text = tracking_error_script(labels, duration, transient);
-  write_file_atomically(dir / "tracking_error.gp", [&text](std::ostream& out) { out << text; });
-  FigureResult result;
-  const FigureRun run = draw_figure(dir, "tracking_error", gnuplot);
-  if (!run.started) {
-    result.gnuplot_missing = true;
-    err << fmt::format("flightsim simulate: tracking_error.png skipped: {}; the script is in {}.\n", run.message,
-                       dir.string());
-  } else if (!run.drawn) {
-    result.failures.push_back("tracking_error.png");
-    err << fmt::format("flightsim simulate: gnuplot ('{}') failed on tracking_error.gp (exit status {}):\n{}\n",
-                       gnuplot, run.exit_code, run.message);
-  } else {
-    result.written.push_back("tracking_error.png");
-  }
-  return result;
 }
 
 }  // namespace flightsim

@@ -1,4 +1,4 @@
-// Simulation - computing and rendering the tracking section of a closed-loop run's report.
+// Output - computing and rendering the tracking section of a closed-loop run's report.
 #include "runtime/output/tracking_report.h"
 
 #include <fmt/format.h>
@@ -6,15 +6,13 @@
 #include <cmath>
 #include <iterator>
 
+#include "runtime/output/report_numbers.h"
+
 namespace flightsim {
 namespace {
 
-std::string num(double v) {
-  return fmt::format("{:.6g}", v);
-}
-std::string secs(double t) {
-  return fmt::format("{:.8g}", t);
-}
+using report_numbers::num;
+using report_numbers::secs;
 
 // The negation catches NaN: a non-finite error never counts as settled.
 bool within_threshold(const ref::Vec9& error) {
@@ -23,10 +21,10 @@ bool within_threshold(const ref::Vec9& error) {
   return true;
 }
 
-std::optional<double> settling_time(const ClosedLoopRun& run) {
-  std::size_t k = run.errors.size();
-  while (k > 0 && within_threshold(run.errors[k - 1])) --k;
-  if (k == run.errors.size()) return std::nullopt;
+std::optional<double> settling_time(const Run& run) {
+  std::size_t k = run.tracking_errors.size();
+  while (k > 0 && within_threshold(run.tracking_errors[k - 1])) --k;
+  if (k == run.tracking_errors.size()) return std::nullopt;
   return run.samples[k].t;
 }
 
@@ -36,21 +34,21 @@ std::string unit_of(std::size_t i) {
 
 }  // namespace
 
-TrackingSummary summarize_tracking(const ClosedLoopRun& run, const ClosedLoopOptions& options, double rate) {
+TrackingSummary summarize_tracking(const Run& run, const ClosedLoopOptions& options, double rate) {
   TrackingSummary s;
   s.options = options;
   s.rate = rate;
   s.step = 1.0 / (rate * options.substeps);
-  s.rk4_steps = run.rk4_steps;
+  s.rk4_steps = rk4_steps(options, run.samples.size());
   for (std::size_t i = 0; i < 9; ++i) {
     auto& largest = s.largest[i];
-    largest = {std::abs(run.errors.front()[static_cast<int>(i)]), run.samples.front().t};
-    for (std::size_t k = 0; k < run.errors.size(); ++k) {
-      const double e = std::abs(run.errors[k][static_cast<int>(i)]);
+    largest = {std::abs(run.tracking_errors.front()[static_cast<int>(i)]), run.samples.front().t};
+    for (std::size_t k = 0; k < run.tracking_errors.size(); ++k) {
+      const double e = std::abs(run.tracking_errors[k][static_cast<int>(i)]);
       if (e > largest.value || (std::isnan(e) && !std::isnan(largest.value))) largest = {e, run.samples[k].t};
     }
   }
-  s.final_error = run.errors.back().cwiseAbs();
+  s.final_error = run.tracking_errors.back().cwiseAbs();
   s.settled_at = settling_time(run);
   return s;
 }

@@ -1,8 +1,8 @@
-// Simulation - the tracking section of a closed-loop run's report: the control law and its gains, the
+// Output - the tracking section of a closed-loop run's report: the control law and its gains, the
 // largest and the final error per coordinate, and when the error settles.
 //
-// summarize_tracking works on a ClosedLoopRun in memory (tests feed it directly); format_tracking_report
-// renders the markdown that the closed-loop pipeline appends to format_report's text. Coordinates are
+// summarize_tracking works on a Run in memory (tests feed it directly); format_tracking_report renders
+// the markdown that format_report (report.h) appends as the report's last section. Coordinates are
 // numbered from 1 as in MODEL.md; errors are e = q_ref − q in m (q1..q3) and rad (q4..q9).
 #pragma once
 
@@ -12,7 +12,8 @@
 #include <string>
 
 #include "runtime/motion/closed_loop.h"
-#include "runtime/output/report.h"
+#include "runtime/motion/run.h"
+#include "runtime/output/extreme.h"
 
 namespace flightsim {
 
@@ -32,8 +33,8 @@ struct TrackingSummary {
   std::optional<double> settled_at;
 };
 
-/// The summary of `run` (non-empty) made with `options` at `rate` Hz.
-TrackingSummary summarize_tracking(const ClosedLoopRun& run, const ClosedLoopOptions& options, double rate);
+/// The summary of `run` (non-empty, with tracking errors) made with `options` at `rate` Hz.
+TrackingSummary summarize_tracking(const Run& run, const ClosedLoopOptions& options, double rate);
 
 /// The markdown section "## Tracking": the law (as in closed_loop.h), gains, step, initial perturbation,
 /// the table of largest and final |e_i| and the settling time.

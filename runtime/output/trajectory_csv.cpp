@@ -1,4 +1,4 @@
-// Simulation - writing samples as trajectory.csv.
+// Output - writing a run as trajectory.csv.
 #include "runtime/output/trajectory_csv.h"
 
 #include <fmt/format.h>
@@ -14,8 +14,7 @@ namespace {
 constexpr std::size_t kFlushBytes = std::size_t{1} << 20;  // write in ~1 MB chunks
 // Longest shortest-round-trip double ("-2.2250738585072014e-308") is 24 characters, plus a separator.
 constexpr std::size_t kMaxNumberChars = 25;
-constexpr int kMaxExtraColumns = 9;  // write_trajectory_csv_with
-constexpr std::size_t kMaxRowChars = (kCsvColumns + kMaxExtraColumns) * kMaxNumberChars + 1;
+constexpr std::size_t kMaxRowChars = kTrackingCsvColumns * kMaxNumberChars + 1;
 
 void append_group(std::string& header, const char* name, int count) {
   for (int i = 1; i <= count; ++i) header += fmt::format(",{}{}", name, i);
@@ -34,8 +33,8 @@ char* put(char* out, const Eigen::Matrix<double, N, 1>& values) {
   return out;
 }
 
-// One CSV line into `row` (kMaxRowChars), `extra` (may be null) after the sample's columns; returns one
-// past its '\n'.
+// One CSV line into `row` (kMaxRowChars), the tracking error `extra` (may be null) after the sample's
+// columns; returns one past its '\n'.
 char* format_row(char* row, const Sample& s, const ref::Vec9* extra) {
   char* out = std::to_chars(row, row + kMaxNumberChars, s.t).ptr;
   out = put(out, s.q);
@@ -52,7 +51,7 @@ char* format_row(char* row, const Sample& s, const ref::Vec9* extra) {
 
 }  // namespace
 
-std::string trajectory_csv_header() {
+std::string trajectory_csv_header(CsvColumns columns) {
   std::string header = "t";
   append_group(header, "q", 9);
   append_group(header, "qd", 9);
@@ -61,18 +60,19 @@ std::string trajectory_csv_header() {
   append_group(header, "Ld", 6);
   append_group(header, "F", 6);
   append_group(header, "M", 3);
+  if (columns == CsvColumns::WithTrackingErrors) append_group(header, "e", 9);
   return header;
 }
 
-namespace {
-
-void write_rows(std::ostream& out, std::span<const Sample> samples, const std::string& header,
-                std::span<const ref::Vec9> extra, const ProgressFunction& progress) {
-  std::string buffer = header + "\n";
+void write_trajectory_csv(std::ostream& out, std::span<const Sample> samples,
+                          std::span<const ref::Vec9> tracking_errors, const ProgressFunction& progress) {
+  const bool tracked = !tracking_errors.empty();
+  std::string buffer =
+      trajectory_csv_header(tracked ? CsvColumns::WithTrackingErrors : CsvColumns::Trajectory) + "\n";
   buffer.reserve(kFlushBytes + kMaxRowChars);
   std::array<char, kMaxRowChars> row{};
   for (std::size_t k = 0; k < samples.size(); ++k) {
-    buffer.append(row.data(), format_row(row.data(), samples[k], extra.empty() ? nullptr : &extra[k]));
+    buffer.append(row.data(), format_row(row.data(), samples[k], tracked ? &tracking_errors[k] : nullptr));
     if (buffer.size() >= kFlushBytes) {
       out.write(buffer.data(), static_cast<std::streamsize>(buffer.size()));
       buffer.clear();
@@ -82,21 +82,10 @@ void write_rows(std::ostream& out, std::span<const Sample> samples, const std::s
   out.write(buffer.data(), static_cast<std::streamsize>(buffer.size()));
 }
 
-}  // namespace
-
-void write_trajectory_csv(std::ostream& out, std::span<const Sample> samples, const ProgressFunction& progress) {
-  write_rows(out, samples, trajectory_csv_header(), {}, progress);
-}
-
-void write_trajectory_csv_with(std::ostream& out, std::span<const Sample> samples, const std::string& extra_header,
-                               std::span<const ref::Vec9> extra, const ProgressFunction& progress) {
-  write_rows(out, samples, trajectory_csv_header() + extra_header, extra, progress);
-}
-
-void write_trajectory_csv_file(const std::filesystem::path& path, std::span<const Sample> samples,
-                               const ProgressFunction& progress) {
-  write_file_atomically(path,
-                        [samples, &progress](std::ostream& out) { write_trajectory_csv(out, samples, progress); });
+void write_trajectory_csv_file(const std::filesystem::path& path, const Run& run, const ProgressFunction& progress) {
+  write_file_atomically(path, [&run, &progress](std::ostream& out) {
+    write_trajectory_csv(out, run.samples, run.tracking_errors, progress);
+  });
 }
 
 }  // namespace flightsim

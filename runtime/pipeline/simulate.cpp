@@ -1,4 +1,4 @@
-// Simulation - the simulate pipeline: options → motion → samples → files and messages.
+// Pipeline - the simulate run: options → motion source → Run → files, report and outcome.
 #include "runtime/pipeline/simulate.h"
 
 #include <fmt/format.h>
@@ -9,14 +9,15 @@
 #include <filesystem>
 #include <iostream>
 
-#include "runtime/params/params.h"
 #include "runtime/io/output_file.h"
-#include "runtime/output/plot.h"
-#include "runtime/output/report.h"
+#include "runtime/motion/run.h"
 #include "runtime/motion/sampling.h"
 #include "runtime/motion/scenario.h"
-#include "runtime/output/trajectory_csv.h"
 #include "runtime/motion/trajectory_file.h"
+#include "runtime/output/plot.h"
+#include "runtime/output/report.h"
+#include "runtime/output/trajectory_csv.h"
+#include "runtime/params/params.h"
 
 namespace flightsim {
 namespace {
@@ -25,6 +26,10 @@ using Clock = std::chrono::steady_clock;
 constexpr double kProgressDelay = 2.0;        // s: short runs stay quiet
 constexpr double kProgressInterval = 0.25;    // s between updates
 constexpr double kDurationTolerance = 1e-12;  // relative: a duration typed as the span may differ by rounding
+// The top panel of tracking_error.png spans this many decay times of the slowest error mode, so the
+// transient has shrunk to about e^-10 (times a polynomial factor) by its right edge.
+constexpr double kTransientDecayTimes = 10.0;
+constexpr int kStagesPerStep = 4;  // RK4 calls the dynamics four times per step
 
 double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
@@ -61,6 +66,52 @@ std::string engine_label(Engine engine) {
   return engine == Engine::Generated ? "generated" : "reference";
 }
 
+// The motion source: the motion sampled through inverse dynamics, or tracked by the closed loop.
+Run run_source(const Solver& solver, const Motion& motion, const SampleGrid& grid, const SimulateOptions& options,
+               const ProgressFunction& progress) {
+  if (options.closed_loop) return simulate_closed_loop(solver, motion.evaluate, grid, *options.closed_loop, progress);
+  return Run{sample_motion(solver, motion.evaluate, grid, progress), {}};
+}
+
+std::string run_label(const Motion& motion, const SimulateOptions& options) {
+  return options.closed_loop ? motion.label + " tracked by closed-loop forward dynamics" : motion.label;
+}
+
+// What the source did, for the timing line: the closed loop adds its RK4 work.
+std::string source_work(const SimulateOptions& options, const SampleGrid& grid, double seconds) {
+  if (!options.closed_loop) return "";
+  const std::size_t steps = (grid.count - 1) * static_cast<std::size_t>(options.closed_loop->substeps);
+  const std::size_t calls = kStagesPerStep * steps + grid.count;
+  return fmt::format(" ({} RK4 steps, {} forward + {} inverse dynamics calls, {:.2f} us per step)", steps, calls,
+                     calls, steps > 0 ? 1e6 * seconds / static_cast<double>(steps) : 0.0);
+}
+
+// Top panel span of tracking_error.png, s.
+double tracking_window(const SimulateOptions& options, const SampleGrid& grid) {
+  if (!options.closed_loop) return grid.duration();
+  const double decay = slowest_error_decay_rate(options.closed_loop->gains);
+  return decay > 0.0 ? kTransientDecayTimes / decay : grid.duration();
+}
+
+// Non-finite samples first (the other extremes may be NaN then), then leg-limit violations.
+SimulationOutcome outcome_of(const Report& report, const Run& run, const std::filesystem::path& dir) {
+  const std::string report_path = (dir / "report.md").string();
+  if (report.non_finite.count > 0)
+    return {SimulationStatus::NonFiniteSamples,
+            fmt::format("numerical failure: {} sample(s) with non-finite results, the first at t = {} s{}; see {}",
+                        report.non_finite.count, report.non_finite.first_t,
+                        run.has_tracking() ? " (the closed loop diverged?)" : "", report_path)};
+  if (!report.violations.empty()) {
+    const LimitViolation& first = report.violations.front();
+    return {SimulationStatus::LegLimitViolation,
+            fmt::format("leg lengths leave the limits in {} interval(s); first: leg {} {} {} m from t = {} s to {} s "
+                        "(worst {} m); see {}",
+                        report.violations.size(), first.leg, first.below_min ? "below leg_min" : "above leg_max",
+                        first.limit, first.t_start, first.t_end, first.worst.value, report_path)};
+  }
+  return {};
+}
+
 }  // namespace
 
 Motion resolve_motion(const SimulateOptions& options) {
@@ -77,9 +128,11 @@ double resolve_duration(const SimulateOptions& options, const Motion& motion) {
   return duration;
 }
 
-int run_simulate(const Solver& solver, const SimulateOptions& options, std::ostream& out, std::ostream& err) {
+SimulationOutcome run_simulate(const Solver& solver, const SimulateOptions& options, std::ostream& out,
+                               std::ostream& err) {
   const Motion motion = resolve_motion(options);
   const SampleGrid grid = make_sample_grid(resolve_duration(options, motion), options.rate);
+  if (options.closed_loop) check_closed_loop_options(*options.closed_loop, grid.rate);
   const std::filesystem::path dir(options.out_dir);
   ensure_output_directory(dir);
 
@@ -88,41 +141,28 @@ int run_simulate(const Solver& solver, const SimulateOptions& options, std::ostr
     return [&progress, name](std::size_t done, std::size_t total) { progress.update(name, done, total); };
   };
   const auto start = Clock::now();
-  const std::vector<Sample> samples = sample_motion(solver, motion.evaluate, grid, stage("sampling"));
+  const Run run = run_source(solver, motion, grid, options, stage("sampling"));
   const double sampling_time = seconds_since(start);
-  write_trajectory_csv_file(dir / "trajectory.csv", samples, stage("writing trajectory.csv"));
+  write_trajectory_csv_file(dir / "trajectory.csv", run, stage("writing trajectory.csv"));
   const double csv_time = seconds_since(start) - sampling_time;
 
-  const ReportContext context{motion.label, options.params_label, engine_label(solver.engine()), grid.rate};
-  const Report report = compute_report(solver.params(), samples, context, stage("report"));
+  const std::string label = run_label(motion, options);
+  const ReportContext context{label, options.params_label, engine_label(solver.engine()), grid.rate};
+  Report report = compute_report(solver.params(), run.samples, context, stage("report"));
+  if (options.closed_loop) report.tracking = summarize_tracking(run, *options.closed_loop, grid.rate);
   progress.finish();
   const std::string text = format_report(report);
   write_file_atomically(dir / "report.md", [&text](std::ostream& file) { file << text; });
   out << text << std::flush;
-  err << fmt::format("flightsim simulate: {} samples: sampling {:.3f} s, CSV {:.3f} s, report {:.3f} s; wrote {}\n",
-                     samples.size(), sampling_time, csv_time, seconds_since(start) - sampling_time - csv_time,
-                     (dir / "trajectory.csv").string());
+  err << fmt::format(
+      "flightsim simulate: {} samples{}: sampling {:.3f} s, CSV {:.3f} s, report {:.3f} s; wrote {}\n",
+      run.samples.size(), source_work(options, grid, sampling_time), sampling_time, csv_time,
+      seconds_since(start) - sampling_time - csv_time, (dir / "trajectory.csv").string());
 
   if (options.plots)
-    make_figures(solver.params(), samples, dir, {motion.label, options.params_label}, gnuplot_program(), err);
-
-  if (report.non_finite.count > 0) {
-    err << fmt::format(
-        "flightsim simulate: numerical failure: {} sample(s) with non-finite results, the first at "
-        "t = {} s; see {}\n",
-        report.non_finite.count, report.non_finite.first_t, (dir / "report.md").string());
-    return kExitNumericalFailure;
-  }
-  if (!report.violations.empty()) {
-    const LimitViolation& first = report.violations.front();
-    err << fmt::format(
-        "flightsim simulate: leg lengths leave the limits in {} interval(s); first: leg {} {} {} m "
-        "from t = {} s to {} s (worst {} m); see {}\n",
-        report.violations.size(), first.leg, first.below_min ? "below leg_min" : "above leg_max", first.limit,
-        first.t_start, first.t_end, first.worst.value, (dir / "report.md").string());
-    return kExitNumericalFailure;
-  }
-  return kExitSuccess;
+    make_figures(solver.params(), run, dir, {label, options.params_label}, tracking_window(options, grid),
+                 gnuplot_program(), err);
+  return outcome_of(report, run, dir);
 }
 
 }  // namespace flightsim

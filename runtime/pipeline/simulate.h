@@ -1,21 +1,22 @@
-// Simulation - `flightsim simulate`: motion → samples → trajectory.csv, report.md, figures.
+// Pipeline - `flightsim simulate`: one motion source → one Run → trajectory.csv, report.md, figures.
 //
-// Pipeline (each step usable on its own, see the headers named):
-//   motion (scenario.h, trajectory_file.h) → make_sample_grid + sample_motion (sampling.h)
-//   → write_trajectory_csv_file (trajectory_csv.h) → compute_report + format_report (report.h)
-//   → make_figures (plot.h).
-// Exit code 3 when a leg leaves the limits of the parameters (INTERFACE.md lists "pose outside the leg
-// limits" among the numerical failures) or when the solver returns non-finite numbers at some sample
-// (a singular leg system). The run still writes the CSV, the report and the figures, so the user can
-// see where and by how much.
+// The source is a built-in scenario or a trajectory file sampled through inverse dynamics
+// (motion/sampling.h), or, with closed-loop options, the same motion tracked by the integrated forward
+// dynamics (motion/closed_loop.h). Whatever the source, the Run goes through the one CSV writer
+// (output/trajectory_csv.h), the one report (output/report.h, a tracking section when the run has
+// tracking errors) and the one figures module (output/plot.h).
+// The run returns an outcome; mapping it to a process exit status is the CLI's job (cli/exit_codes.h).
+// A failed outcome still leaves the CSV, the report and the figures written, so the user can see where
+// and by how much.
 #pragma once
 
 #include <optional>
 #include <ostream>
 #include <string>
 
-#include "runtime/motion/motion.h"
 #include "runtime/engine/solver.h"
+#include "runtime/motion/closed_loop.h"
+#include "runtime/motion/motion.h"
 
 namespace flightsim {
 
@@ -28,11 +29,23 @@ struct SimulateOptions {
   std::string out_dir = "out";                     ///< created when missing
   bool plots = true;                               ///< false: --no-plots (no gnuplot run, no .gp/.dat files)
   std::string params_label = "built-in defaults";  ///< names the parameters in titles and the report
+  /// --dynamics forward: track the motion with the closed loop instead of sampling it (nullopt: inverse).
+  std::optional<ClosedLoopOptions> closed_loop;
 };
 
-/// Exit codes of run_simulate (INTERFACE.md).
-inline constexpr int kExitSuccess = 0;
-inline constexpr int kExitNumericalFailure = 3;  ///< leg limits violated, or non-finite results
+/// How a simulation ended. Anything but Completed is a numerical failure of the run.
+enum class SimulationStatus {
+  Completed,          ///< every sample finite, every leg inside the parameters' limits
+  NonFiniteSamples,   ///< the solver returned non-finite numbers (a singular leg system, a diverged loop)
+  LegLimitViolation,  ///< a leg length left the parameters' leg_min..leg_max
+};
+
+/// The outcome of run_simulate.
+struct SimulationOutcome {
+  SimulationStatus status = SimulationStatus::Completed;
+  std::string message;  ///< when not Completed: what failed, where first, and the report to read
+  bool completed() const { return status == SimulationStatus::Completed; }
+};
 
 /// The motion the options ask for. Throws ref::InputError for an unknown scenario or a bad trajectory file.
 Motion resolve_motion(const SimulateOptions& options);
@@ -42,12 +55,12 @@ Motion resolve_motion(const SimulateOptions& options);
 double resolve_duration(const SimulateOptions& options, const Motion& motion);
 
 /// Runs the whole pipeline: writes DIR/trajectory.csv and DIR/report.md (atomically), the figures
-/// unless options.plots is false, prints the report (markdown) on `out` and messages on `err`.
+/// unless options.plots is false, prints the report (markdown) on `out` and timing and messages on `err`.
 /// A missing or failing gnuplot only produces a message. Progress appears on stderr only when `err`
 /// is std::cerr, stderr is a terminal and the run has taken more than 2 s.
-/// Returns kExitSuccess, or kExitNumericalFailure when a leg length leaves the parameters' limits or a
-/// sample has non-finite results.
-/// Throws ref::InputError on bad options or input, before any file is written.
-int run_simulate(const Solver& solver, const SimulateOptions& options, std::ostream& out, std::ostream& err);
+/// Throws ref::InputError on bad options or input (check_closed_loop_options included), before any file
+/// is written.
+SimulationOutcome run_simulate(const Solver& solver, const SimulateOptions& options, std::ostream& out,
+                               std::ostream& err);
 
 }  // namespace flightsim

@@ -15,10 +15,13 @@
 #include <nlohmann/json.hpp>
 
 #include "runtime/cli/commands.h"
+#include "cli/cli_run.h"
 #include "runtime/cli/exit_codes.h"
 #include "runtime/engine/solver.h"
 
 namespace {
+
+using flightsim::test::CliRun;
 
 using flightsim::Engine;
 using flightsim::Solver;
@@ -42,22 +45,7 @@ constexpr double kRoundTripTolerance = 1e-9;
 constexpr double kFkPoseTolerance = 1e-10;
 constexpr int kFkMaxExpectedIterations = 10;
 
-struct CliRun {
-  int exit_status = -1;
-  std::string out;
-  std::string err;
-};
-
-CliRun run(const std::vector<std::string>& arguments) {
-  std::vector<const char*> argv{"flightsim"};
-  for (const std::string& argument : arguments) {
-    argv.push_back(argument.c_str());
-  }
-  std::ostringstream out;
-  std::ostringstream err;
-  const int status = run_cli(static_cast<int>(argv.size()), argv.data(), out, err);
-  return {status, out.str(), err.str()};
-}
+CliRun run(const std::vector<std::string>& arguments) { return flightsim::test::run_flightsim(arguments); }
 
 std::string join(const Eigen::VectorXd& values) {
   std::string text;

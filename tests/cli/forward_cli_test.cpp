@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "runtime/output/closed_loop_csv.h"
 #include "runtime/io/run_program.h"
+#include "runtime/output/trajectory_csv.h"
 #include "support/csv_reader.h"
 #include "support/temp_dir.h"
 
@@ -38,7 +38,7 @@ TEST_CASE("simulate --dynamics forward --perturb writes the CSV with the error c
   INFO(r.output);
   REQUIRE(r.exit_code == kOk);
   const test::CsvTable table = test::parse_csv(test::read_text(dir.path() / "out" / "trajectory.csv"));
-  CHECK(table.header == closed_loop_csv_header());
+  CHECK(table.header == trajectory_csv_header(CsvColumns::WithTrackingErrors));
   REQUIRE(table.rows.size() == 201);
   CHECK(table.rows.front()[kCsvColumnError - 1] == Approx(-0.01));  // e1 = q_ref − q at t = 0
   CHECK(table.rows.front()[kCsvColumnError + 5] == Approx(-0.05));  // e7
@@ -62,7 +62,7 @@ TEST_CASE("Bad forward-dynamics options exit 2 naming the option", "[simulation]
     arguments.insert(arguments.end(), extra.begin(), extra.end());
     return arguments;
   };
-  check_rejected(dir, with({"--kp=-5"}), "--kp: must be >= 0");
+  check_rejected(dir, with({"--kp=-5"}), "--kp: must be a finite number >= 0");
   check_rejected(dir, with({"--kp", "fast"}), "--kp: value 'fast' is not a number");
   check_rejected(dir, with({"--kd", "nan"}), "--kd");
   check_rejected(dir, with({"--substeps", "2.5"}), "--substeps: must be a whole number");

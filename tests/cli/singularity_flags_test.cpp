@@ -2,7 +2,6 @@
 // the singular pose refused, a near-singular one flagged while its result is still printed.
 #include "runtime/cli/commands.h"
 
-#include <numbers>
 #include <sstream>
 #include <string>
 
@@ -11,6 +10,7 @@
 
 #include "runtime/cli/exit_codes.h"
 #include "runtime/engine/solver.h"
+#include "support/singular_states.h"
 
 namespace {
 
@@ -19,20 +19,9 @@ using flightsim::Solver;
 namespace cli = flightsim::cli;
 namespace ref = flightsim::ref;
 
-constexpr double kQuarterTurn = std::numbers::pi / 2;
-
-ref::Vec6 yawed(double q6) {
-  ref::Vec6 pose = ref::Vec6::Zero();
-  pose(5) = q6;
-  return pose;
-}
-
-ref::Vec9 state(const ref::Vec6& pose, double q8) {
-  ref::Vec9 q = ref::Vec9::Zero();
-  q.head<6>() = pose;
-  q(7) = q8;
-  return q;
-}
+using flightsim::test::kQuarterTurn;
+using flightsim::test::state;
+using flightsim::test::yawed;
 
 struct Printed {
   int status = -1;

@@ -4,7 +4,6 @@
 #include "runtime/engine/conditioning.h"
 
 #include <cmath>
-#include <numbers>
 #include <optional>
 #include <random>
 #include <string>
@@ -12,26 +11,17 @@
 
 #include <catch2/catch.hpp>
 
+#include "support/singular_states.h"
+
 namespace {
 
 using flightsim::Engine;
 using flightsim::Solver;
 namespace ref = flightsim::ref;
 
-constexpr double kQuarterTurn = std::numbers::pi / 2;
-
-ref::Vec6 yawed(double q6) {
-  ref::Vec6 pose = ref::Vec6::Zero();
-  pose(5) = q6;
-  return pose;
-}
-
-ref::Vec9 state(const ref::Vec6& pose, double q8) {
-  ref::Vec9 q = ref::Vec9::Zero();
-  q.head<6>() = pose;
-  q(7) = q8;
-  return q;
-}
+using flightsim::test::kQuarterTurn;
+using flightsim::test::state;
+using flightsim::test::yawed;
 
 std::vector<std::string> warnings_at(const Solver& solver, const ref::Vec9& q) {
   return flightsim::singularity_warnings(flightsim::conditioning_of(solver, q));

@@ -1,6 +1,6 @@
-// Tests - the closed loop (closed_loop.h): convergence from a perturbed start, exact tracking without
-// one, the inverse run's efforts reproduced, option checks; its CSV and report (closed_loop_csv.h,
-// tracking_report.h) and the whole pipeline (closed_loop_simulate.h).
+// Tests - the closed-loop source (runtime/motion/closed_loop.h): convergence from a perturbed start, exact
+// tracking without one, the inverse run's efforts reproduced, option checks. Its CSV columns and report
+// section are tested in tests/output/tracking_output_test.cpp, the pipeline in tests/pipeline/.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -8,13 +8,8 @@
 #include <sstream>
 
 #include "runtime/motion/closed_loop.h"
-#include "runtime/output/closed_loop_csv.h"
-#include "runtime/pipeline/closed_loop_simulate.h"
 #include "runtime/motion/scenario.h"
-#include "runtime/output/tracking_report.h"
-#include "support/csv_reader.h"
 #include "support/input_error.h"
-#include "support/temp_dir.h"
 
 namespace flightsim {
 namespace {
@@ -42,15 +37,15 @@ ref::Vec9 perturbation() {
   return p;
 }
 
-ClosedLoopRun run_paper(double duration, const ClosedLoopOptions& options, Engine engine = Engine::Generated) {
+Run run_paper(double duration, const ClosedLoopOptions& options, Engine engine = Engine::Generated) {
   const Solver solver(ref::default_params(), engine);
   const MotionFunction reference = paper_motion;
   return simulate_closed_loop(solver, reference, make_sample_grid(duration, kRate), options);
 }
 
-double max_abs_error(const ClosedLoopRun& run) {
+double max_abs_error(const Run& run) {
   double worst = 0.0;
-  for (const ref::Vec9& e : run.errors) worst = std::max(worst, e.cwiseAbs().maxCoeff());
+  for (const ref::Vec9& e : run.tracking_errors) worst = std::max(worst, e.cwiseAbs().maxCoeff());
   return worst;
 }
 
@@ -59,11 +54,12 @@ double max_abs_error(const ClosedLoopRun& run) {
 TEST_CASE("The closed loop converges to the paper scenario from a perturbed start", "[simulation][closed-loop]") {
   ClosedLoopOptions options;
   options.perturbation = perturbation();
-  const ClosedLoopRun run = run_paper(10.0, options);
+  const Run run = run_paper(10.0, options);
   REQUIRE(run.samples.size() == 1001);
-  CHECK(run.rk4_steps == 4000);
-  CHECK(run.errors.front().isApprox(-perturbation()));  // e = q_ref − q
-  const ref::Vec9 final_error = run.errors.back().cwiseAbs();
+  REQUIRE(run.tracking_errors.size() == 1001);
+  CHECK(rk4_steps(options, run.samples.size()) == 4000);
+  CHECK(run.tracking_errors.front().isApprox(-perturbation()));  // e = q_ref − q
+  const ref::Vec9 final_error = run.tracking_errors.back().cwiseAbs();
   CAPTURE(final_error.transpose());
   CHECK(final_error.maxCoeff() <= kFinalErrorBound);
 
@@ -71,8 +67,8 @@ TEST_CASE("The closed loop converges to the paper scenario from a perturbed star
   const double t = run.samples[100].t;
   const ref::Vec9 expected = -perturbation() * (1.0 + kOmegaN * t) * std::exp(-kOmegaN * t);
   for (int i = 0; i < 9; ++i) {
-    CAPTURE(i, run.errors[100][i], expected[i]);
-    CHECK(std::abs(run.errors[100][i] - expected[i]) <= kTransientRelative * std::abs(expected[i]) + kTrackingBound);
+    CAPTURE(i, run.tracking_errors[100][i], expected[i]);
+    CHECK(std::abs(run.tracking_errors[100][i] - expected[i]) <= kTransientRelative * std::abs(expected[i]) + kTrackingBound);
   }
 }
 
@@ -95,7 +91,7 @@ TEST_CASE("A forward run without perturbation reproduces the inverse run's effor
     const Solver solver(ref::default_params(), engine);
     const SampleGrid grid = make_sample_grid(10.0, kRate);
     const std::vector<Sample> inverse = sample_motion(solver, paper_motion, grid);
-    const ClosedLoopRun forward = simulate_closed_loop(solver, paper_motion, grid, ClosedLoopOptions{});
+    const Run forward = simulate_closed_loop(solver, paper_motion, grid, ClosedLoopOptions{});
     double force_gap = 0.0, torque_gap = 0.0;
     for (std::size_t k = 0; k < grid.count; ++k) {
       force_gap = std::max(force_gap, (forward.samples[k].F - inverse[k].F).cwiseAbs().maxCoeff());
@@ -145,62 +141,6 @@ TEST_CASE("Substeps too few for RK4's stability region are refused with the numb
   options.substeps = 3;
   CHECK_THAT(test::input_error_message([&] { check_closed_loop_options(options, kRate); }),
              Catch::Matchers::Contains("use --substeps 4 or more"));
-}
-
-TEST_CASE("The closed-loop CSV appends e1..e9 to the trajectory columns", "[simulation][closed-loop]") {
-  ClosedLoopOptions options;
-  options.perturbation = perturbation();
-  const ClosedLoopRun run = run_paper(0.5, options);
-  std::ostringstream out;
-  write_closed_loop_csv(out, run.samples, run.errors);
-  const test::CsvTable table = test::parse_csv(out.str());
-  CHECK(table.header == closed_loop_csv_header());
-  CHECK_THAT(table.header, Catch::Matchers::EndsWith(",M1,M2,M3,e1,e2,e3,e4,e5,e6,e7,e8,e9"));
-  REQUIRE(table.rows.size() == run.samples.size());
-  for (std::size_t k = 0; k < table.rows.size(); ++k) {
-    REQUIRE(table.rows[k].size() == static_cast<std::size_t>(kClosedLoopCsvColumns));
-    for (int i = 0; i < 9; ++i) {
-      CHECK(table.rows[k][static_cast<std::size_t>(kCsvColumnError - 1 + i)] == run.errors[k][i]);  // round trip
-      CHECK(table.rows[k][static_cast<std::size_t>(1 + i)] == run.samples[k].q[i]);
-    }
-  }
-}
-
-TEST_CASE("The tracking summary gives the largest and final error and the settling time",
-          "[simulation][closed-loop]") {
-  ClosedLoopOptions options;
-  options.perturbation = perturbation();
-  const ClosedLoopRun run = run_paper(3.0, options);
-  const TrackingSummary summary = summarize_tracking(run, options, kRate);
-  CHECK(summary.largest[6].value == Approx(0.05));
-  CHECK(summary.largest[6].t == 0.0);
-  CHECK(summary.final_error == run.errors.back().cwiseAbs());
-  // The largest error (|e0| = 0.05, q7) falls below 1e-6 when (1 + 10 t) e^{−10 t} = 2e-5: t = 1.35 s.
-  REQUIRE(summary.settled_at);
-  CHECK(*summary.settled_at == Approx(1.35).margin(0.015));
-  const std::string text = format_tracking_report(summary);
-  CHECK_THAT(text, Catch::Matchers::Contains("q̈* = q̈_ref + Kd (q̇_ref − q̇) + Kp (q_ref − q)"));
-  CHECK_THAT(text, Catch::Matchers::Contains("| q7 | 0.05 rad | 0 |"));
-}
-
-TEST_CASE("The closed-loop pipeline writes the CSV with error columns and a report with the tracking section",
-          "[simulation][closed-loop]") {
-  const test::TempDir dir("closed-loop-pipeline");
-  SimulateOptions options;
-  options.duration = 2.0;
-  options.out_dir = (dir.path() / "out").string();
-  options.plots = false;
-  ClosedLoopOptions closed_loop;
-  closed_loop.perturbation = perturbation();
-  std::ostringstream out, err;
-  const Solver solver(ref::default_params(), Engine::Generated);
-  CHECK(run_closed_loop_simulate(solver, options, closed_loop, out, err) == kExitSuccess);
-  const test::CsvTable table = test::parse_csv(test::read_text(dir.path() / "out" / "trajectory.csv"));
-  CHECK(table.header == closed_loop_csv_header());
-  CHECK(table.rows.size() == 201);
-  CHECK(test::read_text(dir.path() / "out" / "report.md") == out.str());
-  CHECK_THAT(out.str(), Catch::Matchers::Contains("## Tracking") && Catch::Matchers::Contains("closed-loop"));
-  CHECK_THAT(err.str(), Catch::Matchers::Contains("RK4 steps"));
 }
 
 }  // namespace flightsim

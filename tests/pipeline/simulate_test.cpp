@@ -1,4 +1,5 @@
-// Tests - run_simulate end to end: files written, exit codes, trajectory files, gnuplot missing or present.
+// Tests - run_simulate end to end: files written, outcomes, trajectory files, the closed loop, gnuplot missing
+// or present.
 #include "runtime/pipeline/simulate.h"
 
 #include <fmt/format.h>
@@ -12,6 +13,7 @@
 
 #include "runtime/params/params.h"
 #include "runtime/output/plot.h"
+#include "runtime/output/report.h"
 #include "runtime/io/run_program.h"
 #include "runtime/output/trajectory_csv.h"
 #include "support/csv_reader.h"
@@ -51,15 +53,15 @@ class ScopedEnv {
 };
 
 struct RunResult {
-  int exit_code;
+  SimulationOutcome outcome;
   std::string out, err;
 };
 
 RunResult run(const SimulateOptions& options, const ref::Params& params = ref::default_params()) {
   const Solver solver(params, Engine::Reference);
   std::ostringstream out, err;
-  const int code = run_simulate(solver, options, out, err);
-  return {code, out.str(), err.str()};
+  const SimulationOutcome outcome = run_simulate(solver, options, out, err);
+  return {outcome, out.str(), err.str()};
 }
 
 SimulateOptions options_in(const test::TempDir& dir, double duration, double rate) {
@@ -77,7 +79,7 @@ TEST_CASE("simulate writes trajectory.csv with the header and one row per sample
           "[simulation][simulate]") {
   const test::TempDir dir("simulate-basic");
   const RunResult r = run(options_in(dir, 2.0, 50.0));
-  CHECK(r.exit_code == 0);
+  CHECK(r.outcome.completed());
   const auto out = dir.path() / "out";
   CHECK(files_in(out) == std::set<std::string>{"trajectory.csv", "report.md"});  // no temporary files left
   const test::CsvTable table = test::parse_csv(test::read_text(out / "trajectory.csv"));
@@ -93,7 +95,7 @@ TEST_CASE("A spin run turns the rings past 2 pi and reports the close gimbal app
   SimulateOptions options = options_in(dir, 60.0, 20.0);
   options.scenario = "spin";
   const RunResult r = run(options);
-  REQUIRE(r.exit_code == 0);
+  REQUIRE(r.outcome.completed());
   const test::CsvTable table = test::parse_csv(test::read_text(dir.path() / "out" / "trajectory.csv"));
   double max_q7 = 0, max_q9 = 0, min_cos = 1;
   for (const auto& row : table.rows) {
@@ -113,8 +115,8 @@ TEST_CASE("Legs outside the limits give exit code 3 with the report still writte
   ref::Params params = ref::default_params();
   params.limits = ref::LegLimits{0.90, 1.15};  // the paper scenario lengthens some legs past 1.15 m
   const RunResult r = run(options_in(dir, 50.0, 20.0), params);
-  CHECK(r.exit_code == kExitNumericalFailure);
-  CHECK_THAT(r.err, Catch::Matchers::Contains("above leg_max"));
+  CHECK(r.outcome.status == SimulationStatus::LegLimitViolation);
+  CHECK_THAT(r.outcome.message, Catch::Matchers::Contains("above leg_max") && Catch::Matchers::Contains("report.md"));
   CHECK_THAT(test::read_text(dir.path() / "out" / "report.md"), Catch::Matchers::Contains("Limit violations"));
   CHECK(std::filesystem::exists(dir.path() / "out" / "trajectory.csv"));
 }
@@ -128,7 +130,7 @@ TEST_CASE("A trajectory file sets the default duration, and a longer one is refu
   options.trajectory_file = dir.write("motion.csv", csv);
   options.scenario = "ignored-with-a-file";
   const RunResult r = run(options);
-  CHECK(r.exit_code == 0);
+  CHECK(r.outcome.completed());
   CHECK(test::parse_csv(test::read_text(dir.path() / "out" / "trajectory.csv")).rows.size() == 21);
   options.duration = 2.5;
   CHECK_THAT(test::input_error_message([&] { run(options); }), Catch::Matchers::Contains("--duration"));
@@ -154,7 +156,7 @@ TEST_CASE("A missing gnuplot skips the figures with an install hint, CSV and rep
   SimulateOptions options = options_in(dir, 2.0, 50.0);
   options.plots = true;
   const RunResult r = run(options);
-  CHECK(r.exit_code == 0);
+  CHECK(r.outcome.completed());
   CHECK_THAT(r.err, Catch::Matchers::Contains("apt-get install gnuplot-nox") &&
                         Catch::Matchers::Contains("/nonexistent/bin/gnuplot"));
   const auto names = files_in(dir.path() / "out");
@@ -171,7 +173,7 @@ TEST_CASE("A gnuplot that fails is reported per figure, and the run still succee
   SimulateOptions options = options_in(dir, 1.0, 10.0);
   options.plots = true;
   const RunResult r = run(options);
-  CHECK(r.exit_code == 0);
+  CHECK(r.outcome.completed());
   CHECK_THAT(r.err, Catch::Matchers::Contains("failed on leg_forces.gp") &&
                         Catch::Matchers::Contains("failed on mechanism.gp") &&
                         Catch::Matchers::Contains("apt-get install gnuplot-nox"));
@@ -189,13 +191,48 @@ TEST_CASE("With gnuplot installed the four figures are drawn", "[simulation][sim
   options.plots = true;
   const RunResult r = run(options);
   INFO(r.err);
-  CHECK(r.exit_code == 0);
+  CHECK(r.outcome.completed());
   for (const char* name : {"leg_forces.png", "ring_torques.png", "leg_lengths.png", "mechanism.png"}) {
     const std::string png = test::read_text(dir.path() / "out" / name);
     INFO(name);
     REQUIRE(png.size() > 8);
     CHECK(png.substr(1, 3) == "PNG");
   }
+}
+
+TEST_CASE("The closed-loop source goes through the same CSV writer, report and outcome", "[pipeline][closed-loop]") {
+  const test::TempDir dir("closed-loop-pipeline");
+  SimulateOptions options = options_in(dir, 2.0, 100.0);
+  options.closed_loop = ClosedLoopOptions{};
+  options.closed_loop->perturbation << 0.01, -0.005, 0.004, 0.02, -0.01, 0.015, 0.05, -0.04, 0.03;
+  const RunResult r = run(options, ref::default_params());
+  CHECK(r.outcome.completed());
+  const test::CsvTable table = test::parse_csv(test::read_text(dir.path() / "out" / "trajectory.csv"));
+  CHECK(table.header == trajectory_csv_header(CsvColumns::WithTrackingErrors));
+  CHECK(table.rows.size() == 201);
+  CHECK(test::read_text(dir.path() / "out" / "report.md") == r.out);
+  CHECK_THAT(r.out, Catch::Matchers::Contains("## Tracking") && Catch::Matchers::Contains("closed-loop"));
+  CHECK_THAT(r.err, Catch::Matchers::Contains("RK4 steps"));
+}
+
+TEST_CASE("Closed-loop options are checked before any file is written", "[pipeline][closed-loop]") {
+  const test::TempDir dir("closed-loop-bad");
+  SimulateOptions options = options_in(dir, 1.0, 100.0);
+  options.closed_loop = ClosedLoopOptions{};
+  options.closed_loop->gains.kp = -5.0;
+  CHECK_THAT(test::input_error_message([&] { run(options); }), Catch::Matchers::Contains("--kp"));
+  CHECK_FALSE(std::filesystem::exists(dir.path() / "out"));
+}
+
+TEST_CASE("A diverging closed loop ends as non-finite samples, the files still written", "[pipeline][closed-loop]") {
+  const test::TempDir dir("closed-loop-diverged");
+  SimulateOptions options = options_in(dir, 1.0, 100.0);
+  options.closed_loop = ClosedLoopOptions{};
+  options.closed_loop->perturbation[2] = 1e200;  // the legs' lengths overflow: the state is not finite
+  const RunResult r = run(options, ref::default_params());
+  CHECK(r.outcome.status == SimulationStatus::NonFiniteSamples);
+  CHECK_THAT(r.outcome.message, Catch::Matchers::Contains("non-finite") && Catch::Matchers::Contains("closed loop"));
+  CHECK(std::filesystem::exists(dir.path() / "out" / "report.md"));
 }
 
 }  // namespace flightsim

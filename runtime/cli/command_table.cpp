@@ -1,0 +1,100 @@
+// The flightsim command table: each row adds one subcommand and runs it from its parsed options.
+#include "runtime/cli/command_table.h"
+
+#include <array>
+#include <optional>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "runtime/cli/commands.h"
+#include "runtime/cli/exit_codes.h"
+#include "runtime/cli/forward_options.h"
+#include "runtime/cli/vector_argument.h"
+#include "runtime/engine/solver.h"
+#include "runtime/params/params.h"
+#include "runtime/pipeline/simulate.h"
+
+namespace flightsim::cli {
+namespace {
+
+constexpr const char* kDefaultsLabel = "built-in defaults";
+
+Solver make_solver(const CommonArgs& args) {
+  const ref::Params params =
+      args.config.empty() ? ref::default_params() : ref::load_params_file(args.config);
+  const Engine engine = args.engine == "reference" ? Engine::Reference : Engine::Generated;
+  return Solver(params, engine);
+}
+
+int run_ik_command(const Arguments& all, std::ostream& out, std::ostream& err) {
+  const IkArgs& args = all.ik;
+  const ref::Vec6 pose = parse_vector(args.pose, "--pose", 6);
+  return run_ik(make_solver(args.common), pose, out, err);
+}
+
+int run_fk_command(const Arguments& all, std::ostream& out, std::ostream& err) {
+  const FkArgs& args = all.fk;
+  const ref::Vec6 legs = parse_vector(args.legs, "--legs", 6);
+  for (Eigen::Index i = 0; i < legs.size(); ++i) {
+    if (!(legs[i] > 0.0)) {
+      throw ref::InputError(
+          fmt::format("--legs: element {} must be a positive length in m, got {}", i + 1, legs[i]));
+    }
+  }
+  const ref::Vec6 guess = parse_vector(args.guess, "--guess", 6);
+  return run_fk(make_solver(args.common), legs, guess, out, err);
+}
+
+int run_id_command(const Arguments& all, std::ostream& out, std::ostream& err) {
+  const IdArgs& args = all.id;
+  const ref::Vec9 q = parse_vector(args.q, "--q", 9);
+  const ref::Vec9 qd = parse_vector(args.qd, "--qd", 9);
+  const ref::Vec9 qdd = parse_vector(args.qdd, "--qdd", 9);
+  return run_id(make_solver(args.common), q, qd, qdd, out, err);
+}
+
+int run_fd_command(const Arguments& all, std::ostream& out, std::ostream& err) {
+  const FdArgs& args = all.fd;
+  const ref::Vec9 q = parse_vector(args.q, "--q", 9);
+  const ref::Vec9 qd = parse_vector(args.qd, "--qd", 9);
+  const ref::Vec6 forces = parse_vector(args.forces, "--F", 6);
+  const ref::Vec3 torques = parse_vector(args.torques, "--M", 3);
+  return run_fd(make_solver(args.common), q, qd, forces, torques, out, err);
+}
+
+// The simulation reports an outcome; only here does it become an exit status.
+int run_simulate_command(const Arguments& all, std::ostream& out, std::ostream& err) {
+  const SimulateArgs& args = all.simulate;
+  SimulateOptions options;
+  options.scenario = args.scenario;
+  if (!args.trajectory.empty()) {
+    options.trajectory_file = args.trajectory;
+  }
+  if (!args.duration.empty()) {
+    options.duration = parse_positive_number(args.duration, "--duration");
+  }
+  options.rate = parse_positive_number(args.rate, "--rate");
+  options.out_dir = args.out_dir;
+  options.plots = !args.no_plots;
+  options.params_label = args.common.config.empty() ? kDefaultsLabel : args.common.config;
+  options.closed_loop = closed_loop_options(args.forward);
+  const SimulationOutcome outcome = run_simulate(make_solver(args.common), options, out, err);
+  if (outcome.completed()) return kExitOk;
+  err << "flightsim simulate: " << outcome.message << '\n';
+  return kExitNumericalFailure;
+}
+
+constexpr std::array<CommandEntry, 5> kCommands{{
+    {[](CLI::App& app, Arguments& args) { return define_ik(app, args.ik); }, run_ik_command},
+    {[](CLI::App& app, Arguments& args) { return define_fk(app, args.fk); }, run_fk_command},
+    {[](CLI::App& app, Arguments& args) { return define_id(app, args.id); }, run_id_command},
+    {[](CLI::App& app, Arguments& args) { return define_fd(app, args.fd); }, run_fd_command},
+    {[](CLI::App& app, Arguments& args) { return define_simulate(app, args.simulate); }, run_simulate_command},
+}};
+
+}  // namespace
+
+std::span<const CommandEntry> command_table() { return kCommands; }
+
+}  // namespace flightsim::cli

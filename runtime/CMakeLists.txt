@@ -33,10 +33,10 @@ add_library(flightsim_runtime STATIC
   motion/scenario.cpp
   motion/trajectory_file.cpp
   # output: trajectory.csv, the report, the figures
+  output/figures.cpp
   output/mechanism_view.cpp
-  output/plot.cpp
   output/report.cpp
-  output/tracking_plot.cpp
+  output/tracking_figure.cpp
   output/tracking_report.cpp
   output/trajectory_csv.cpp
   # io: files and child processes

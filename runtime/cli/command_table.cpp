@@ -63,7 +63,8 @@ int run_fd_command(const Arguments& all, std::ostream& out, std::ostream& err) {
   return run_fd(make_solver(args.common), q, qd, forces, torques, out, err);
 }
 
-// The simulation reports an outcome; only here does it become an exit status.
+// The simulation reports an outcome; only here does it become an exit status. --duration and --rate are
+// only parsed here: make_sample_grid is the one check of their values.
 int run_simulate_command(const Arguments& all, std::ostream& out, std::ostream& err) {
   const SimulateArgs& args = all.simulate;
   SimulateOptions options;
@@ -72,9 +73,9 @@ int run_simulate_command(const Arguments& all, std::ostream& out, std::ostream& 
     options.trajectory_file = args.trajectory;
   }
   if (!args.duration.empty()) {
-    options.duration = parse_positive_number(args.duration, "--duration");
+    options.duration = parse_number(args.duration, "--duration");
   }
-  options.rate = parse_positive_number(args.rate, "--rate");
+  options.rate = parse_number(args.rate, "--rate");
   options.out_dir = args.out_dir;
   options.plots = !args.no_plots;
   options.params_label = args.common.config.empty() ? kDefaultsLabel : args.common.config;

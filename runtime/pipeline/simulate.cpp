@@ -14,7 +14,7 @@
 #include "runtime/motion/sampling.h"
 #include "runtime/motion/scenario.h"
 #include "runtime/motion/trajectory_file.h"
-#include "runtime/output/plot.h"
+#include "runtime/output/figures.h"
 #include "runtime/output/report.h"
 #include "runtime/output/trajectory_csv.h"
 #include "runtime/params/params.h"

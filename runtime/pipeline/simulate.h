@@ -4,7 +4,7 @@
 // (motion/sampling.h), or, with closed-loop options, the same motion tracked by the integrated forward
 // dynamics (motion/closed_loop.h). Whatever the source, the Run goes through the one CSV writer
 // (output/trajectory_csv.h), the one report (output/report.h, a tracking section when the run has
-// tracking errors) and the one figures module (output/plot.h).
+// tracking errors) and the one figures module (output/figures.h).
 // The run returns an outcome; mapping it to a process exit status is the CLI's job (cli/exit_codes.h).
 // A failed outcome still leaves the CSV, the report and the figures written, so the user can see where
 // and by how much.

@@ -94,7 +94,7 @@ flightsim_add_cli_test("a flagged result goes to stdout and its warning to stder
 set(sim_out ${CMAKE_CURRENT_BINARY_DIR}/simulate_out)
 flightsim_add_cli_test("simulate rejects a bad option with exit 2" EXIT 2 STDOUT_EMPTY
   ARGS simulate --duration -5 --no-plots --out ${sim_out}/negative
-  STDERR "--duration: must be positive, got -5")
+  STDERR "--duration: must be a positive finite number of seconds, got -5")
 flightsim_add_cli_test("simulate writes the trajectory CSV" EXIT 0
   ARGS simulate --duration 0.1 --rate 50 --no-plots --out ${sim_out}/short
   REMOVE ${sim_out}/short FILE ${sim_out}/short/trajectory.csv

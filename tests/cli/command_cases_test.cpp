@@ -214,9 +214,9 @@ TEST_CASE("At and near singularities id refuses or flags, fd flags, and both say
 TEST_CASE("simulate rejects bad options with exit 2 before writing anything", "[cli]") {
   const int bad = cli::kExitBadInput;
   const std::string out = "cli-command-cases-never-written";
-  check_failure({"simulate", "--duration", "-5", "--no-plots", "--out", out}, bad, "--duration: must be positive, got -5");
+  check_failure({"simulate", "--duration", "-5", "--no-plots", "--out", out}, bad, "--duration: must be a positive finite number of seconds, got -5");
   check_failure({"simulate", "--rate", "inf", "--no-plots", "--out", out}, bad, "--rate: value 'inf' is not finite");
-  check_failure({"simulate", "--rate", "0", "--no-plots", "--out", out}, bad, "--rate: must be positive");
+  check_failure({"simulate", "--rate", "0", "--no-plots", "--out", out}, bad, "--rate: must be a positive finite number of Hz, got 0");
   check_failure({"simulate", "--scenario", "spin", "--trajectory", kFixtures + "/no_limits.json", "--out", out}, bad,
                 "excludes");
   check_failure({"simulate", "--scenario", "loop", "--out", out}, bad, "--scenario");

@@ -12,7 +12,7 @@
 #include <sstream>
 
 #include "runtime/params/params.h"
-#include "runtime/output/plot.h"
+#include "runtime/output/figures.h"
 #include "runtime/output/report.h"
 #include "runtime/io/run_program.h"
 #include "runtime/output/trajectory_csv.h"

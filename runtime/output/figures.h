@@ -1,7 +1,7 @@
 // Output - the figures of a run, the one place that runs gnuplot, on scripts written next to trajectory.csv.
 //
 // DIR receives leg_forces.gp, ring_torques.gp, leg_lengths.gp, mechanism.gp and mechanism.dat, and for a
-// run with tracking errors tracking_error.gp (tracking_plot.h); they are
+// run with tracking errors tracking_error.gp (tracking_figure.h); they are
 // kept on purpose so that users can edit and re-plot (`cd DIR && gnuplot leg_forces.gp`). Each script
 // reads trajectory.csv (or mechanism.dat) by relative path and writes the PNG of the same name.
 // Missing or failing gnuplot is not an error of the run: the caller still has its CSV and report.

@@ -1,5 +1,5 @@
 // Output - the script of the tracking-error figure of a closed-loop run (tracking_error.png); make_figures
-// (plot.h) writes it as DIR/tracking_error.gp and runs gnuplot on it. It reads the error columns of
+// (figures.h) writes it as DIR/tracking_error.gp and runs gnuplot on it. It reads the error columns of
 // trajectory.csv (trajectory_csv.h). Top panel: e1..e9 over the start of the run, where the perturbation decays;
 // bottom panel: |e1|..|e9| on a log scale over the whole run, floored at kErrorPlotFloor so that exact
 // zeros still plot.
@@ -7,7 +7,7 @@
 
 #include <string>
 
-#include "runtime/output/plot.h"
+#include "runtime/output/figures.h"
 
 namespace flightsim {
 

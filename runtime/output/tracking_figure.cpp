@@ -1,5 +1,5 @@
 // Output - the gnuplot script of the tracking-error figure.
-#include "runtime/output/tracking_plot.h"
+#include "runtime/output/tracking_figure.h"
 
 #include <fmt/format.h>
 

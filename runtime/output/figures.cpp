@@ -1,5 +1,5 @@
 // Output - gnuplot scripts for the figures and running them.
-#include "runtime/output/plot.h"
+#include "runtime/output/figures.h"
 
 #include <fmt/format.h>
 
@@ -7,7 +7,7 @@
 #include <iterator>
 
 #include "runtime/output/mechanism_view.h"
-#include "runtime/output/tracking_plot.h"
+#include "runtime/output/tracking_figure.h"
 #include "runtime/io/output_file.h"
 #include "runtime/io/run_program.h"
 #include "runtime/output/trajectory_csv.h"

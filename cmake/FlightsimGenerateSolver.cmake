@@ -6,11 +6,30 @@
 # parameter file, the templates or the generator change. NAME defaults to <target>, NAMESPACE to
 # flightsim::gen_custom, SCALAR to template (functions templated on T); PARAMETERIZED keeps the
 # parameters a runtime Params<T> input whose defaults come from the file.
+#
+# Works from any directory of a project that has the targets flightsim::flightsim-codegen and
+# flightsim::eigen, whether from add_subdirectory() of this repository or from find_package(flightsim):
+# everything it needs is read from those targets, never from a variable of the scope it was defined in.
+
+# The templates flightsim-codegen reads (its C++ side: load_templates in generator/codegen/output.cpp).
+set(FLIGHTSIM_TEMPLATE_NAMES header.h.tmpl function.h.tmpl struct.h.tmpl)
+
+# Records on the generator target where its templates are, so that generation rules depend on them.
+function(flightsim_set_template_files generator)
+  set_property(TARGET ${generator} PROPERTY FLIGHTSIM_TEMPLATE_FILES ${ARGN})
+endfunction()
+
 function(flightsim_generate_solver target)
   cmake_parse_arguments(ARG "PARAMETERIZED" "CONFIG;NAME;NAMESPACE;SCALAR" "" ${ARGN})
   if(NOT ARG_CONFIG)
     message(FATAL_ERROR "flightsim_generate_solver(${target}): CONFIG <parameter file> is required")
   endif()
+  foreach(needed flightsim::flightsim-codegen flightsim::eigen)
+    if(NOT TARGET ${needed})
+      message(FATAL_ERROR "flightsim_generate_solver(${target}): target ${needed} not found; call "
+                          "find_package(flightsim) or add_subdirectory(<flightsim-codegen>) first")
+    endif()
+  endforeach()
   get_filename_component(config ${ARG_CONFIG} ABSOLUTE)
   if(NOT ARG_NAME)
     set(ARG_NAME ${target})
@@ -25,18 +44,30 @@ function(flightsim_generate_solver target)
   if(ARG_PARAMETERIZED)
     set(extra --parameterized)
   endif()
+  get_target_property(templates flightsim::flightsim-codegen FLIGHTSIM_TEMPLATE_FILES)
+  if(NOT templates)
+    message(FATAL_ERROR "flightsim_generate_solver(${target}): flightsim::flightsim-codegen does not say "
+                        "where its templates are (property FLIGHTSIM_TEMPLATE_FILES)")
+  endif()
+  # add_custom_command takes real target names (an ALIAS neither runs nor orders the build).
+  get_target_property(generator flightsim::flightsim-codegen ALIASED_TARGET)
+  if(NOT generator)
+    set(generator flightsim::flightsim-codegen)
+  endif()
   set(dir ${CMAKE_CURRENT_BINARY_DIR}/${target}_generated)
+  # The generator finds its templates itself (next to its binary): no --templates here.
   add_custom_command(
     OUTPUT ${dir}/${ARG_NAME}.hpp
-    COMMAND $<TARGET_FILE:flightsim-codegen> --config ${config} --name ${ARG_NAME} --namespace ${ARG_NAMESPACE}
-            --scalar ${ARG_SCALAR} ${extra} --out ${dir} --templates ${FLIGHTSIM_TEMPLATE_DIR}
-    DEPENDS flightsim-codegen ${config} ${FLIGHTSIM_TEMPLATE_DIR}/header.h.tmpl
-            ${FLIGHTSIM_TEMPLATE_DIR}/function.h.tmpl ${FLIGHTSIM_TEMPLATE_DIR}/struct.h.tmpl
+    COMMAND ${generator} --config ${config} --name ${ARG_NAME} --namespace ${ARG_NAMESPACE}
+            --scalar ${ARG_SCALAR} ${extra} --out ${dir}
+    # write_if_changed keeps an unchanged file's time stamp; touch it so the rule is satisfied.
+    COMMAND ${CMAKE_COMMAND} -E touch ${dir}/${ARG_NAME}.hpp
+    DEPENDS ${generator} ${config} ${templates}
     COMMENT "Generating solver ${ARG_NAME}.hpp from ${ARG_CONFIG}"
     VERBATIM)
   add_custom_target(${target}_generate DEPENDS ${dir}/${ARG_NAME}.hpp)
   add_library(${target} INTERFACE)
   target_include_directories(${target} INTERFACE ${dir})
-  target_link_libraries(${target} INTERFACE Eigen3::Eigen)
+  target_link_libraries(${target} INTERFACE flightsim::eigen)
   add_dependencies(${target} ${target}_generate)
 endfunction()

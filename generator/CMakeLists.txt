@@ -46,7 +46,19 @@ add_library(flightsim::model ALIAS flightsim_model)
 target_link_libraries(flightsim_model PUBLIC flightsim_codegen flightsim_params PRIVATE fmt::fmt)
 flightsim_set_warnings(flightsim_model)
 
-add_executable(flightsim-codegen main.cpp)
+add_executable(flightsim-codegen main.cpp templates_location.cpp)
+add_executable(flightsim::flightsim-codegen ALIAS flightsim-codegen)
 target_link_libraries(flightsim-codegen PRIVATE flightsim_model CLI11::CLI11 fmt::fmt)
-target_compile_definitions(flightsim-codegen PRIVATE FLIGHTSIM_TEMPLATE_DIR="${PROJECT_SOURCE_DIR}/templates")
 flightsim_set_warnings(flightsim-codegen)
+
+# The generator reads its templates from ../share/flightsim/templates next to its own binary, the
+# layout of an installed prefix (cmake/FlightsimInstall.cmake). The build tree gets the same layout
+# (configure_file re-copies a template when it changes), so no source path is compiled in and a
+# moved build or install keeps working.
+set(flightsim_build_templates ${PROJECT_BINARY_DIR}/share/flightsim/templates)
+set(flightsim_build_template_files "")
+foreach(name IN LISTS FLIGHTSIM_TEMPLATE_NAMES)
+  configure_file(${PROJECT_SOURCE_DIR}/templates/${name} ${flightsim_build_templates}/${name} COPYONLY)
+  list(APPEND flightsim_build_template_files ${flightsim_build_templates}/${name})
+endforeach()
+flightsim_set_template_files(flightsim-codegen ${flightsim_build_template_files})

@@ -15,13 +15,14 @@
 #include "generator/codegen/output.h"
 #include "generator/model/catalog.h"
 #include "generator/sym/check.h"
+#include "generator/templates_location.h"
 
 namespace {
 
 using flightsim::model::CatalogOutput;
 
 struct Options {
-  std::string out_dir, check_dir, templates_dir = FLIGHTSIM_TEMPLATE_DIR, config, name = "solver",
+  std::string out_dir, check_dir, templates_dir = flightsim::generator::default_templates_dir(), config, name = "solver",
               namespace_name = "flightsim::gen_custom", scalar = "template";
   bool report = false, prune = false, parameterized = false;
 };
@@ -63,9 +64,15 @@ CatalogOutput generate(const Options& o) {
   if (o.config.empty()) return flightsim::model::generate_committed(templates);
   const flightsim::ref::Params params = flightsim::ref::load_params_file(o.config);
   const std::string file_name = std::filesystem::path(o.config).filename().string();
+  // True for the user's header: their own parameter file and this command, never our update-generated.
+  const std::string regenerate = fmt::format(
+      "To regenerate, edit {} and rebuild (flightsim_generate_solver() reruns the\n"
+      "// generator), or run\n"
+      "//   flightsim-codegen --config {} --name {} --namespace {} --scalar {}{} --out <dir>",
+      file_name, file_name, o.name, o.namespace_name, o.scalar, o.parameterized ? " --parameterized" : "");
   return flightsim::model::generate_solver(
       {o.name + ".hpp", o.namespace_name, o.scalar == "template" ? "" : o.scalar, o.parameterized, params,
-       fmt::format("generator/model with the parameters of {}", file_name)},
+       fmt::format("generator/model with the parameters of {}", file_name), regenerate},
       templates);
 }
 
@@ -80,7 +87,8 @@ int run(const Options& o) {
     const std::string problems = flightsim::codegen::check_up_to_date(o.check_dir, output.files);
     if (!problems.empty()) {
       std::cerr << "flightsim-codegen: " << o.check_dir << " is not up to date:\n" << problems
-                << "Run `cmake --build build --target update-generated` to rewrite it.\n";
+                << (o.config.empty() ? "Run `cmake --build build --target update-generated` to rewrite it.\n"
+                                     : "Run the same command with --out instead of --check to rewrite it.\n");
       return 1;
     }
   }
@@ -98,9 +106,11 @@ int main(int argc, char** argv) {
                                          "differing line if any is missing, extra or stale");
   app.add_flag("--report", o.report, "Print the operation counts per function (after CSE)");
   app.add_flag("--prune", o.prune, "With --out: delete *.hpp files in the output folders that are no longer produced");
-  app.add_option("--templates", o.templates_dir, "Folder with header.h.tmpl, function.h.tmpl, struct.h.tmpl")
+  app.add_option("--templates", o.templates_dir,
+                 "Folder with header.h.tmpl, function.h.tmpl, struct.h.tmpl (default: "
+                 "../share/flightsim/templates next to this program, here " + o.templates_dir + ")")
       ->check(CLI::ExistingDirectory);
-  app.add_option("--config", o.config, "Parameter file (JSON, INTERFACE.md): generate one solver for it")
+  app.add_option("--config", o.config, "Parameter file (JSON; keys in docs/parameters.md): generate one solver for it")
       ->check(CLI::ExistingFile);
   app.add_option("--name", o.name, "With --config: header file name without .hpp (default: solver)");
   app.add_option("--namespace", o.namespace_name, "With --config: C++ namespace (default: flightsim::gen_custom)");

@@ -20,8 +20,7 @@ add_custom_target(update-golden
   COMMENT "Rewriting tests/codegen/golden/ from the emitter"
   VERBATIM)
 # Emitted code vs the interpreter: codegen-test-functions emits a header of test functions at build time.
-set(codegen_templates ${PROJECT_SOURCE_DIR}/templates/header.h.tmpl ${PROJECT_SOURCE_DIR}/templates/function.h.tmpl
-                      ${PROJECT_SOURCE_DIR}/templates/struct.h.tmpl)
+list(TRANSFORM FLIGHTSIM_TEMPLATE_NAMES PREPEND ${PROJECT_SOURCE_DIR}/templates/ OUTPUT_VARIABLE codegen_templates)
 add_library(flightsim_codegen_test_functions STATIC codegen/test_functions.cpp)
 target_include_directories(flightsim_codegen_test_functions PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(flightsim_codegen_test_functions PUBLIC flightsim_codegen)
@@ -97,7 +96,7 @@ target_compile_options(flightsim_generated_standalone PRIVATE
   -Wall -Wextra -Werror -fno-exceptions -fno-rtti -Wconversion -Wshadow)
 target_link_libraries(flightsim_generated_standalone PRIVATE flightsim_generated)
 if(FLIGHTSIM_REGENERATE)
-  set(compiled_generated_dir ${CMAKE_BINARY_DIR}/generated)
+  set(compiled_generated_dir ${PROJECT_BINARY_DIR}/generated)
 else()
   set(compiled_generated_dir ${PROJECT_SOURCE_DIR}/generated)
 endif()
@@ -159,5 +158,6 @@ flightsim_add_catch_test(pipeline_test
   LIBRARIES flightsim_runtime fmt::fmt)
 add_subdirectory(cli)
 add_subdirectory(firmware)
+add_subdirectory(packaging)
 option(FLIGHTSIM_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (clang only; .ci/fuzz.sh)" OFF)
 add_subdirectory(fuzz)

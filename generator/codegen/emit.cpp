@@ -159,6 +159,7 @@ GeneratedFile emit_header(const FileSpec& file, const std::vector<FunctionSpec>&
   const TemplateValues values{
       {"description", file.description},
       {"source", file.source},
+      {"regenerate", file.regenerate},
       {"namespace_open", namespace_lines(file.namespace_name).first},
       {"namespace_close", namespace_lines(file.namespace_name).second},
       {"scalar_alias", file.scalar.empty() ? "" : fmt::format("using T = {};\n\n", file.scalar)},

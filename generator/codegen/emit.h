@@ -35,6 +35,7 @@ struct FileSpec {
   std::string source;             ///< what it was generated from (no absolute paths)
   std::string scalar;             ///< "" = functions templated on T; "float"/"double" = fixed scalar
   std::vector<StructSpec> structs;
+  std::string regenerate;         ///< how to regenerate this header: comment text after "Do not edit."
 };
 
 /// The texts of the templates in templates/ (see load_templates in output.h).

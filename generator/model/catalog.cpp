@@ -224,7 +224,8 @@ CatalogOutput emit_file(sym::Graph& g, const codegen::FileSpec& file, std::vecto
 
 CatalogOutput generate_solver(const SolverOptions& options, const codegen::Templates& templates) {
   sym::Graph g;
-  codegen::FileSpec file{options.relative_path, options.namespace_name, "", options.source, options.scalar, {}};
+  codegen::FileSpec file{options.relative_path, options.namespace_name, "", options.source, options.scalar, {},
+                         options.regenerate};
   std::vector<FunctionSpec> specs;
   if (options.parameterized) {
     const SymbolicParameters symbolic = symbolic_parameters(g);
@@ -244,12 +245,21 @@ CatalogOutput generate_solver(const SolverOptions& options, const codegen::Templ
   return emit_file(g, file, std::move(specs), templates);
 }
 
+namespace {
+
+/// The committed headers are this repository's: they are rewritten by its update-generated target.
+const char* const kRegenerateCommitted =
+    "To regenerate, change the generator or the templates and run\n"
+    "//   cmake --build build --target update-generated";
+
+}  // namespace
+
 CatalogOutput generate_linear_solve(const codegen::Templates& templates) {
   sym::Graph g;
   std::vector<FunctionSpec> specs{solve_6x6_spec(g), solve_spd_9x9_spec(g)};
   const codegen::FileSpec file{"flightsim/linear_solve.hpp", "flightsim::gen_linear",
                                "Branch-free solves of small dense linear systems (as used by the solvers).",
-                               "generator/sym/linear_solve.cpp", "", {}};
+                               "generator/sym/linear_solve.cpp", "", {}, kRegenerateCommitted};
   return emit_file(g, file, std::move(specs), templates);
 }
 
@@ -261,9 +271,11 @@ CatalogOutput generate_committed(const codegen::Templates& templates) {
     all.report.insert(all.report.end(), part.report.begin(), part.report.end());
   };
   append(generate_solver({"flightsim/default_solver.hpp", "flightsim::gen_default", "", false, defaults,
-                          "generator/model with the default parameters of MODEL.md"}, templates));
+                          "generator/model with the default parameters of MODEL.md", kRegenerateCommitted},
+                         templates));
   append(generate_solver({"flightsim/solver.hpp", "flightsim::gen", "", true, defaults,
-                          "generator/model, parameters as a runtime input"}, templates));
+                          "generator/model, parameters as a runtime input", kRegenerateCommitted},
+                         templates));
   append(generate_linear_solve(templates));
   return all;
 }

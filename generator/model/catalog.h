@@ -24,6 +24,7 @@ struct SolverOptions {
   bool parameterized = false;  ///< true: parameters are a Params<T> input; false: `params` baked in
   ref::Params params;          ///< baked values, or the defaults of Params<T>
   std::string source;          ///< provenance line for the preamble (no absolute paths)
+  std::string regenerate;      ///< how to regenerate the header (comment text; no absolute paths)
 };
 
 /// Operation counts of one generated function (for --report and the docs).

@@ -21,6 +21,9 @@ using sym::Expr;
 using sym::ExprId;
 using sym::Graph;
 
+/// True for the golden files: they are rewritten by this test, not by update-generated.
+const char* const kRegenerateGolden = "To regenerate, run\n//   cmake --build build --target update-golden";
+
 std::vector<ExprId> ids_of(const std::vector<Expr>& exprs) {
   std::vector<ExprId> ids;
   for (const Expr& e : exprs) ids.push_back(e.id());
@@ -66,7 +69,7 @@ std::string templated_functions() {
   };
   const codegen::FileSpec file{"templated_functions.h", "flightsim::golden::templated",
                                "Golden emitter output: templated functions.", "tests/codegen/emit_golden_test.cpp", "",
-                               {}};
+                               {}, kRegenerateGolden};
   return emit(g, file, specs);
 }
 
@@ -104,7 +107,7 @@ std::string fixed_scalar_with_struct() {
                                   "default_gains",
                                   {{"gain", "T", "multiplier (-)", {1.5}}, {"offsets", "Vec<T, 2>", "added (m)", {0.25, -1e-7}}}};
   const codegen::FileSpec file{"fixed_scalar_with_struct.h", "golden_fixed", "Golden emitter output: float, with a struct.",
-                               "tests/codegen/emit_golden_test.cpp", "float", {gains}};
+                               "tests/codegen/emit_golden_test.cpp", "float", {gains}, kRegenerateGolden};
   return emit(g, file, specs);
 }
 

@@ -43,7 +43,7 @@ codegen::Argument output_of(const char* name, const std::vector<Expr>& values) {
 std::string emit_error(const Graph& g, const codegen::FunctionSpec& spec) {
   try {
     const codegen::Program program = codegen::build_program(g, spec);
-    const codegen::FileSpec file{"names.h", "names", "name clash test", "spec_errors_test.cpp", "", {}};
+    const codegen::FileSpec file{"names.h", "names", "name clash test", "spec_errors_test.cpp", "", {}, ""};
     codegen::emit_header(file, {spec}, {program}, codegen::load_templates(FLIGHTSIM_TEMPLATE_DIR));
   } catch (const codegen::Error& e) {
     return e.what();

@@ -24,7 +24,7 @@ list(JOIN firmware_flags "|" firmware_flags_arg)
 
 # The solver the rest of the build uses: the fresh build-tree copy, or the committed one.
 if(FLIGHTSIM_REGENERATE)
-  set(firmware_generated_dir ${CMAKE_BINARY_DIR}/generated)
+  set(firmware_generated_dir ${PROJECT_BINARY_DIR}/generated)
 else()
   set(firmware_generated_dir ${PROJECT_SOURCE_DIR}/generated)
 endif()

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# CI - the generator's output must not depend on how or where the generator was built (issue 6.6):
+# CI - the generator's output must not depend on how or where the generator was built:
 # builds flightsim-codegen at -O0 and at -O2 with GCC and at -O2 with clang, each in its own build
 # directory, runs each from its own working directory with its own copy of the templates, and
 # requires byte-identical headers, for the committed solvers and for a --config solver.

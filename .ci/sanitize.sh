@@ -20,4 +20,6 @@ cmake --build "$build" -j2
 # halt_on_error/abort_on_error: a finding fails the test instead of scrolling past in its log.
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=1:strict_string_checks=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-ctest --test-dir "$build" --output-on-failure --no-tests=error -j2 --timeout 600 -E 'benchmark|_smoke'
+# The packaging tests build separate consumer projects (a build-system check, already run by the
+# main suite); under the sanitizers they would only rebuild the generator uninstrumented.
+ctest --test-dir "$build" --output-on-failure --no-tests=error -j2 --timeout 600 -E 'benchmark|_smoke|^packaging\.'

@@ -48,8 +48,14 @@ function(flightsim_bench_configure target cfg)
   target_compile_features(${target} PRIVATE cxx_std_20)
   flightsim_set_warnings(${target})
   if(cfg STREQUAL "native")
-    # -march=native code depends on the CPU: on AVX-512 machines GCC 12 warns about its own
-    # intrinsics inlined into Eigen (maybe-uninitialized, array-bounds). Shown, but never an error.
+    # -march=native code depends on the CPU: on AVX-512 machines GCC 12 warns inside its own
+    # intrinsics as Eigen inlines them, about no line of ours: _mm256_undefined_pd() is uninitialized
+    # by design (-Wmaybe-uninitialized; GCC bug 105593, fixed in GCC 13), and Eigen's 8-double packet
+    # path, which a 6-vector never takes at run time, is flagged on such a vector (-Warray-bounds).
+    # Silenced for this configuration and these compilers only; never an error elsewhere either.
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+      target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized -Wno-array-bounds)
+    endif()
     target_compile_options(${target} PRIVATE -Wno-error)
   endif()
 endfunction()

@@ -16,14 +16,7 @@ set(state_q "${state_pose},0.3,0.2,-0.5")
 set(state_qd "0.1,-0.05,0.02,0.1,0.05,-0.1,1.0,-0.5,2.0")
 set(state_qdd "-0.2,0.1,0.3,0.2,-0.1,0.05,0.5,1.0,-1.5")
 
-function(run)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE out)
-  if(NOT status EQUAL 0)
-    list(JOIN ARGN " " command)
-    message(FATAL_ERROR "consumer_case (${MODE}): `${command}` failed (${status}):\n${out}")
-  endif()
-  set(run_output "${out}" PARENT_SCOPE)
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/run_checked.cmake)
 
 # --- a fresh copy of the consumer project with its own parameter file
 set(src ${WORK_DIR}/src)

@@ -4,14 +4,7 @@
 # Leaves the moved prefix in WORK_DIR/prefix for the consumer tests (ctest fixture flightsim_installed).
 cmake_minimum_required(VERSION 3.25)
 
-function(run)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE out)
-  if(NOT status EQUAL 0)
-    list(JOIN ARGN " " command)
-    message(FATAL_ERROR "install_case: `${command}` failed (${status}):\n${out}")
-  endif()
-  set(run_output "${out}" PARENT_SCOPE)
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/run_checked.cmake)
 
 set(staging ${WORK_DIR}/staging)
 set(prefix ${WORK_DIR}/prefix)

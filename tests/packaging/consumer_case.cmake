@@ -44,8 +44,12 @@ if(MODE STREQUAL "firmware")
   list(APPEND configure_args -DCMAKE_TOOLCHAIN_FILE=${TOOLCHAIN})
 endif()
 run(${CMAKE_COMMAND} ${configure_args})
-if(MODE STREQUAL "subdirectory" AND run_output MATCHES "Catch2|benchmark|CLI11 *not found")
-  message(FATAL_ERROR "consumer_case: the generator-only configure looked for test dependencies:\n${run_output}")
+# Generator only: no test or benchmark package looked for (find_package leaves <name>_DIR in the cache).
+if(MODE STREQUAL "subdirectory")
+  file(STRINGS ${build}/CMakeCache.txt looked_for REGEX "^(Catch2|benchmark)_DIR")
+  if(looked_for)
+    message(FATAL_ERROR "consumer_case: the generator-only configure looked for ${looked_for}")
+  endif()
 endif()
 
 set(header ${build}/my_rig_solver_generated/my_rig_solver.hpp)
@@ -133,6 +137,11 @@ else()
   expect_cli_answer(${src}/my_rig.json "as given")
   set(L_before "${L}")
   set(F_before "${F}")
+endif()
+
+# Generator only: the CLI and the runtime were not built.
+if(MODE STREQUAL "subdirectory" AND EXISTS ${build}/flightsim/bin/flightsim)
+  message(FATAL_ERROR "consumer_case: FLIGHTSIM_GENERATOR_ONLY built the flightsim CLI")
 endif()
 
 # --- the user edits the parameter file: a higher platform (h) and a heavier one (platform mass)

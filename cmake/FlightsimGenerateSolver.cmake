@@ -14,9 +14,11 @@
 # The templates flightsim-codegen reads (its C++ side: load_templates in generator/codegen/output.cpp).
 set(FLIGHTSIM_TEMPLATE_NAMES header.h.tmpl function.h.tmpl struct.h.tmpl)
 
-# Records on the generator target where its templates are, so that generation rules depend on them.
-function(flightsim_set_template_files generator)
-  set_property(TARGET ${generator} PROPERTY FLIGHTSIM_TEMPLATE_FILES ${ARGN})
+# Records on the generator target where its templates are (FLIGHTSIM_TEMPLATE_DIR) and which files
+# they are (FLIGHTSIM_TEMPLATE_FILES), so that generation rules from any scope name and depend on them.
+function(flightsim_set_templates generator directory)
+  list(TRANSFORM FLIGHTSIM_TEMPLATE_NAMES PREPEND "${directory}/" OUTPUT_VARIABLE files)
+  set_target_properties(${generator} PROPERTIES FLIGHTSIM_TEMPLATE_DIR "${directory}" FLIGHTSIM_TEMPLATE_FILES "${files}")
 endfunction()
 
 function(flightsim_generate_solver target)
@@ -45,9 +47,10 @@ function(flightsim_generate_solver target)
     set(extra --parameterized)
   endif()
   get_target_property(templates flightsim::flightsim-codegen FLIGHTSIM_TEMPLATE_FILES)
-  if(NOT templates)
+  get_target_property(templates_dir flightsim::flightsim-codegen FLIGHTSIM_TEMPLATE_DIR)
+  if(NOT templates OR NOT templates_dir)
     message(FATAL_ERROR "flightsim_generate_solver(${target}): flightsim::flightsim-codegen does not say "
-                        "where its templates are (property FLIGHTSIM_TEMPLATE_FILES)")
+                        "where its templates are (FLIGHTSIM_TEMPLATE_DIR, FLIGHTSIM_TEMPLATE_FILES)")
   endif()
   # add_custom_command takes real target names (an ALIAS neither runs nor orders the build).
   get_target_property(generator flightsim::flightsim-codegen ALIASED_TARGET)
@@ -55,11 +58,12 @@ function(flightsim_generate_solver target)
     set(generator flightsim::flightsim-codegen)
   endif()
   set(dir ${CMAKE_CURRENT_BINARY_DIR}/${target}_generated)
-  # The generator finds its templates itself (next to its binary): no --templates here.
+  # The generator would find them next to its binary too; naming them keeps the rule and its
+  # dependencies on the same files whatever the layout (a multi-config generator adds a folder).
   add_custom_command(
     OUTPUT ${dir}/${ARG_NAME}.hpp
     COMMAND ${generator} --config ${config} --name ${ARG_NAME} --namespace ${ARG_NAMESPACE}
-            --scalar ${ARG_SCALAR} ${extra} --out ${dir}
+            --scalar ${ARG_SCALAR} ${extra} --out ${dir} --templates ${templates_dir}
     # write_if_changed keeps an unchanged file's time stamp; touch it so the rule is satisfied.
     COMMAND ${CMAKE_COMMAND} -E touch ${dir}/${ARG_NAME}.hpp
     DEPENDS ${generator} ${config} ${templates}

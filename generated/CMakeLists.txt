@@ -9,6 +9,7 @@ set(FLIGHTSIM_GENERATED_HEADERS
   flightsim/solver.hpp
   flightsim/linear_solve.hpp
 )
+get_target_property(flightsim_template_dir flightsim-codegen FLIGHTSIM_TEMPLATE_DIR)
 get_target_property(flightsim_template_files flightsim-codegen FLIGHTSIM_TEMPLATE_FILES)
 
 # What every generated header needs: Eigen and C++14. Solvers link this target rather than
@@ -33,7 +34,7 @@ if(FLIGHTSIM_REGENERATE)
   add_custom_command(
     OUTPUT ${fresh}/generated.stamp
     BYPRODUCTS ${fresh_headers}
-    COMMAND flightsim-codegen --out ${fresh} --prune
+    COMMAND flightsim-codegen --out ${fresh} --prune --templates ${flightsim_template_dir}
     COMMAND ${CMAKE_COMMAND} -E touch ${fresh}/generated.stamp
     DEPENDS flightsim-codegen ${flightsim_template_files}
     COMMENT "Generating the flight-simulator solvers"
@@ -48,7 +49,7 @@ endif()
 # Only for this repository's own build: inside a user's project it would rewrite our source tree.
 if(PROJECT_IS_TOP_LEVEL)
   add_custom_target(update-generated
-    COMMAND flightsim-codegen --out ${CMAKE_CURRENT_SOURCE_DIR} --prune
+    COMMAND flightsim-codegen --out ${CMAKE_CURRENT_SOURCE_DIR} --prune --templates ${flightsim_template_dir}
     COMMENT "Rewriting the committed generated/ from the generator"
     VERBATIM)
 endif()

@@ -56,9 +56,7 @@ flightsim_set_warnings(flightsim-codegen)
 # (configure_file re-copies a template when it changes), so no source path is compiled in and a
 # moved build or install keeps working.
 set(flightsim_build_templates ${PROJECT_BINARY_DIR}/share/flightsim/templates)
-set(flightsim_build_template_files "")
 foreach(name IN LISTS FLIGHTSIM_TEMPLATE_NAMES)
   configure_file(${PROJECT_SOURCE_DIR}/templates/${name} ${flightsim_build_templates}/${name} COPYONLY)
-  list(APPEND flightsim_build_template_files ${flightsim_build_templates}/${name})
 endforeach()
-flightsim_set_template_files(flightsim-codegen ${flightsim_build_template_files})
+flightsim_set_templates(flightsim-codegen ${flightsim_build_templates})

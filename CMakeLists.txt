@@ -41,11 +41,11 @@ if(FLIGHTSIM_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# runtime/ first: it holds the parameter library the generator links (with FLIGHTSIM_GENERATOR_ONLY
+# nothing else of it is defined).
+add_subdirectory(runtime)
 add_subdirectory(generator)
 add_subdirectory(generated)
-if(NOT FLIGHTSIM_GENERATOR_ONLY)
-  add_subdirectory(runtime)
-endif()
 
 if(FLIGHTSIM_BUILD_TESTS)
   enable_testing()

@@ -17,6 +17,11 @@ flightsim_set_warnings(flightsim_params)
 target_compile_definitions(flightsim_params PUBLIC
   FLIGHTSIM_DEFAULT_PARAMS_FILE="${CMAKE_CURRENT_SOURCE_DIR}/params/default_params.json")
 
+# FLIGHTSIM_GENERATOR_ONLY: the generator needs the parameter library above and nothing below.
+if(FLIGHTSIM_GENERATOR_ONLY)
+  return()
+endif()
+
 # --- flightsim_runtime: reference model, engine, motion sources, outputs, the simulate pipeline
 add_library(flightsim_runtime STATIC
   reference/reference_dynamics.cpp
@@ -59,6 +64,7 @@ add_library(flightsim_cli STATIC
   cli/commands.cpp
   cli/forward_options.cpp
   cli/leg_limit_check.cpp
+  cli/usage_hints.cpp
   cli/vector_argument.cpp
 )
 target_link_libraries(flightsim_cli

@@ -2,6 +2,8 @@
 #include "runtime/cli/app.h"
 
 #include <exception>
+#include <optional>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
@@ -11,6 +13,7 @@
 #include "runtime/cli/command_line.h"
 #include "runtime/cli/command_table.h"
 #include "runtime/cli/exit_codes.h"
+#include "runtime/cli/usage_hints.h"
 #include "runtime/params/params.h"
 
 namespace flightsim::cli {
@@ -34,6 +37,16 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
     Arguments args;
     std::vector<std::pair<const CLI::App*, const CommandEntry*>> commands;
     for (const CommandEntry& entry : command_table()) commands.emplace_back(entry.define(app, args), &entry);
+    std::vector<std::string> names;
+    for (const auto& command : commands) names.push_back(command.first->get_name());
+    // Mistakes CLI11 would only call "not expected": say what was meant instead.
+    const std::span<const char* const> words(argv, static_cast<std::size_t>(argc));
+    std::optional<std::string> hint = unknown_command_message(words, names);
+    if (!hint) hint = split_vector_message(words);
+    if (hint) {
+      err << "flightsim: error: " << *hint << "\nRun 'flightsim --help' for usage.\n";
+      return kExitBadInput;
+    }
     try {
       app.parse(argc, argv);
     } catch (const CLI::ParseError& error) {

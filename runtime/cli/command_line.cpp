@@ -11,7 +11,7 @@ namespace {
 
 constexpr const char* kAppDescription =
     "flightsim: kinematics, dynamics and simulation of the 9-DOF spinning flight simulator\n"
-    "(a six-leg Stewart platform carrying a three-ring turntable; the model is MODEL.md).";
+    "(a six-leg Stewart platform carrying a three-ring turntable; the model: docs/model.md).";
 
 constexpr const char* kAppFooter = R"(Coordinates and units (SI throughout):
   q1,q2,q3   platform centre offset from its home position, m (base frame x, y, z)
@@ -36,7 +36,7 @@ std::string require_non_empty(const std::string& value) {
 
 void add_common_options(CLI::App& command, CommonArgs& args) {
   command.add_option("--config", args.config,
-                     "Parameter file (JSON, format in INTERFACE.md); default: built-in defaults")
+                     "Parameter file (JSON, keys in docs/parameters.md); default: built-in defaults")
       ->type_name("FILE")
       ->check(require_non_empty, "", "NonEmpty");
   command.add_option("--engine", args.engine,
@@ -139,7 +139,7 @@ CLI::App* define_simulate(CLI::App& app, SimulateArgs& args) {
       "simulate", "Run a motion through inverse dynamics; write the trajectory CSV and plots.");
   CLI::Option* scenario =
       command->add_option("--scenario", args.scenario,
-                          "Built-in motion: 'paper' (MODEL.md's, 50 s) or 'spin' (360-degree ring "
+                          "Built-in motion: 'paper' (the paper's, 50 s) or 'spin' (360-degree ring "
                           "turns, 60 s)")
           ->check(CLI::IsMember({"paper", "spin"}))
           ->type_name("NAME")

@@ -2,6 +2,7 @@
 #include "runtime/params/params.h"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <initializer_list>
 #include <nlohmann/json.hpp>
@@ -261,6 +262,9 @@ Params parse_params(std::string_view json_text, std::string_view source) {
 }
 
 Params load_params_file(const std::string& path) {
+  // An ifstream opens a folder without complaint and then reads nothing: say what is wrong instead.
+  std::error_code ignored;
+  if (std::filesystem::is_directory(path, ignored)) throw InputError(path + ": is a directory, not a parameter file");
   std::ifstream file(path, std::ios::binary);
   if (!file) throw InputError(path + ": cannot open the parameter file for reading");
   std::ostringstream text;

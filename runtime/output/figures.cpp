@@ -145,20 +145,20 @@ FigureResult make_figures(const ref::Params& params, const Run& run, const std::
 
   FigureResult result;
   for (const auto& [name, text] : scripts) {
-    const FigureRun run = draw_figure(dir, name, gnuplot);
-    if (!run.started) {
+    const FigureRun drawing = draw_figure(dir, name, gnuplot);
+    if (!drawing.started) {
       result.gnuplot_missing = true;
       err << fmt::format(
           "flightsim simulate: figures skipped: {}.\n  trajectory.csv and report.md are written; the "
           "gnuplot scripts are in {}.\n  Install gnuplot with `apt-get install gnuplot-nox`, or set "
           "FLIGHTSIM_GNUPLOT to the gnuplot executable.\n",
-          run.message, dir.string());
+          drawing.message, dir.string());
       return result;
     }
-    if (!run.drawn) {
+    if (!drawing.drawn) {
       result.failures.push_back(name + ".png");
       err << fmt::format("flightsim simulate: gnuplot ('{}') failed on {}.gp (exit status {}):\n{}\n", gnuplot, name,
-                         run.exit_code, run.message);
+                         drawing.exit_code, drawing.message);
       continue;
     }
     result.written.push_back(name + ".png");

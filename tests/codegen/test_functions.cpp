@@ -114,7 +114,8 @@ std::vector<codegen::FunctionSpec> test_function_specs(sym::Graph& g) {
 codegen::FileSpec test_functions_file() {
   return {"flightsim_test/test_functions.hpp", "flightsim::gen_test",
           "Test functions of tests/codegen/emitted_code_test.cpp (not part of the product).",
-          "tests/codegen/test_functions.cpp", "", {}};
+          "tests/codegen/test_functions.cpp", "", {},
+          "It is rewritten by the build (codegen-test-functions)."};
 }
 
 }  // namespace flightsim::codegen_test

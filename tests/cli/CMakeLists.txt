@@ -85,7 +85,7 @@ flightsim_add_cli_test("help goes to stdout and exits 0" EXIT 0 ARGS --help
 flightsim_add_cli_test("a bad vector exits 2 with the message on stderr only" EXIT 2 STDOUT_EMPTY
   ARGS ik --pose 1,2,3 STDERR "--pose: expected 6 comma-separated numbers, got 3")
 flightsim_add_cli_test("a command-line parse error exits 2, not CLI11's own status" EXIT 2 STDOUT_EMPTY
-  ARGS frobnicate STDERR "not expected: frobnicate")
+  ARGS frobnicate STDERR "unknown command .frobnicate.")
 flightsim_add_cli_test("a numerical failure exits 3 with the reason on stderr only" EXIT 3 STDOUT_EMPTY
   ARGS ik --pose 0,0,0.4,0,0,0 STDERR "ik: numerical failure: pose outside the leg limits")
 flightsim_add_cli_test("a flagged result goes to stdout and its warning to stderr" EXIT 0

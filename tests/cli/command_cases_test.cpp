@@ -162,7 +162,7 @@ TEST_CASE("Bad usage and bad input exit 2 naming the argument, with nothing on s
   check_failure({"fk", "--legs", "1.1,1.1,1.1,-1.1,1.1,1.1"}, bad, "--legs: element 4 must be a positive length");
   check_failure({"fd", "--q", kZeros9, "--qd", kZeros9, "--F", kZeros6}, bad, "--M is required");
   check_failure({"ik", "--pose", kZeros6, "--bogus", "1"}, bad, "--bogus");
-  check_failure({"frobnicate"}, bad, "not expected: frobnicate");
+  check_failure({"frobnicate"}, bad, "unknown command 'frobnicate'");
   check_failure({}, bad, "a command is required");
   check_failure({"ik", "--pose", kZeros6, "--engine", "fast"}, bad, "--engine");
   check_failure({"ik", "--config", kFixtures + "/not_json.json", "--pose", kZeros6}, bad, R"(not_json\.json: not JSON)");

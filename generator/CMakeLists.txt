@@ -38,6 +38,7 @@ add_library(flightsim_model STATIC
   model/rotation.cpp
   model/geometry.cpp
   model/kinematics.cpp
+  model/assembly_mode.cpp
   model/dynamics.cpp
   model/linear_solve_specs.cpp
   model/catalog.cpp

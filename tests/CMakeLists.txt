@@ -111,10 +111,11 @@ flightsim_add_catch_test(params_test
   LIBRARIES flightsim_params nlohmann_json::nlohmann_json)
 flightsim_add_catch_test(reference_test
   SOURCES reference/reference_test.cpp reference/reference_dynamics_test.cpp reference/errata_test.cpp
+          reference/assembly_mode_test.cpp
   LIBRARIES flightsim_runtime)
 # runtime/engine: the Solver facade and the singularity measures
 flightsim_add_catch_test(engine_test
-  SOURCES engine/solver_test.cpp engine/conditioning_test.cpp
+  SOURCES engine/solver_test.cpp engine/conditioning_test.cpp engine/machine_forward_kinematics_test.cpp
   LIBRARIES flightsim_runtime)
 # Generated vs reference vs physics; two solvers generated at build time from a committed parameter file.
 flightsim_generate_solver(crosscheck_offset_solver CONFIG crosscheck/offset_params.json NAME offset_solver

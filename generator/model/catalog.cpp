@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "generator/model/assembly_mode.h"
 #include "generator/model/dynamics.h"
 #include "generator/model/kinematics.h"
 #include "generator/model/linear_solve_specs.h"
@@ -40,6 +41,14 @@ Argument input(const char* name, const sym::Vector<N>& symbols, const char* doc,
 template <int R, int C>
 Argument output(const char* name, const sym::Matrix<R, C>& values, const char* doc, const char* units) {
   return eigen_argument(name, R, C, ids_of(values), doc, units);
+}
+
+/// A single value returned as T (not Vec<T, 1>).
+Argument scalar_output(const char* name, const sym::Expr& value, const char* doc, const char* units) {
+  Argument arg = eigen_argument(name, 1, 1, {value.id()}, doc, units);
+  arg.cpp_type = "T";
+  arg.element_access = {name};
+  return arg;
 }
 
 /// Symbols name_1..name_N.
@@ -100,7 +109,10 @@ FunctionSpec forward_kinematics(sym::Graph& g, const Argument& legs_in, const Ar
           fmt::format("Pose with the given leg lengths: {} Newton-Raphson steps from `guess`, each a branch-free\n"
                       "Householder solve with the analytic Jacobian. From the home pose (guess = 0) every pose with\n"
                       "|q1|,|q2| <= 0.1 m, |q3| <= 0.08 m, |q4..q6| <= 0.25 rad converges to 1e-12 m in leg length\n"
-                      "(default parameters). Convergence is not checked here: compare leg_lengths(result) with `legs`.",
+                      "(default parameters). Nothing is checked here; before using the result the caller must check\n"
+                      "(1) convergence: max_i |leg_lengths(result)_i - legs_i| within its tolerance, and (2) the\n"
+                      "assembly mode: assembly_mode_ok(result) > 0, since Newton may converge to another solution\n"
+                      "of the same legs (e.g. the platform mirrored below the base) from a poor guess.",
                       kForwardKinematicsSteps),
           {legs_in, guess_in},
           {output("pose", vector_of<6>(g, pose), "pose q1..q6", "m, rad")},
@@ -158,6 +170,14 @@ std::vector<FunctionSpec> solver_functions(sym::Graph& g, const ModelParameters&
        {pose_in, rate_in, acc_in}, {output("accelerations", accelerations, "Ldd1..Ldd6", "m/s^2")}},
       forward_kinematics_step(g, pose, measured, legs_in, pose_in),
       forward_kinematics(g, legs_in, input("guess", guess, "starting pose", "m, rad")),
+      {"assembly_mode_ok",
+       "Signed margin of the machine's own assembly mode at `pose`: > 0 inside it, 1 at home. The smallest of\n"
+       "det N(pose) / det N(home) (N: the leg lines' Pluecker rows (s_i, R_P a_i x s_i); its sign changes only\n"
+       "through a parallel singularity), min_i l_i,z(pose) / l_i,z(home) (every platform hinge above the base\n"
+       "plane) and (R_P e_z).e_z (platform not turned over). Check it on every forward_kinematics result.\n"
+       "The min is branch-free; within a few ulps of the border it may give 0, never the wrong sign.",
+       {pose_in},
+       {scalar_output("margin", assembly_mode_margin(g, p, c, legs_at_q), "assembly-mode margin, > 0 inside", "1")}},
       {"inverse_dynamics",
        "Coupled Newton-Euler inverse dynamics (MODEL.md): leg forces from the 6x6 system of eq. 25 with the\n"
        "rings' reaction (branch-free Householder solve), and ring torques carrying the outboard rings.",

@@ -65,7 +65,7 @@ CLI::App* define_ik(CLI::App& app, IkArgs& args) {
 
 CLI::App* define_fk(CLI::App& app, FkArgs& args) {
   CLI::App* command = app.add_subcommand(
-      "fk", "Forward kinematics: the platform pose from six leg lengths (Newton-Raphson).");
+      "fk", "Forward kinematics: the machine's platform pose from six leg lengths.");
   command->add_option("--legs", args.legs, "Leg lengths L1..L6, m (each > 0)")
       ->type_name("L1,..,L6")
       ->required();
@@ -75,8 +75,11 @@ CLI::App* define_fk(CLI::App& app, FkArgs& args) {
   add_common_options(*command, args.common);
   command->footer(fmt::format(
       "Prints {{\"pose\": [q1, ..., q6], \"iterations\": n, \"residual\": r}}: pose in m and rad,\n"
-      "r = largest leg-length error in m. Exit 3 if the legs lie outside the leg limits, the\n"
-      "leg Jacobian is singular, or the iteration does not reach {} m within {} steps.\n"
+      "r = largest leg-length error in m; angles in (-pi, pi], |q5| <= pi/2. Newton steps follow\n"
+      "the straight path of leg lengths from those of the guess (default: home) to --legs.\n"
+      "Exit 3 if the legs lie outside the leg limits, the leg Jacobian is singular, the path\n"
+      "does not reach {} m within {} steps, or the pose reached is not in the machine's own\n"
+      "assembly mode (\"converged to another assembly mode (...)\", e.g. below the base plane).\n"
       "Example (the home pose of the default parameters):\n"
       "  flightsim fk --legs 1.1427,1.1427,1.1427,1.1427,1.1427,1.1427",
       kFkTolerance, kFkMaxIterations));

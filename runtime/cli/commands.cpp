@@ -98,8 +98,9 @@ int run_fk(const Solver& solver, const ref::Vec6& legs, const ref::Vec6& guess, 
   if (const auto violation = describe_leg_limit_violations(legs, solver.params().limits)) {
     return numerical_failure(err, "fk", "leg lengths outside the leg limits: " + *violation);
   }
-  const ref::FkResult result =
-      solver.forward_kinematics(legs, guess, kFkMaxIterations, kFkTolerance);
+  const ref::MachineFkResult machine = solver.machine_forward_kinematics(
+      legs, guess, {.tolerance = kFkTolerance, .max_iterations = kFkMaxIterations});
+  const ref::FkResult& result = machine.fk;
   if (result.singular) {
     return numerical_failure(err, "fk",
                              fmt::format("singular leg Jacobian after {} (residual {} m)",
@@ -111,13 +112,23 @@ int run_fk(const Solver& solver, const ref::Vec6& legs, const ref::Vec6& guess, 
                                          iterations_text(result.iterations)));
   }
   if (!result.converged) {
+    // A guess outside the machine's mode explains the failure: no path of its legs leads back into it.
+    const std::string guess_mode = ref::assembly_mode_violations(ref::assembly_mode_margins(solver.params(), guess));
     return numerical_failure(
         err, "fk",
-        fmt::format("not converged within {} (residual {} m, tolerance {} m)",
-                    iterations_text(result.iterations), result.residual, kFkTolerance));
+        fmt::format("not converged: the leg-length path from the guess could not be followed within {} "
+                    "(residual {} m, tolerance {} m){}",
+                    iterations_text(result.iterations), result.residual, kFkTolerance,
+                    guess_mode.empty() ? "" : "; the guess itself is in another assembly mode (" + guess_mode + ")"));
   }
   if (const auto bad = first_non_finite("q", result.pose)) {
     return non_finite_failure(err, "fk", *bad);
+  }
+  if (!machine.answered()) {
+    return numerical_failure(err, "fk",
+                             fmt::format("converged to another assembly mode ({}); the machine cannot be in "
+                                         "that pose, start from a guess in its own mode (the default is home)",
+                                         ref::assembly_mode_violations(machine.margins)));
   }
   print(out, Json{{"pose", to_array(result.pose)},
                   {"iterations", result.iterations},

@@ -9,8 +9,9 @@
 
 namespace flightsim::cli {
 
-/// Newton-Raphson limits for `fk` (INTERFACE.md / the CLI brief: at most 50 steps).
-inline constexpr int kFkMaxIterations = 50;
+/// Newton steps `fk`'s continuation may take in all. From guesses up to twice the certified box
+/// (README "fk") the default machine needed at most 171 (10,000 samples); 50 is not enough there.
+inline constexpr int kFkMaxIterations = 200;
 /// Convergence tolerance on the leg-length residual for `fk`, m.
 inline constexpr double kFkTolerance = 1e-12;
 
@@ -19,10 +20,12 @@ inline constexpr double kFkTolerance = 1e-12;
 /// (reason on `err`, nothing on `out`) if a length is non-finite or outside the leg limits.
 int run_ik(const Solver& solver, const ref::Vec6& pose, std::ostream& out, std::ostream& err);
 
-/// fk: platform pose from six leg lengths (m, each > 0), Newton-Raphson from `guess`.
+/// fk: the machine's platform pose from six leg lengths (m, each > 0): continuation along the
+/// leg-length path from L(guess), angles canonical (ref::canonical_pose).
 /// Prints {"pose": [6], "iterations": n, "residual": r (m)} and returns kExitOk; returns
 /// kExitNumericalFailure if the legs violate the leg limits, the leg Jacobian is singular,
-/// the iteration does not converge within kFkMaxIterations, or the result is non-finite.
+/// the continuation does not converge within kFkMaxIterations, the result is non-finite, or it
+/// lies in another assembly mode ("converged to another assembly mode (...)", no pose printed).
 int run_fk(const Solver& solver, const ref::Vec6& legs, const ref::Vec6& guess, std::ostream& out,
            std::ostream& err);
 

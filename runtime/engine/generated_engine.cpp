@@ -1,10 +1,6 @@
 // Adapter from ref::Params / ref:: value types to the generated parameterized solver.
 #include "runtime/engine/generated_engine.h"
 
-#include <cmath>
-
-#include <Eigen/SVD>
-
 #include "flightsim/solver.hpp"
 
 namespace flightsim::generated_engine {
@@ -42,12 +38,6 @@ gen::Params<double> to_generated(const ref::Params& p) {
   return g;
 }
 
-bool numerically_singular(const ref::Mat6& jacobian) {
-  const Eigen::JacobiSVD<ref::Mat6> svd(jacobian);
-  const auto& sigma = svd.singularValues();
-  return !(sigma[5] > ref::kFkSingularRatio * sigma[0]);
-}
-
 }  // namespace
 
 ref::Vec6 leg_lengths(const ref::Params& p, const ref::Vec6& pose) { return gen::leg_lengths(to_generated(p), pose); }
@@ -74,25 +64,10 @@ ref::Vec9 forward_dynamics(const ref::Params& p, const ref::Vec9& q, const ref::
   return gen::forward_dynamics(to_generated(p), q, qd, F, M);
 }
 
-ref::FkResult forward_kinematics(const ref::Params& p, const ref::Vec6& legs, const ref::Vec6& guess,
-                                 int max_iterations, double tolerance) {
+ref::LegModel leg_model(const ref::Params& p) {
   const gen::Params<double> params = to_generated(p);
-  ref::FkResult result;
-  result.pose = guess;
-  for (;;) {
-    const ref::Vec6 error = gen::leg_lengths(params, result.pose) - legs;
-    result.residual = error.cwiseAbs().maxCoeff();
-    result.converged = result.residual <= tolerance;
-    if (result.converged || !std::isfinite(result.residual) || result.iterations >= max_iterations) break;
-    const ref::Mat6 jacobian = gen::leg_jacobian(params, result.pose);
-    if (numerically_singular(jacobian)) {
-      result.singular = true;
-      break;
-    }
-    result.pose -= jacobian.colPivHouseholderQr().solve(error);
-    ++result.iterations;
-  }
-  return result;
+  return {[params](const ref::Vec6& pose) -> ref::Vec6 { return gen::leg_lengths(params, pose); },
+          [params](const ref::Vec6& pose) -> ref::Mat6 { return gen::leg_jacobian(params, pose); }};
 }
 
 }  // namespace flightsim::generated_engine

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "runtime/params/params.h"
+#include "runtime/reference/fk_algorithms.h"
 #include "runtime/reference/reference.h"
 
 namespace flightsim::generated_engine {
@@ -15,9 +16,7 @@ ref::Vec6 leg_accelerations(const ref::Params& p, const ref::Vec6& pose, const r
 ref::Efforts inverse_dynamics(const ref::Params& p, const ref::Vec9& q, const ref::Vec9& qd, const ref::Vec9& qdd);
 ref::Vec9 forward_dynamics(const ref::Params& p, const ref::Vec9& q, const ref::Vec9& qd, const ref::Vec6& F,
                            const ref::Vec3& M);
-/// Newton-Raphson with the generated L and dL/dq, iterating until converged (same result contract and
-/// singularity criterion as ref::forward_kinematics).
-ref::FkResult forward_kinematics(const ref::Params& p, const ref::Vec6& legs, const ref::Vec6& guess,
-                                 int max_iterations, double tolerance);
+/// The generated L and dL/dq, for the forward-kinematics iterations of fk_algorithms.h.
+ref::LegModel leg_model(const ref::Params& p);
 
 }  // namespace flightsim::generated_engine

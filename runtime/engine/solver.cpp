@@ -41,10 +41,21 @@ ref::Vec9 Solver::forward_dynamics(const ref::Vec9& q, const ref::Vec9& qd, cons
                                      : ref::forward_dynamics(params_, q, qd, F, M);
 }
 
+ref::LegModel Solver::leg_model() const {
+  return engine_ == Engine::Generated
+             ? generated_engine::leg_model(params_)
+             : ref::LegModel{[params = params_](const ref::Vec6& pose) { return ref::leg_lengths(params, pose); },
+                             [params = params_](const ref::Vec6& pose) { return ref::leg_jacobian(params, pose); }};
+}
+
 ref::FkResult Solver::forward_kinematics(const ref::Vec6& legs, const ref::Vec6& guess, int max_iterations,
                                          double tolerance) const {
-  return engine_ == Engine::Generated ? generated_engine::forward_kinematics(params_, legs, guess, max_iterations, tolerance)
-                                     : ref::forward_kinematics(params_, legs, guess, max_iterations, tolerance);
+  return ref::newton_forward_kinematics(leg_model(), legs, guess, max_iterations, tolerance);
+}
+
+ref::MachineFkResult Solver::machine_forward_kinematics(const ref::Vec6& legs, const ref::Vec6& guess,
+                                                        const ref::ContinuationLimits& limits) const {
+  return ref::machine_forward_kinematics(params_, leg_model(), legs, guess, limits);
 }
 
 }  // namespace flightsim

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "runtime/params/params.h"
+#include "runtime/reference/fk_algorithms.h"
 #include "runtime/reference/reference.h"
 
 namespace flightsim {
@@ -34,6 +35,12 @@ class Solver {
   /// Pose from six leg lengths by Newton–Raphson from `guess` (a result value, never throws).
   ref::FkResult forward_kinematics(const ref::Vec6& legs, const ref::Vec6& guess, int max_iterations = 50,
                                    double tolerance = 1e-12) const;
+  /// The machine's pose from six leg lengths: continuation from `guess` along the leg-length path,
+  /// with the assembly-mode margins of the result (answered() says whether it is an answer).
+  ref::MachineFkResult machine_forward_kinematics(const ref::Vec6& legs, const ref::Vec6& guess,
+                                                  const ref::ContinuationLimits& limits = {}) const;
+  /// This engine's L(q) and dL/dq.
+  ref::LegModel leg_model() const;
 
  private:
   ref::Params params_;

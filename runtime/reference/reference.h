@@ -13,6 +13,7 @@
 
 #include <Eigen/Dense>
 #include <array>
+#include <string>
 
 #include "runtime/params/params.h"
 
@@ -104,6 +105,34 @@ Vec9 bias_forces(const Params& params, const Vec9& q, const Vec9& qd);
 
 /// q̈ solving M(q) q̈ = Q(F, M) − h(q, q̇) (LDLT). Preconditions as inverse_dynamics.
 Vec9 forward_dynamics(const Params& params, const Vec9& q, const Vec9& qd, const Vec6& F, const Vec3& M);
+
+// --- Assembly mode (README "Forward kinematics: the machine's assembly mode") -----------------------
+
+/// Rows (s_iᵀ, (r_i × s_i)ᵀ): the Plücker coordinates of the six leg lines (unit vector, moment about
+/// the platform centre), so ∂L/∂q = leg_line_matrix · diag(I, U(q4, q5)). Unlike det ∂L/∂q, whose sign
+/// also flips with cos q5 (the angle parameterization), its determinant depends on the physical pose
+/// only and vanishes exactly at the mechanism's parallel singularities.
+Mat6 leg_line_matrix(const Params& params, const Vec6& pose);
+
+/// The three tests that put a pose in the machine's own assembly mode, each a dimensionless margin:
+/// 1 at home, positive inside the mode, zero on its border.
+struct AssemblyModeMargins {
+  double leg_lines = 0;       ///< det leg_line_matrix(pose) / det leg_line_matrix(home): no singularity crossed
+  double base_clearance = 0;  ///< min_i l_i,z / l_i,z(home): every platform hinge above its base hinge
+  double facing = 0;          ///< (R_P e_z)·e_z: the platform's top still faces up
+  /// The smallest of the three: positive exactly when the pose is in the machine's mode.
+  double min() const;
+};
+
+AssemblyModeMargins assembly_mode_margins(const Params& params, const Vec6& pose);
+
+/// What the margins that are not positive mean, joined by "; " (empty inside the mode), e.g.
+/// "a platform hinge below the base plane (clearance margin -0.99)".
+std::string assembly_mode_violations(const AssemblyModeMargins& margins);
+
+/// The same R_P with q4, q6 in (−π, π] and q5 in [−π/2, π/2] (the pose's other angle triple
+/// (q4 + π, π − q5, q6 + π) is used when |q5| > π/2); q1..q3 unchanged.
+Vec6 canonical_pose(const Vec6& pose);
 
 // --- Forward kinematics ---------------------------------------------------------------------------
 

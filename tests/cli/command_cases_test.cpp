@@ -180,7 +180,7 @@ TEST_CASE("Numerical failures exit 3 with the reason on stderr and nothing on st
   // Legs 0.5 and 5 m alternate: |L2 - L1| exceeds the longest platform plus base side (0.9 + 1.3 m),
   // so no pose has these lengths and Newton can only stall or hit a singular Jacobian.
   check_failure({"fk", "--config", no_limits, "--legs", "0.5,5,0.5,5,0.5,5"}, failed,
-                "fk: numerical failure: (not converged within 50 iterations|singular leg Jacobian).*residual");
+                "fk: numerical failure: (not converged|singular leg Jacobian).*residual");
   check_failure({"fk", "--legs", "5,5,5,5,5,5"}, failed, R"(leg 1 length 5 m > leg_max 1\.4 m)");
   check_failure({"ik", "--pose", "0,0,0.4,0,0,0"}, failed,
                 R"(ik: numerical failure: pose outside the leg limits: leg 1 length 1\.5[0-9]* m > leg_max 1\.4 m)");
@@ -194,6 +194,27 @@ TEST_CASE("Numerical failures exit 3 with the reason on stderr and nothing on st
                 R"(fd: numerical failure: non-finite result \(qdd[1-9] = )");
   check_failure({"fk", "--config", no_limits, "--legs", "1e300,1,1,1,1,1"}, failed,
                 "fk: numerical failure: diverged: non-finite residual after 1 iteration");
+}
+
+TEST_CASE("fk answers only in the machine's assembly mode, on both engines", "[cli][fk]") {
+  const int failed = cli::kExitNumericalFailure;
+  const std::string legs = repeated("1.14", 6);
+  for (const std::string engine : {"generated", "reference"}) {
+    CAPTURE(engine);
+    // Issue 17's two cases. A guess below the base converges to the mirror image of the answer.
+    check_failure({"fk", "--legs", legs, "--guess", "0,0,-2,0,0,0", "--engine", engine}, failed,
+                  R"(fk: numerical failure: converged to another assembly mode \(.*below the base plane)");
+    // A guess on the far side of a singularity: its leg path cannot lead into the machine's mode.
+    check_failure({"fk", "--legs", legs, "--guess", "0.5,0.5,0.5,1,1,1", "--engine", engine}, failed,
+                  R"(fk: numerical failure: not converged.*the guess itself is in another assembly mode \(leg-line determinant)");
+    // A far guess inside the mode finds the pose, angles wrapped.
+    const std::string pose = "0.05,-0.04,0.03,0.1,-0.08,0.12";
+    const nlohmann::json measured = json_of({"ik", "--pose", pose});
+    const nlohmann::json found =
+        json_of({"fk", "--legs", printed(measured["L"]), "--guess", "-0.2,0.2,-0.2,-0.4,0.4,-0.4", "--engine", engine});
+    const std::vector<double> expected{0.05, -0.04, 0.03, 0.1, -0.08, 0.12};
+    for (std::size_t j = 0; j < expected.size(); ++j) CHECK(std::abs(found["pose"][j].get<double>() - expected[j]) < kPoseTiny);
+  }
 }
 
 TEST_CASE("At and near singularities id refuses or flags, fd flags, and both say so on stderr", "[cli]") {

@@ -3,12 +3,15 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "generator/model/catalog.h"
 #include "runtime/reference/reference.h"
 #include "support/compare.h"
+#include "support/generated_params.h"
 #include "support/random_state.h"
 #include "support/solvers.h"
 
@@ -95,4 +98,52 @@ TEST_CASE("The reference needs exactly the generated step count somewhere in the
   CHECK(max_iterations <= kSteps);
   CHECK(max_iterations == kSteps);
   CHECK(worst_short_residual > kLegTolerance);
+}
+
+namespace {
+
+/// gen's and gen_default's assembly_mode_ok against ref::assembly_mode_margins(...).min() at poses inside
+/// and outside the mode: mirrored below the base, turned over, tilted past singularities.
+template <typename Solver>
+void check_assembly_mode_ok(const Solver& solver, const ref::Params& p, const std::string& label) {
+  test_support::RandomStates random(31337);
+  WorstCase error("assembly_mode_ok " + label + ", max |generated - reference| margin");
+  int inside = 0, outside = 0;
+  for (int n = 0; n < 5000; ++n) {
+    ref::Vec6 pose;
+    for (int j = 0; j < 6; ++j) pose[j] = j == 2 ? random.uniform(-2.5, 0.6) : random.uniform(-1.5, 1.5);
+    const double expected = ref::assembly_mode_margins(p, pose).min();
+    const double actual = solver.assembly_mode_ok(pose);
+    INFO(label << " pose " << n << ": " << pose.transpose() << "\nreference " << expected << ", generated " << actual);
+    // Both are a few hundred roundings of O(1) quantities (a 6x6 determinant ratio, heights over h):
+    // 1e-12 is ~5000 ulps, far above that and far below any margin that matters.
+    CHECK(std::abs(actual - expected) <= 1e-12 * std::max(1.0, std::abs(expected)));
+    if (std::abs(expected) > 1e-9) CHECK((actual > 0) == (expected > 0));
+    (expected > 0 ? inside : outside)++;
+    error.update(std::abs(actual - expected));
+  }
+  CHECK(inside > 100);
+  CHECK(outside > 100);
+  error.report();
+}
+
+}  // namespace
+
+TEST_CASE("generated assembly_mode_ok matches the reference margins (gen_default, gen)", "[crosscheck][fk]") {
+  const ref::Params defaults = ref::default_params();
+  check_assembly_mode_ok(test_support::BakedSolver<double>{}, defaults, "gen_default");
+  check_assembly_mode_ok(test_support::ParameterizedSolver<double>{gen::default_params<double>()}, defaults, "gen");
+  test_support::RandomStates random(4242);
+  const ref::Params other = random.params();
+  check_assembly_mode_ok(test_support::ParameterizedSolver<double>{test_support::to_generated<double>(other)}, other,
+                         "gen, random parameters");
+}
+
+TEST_CASE("assembly_mode_ok is 1 at home and negative for the mirrored home pose", "[crosscheck][fk]") {
+  const double h = ref::default_params().h;
+  ref::Vec6 mirror = ref::Vec6::Zero();
+  mirror[2] = -2 * h;
+  CHECK(gen_default::assembly_mode_ok(ref::Vec6(ref::Vec6::Zero())) == Approx(1.0).epsilon(1e-12));
+  CHECK(gen_default::assembly_mode_ok(mirror) < 0);
+  CHECK(gen_default::assembly_mode_ok<float>(mirror.cast<float>()) < 0);
 }

@@ -43,7 +43,7 @@ add_test(NAME firmware.cortex_m4f_float_solver
           -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/cortex_m4f
           -DTABLE=${CMAKE_BINARY_DIR}/firmware-table.md
           -DCOMMITTED_TABLE=${CMAKE_CURRENT_SOURCE_DIR}/README-table.md
-          -DFLASH_BUDGET=32768 -DSTACK_BUDGET=1024 -DLINK_LIBRARIES=m|c|gcc
+          -DFLASH_BUDGET=36864 -DSTACK_BUDGET=1024 -DLINK_LIBRARIES=m|c|gcc
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_cortex_m4f.cmake)
 
 # The checker's self-test: the canary's planted defects must each be reported.

@@ -30,6 +30,7 @@ struct ParameterizedSolver {
   V6 forward_kinematics(const V6& legs, const V6& guess) const {
     return gen::forward_kinematics(params, legs, guess);
   }
+  T assembly_mode_ok(const V6& x) const { return gen::assembly_mode_ok(params, x); }
   GeneratedEfforts<T> inverse_dynamics(const V9& q, const V9& qd, const V9& qdd) const {
     GeneratedEfforts<T> e;
     gen::inverse_dynamics(params, q, qd, qdd, e.F, e.M);
@@ -54,6 +55,7 @@ struct BakedSolver {
   V6 leg_rates(const V6& x, const V6& v) const { return gen_default::leg_rates(x, v); }
   V6 leg_accelerations(const V6& x, const V6& v, const V6& a) const { return gen_default::leg_accelerations(x, v, a); }
   V6 forward_kinematics(const V6& legs, const V6& guess) const { return gen_default::forward_kinematics(legs, guess); }
+  T assembly_mode_ok(const V6& x) const { return gen_default::assembly_mode_ok(x); }
   GeneratedEfforts<T> inverse_dynamics(const V9& q, const V9& qd, const V9& qdd) const {
     GeneratedEfforts<T> e;
     gen_default::inverse_dynamics(q, qd, qdd, e.F, e.M);

@@ -9,9 +9,9 @@
 
 namespace flightsim::cli {
 
-/// Newton steps `fk`'s continuation may take in all. From guesses up to twice the certified box
-/// (README "fk") the default machine needed at most 171 (10,000 samples); 50 is not enough there.
-inline constexpr int kFkMaxIterations = 200;
+/// Newton steps `fk`'s continuation may take in all (README "fk": from home, a workspace pose at
+/// condition number 3.9e3 needed 219; near singularities the stretches must be short).
+inline constexpr int kFkMaxIterations = 500;
 /// Convergence tolerance on the leg-length residual for `fk`, m.
 inline constexpr double kFkTolerance = 1e-12;
 

@@ -61,7 +61,7 @@ TEST_CASE("far guesses: both engines give the same answer or the same refusal", 
   int answered = 0;
   for (int n = 0; n < 300; ++n) {
     const Vec6 pose = workspace_pose(p, random);
-    Vec6 guess;  // up to twice the certified box, so refusals occur too
+    Vec6 guess;  // 2.7 times the certified box, so refusals occur too
     for (int j = 0; j < 6; ++j) guess[j] = j < 3 ? random.uniform(-0.6, 0.6) : random.uniform(-1.2, 1.2);
     const MachineFkResult a = generated.machine_forward_kinematics(leg_lengths(p, pose), guess);
     const MachineFkResult b = reference.machine_forward_kinematics(leg_lengths(p, pose), guess);

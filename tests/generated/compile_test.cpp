@@ -62,6 +62,9 @@ TEMPLATE_TEST_CASE("Every solver function is finite at the home pose and both va
                 param::leg_accelerations(params, pose, pose_rate, pose_acc), tol);
   check_results("forward_kinematics", baked::forward_kinematics(legs, pose),
                 param::forward_kinematics(params, legs, pose), tol);
+  check_results("assembly_mode_ok (pose_rate's numbers as a pose)",
+                Vec<T, 1>::Constant(baked::assembly_mode_ok(pose_rate)),
+                Vec<T, 1>::Constant(param::assembly_mode_ok(params, pose_rate)), tol);
 
   const Vec<T, 9> q = Vec<T, 9>::Zero();
   const Vec<T, 9> qd = (Vec<T, 9>() << pose_rate, T(1.0), T(-0.5), T(2.0)).finished();

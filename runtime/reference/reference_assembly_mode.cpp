@@ -3,10 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <sstream>
 #include <string>
 #include <vector>
-
-#include <fmt/format.h>
 
 #include "runtime/reference/reference.h"
 #include "runtime/reference/reference_detail.h"
@@ -18,6 +17,14 @@ namespace {
 double wrap_angle(double angle) {
   const double wrapped = std::remainder(angle, 2 * std::numbers::pi);
   return wrapped == -std::numbers::pi ? std::numbers::pi : wrapped;
+}
+
+/// Three significant digits: enough to tell a margin of -1 (mirrored) from one of -0.001 (just across).
+std::string margin_text(double margin) {
+  std::ostringstream text;
+  text.precision(3);
+  text << margin;
+  return text.str();
 }
 
 }  // namespace
@@ -53,13 +60,13 @@ AssemblyModeMargins assembly_mode_margins(const Params& params, const Vec6& pose
 std::string assembly_mode_violations(const AssemblyModeMargins& margins) {
   std::vector<std::string> failed;
   if (!(margins.leg_lines > 0)) {
-    failed.push_back(fmt::format("leg-line determinant of the other sign than at home (margin {:.3g})", margins.leg_lines));
+    failed.push_back("leg-line determinant of the other sign than at home (margin " + margin_text(margins.leg_lines) + ")");
   }
   if (!(margins.base_clearance > 0)) {
-    failed.push_back(fmt::format("a platform hinge below the base plane (clearance margin {:.3g})", margins.base_clearance));
+    failed.push_back("a platform hinge below the base plane (clearance margin " + margin_text(margins.base_clearance) + ")");
   }
   if (!(margins.facing > 0)) {
-    failed.push_back(fmt::format("platform turned over (facing margin {:.3g})", margins.facing));
+    failed.push_back("platform turned over (facing margin " + margin_text(margins.facing) + ")");
   }
   std::string joined;
   for (const std::string& text : failed) joined += (joined.empty() ? "" : "; ") + text;

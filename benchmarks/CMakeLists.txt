@@ -1,4 +1,5 @@
-# Benchmarks: the generated solvers against the hand-written reference and the SymPy/GiNaC peers.
+# Benchmarks: the generated solvers against the hand-written reference and the peers (hand-written
+# fixed-size Eigen, SymPy, GiNaC).
 # Every benchmark executable exists once per configuration (FLIGHTSIM_BENCHMARK_CONFIGS):
 #   native   -O3 -march=native  (what a user tuning for this machine gets)
 #   portable -O2                (a distribution build: baseline x86-64, SSE2 only)
@@ -33,7 +34,7 @@ set(flightsim_bench_kernel_sources
   kernels_dynamics_peers.cpp
 )
 set(flightsim_bench_peers "")
-foreach(peer flightsim_peer_sympy flightsim_peer_ginac)
+foreach(peer flightsim_peer_hand flightsim_peer_sympy flightsim_peer_ginac)
   if(TARGET ${peer})
     list(APPEND flightsim_bench_peers ${peer})
   endif()

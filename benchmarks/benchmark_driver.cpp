@@ -87,7 +87,7 @@ double leg_residual(const Pool& pool, std::size_t k, const Sink& s, bool single)
 /// One kernel against the reference of its function at every state; prints what it found (the reference
 /// itself only its forward-kinematics statistics) and returns true if it agrees.
 bool check_kernel(const Pool& pool, const Kernel& kernel, const Kernel& reference) {
-  const bool single = kernel.variant == kGeneratedFloat;
+  const bool single = is_single_precision(kernel.variant);
   const bool fk = kernel.function == "forward_kinematics";
   const double tolerance = fk && !single ? kForwardKinematicsTolerance : single ? kFloatTolerance : kDoubleTolerance;
   double worst = 0, worst_residual = 0;

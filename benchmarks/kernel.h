@@ -1,5 +1,5 @@
 // Benchmarks - one measurable call ("kernel"): a function of the model in one variant (generated,
-// reference, SymPy, GiNaC), reading its inputs from a state pool and writing its result to a Sink.
+// reference, SymPy, GiNaC, hand-written), reading its inputs from a state pool and writing its result to a Sink.
 //
 // Every variant is reached the same way, through one std::function call from a loop in another
 // translation unit, so no variant gains from being inlined into the benchmark loop and the dispatch
@@ -93,6 +93,14 @@ inline constexpr const char* kGeneratedParam = "generated_param";   ///< gen wit
 inline constexpr const char* kReference = "reference";              ///< hand-written flightsim::ref
 inline constexpr const char* kSympy = "sympy";                      ///< flightsim::peers::sympy
 inline constexpr const char* kGinac = "ginac";                      ///< flightsim::peers::ginac
+inline constexpr const char* kHand = "hand";                        ///< flightsim::peers::hand, double
+inline constexpr const char* kHandFloat = "hand_float";             ///< flightsim::peers::hand, float
+
+/// True for the single-precision variants (their names end in "_float"; they fill the sink's float slots).
+inline bool is_single_precision(const std::string& variant) {
+  const std::string suffix = "_float";
+  return variant.size() >= suffix.size() && variant.compare(variant.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
 
 /// One function in one variant. `run(k, sink)` evaluates the function at state k of the pool the
 /// kernel was made with (k < pool size; the pool must outlive the kernel) and stores into `sink`.

@@ -6,7 +6,7 @@ import os
 
 CONFIGS = {"native": "-O3 -march=native", "portable": "-O2"}
 AREAS = ("kinematics", "dynamics")
-VARIANTS = ("generated", "generated_float", "generated_param", "reference", "sympy", "ginac")
+VARIANTS = ("generated", "generated_float", "generated_param", "reference", "sympy", "ginac", "hand", "hand_float")
 FUNCTIONS = ("leg_lengths", "leg_jacobian", "leg_rates", "forward_kinematics",
              "inverse_dynamics", "forward_dynamics", "mass_matrix")
 PEER_FUNCTIONS = ("leg_lengths", "leg_jacobian", "leg_rates", "inverse_dynamics")
@@ -24,7 +24,8 @@ KEPT_SECTIONS = {
 LU6_FLOPS = {"add": 55 + 30, "mul": 55 + 30, "div": 15 + 6}
 
 # The issue's goals (reported, never asserted): (function, versus, largest allowed generated/versus ratio).
-TIME_GOALS = (("inverse_dynamics", "sympy", 0.5), ("inverse_dynamics", "reference", 0.67),
+# "hand" is the hand-written fixed-size Eigen peer (benchmarks/peers/hand), not the dynamic-size reference.
+TIME_GOALS = (("inverse_dynamics", "sympy", 0.5), ("inverse_dynamics", "hand", 0.67),
               ("leg_lengths", "sympy", 0.8), ("leg_jacobian", "sympy", 0.7))
 OPS_GOAL = 0.8
 GENERATION_GOAL = 0.5
@@ -90,7 +91,8 @@ def setup_section(data):
 
 def goal_section(data):
     lines = ["## Goals of the issue (reported, not asserted)", "",
-             "Ratios are generated (gen_default, double) over the peer, medians of the same run.", "",
+             "Ratios are generated (gen_default, double) over the peer, medians of the same run; `hand` is the "
+             "hand-written fixed-size Eigen peer.", "",
              "| goal | native time | portable time | native instr. | portable instr. | verdict (time) |",
              "|---|---|---|---|---|---|"]
     for function, versus, limit in TIME_GOALS:
@@ -123,12 +125,13 @@ def timing_section(data):
                   "|---|" + "---|" * len(present)]
         for f in FUNCTIONS:
             lines.append(f"| `{f}` | " + " | ".join(fmt_ns(data["timings"][config].get((f, v))) for v in present) + " |")
-        lines += ["", "| function | gen/sympy | gen/ginac | gen/reference | float/double | param/default |",
-                  "|---|---|---|---|---|---|"]
+        lines += ["", "| function | gen/sympy | gen/ginac | gen/hand | gen/reference | float: gen/hand | float/double "
+                  "| param/default |", "|---|---|---|---|---|---|---|---|"]
         for f in FUNCTIONS:
             g = median(data, config, f, "generated")
-            cells = [ratio(g, median(data, config, f, v)) for v in ("sympy", "ginac", "reference")]
-            cells += [ratio(median(data, config, f, "generated_float"), g),
+            cells = [ratio(g, median(data, config, f, v)) for v in ("sympy", "ginac", "hand", "reference")]
+            cells += [ratio(median(data, config, f, "generated_float"), median(data, config, f, "hand_float")),
+                      ratio(median(data, config, f, "generated_float"), g),
                       ratio(median(data, config, f, "generated_param"), g)]
             lines.append(f"| `{f}` | " + " | ".join(fmt_ratio(c) for c in cells) + " |")
         lines.append("")
@@ -146,16 +149,16 @@ def callgrind_section(data):
             lines += [f"Not available: {counts}.", ""]
             continue
         present = [v for v in VARIANTS if any((f, v) in counts for f in FUNCTIONS)]
-        lines += ["| function | " + " | ".join(present) + " | gen/sympy | gen/ginac | gen/reference |",
-                  "|---|" + "---|" * (len(present) + 3)]
+        lines += ["| function | " + " | ".join(present) + " | gen/sympy | gen/ginac | gen/hand | gen/reference |",
+                  "|---|" + "---|" * (len(present) + 4)]
         for f in FUNCTIONS:
             cells = [f"{counts[(f, v)]:.0f}" if (f, v) in counts else "–" for v in present]
             g = counts.get((f, "generated"))
-            cells += [fmt_ratio(ratio(g, counts.get((f, v)))) for v in ("sympy", "ginac", "reference")]
+            cells += [fmt_ratio(ratio(g, counts.get((f, v)))) for v in ("sympy", "ginac", "hand", "reference")]
             lines.append(f"| `{f}` | " + " | ".join(cells) + " |")
         overhead = counts.get(("overhead", "empty"))
         if overhead is not None:
-            lines.append(f"| `overhead/empty` | {overhead:.0f} | " + " | ".join("" for _ in range(len(present) + 2)) +
+            lines.append(f"| `overhead/empty` | {overhead:.0f} | " + " | ".join("" for _ in range(len(present) + 3)) +
                          " |")
         lines.append("")
     return lines
@@ -299,7 +302,8 @@ def write_plot(data, path):
     import matplotlib.pyplot as plt
 
     fig, axes = plt.subplots(len(CONFIGS), 1, figsize=(12, 4.5 * len(CONFIGS)), squeeze=False)
-    colours = dict(zip(VARIANTS, ("#1f77b4", "#aec7e8", "#2ca02c", "#7f7f7f", "#d62728", "#ff7f0e")))
+    colours = dict(zip(VARIANTS, ("#1f77b4", "#aec7e8", "#2ca02c", "#7f7f7f", "#d62728", "#ff7f0e", "#9467bd",
+                                  "#c5b0d5")))
     for ax, config in zip(axes[:, 0], CONFIGS):
         timings = data["timings"][config]
         present = [v for v in VARIANTS if any((f, v) in timings for f in FUNCTIONS)]

@@ -132,6 +132,9 @@ target_compile_definitions(crosscheck_test PRIVATE
 # their CAS is installed), so the TARGET checks run at the end of the top-level directory.
 function(flightsim_add_peers_test)
   set(peer_targets "")
+  if(TARGET flightsim_peer_hand)
+    list(APPEND peer_targets flightsim_peer_hand)
+  endif()
   if(TARGET flightsim_peer_sympy)
     list(APPEND peer_targets flightsim_peer_sympy)
   endif()

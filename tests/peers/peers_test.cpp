@@ -1,5 +1,6 @@
-// Cross-check of the benchmark peers (SymPy- and GiNaC-generated solvers) against the hand-written
-// reference model at seeded random states: a peer that disagrees would make the benchmarks meaningless.
+// Cross-check of the benchmark peers (SymPy- and GiNaC-generated solvers, the hand-written fixed-size
+// Eigen solver in double and float) against the numeric reference model at seeded random states: a peer
+// that disagrees would make the benchmarks meaningless.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -10,6 +11,9 @@
 
 #include "runtime/reference/reference.h"
 
+#if defined(FLIGHTSIM_HAVE_HAND_PEER)
+#include "peers/hand/hand_solver.hpp"
+#endif
 #if defined(FLIGHTSIM_HAVE_SYMPY_PEER)
 #include "peers/sympy/sympy_solver.hpp"
 #endif
@@ -25,6 +29,10 @@ namespace ref = flightsim::ref;
 // ulps times the condition of the 6x6 leg system (order 10-100 here), i.e. about 1e-13 of the largest
 // magnitude, so 1e-10 leaves room without hiding a wrong term (those show at order 1e-3 and above).
 constexpr double kRelativeTolerance = 1e-10;
+// A float peer starts from inputs rounded to float (relative error u = 6e-8) and rounds every operation:
+// the same condition (<= 1e2) times a rounding chain of <= 10 dependent steps gives 6e-5; a wrong term
+// still shows at 1e-3 and above.
+constexpr double kFloatRelativeTolerance = 1e-4;
 constexpr std::uint64_t kSeed = 0x5eed'2022'0029;
 constexpr int kStates = 200;
 // Newton from the home pose reaches these mild poses to machine precision in about five steps.
@@ -63,43 +71,79 @@ std::string to_text(const Eigen::MatrixBase<M>& m) {
   return text.str();
 }
 
-/// max |actual − expected| <= kRelativeTolerance · max |expected|, reported with the state on failure.
+/// max |actual − expected| <= tolerance · max |expected|, reported with the state on failure.
 template <typename A, typename E>
 void check_close(const std::string& what, const Eigen::MatrixBase<A>& actual, const Eigen::MatrixBase<E>& expected,
-                 int index, const State& s) {
+                 int index, const State& s, double tolerance = kRelativeTolerance) {
   const double scale = expected.cwiseAbs().maxCoeff();
   const double error = (actual - expected).cwiseAbs().maxCoeff();
   INFO(what << " at " << describe(index, s) << "\n  actual   = " << to_text(actual)
             << "\n  expected = " << to_text(expected));
   CAPTURE(error, scale);
-  CHECK(error <= kRelativeTolerance * scale);
+  CHECK(error <= tolerance * scale);
 }
 
 /// Runs every peer function against the reference at kStates seeded random states.
 template <typename Peer>
-void check_peer_against_reference() {
+void check_peer_against_reference(double tolerance = kRelativeTolerance) {
   const ref::Params params = ref::default_params();
   std::mt19937_64 rng(kSeed);
   for (int index = 0; index < kStates; ++index) {
     const State s = random_state(rng);
     const ref::Vec6 pose = s.q.head<6>();
     const ref::Vec6 pose_rate = s.qd.head<6>();
-    check_close("leg_lengths", Peer::leg_lengths(pose), ref::leg_lengths(params, pose), index, s);
-    check_close("leg_jacobian", Peer::leg_jacobian(pose), ref::leg_jacobian(params, pose), index, s);
-    check_close("leg_rates", Peer::leg_rates(pose, pose_rate), ref::leg_rates(params, pose, pose_rate), index, s);
+    check_close("leg_lengths", Peer::leg_lengths(pose), ref::leg_lengths(params, pose), index, s, tolerance);
+    check_close("leg_jacobian", Peer::leg_jacobian(pose), ref::leg_jacobian(params, pose), index, s, tolerance);
+    check_close("leg_rates", Peer::leg_rates(pose, pose_rate), ref::leg_rates(params, pose, pose_rate), index, s,
+                tolerance);
 
     ref::Vec6 forces;
     ref::Vec3 torques;
     Peer::inverse_dynamics(s.q, s.qd, s.qdd, forces, torques);
     const ref::Efforts expected = ref::inverse_dynamics(params, s.q, s.qd, s.qdd);
-    check_close("inverse_dynamics F", forces, expected.F, index, s);
-    check_close("inverse_dynamics M", torques, expected.M, index, s);
+    check_close("inverse_dynamics F", forces, expected.F, index, s, tolerance);
+    check_close("inverse_dynamics M", torques, expected.M, index, s, tolerance);
 
     const ref::Vec6 legs = ref::leg_lengths(params, pose);
     const ref::Vec6 solved = Peer::forward_kinematics(legs, ref::Vec6::Zero(), kForwardKinematicsSteps);
-    check_close("forward_kinematics", solved, pose, index, s);
+    check_close("forward_kinematics", solved, pose, index, s, tolerance);
   }
 }
+
+#if defined(FLIGHTSIM_HAVE_HAND_PEER)
+/// The hand-written peer in scalar T, seen through double: inputs rounded to T, results widened.
+template <typename T>
+struct HandPeer {
+  template <int N>
+  static Eigen::Matrix<T, N, 1> in(const Eigen::Matrix<double, N, 1>& v) { return v.template cast<T>(); }
+
+  static ref::Vec6 leg_lengths(const ref::Vec6& p) {
+    return flightsim::peers::hand::leg_lengths(in(p)).template cast<double>();
+  }
+  static ref::Mat6 leg_jacobian(const ref::Vec6& p) {
+    return flightsim::peers::hand::leg_jacobian(in(p)).template cast<double>();
+  }
+  static ref::Vec6 leg_rates(const ref::Vec6& p, const ref::Vec6& r) {
+    return flightsim::peers::hand::leg_rates(in(p), in(r)).template cast<double>();
+  }
+  static ref::Vec6 forward_kinematics(const ref::Vec6& legs, const ref::Vec6& guess, int steps) {
+    return flightsim::peers::hand::forward_kinematics(in(legs), in(guess), steps).template cast<double>();
+  }
+  static void inverse_dynamics(const ref::Vec9& q, const ref::Vec9& qd, const ref::Vec9& qdd, ref::Vec6& f,
+                               ref::Vec3& m) {
+    Eigen::Matrix<T, 6, 1> forces;
+    Eigen::Matrix<T, 3, 1> torques;
+    flightsim::peers::hand::inverse_dynamics(in(q), in(qd), in(qdd), forces, torques);
+    f = forces.template cast<double>();
+    m = torques.template cast<double>();
+  }
+};
+
+TEST_CASE("The hand-written peer agrees with the reference at seeded random states", "[crosscheck][peers]") {
+  SECTION("double") { check_peer_against_reference<HandPeer<double>>(); }
+  SECTION("float") { check_peer_against_reference<HandPeer<float>>(kFloatRelativeTolerance); }
+}
+#endif
 
 #if defined(FLIGHTSIM_HAVE_SYMPY_PEER)
 struct SympyPeer {

@@ -1,5 +1,6 @@
 # Firmware readiness: the Cortex-M4F cross-build check of the float solver (only where the Arm GNU
-# toolchain is installed) and the host-side float robustness test.
+# toolchain is installed), its instructions per call on QEMU's Cortex-M4F board (where qemu-system-arm
+# and python3 are installed too) and the host-side float robustness test.
 
 flightsim_add_catch_test(robustness_test
   SOURCES robustness_test.cpp
@@ -31,6 +32,23 @@ endif()
 get_target_property(firmware_eigen_dirs Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
 list(JOIN firmware_eigen_dirs "|" firmware_eigen_arg)
 
+# The instruction-count probe on the host: its results are what the emulated M4 must reproduce.
+find_program(FLIGHTSIM_QEMU_ARM qemu-system-arm)
+# Debian's interpreter first (the counter needs only the standard library; a shim earlier on PATH may not work).
+find_program(FLIGHTSIM_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+find_program(FLIGHTSIM_PYTHON3 NAMES python3)
+set(firmware_count_args "")
+if(FLIGHTSIM_QEMU_ARM AND FLIGHTSIM_PYTHON3)
+  add_executable(m4_probe_host m4_probe.cpp m4_probe_host_io.cpp cortex_m4f.cpp)
+  target_link_libraries(m4_probe_host PRIVATE flightsim_generated)
+  target_compile_features(m4_probe_host PRIVATE cxx_std_14)
+  set(firmware_count_args -DQEMU=${FLIGHTSIM_QEMU_ARM} -DPYTHON=${FLIGHTSIM_PYTHON3}
+                          -DHOST_PROBE=$<TARGET_FILE:m4_probe_host>)
+else()
+  message(STATUS "qemu-system-arm or python3 not found: the firmware table gets no instruction counts "
+                 "(apt-get install qemu-system-arm)")
+endif()
+
 set(firmware_common_args
   -DCXX=${FLIGHTSIM_ARM_CXX} -DNM=${FLIGHTSIM_ARM_NM} -DSIZE=${FLIGHTSIM_ARM_SIZE}
   -DFLAGS=${firmware_flags_arg} -DSYSTEM_INCLUDES=${firmware_eigen_arg})
@@ -43,7 +61,7 @@ add_test(NAME firmware.cortex_m4f_float_solver
           -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/cortex_m4f
           -DTABLE=${CMAKE_BINARY_DIR}/firmware-table.md
           -DCOMMITTED_TABLE=${CMAKE_CURRENT_SOURCE_DIR}/README-table.md
-          -DFLASH_BUDGET=36864 -DSTACK_BUDGET=1024 -DLINK_LIBRARIES=m|c|gcc
+          -DFLASH_BUDGET=36864 -DSTACK_BUDGET=1024 -DLINK_LIBRARIES=m|c|gcc ${firmware_count_args}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_cortex_m4f.cmake)
 
 # The checker's self-test: the canary's planted defects must each be reported.

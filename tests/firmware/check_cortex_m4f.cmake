@@ -5,10 +5,13 @@
 # cmake -DCXX=arm-none-eabi-g++ -DNM=... -DSIZE=... -DSOURCE=file.cpp -DOUT_DIR=dir
 #       -DFLAGS=a|b|c -DINCLUDES=dir|dir -DSYSTEM_INCLUDES=dir [-DHEADER=solver.hpp -DNAMESPACE=gen_default]
 #       [-DTABLE=out.md] [-DCOMMITTED_TABLE=README-table.md] [-DFLASH_BUDGET=bytes -DSTACK_BUDGET=bytes]
-#       [-DLINK_LIBRARIES=m|c|gcc] [-DEXPECT_PROBLEMS=text|text] -P check_cortex_m4f.cmake
+#       [-DLINK_LIBRARIES=m|c|gcc] [-DEXPECT_PROBLEMS=text|text]
+#       [-DQEMU=qemu-system-arm -DPYTHON=python3 -DHOST_PROBE=m4_probe_host] -P check_cortex_m4f.cmake
 # Lists use '|' (ctest would split ';'). With HEADER every `inline` function of it must have a symbol.
 # With LINK_LIBRARIES the object is also linked (no start files, every section kept) against those
 # libraries, so the table shows what the libm calls really cost and the check covers what they pull in.
+# With QEMU the object also runs on an emulated Cortex-M4F (m4_instruction_counts.cmake) and the table
+# gets the instructions each function executes per call.
 # With EXPECT_PROBLEMS the run is a self-test of this script: it succeeds only if each text occurs in
 # the problem report (a canary source that misbehaves on purpose). FLIGHTSIM_UPDATE_FIRMWARE_TABLE=1
 # in the environment rewrites COMMITTED_TABLE with the measured table.
@@ -73,6 +76,12 @@ string(REGEX MATCHALL "[^\n]*\\[-W(double-promotion|float-conversion)\\][^\n]*" 
 foreach(line IN LISTS promotion_lines)
   list(APPEND problems "double arithmetic in float code: ${line}")
 endforeach()
+
+# --- optional: executed instructions per call on QEMU's Cortex-M4F
+if(DEFINED QEMU)
+  include("${CMAKE_CURRENT_LIST_DIR}/m4_instruction_counts.cmake")
+  firmware_count_instructions("${object}" "${OUT_DIR}")
+endif()
 
 # --- undefined symbols of the object
 execute_process(COMMAND "${NM}" -u "${object}" OUTPUT_VARIABLE nm_undefined COMMAND_ERROR_IS_FATAL ANY)
@@ -283,8 +292,9 @@ endif()
 execute_process(COMMAND "${CXX}" -dumpfullversion OUTPUT_VARIABLE compiler_version OUTPUT_STRIP_TRAILING_WHITESPACE)
 get_filename_component(source_name "${SOURCE}" NAME)
 list(JOIN FLAGS " " flags_text)
-string(CONCAT table "| function (float) | flash (bytes) | stack frame (bytes) | stack per call, with callees (bytes) |\n"
-                    "|---|---:|---:|---:|\n")
+string(CONCAT table "| function (float) | flash (bytes) | stack frame (bytes) | stack per call, with callees (bytes) "
+                    "| instructions per call, M4 (QEMU) | of them in newlib |\n"
+                    "|---|---:|---:|---:|---:|---:|\n")
 set(flash_functions 0)
 foreach(function IN LISTS table_functions)
   if(NOT DEFINED stack_${function})
@@ -298,14 +308,19 @@ foreach(function IN LISTS table_functions)
     list(JOIN callees ", " calls)
     set(calls " (calls ${calls})")
   endif()
-  string(APPEND table "| `${function}`${calls} | ${flash_${function}} | ${stack_${function}} | ${chain_${function}} |\n")
+  if(NOT DEFINED instructions_${function})
+    set(instructions_${function} "–")
+    set(library_instructions_${function} "–")
+  endif()
+  string(APPEND table "| `${function}`${calls} | ${flash_${function}} | ${stack_${function}} | ${chain_${function}} "
+                      "| ${instructions_${function}} | ${library_instructions_${function}} |\n")
   math(EXPR flash_functions "${flash_functions} + ${flash_${function}}")
 endforeach()
 math(EXPR flash_kib_tenths "(${flash_total} * 10 + 512) / 1024")
 math(EXPR flash_kib_whole "${flash_kib_tenths} / 10")
 math(EXPR flash_kib_frac "${flash_kib_tenths} % 10")
 string(APPEND table "| **all (object: .text + .rodata + .data)** | **${flash_total}** (${flash_kib_whole}.${flash_kib_frac} KiB) "
-                    "| **${stack_max}** max (`${stack_max_function}`) | **${chain_max}** max (`${chain_max_function}`) |\n\n")
+                    "| **${stack_max}** max (`${stack_max_function}`) | **${chain_max}** max (`${chain_max_function}`) | | |\n\n")
 string(APPEND table "Compiler: arm-none-eabi-g++ ${compiler_version}, flags `${flags_text}`, source `${source_name}`.\n")
 string(APPEND table "Frames from -fstack-usage; a call needs its frame plus its deepest chain of generated callees "
                     "(-fcallgraph-info), not counting the libm leaves. ")
@@ -320,6 +335,15 @@ if(DEFINED image_flash)
   list(JOIN LINK_LIBRARIES ", -l" libraries_text)
   string(APPEND table "Linked with -l${libraries_text} (newlib): ${image_flash} bytes flash, of which ${library_flash} "
                       "come from the libraries; ${image_ram} bytes RAM.\n")
+endif()
+if(DEFINED QEMU)
+  string(APPEND table "Instructions: executed per call on QEMU's mps2-an386 (Cortex-M4F), counted exactly from its "
+                      "one-instruction-per-block execution trace, callees included; mean (min–max) over 8 seeded "
+                      "states where newlib's argument reduction in sinf/cosf makes them differ; the last column is "
+                      "the mean spent in newlib (sinf, cosf, sqrtf and what they call). Instructions, not cycles: "
+                      "QEMU models no pipeline, wait states or FPU latencies (m4_instruction_counts.py).\n")
+else()
+  string(APPEND table "Instructions: not measured (qemu-system-arm or python3 not found).\n")
 endif()
 if(DEFINED FLASH_BUDGET AND DEFINED STACK_BUDGET)
   set(flash_verdict "within")

@@ -2,7 +2,7 @@
 // per state at a few seeded states and prints each result bit-exactly, one line per call:
 //   <function> <state> <hex bits of each output float>
 // The same source runs on QEMU's Cortex-M4F (m4_startup.cpp, semihosting) and on the host
-// (m4_probe_host_io.cpp), so m4_instruction_counts.py can check the emulated results against the
+// (m4_probe_host.cpp), so m4_instruction_counts.py can check the emulated results against the
 // host's and count the instructions each call executes on the M4.
 //
 // The solver's functions are declared extern templates and called through volatile function pointers:
@@ -106,7 +106,8 @@ void print(const char* function, int state, const M& m) {
 
 }  // namespace
 
-int main() {
+/// Entered from reset_handler on the M4 and from main on the host; returns the exit status.
+int run_probe() {
   V6 (*volatile solve_6x6)(const M6&, const V6&) = &gen::solve_6x6<float>;
   V6 (*volatile leg_lengths)(const V6&) = &gen::leg_lengths<float>;
   M6 (*volatile leg_jacobian)(const V6&) = &gen::leg_jacobian<float>;

@@ -1,11 +1,12 @@
 // Firmware - the smallest start-up for QEMU's mps2-an386 board (Cortex-M4F): vector table, FPU enable,
-// .data/.bss set-up, main(), and ARM semihosting for text output and the exit status. No newlib
+// .data/.bss set-up, the probe (run_probe), and ARM semihosting for text output and the exit status. No newlib
 // syscalls are needed: the probe formats its own text.
 #include <cstdint>
 
+int run_probe();
+
 extern "C" {
 extern std::uint32_t _data_load, _data_start, _data_end, _bss_start, _bss_end, _stack_top;
-int main();
 void firmware_write(const char* text);
 [[noreturn]] void reset_handler();
 }
@@ -34,7 +35,7 @@ extern "C" [[noreturn]] void reset_handler() {
   asm volatile("dsb\n\tisb" ::: "memory");
   for (std::uint32_t *from = &_data_load, *to = &_data_start; to < &_data_end;) *to++ = *from++;
   for (std::uint32_t* to = &_bss_start; to < &_bss_end;) *to++ = 0;
-  const std::uint32_t block[2] = {kApplicationExit, static_cast<std::uint32_t>(main())};
+  const std::uint32_t block[2] = {kApplicationExit, static_cast<std::uint32_t>(run_probe())};
   semihost(kSysExit, block);
   for (;;) {
   }

@@ -19,7 +19,6 @@
 #include <cmath>
 
 #include <Eigen/Core>
-#include <Eigen/Geometry>
 #include <Eigen/LU>
 
 namespace flightsim::peers::hand {
@@ -66,6 +65,13 @@ Mat3<T> inertia_tensor(const double (&e)[6]) {
 }
 
 }  // namespace machine
+
+/// a x b, written out. Here and where 3-vectors fill a 6-vector, float code goes scalar by scalar:
+/// otherwise GCC 12 reports Eigen's 4-float SSE loads from 3-float vectors under -Warray-bounds.
+template <typename T>
+Vec3<T> cross(const Vec3<T>& a, const Vec3<T>& b) {
+  return Vec3<T>(a(1) * b(2) - a(2) * b(1), a(2) * b(0) - a(0) * b(2), a(0) * b(1) - a(1) * b(0));
+}
 
 /// sin and cos of one angle, each evaluated once.
 template <typename T>
@@ -114,7 +120,7 @@ Mat6<T> jacobian_of(const Legs<T>& g, const Vec6<T>& lengths) {
   Mat6<T> J;
   for (int i = 0; i < 6; ++i) {
     const Vec3<T> s = g.l.col(i) / lengths(i);
-    const Vec3<T> m = g.r.col(i).cross(s);
+    const Vec3<T> m = cross<T>(g.r.col(i), s);
     J.row(i) << s(0), s(1), s(2), m(0), m.dot(g.axis5), m.dot(g.axis6);
   }
   return J;
@@ -140,7 +146,7 @@ Vec6<T> leg_rates(const Vec6<T>& pose, const Vec6<T>& pose_rate) {
   Vec6<T> rates;
   for (int i = 0; i < 6; ++i) {
     const Vec3<T> s = g.l.col(i).normalized();
-    rates(i) = s.dot(pdot) + g.r.col(i).cross(s).dot(omega);
+    rates(i) = s.dot(pdot) + cross<T>(g.r.col(i), s).dot(omega);
   }
   return rates;
 }
@@ -166,7 +172,7 @@ struct Spin {
 /// One more joint about the world axis u (fixed in the carrier whose spin is `carrier`).
 template <typename T>
 Spin<T> add_joint(const Spin<T>& carrier, const Vec3<T>& u, T qd, T qdd) {
-  return {carrier.omega + u * qd, carrier.alpha + u * qdd + carrier.omega.cross(u) * qd};
+  return {carrier.omega + u * qd, carrier.alpha + u * qdd + cross(carrier.omega, u) * qd};
 }
 
 /// dH/dt about the mass centre, J_w alpha + omega x (J_w omega), evaluated in the body frame.
@@ -174,7 +180,7 @@ template <typename T>
 Vec3<T> angular_momentum_rate(const Mat3<T>& R, const Mat3<T>& J, const Spin<T>& spin) {
   const Vec3<T> w = R.transpose() * spin.omega;
   const Vec3<T> a = R.transpose() * spin.alpha;
-  return R * (J * a + w.cross(J * w));
+  return R * (J * a + cross<T>(w, J * w));
 }
 
 /// Coupled Newton-Euler inverse dynamics (MODEL.md): leg forces F and ring torques M.
@@ -209,7 +215,7 @@ void inverse_dynamics(const Vec9<T>& q, const Vec9<T>& qd, const Vec9<T>& qdd, V
   const Vec3<T> pdd_g = qdd.template head<3>() - g;
   const Vec3<T> d = R * Vec3<T>(T(machine::kCentreOffset[0]), T(machine::kCentreOffset[1]),
                                 T(machine::kCentreOffset[2]));
-  const Vec3<T> cdd_g = pdd_g + platform.alpha.cross(d) + platform.omega.cross(platform.omega.cross(d));
+  const Vec3<T> cdd_g = pdd_g + cross(platform.alpha, d) + cross(platform.omega, cross(platform.omega, d));
   const T ring_mass = T(machine::kRingMass[0] + machine::kRingMass[1] + machine::kRingMass[2]);
   const Vec3<T> ring_force = ring_mass * cdd_g;
 
@@ -220,11 +226,14 @@ void inverse_dynamics(const Vec9<T>& q, const Vec9<T>& qd, const Vec9<T>& qdd, V
     const Vec3<T> r = R.col(0) * T(machine::kPlatformPoints[i][0]) + R.col(1) * T(machine::kPlatformPoints[i][1]);
     const Vec3<T> s =
         (p + r - Vec3<T>(T(machine::kBasePoints[i][0]), T(machine::kBasePoints[i][1]), T(0))).normalized();
-    A.col(i) << s, r.cross(s);
+    const Vec3<T> m = cross(r, s);
+    A.col(i) << s(0), s(1), s(2), m(0), m(1), m(2);  // scalar by scalar (see cross)
   }
   const Vec3<T> H123 = H1 + H2 + H3;
+  const Vec3<T> force = T(machine::kPlatformMass) * pdd_g + ring_force;
+  const Vec3<T> moment = H0 + H123 + cross(d, ring_force);
   Vec6<T> rhs;
-  rhs << T(machine::kPlatformMass) * pdd_g + ring_force, H0 + H123 + d.cross(ring_force);
+  rhs << force(0), force(1), force(2), moment(0), moment(1), moment(2);
   F = Eigen::PartialPivLU<Mat6<T>>(A).solve(rhs);
 
   // Each motor carries the rings outboard of it; gravity has no moment about C.

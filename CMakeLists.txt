@@ -41,8 +41,9 @@ if(FLIGHTSIM_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# runtime/ first: it holds the parameter library the generator links (with FLIGHTSIM_GENERATOR_ONLY
-# nothing else of it is defined).
+# params/ first: the parameter library both the generator and the runtime link. runtime/ defines
+# nothing with FLIGHTSIM_GENERATOR_ONLY.
+add_subdirectory(params)
 add_subdirectory(runtime)
 add_subdirectory(generator)
 add_subdirectory(generated)

@@ -37,7 +37,7 @@ for variant in "${variants[@]}"; do
   run="$scratch/$name"
   mkdir -p "$run/work" && cp -r templates "$run/templates"
   (cd "$run/work" && "$root/$build/bin/flightsim-codegen" --out "$run/out" --templates "$run/templates" &&
-    "$root/$build/bin/flightsim-codegen" --config "$root/runtime/params/default_params.json" --name custom \
+    "$root/$build/bin/flightsim-codegen" --config "$root/params/default_params.json" --name custom \
       --namespace flightsim::gen_check --scalar float --out "$run/out-config" --templates "$run/templates")
 done
 

@@ -33,7 +33,7 @@ void reserve_all(States<T>& s, std::size_t size) {
 
 }  // namespace
 
-Pool make_pool(const ref::Params& params, std::size_t size, std::uint64_t seed) {
+Pool make_pool(const params::Params& params, std::size_t size, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   std::uniform_real_distribution<double> angle(-std::numbers::pi, std::numbers::pi);
@@ -43,15 +43,15 @@ Pool make_pool(const ref::Params& params, std::size_t size, std::uint64_t seed) 
   reserve_all(pool.d, size);
   reserve_all(pool.f, size);
   for (std::size_t k = 0; k < size; ++k) {
-    ref::Vec9 q, qd, qdd;
+    params::Vec9 q, qd, qdd;
     q << kMaxTranslationXY * unit(rng), kMaxTranslationXY * unit(rng), kMaxHeave * unit(rng),
         kMaxTilt * unit(rng), kMaxTilt * unit(rng), kMaxTilt * unit(rng), angle(rng), angle(rng), angle(rng);
     for (int i = 0; i < 9; ++i) qd(i) = rate(rng);
     for (int i = 0; i < 9; ++i) qdd(i) = rate(rng);
-    const ref::Vec6 pose = q.head<6>();
-    const ref::Vec6 pose_rate = qd.head<6>();
-    const ref::Vec6 legs = ref::leg_lengths(params, pose);
-    const ref::Efforts efforts = ref::inverse_dynamics(params, q, qd, qdd);
+    const params::Vec6 pose = q.head<6>();
+    const params::Vec6 pose_rate = qd.head<6>();
+    const params::Vec6 legs = ref::leg_lengths(params, pose);
+    const params::Efforts efforts = ref::inverse_dynamics(params, q, qd, qdd);
 
     pool.d.pose.push_back(pose);
     pool.d.pose_rate.push_back(pose_rate);

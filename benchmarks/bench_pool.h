@@ -8,7 +8,7 @@
 
 #include <Eigen/Core>
 
-#include "runtime/params/params.h"
+#include "params/params.h"
 
 namespace flightsim::bench {
 
@@ -41,7 +41,7 @@ struct States {
 
 /// The same states in double and (rounded) in float, plus the parameters they were built with.
 struct Pool {
-  ref::Params params;
+  params::Params params;
   States<double> d;
   States<float> f;
 };
@@ -50,6 +50,6 @@ struct Pool {
 /// (the workspace in which the generated fixed-step forward kinematics converges), ring angles uniform
 /// in [-pi, pi), rates and accelerations ~ N(0, 1). Legs, forces and torques come from the reference
 /// model (ref::leg_lengths, ref::inverse_dynamics) with `params`, so they are consistent with the state.
-Pool make_pool(const ref::Params& params, std::size_t size = kPoolSize, std::uint64_t seed = kPoolSeed);
+Pool make_pool(const params::Params& params, std::size_t size = kPoolSize, std::uint64_t seed = kPoolSeed);
 
 }  // namespace flightsim::bench

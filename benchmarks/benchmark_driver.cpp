@@ -80,7 +80,7 @@ const Kernel* find(const std::vector<Kernel>& kernels, const std::string& functi
 
 /// Leg-length residual max_i |L_i(pose) - legs_i| (m) of a forward-kinematics result, in double.
 double leg_residual(const Pool& pool, std::size_t k, const Sink& s, bool single) {
-  const ref::Vec6 pose = single ? ref::Vec6(s.v6f.cast<double>()) : s.v6;
+  const params::Vec6 pose = single ? params::Vec6(s.v6f.cast<double>()) : s.v6;
   return (ref::leg_lengths(pool.params, pose) - pool.d.legs[k]).cwiseAbs().maxCoeff();
 }
 
@@ -133,7 +133,7 @@ int usage(const char* message) {
 }
 
 int run(const std::vector<std::string>& args) {
-  const Pool pool = make_pool(ref::default_params());
+  const Pool pool = make_pool(params::default_params());
   std::vector<Kernel> kernels = kinematics_kernels(pool);
   for (Kernel& k : dynamics_kernels(pool)) kernels.push_back(std::move(k));
   kernels.push_back({"overhead", "empty", [](std::size_t, Sink&) {}});  // loop + dispatch cost alone

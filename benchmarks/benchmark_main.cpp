@@ -22,7 +22,7 @@ void run_kernel(benchmark::State& state, const Kernel& kernel, std::size_t pool_
 }  // namespace
 
 int benchmark_main(int argc, char** argv, std::vector<Kernel> (*table)(const Pool&)) {
-  const Pool pool = make_pool(ref::default_params());
+  const Pool pool = make_pool(params::default_params());
   const std::vector<Kernel> kernels = table(pool);
   const std::size_t pool_size = pool.d.pose.size();
   for (const Kernel& kernel : kernels) {

@@ -7,7 +7,7 @@
 
 namespace flightsim::bench {
 
-/// Builds the pool (ref::default_params(), kPoolSize states, kPoolSeed), registers one benchmark per
+/// Builds the pool (params::default_params(), kPoolSize states, kPoolSeed), registers one benchmark per
 /// kernel of `table` named "<function>/<variant>", then runs Google Benchmark with argc/argv.
 /// Each iteration is one call at the next state of the pool (in order, wrapping), its result kept
 /// alive with benchmark::DoNotOptimize. Returns the process exit status (1 on unrecognised arguments).

@@ -6,10 +6,10 @@ namespace flightsim::bench {
 
 std::vector<Kernel> dynamics_reference_kernels(const Pool& pool) {
   const States<double>& s = pool.d;
-  const ref::Params& p = pool.params;
+  const params::Params& p = pool.params;
   std::vector<Kernel> out;
   out.push_back({"inverse_dynamics", kReference, [&s, &p](std::size_t k, Sink& sink) {
-                   const ref::Efforts e = ref::inverse_dynamics(p, s.q[k], s.qd[k], s.qdd[k]);
+                   const params::Efforts e = ref::inverse_dynamics(p, s.q[k], s.qd[k], s.qdd[k]);
                    sink.v6 = e.F;
                    sink.v3 = e.M;
                  }});

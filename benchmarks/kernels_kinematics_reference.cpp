@@ -6,7 +6,7 @@ namespace flightsim::bench {
 
 std::vector<Kernel> kinematics_reference_kernels(const Pool& pool) {
   const States<double>& s = pool.d;
-  const ref::Params& p = pool.params;
+  const params::Params& p = pool.params;
   std::vector<Kernel> out;
   out.push_back({"leg_lengths", kReference,
                  [&s, &p](std::size_t k, Sink& sink) { sink.v6 = ref::leg_lengths(p, s.pose[k]); }});
@@ -16,7 +16,7 @@ std::vector<Kernel> kinematics_reference_kernels(const Pool& pool) {
                  [&s, &p](std::size_t k, Sink& sink) { sink.v6 = ref::leg_rates(p, s.pose[k], s.pose_rate[k]); }});
   // The reference iterates to its default tolerance (1e-12 m) from the home pose, as a user would call it.
   out.push_back({"forward_kinematics", kReference, [&s, &p](std::size_t k, Sink& sink) {
-                   const ref::FkResult r = ref::forward_kinematics(p, s.legs[k], ref::Vec6::Zero());
+                   const ref::FkResult r = ref::forward_kinematics(p, s.legs[k], params::Vec6::Zero());
                    sink.v6 = r.pose;
                    sink.iterations = r.iterations;
                  }});

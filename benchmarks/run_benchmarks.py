@@ -259,7 +259,7 @@ def op_counts(build_dir):
 # --- generation cost ----------------------------------------------------------------------------------
 
 def generation_commands(build_dir, out):
-    params = os.path.join(REPO, "runtime/params/default_params.json")
+    params = os.path.join(REPO, "params/default_params.json")
     params_args = ["--params", params] if os.path.exists(params) else []
     commands = {"flightsim-codegen": [os.path.join(build_dir, "bin", "flightsim-codegen"), "--out", out]}
     sympy_script = os.path.join(HERE, "peers/sympy/generate_sympy_solver.py")

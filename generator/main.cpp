@@ -62,7 +62,7 @@ CatalogOutput generate(const Options& o) {
   check_names(o);
   const auto templates = flightsim::codegen::load_templates(o.templates_dir);
   if (o.config.empty()) return flightsim::model::generate_committed(templates);
-  const flightsim::ref::Params params = flightsim::ref::load_params_file(o.config);
+  const flightsim::params::Params params = flightsim::params::load_params_file(o.config);
   const std::string file_name = std::filesystem::path(o.config).filename().string();
   // True for the user's header: their own parameter file and this command, never our update-generated.
   const std::string regenerate = fmt::format(
@@ -135,7 +135,7 @@ int main(int argc, char** argv) {
     std::cerr << "flightsim-codegen: " << e.what() << "\n";
   } catch (const flightsim::sym::Error& e) {
     std::cerr << "flightsim-codegen: " << e.what() << "\n";
-  } catch (const flightsim::ref::InputError& e) {
+  } catch (const flightsim::params::InputError& e) {
     std::cerr << "flightsim-codegen: " << e.what() << "\n";
   } catch (const std::filesystem::filesystem_error& e) {
     std::cerr << "flightsim-codegen: " << e.what() << "\n";

@@ -1,23 +1,8 @@
-# Runtime: parameter files, the numeric reference, the engine facade, motion sources, outputs, the simulate
+# Runtime: the numeric reference, the engine facade, motion sources, outputs, the simulate
 # pipeline and the flightsim CLI (one folder per layer; see README "How it is built").
-# Include root is the project root: #include "runtime/params/params.h".
+# Include root is the project root: #include "runtime/engine/solver.h".
 
-# --- flightsim_params: parameter type and JSON loader (no generated code; the generator links it too)
-add_library(flightsim_params STATIC
-  params/hexagon.cpp
-  params/json_locator.cpp
-  params/params.cpp
-  params/params_checks.cpp
-)
-add_library(flightsim::params ALIAS flightsim_params)
-target_include_directories(flightsim_params PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(flightsim_params PRIVATE nlohmann_json::nlohmann_json Eigen3::Eigen)
-target_compile_features(flightsim_params PUBLIC cxx_std_20)
-flightsim_set_warnings(flightsim_params)
-target_compile_definitions(flightsim_params PUBLIC
-  FLIGHTSIM_DEFAULT_PARAMS_FILE="${CMAKE_CURRENT_SOURCE_DIR}/params/default_params.json")
-
-# FLIGHTSIM_GENERATOR_ONLY: the generator needs the parameter library above and nothing below.
+# FLIGHTSIM_GENERATOR_ONLY: the generator needs nothing of the runtime (params/ is its own library).
 if(FLIGHTSIM_GENERATOR_ONLY)
   return()
 endif()

@@ -5,7 +5,7 @@
 # peer (flightsim_peer_hand) is always there.
 
 # Both CAS peers bake in the project's default parameter file when it exists, else MODEL.md's table.
-set(FLIGHTSIM_PEER_PARAMS_FILE ${PROJECT_SOURCE_DIR}/runtime/params/default_params.json)
+set(FLIGHTSIM_PEER_PARAMS_FILE ${PROJECT_SOURCE_DIR}/params/default_params.json)
 if(EXISTS ${FLIGHTSIM_PEER_PARAMS_FILE})
   set(FLIGHTSIM_PEER_PARAMS_ARGS --params ${FLIGHTSIM_PEER_PARAMS_FILE})
 else()

@@ -284,7 +284,7 @@ CatalogOutput generate_linear_solve(const codegen::Templates& templates) {
 }
 
 CatalogOutput generate_committed(const codegen::Templates& templates) {
-  const ref::Params defaults = ref::default_params();
+  const params::Params defaults = params::default_params();
   CatalogOutput all;
   const auto append = [&all](CatalogOutput part) {
     all.files.insert(all.files.end(), part.files.begin(), part.files.end());

@@ -9,9 +9,9 @@ namespace {
 using sym::Expr;
 
 /// Flattens a parameter file into the values of parameter_fields(), in the same order.
-std::vector<std::vector<double>> field_values(const ref::Params& p) {
-  const auto inertia = [](const ref::InertiaEntries& i) { return std::vector<double>(i.begin(), i.end()); };
-  const ref::LegLimits limits = p.limits.value_or(ref::LegLimits{0.0, 0.0});
+std::vector<std::vector<double>> field_values(const params::Params& p) {
+  const auto inertia = [](const params::InertiaEntries& i) { return std::vector<double>(i.begin(), i.end()); };
+  const params::LegLimits limits = p.limits.value_or(params::LegLimits{0.0, 0.0});
   return {{p.n1}, {p.m1}, {p.n2}, {p.m2}, {p.h}, {p.gravity}, {p.platform_mass}, inertia(p.platform_inertia),
           {p.center_offset.begin(), p.center_offset.end()},
           {p.rings[0].mass}, inertia(p.rings[0].inertia), {p.rings[1].mass}, inertia(p.rings[1].inertia),
@@ -73,7 +73,7 @@ SymbolicParameters symbolic_parameters(sym::Graph& graph) {
   return {assemble(graph, fields), argument};
 }
 
-ModelParameters constant_parameters(sym::Graph& graph, const ref::Params& params) {
+ModelParameters constant_parameters(sym::Graph& graph, const params::Params& params) {
   std::vector<std::vector<Expr>> fields;
   for (const std::vector<double>& values : field_values(params)) {
     std::vector<Expr> elements;
@@ -83,7 +83,7 @@ ModelParameters constant_parameters(sym::Graph& graph, const ref::Params& params
   return assemble(graph, fields);
 }
 
-codegen::StructSpec params_struct(const ref::Params& defaults) {
+codegen::StructSpec params_struct(const params::Params& defaults) {
   codegen::StructSpec spec{"Params", "Every value of a parameter file (INTERFACE.md), SI units.", "default_params", {}};
   const auto values = field_values(defaults);
   const auto fields = parameter_fields();

@@ -9,7 +9,7 @@
 #include "generator/codegen/emit.h"
 #include "generator/codegen/function_spec.h"
 #include "generator/sym/matrix.h"
-#include "runtime/params/params.h"
+#include "params/params.h"
 
 namespace flightsim::model {
 
@@ -43,9 +43,9 @@ struct SymbolicParameters {
 SymbolicParameters symbolic_parameters(sym::Graph& graph);
 
 /// Parameters as constants: everything that depends only on them folds at construction.
-ModelParameters constant_parameters(sym::Graph& graph, const ref::Params& params);
+ModelParameters constant_parameters(sym::Graph& graph, const params::Params& params);
 
 /// The Params<T> aggregate and default_params<T>() of the parameterized solver.
-codegen::StructSpec params_struct(const ref::Params& defaults);
+codegen::StructSpec params_struct(const params::Params& defaults);
 
 }  // namespace flightsim::model

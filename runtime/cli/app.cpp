@@ -14,7 +14,7 @@
 #include "runtime/cli/command_table.h"
 #include "runtime/cli/exit_codes.h"
 #include "runtime/cli/usage_hints.h"
-#include "runtime/params/params.h"
+#include "params/params.h"
 
 namespace flightsim::cli {
 namespace {
@@ -54,7 +54,7 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
       return app.exit(error, out, err) == 0 ? kExitOk : kExitBadInput;
     }
     return run_parsed(commands, args, out, err);
-  } catch (const ref::InputError& error) {
+  } catch (const params::InputError& error) {
     err << "flightsim: error: " << error.what() << '\n';
     return kExitBadInput;
   } catch (const std::exception& error) {

@@ -12,7 +12,7 @@
 #include "runtime/cli/forward_options.h"
 #include "runtime/cli/vector_argument.h"
 #include "runtime/engine/solver.h"
-#include "runtime/params/params.h"
+#include "params/params.h"
 #include "runtime/pipeline/simulate.h"
 
 namespace flightsim::cli {
@@ -21,45 +21,45 @@ namespace {
 constexpr const char* kDefaultsLabel = "built-in defaults";
 
 Solver make_solver(const CommonArgs& args) {
-  const ref::Params params =
-      args.config.empty() ? ref::default_params() : ref::load_params_file(args.config);
+  const params::Params params =
+      args.config.empty() ? params::default_params() : params::load_params_file(args.config);
   const Engine engine = args.engine == "reference" ? Engine::Reference : Engine::Generated;
   return Solver(params, engine);
 }
 
 int run_ik_command(const Arguments& all, std::ostream& out, std::ostream& err) {
   const IkArgs& args = all.ik;
-  const ref::Vec6 pose = parse_vector(args.pose, "--pose", 6);
+  const params::Vec6 pose = parse_vector(args.pose, "--pose", 6);
   return run_ik(make_solver(args.common), pose, out, err);
 }
 
 int run_fk_command(const Arguments& all, std::ostream& out, std::ostream& err) {
   const FkArgs& args = all.fk;
-  const ref::Vec6 legs = parse_vector(args.legs, "--legs", 6);
+  const params::Vec6 legs = parse_vector(args.legs, "--legs", 6);
   for (Eigen::Index i = 0; i < legs.size(); ++i) {
     if (!(legs[i] > 0.0)) {
-      throw ref::InputError(
+      throw params::InputError(
           fmt::format("--legs: element {} must be a positive length in m, got {}", i + 1, legs[i]));
     }
   }
-  const ref::Vec6 guess = parse_vector(args.guess, "--guess", 6);
+  const params::Vec6 guess = parse_vector(args.guess, "--guess", 6);
   return run_fk(make_solver(args.common), legs, guess, out, err);
 }
 
 int run_id_command(const Arguments& all, std::ostream& out, std::ostream& err) {
   const IdArgs& args = all.id;
-  const ref::Vec9 q = parse_vector(args.q, "--q", 9);
-  const ref::Vec9 qd = parse_vector(args.qd, "--qd", 9);
-  const ref::Vec9 qdd = parse_vector(args.qdd, "--qdd", 9);
+  const params::Vec9 q = parse_vector(args.q, "--q", 9);
+  const params::Vec9 qd = parse_vector(args.qd, "--qd", 9);
+  const params::Vec9 qdd = parse_vector(args.qdd, "--qdd", 9);
   return run_id(make_solver(args.common), q, qd, qdd, out, err);
 }
 
 int run_fd_command(const Arguments& all, std::ostream& out, std::ostream& err) {
   const FdArgs& args = all.fd;
-  const ref::Vec9 q = parse_vector(args.q, "--q", 9);
-  const ref::Vec9 qd = parse_vector(args.qd, "--qd", 9);
-  const ref::Vec6 forces = parse_vector(args.forces, "--F", 6);
-  const ref::Vec3 torques = parse_vector(args.torques, "--M", 3);
+  const params::Vec9 q = parse_vector(args.q, "--q", 9);
+  const params::Vec9 qd = parse_vector(args.qd, "--qd", 9);
+  const params::Vec6 forces = parse_vector(args.forces, "--F", 6);
+  const params::Vec3 torques = parse_vector(args.torques, "--M", 3);
   return run_fd(make_solver(args.common), q, qd, forces, torques, out, err);
 }
 

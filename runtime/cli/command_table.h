@@ -18,7 +18,7 @@ struct CommandEntry {
   /// Adds the subcommand to `app`, its options bound to the command's part of `args`; returns it.
   CLI::App* (*define)(CLI::App& app, Arguments& args);
   /// Parses and validates the command's option values, runs it and returns the process exit status
-  /// (exit_codes.h). Throws ref::InputError on a bad value, naming the option.
+  /// (exit_codes.h). Throws params::InputError on a bad value, naming the option.
   int (*run)(const Arguments& args, std::ostream& out, std::ostream& err);
 };
 

@@ -51,8 +51,8 @@ int non_finite_failure(std::ostream& err, std::string_view command, std::string_
 }
 
 // id and fd take a full state; the machine cannot be in a pose its legs cannot reach.
-std::optional<std::string> pose_limit_violation(const Solver& solver, const ref::Vec9& q) {
-  const ref::Vec6 legs = solver.leg_lengths(q.head<6>());
+std::optional<std::string> pose_limit_violation(const Solver& solver, const params::Vec9& q) {
+  const params::Vec6 legs = solver.leg_lengths(q.head<6>());
   if (const auto bad = first_non_finite("L", legs)) {
     return fmt::format("non-finite leg length ({})", *bad);
   }
@@ -80,8 +80,8 @@ void print_flagged(std::ostream& out, std::ostream& err, std::string_view comman
 
 }  // namespace
 
-int run_ik(const Solver& solver, const ref::Vec6& pose, std::ostream& out, std::ostream& err) {
-  const ref::Vec6 legs = solver.leg_lengths(pose);
+int run_ik(const Solver& solver, const params::Vec6& pose, std::ostream& out, std::ostream& err) {
+  const params::Vec6 legs = solver.leg_lengths(pose);
   if (const auto bad = first_non_finite("L", legs)) {
     return non_finite_failure(err, "ik", *bad);
   }
@@ -92,7 +92,7 @@ int run_ik(const Solver& solver, const ref::Vec6& pose, std::ostream& out, std::
   return kExitOk;
 }
 
-int run_fk(const Solver& solver, const ref::Vec6& legs, const ref::Vec6& guess, std::ostream& out,
+int run_fk(const Solver& solver, const params::Vec6& legs, const params::Vec6& guess, std::ostream& out,
            std::ostream& err) {
   // Lengths outside the limits have no pose the machine can reach; say so before iterating.
   if (const auto violation = describe_leg_limit_violations(legs, solver.params().limits)) {
@@ -136,7 +136,7 @@ int run_fk(const Solver& solver, const ref::Vec6& legs, const ref::Vec6& guess, 
   return kExitOk;
 }
 
-int run_id(const Solver& solver, const ref::Vec9& q, const ref::Vec9& qd, const ref::Vec9& qdd,
+int run_id(const Solver& solver, const params::Vec9& q, const params::Vec9& qd, const params::Vec9& qdd,
            std::ostream& out, std::ostream& err) {
   if (const auto violation = pose_limit_violation(solver, q)) {
     return numerical_failure(err, "id", *violation);
@@ -147,7 +147,7 @@ int run_id(const Solver& solver, const ref::Vec9& q, const ref::Vec9& qd, const 
   if (const auto singular = singular_leg_jacobian(conditioning)) {
     return numerical_failure(err, "id", *singular);
   }
-  const ref::Efforts efforts = solver.inverse_dynamics(q, qd, qdd);
+  const params::Efforts efforts = solver.inverse_dynamics(q, qd, qdd);
   if (const auto bad = first_non_finite("F", efforts.F)) {
     return non_finite_failure(err, "id", *bad);
   }
@@ -159,12 +159,12 @@ int run_id(const Solver& solver, const ref::Vec9& q, const ref::Vec9& qd, const 
   return kExitOk;
 }
 
-int run_fd(const Solver& solver, const ref::Vec9& q, const ref::Vec9& qd, const ref::Vec6& F,
-           const ref::Vec3& M, std::ostream& out, std::ostream& err) {
+int run_fd(const Solver& solver, const params::Vec9& q, const params::Vec9& qd, const params::Vec6& F,
+           const params::Vec3& M, std::ostream& out, std::ostream& err) {
   if (const auto violation = pose_limit_violation(solver, q)) {
     return numerical_failure(err, "fd", *violation);
   }
-  const ref::Vec9 qdd = solver.forward_dynamics(q, qd, F, M);
+  const params::Vec9 qdd = solver.forward_dynamics(q, qd, F, M);
   if (const auto bad = first_non_finite("qdd", qdd)) {
     return non_finite_failure(err, "fd", *bad);
   }

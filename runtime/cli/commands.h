@@ -18,7 +18,7 @@ inline constexpr double kFkTolerance = 1e-12;
 /// ik: leg lengths of platform pose q1..q6 (m, m, m, rad, rad, rad).
 /// Prints {"L": [6 lengths in m]} to `out` and returns kExitOk; returns kExitNumericalFailure
 /// (reason on `err`, nothing on `out`) if a length is non-finite or outside the leg limits.
-int run_ik(const Solver& solver, const ref::Vec6& pose, std::ostream& out, std::ostream& err);
+int run_ik(const Solver& solver, const params::Vec6& pose, std::ostream& out, std::ostream& err);
 
 /// fk: the machine's platform pose from six leg lengths (m, each > 0): continuation along the
 /// leg-length path from L(guess), angles canonical (ref::canonical_pose).
@@ -26,7 +26,7 @@ int run_ik(const Solver& solver, const ref::Vec6& pose, std::ostream& out, std::
 /// kExitNumericalFailure if the legs violate the leg limits, the leg Jacobian is singular,
 /// the continuation does not converge within kFkMaxIterations, the result is non-finite, or it
 /// lies in another assembly mode ("converged to another assembly mode (...)", no pose printed).
-int run_fk(const Solver& solver, const ref::Vec6& legs, const ref::Vec6& guess, std::ostream& out,
+int run_fk(const Solver& solver, const params::Vec6& legs, const params::Vec6& guess, std::ostream& out,
            std::ostream& err);
 
 /// id: leg forces F1..F6 (N, > 0 pushes the platform away from the base) and ring torques
@@ -34,13 +34,13 @@ int run_fk(const Solver& solver, const ref::Vec6& legs, const ref::Vec6& guess, 
 /// Prints {"F": [6], "M": [3]}, plus "warnings": [...] (also on `err`) near a leg or gimbal
 /// singularity (runtime/engine/conditioning.h); returns kExitNumericalFailure if q1..q6 put a leg outside the leg
 /// limits, the leg Jacobian is numerically singular, or a result is non-finite.
-int run_id(const Solver& solver, const ref::Vec9& q, const ref::Vec9& qd, const ref::Vec9& qdd,
+int run_id(const Solver& solver, const params::Vec9& q, const params::Vec9& qd, const params::Vec9& qdd,
            std::ostream& out, std::ostream& err);
 
 /// fd: generalised accelerations q̈ (9) for state q, q̇ under leg forces F (N) and ring torques
 /// M (N·m). Prints {"qdd": [9]} (with "warnings" as for id); returns kExitNumericalFailure if q1..q6
 /// put a leg outside the leg limits or a result is non-finite.
-int run_fd(const Solver& solver, const ref::Vec9& q, const ref::Vec9& qd, const ref::Vec6& F,
-           const ref::Vec3& M, std::ostream& out, std::ostream& err);
+int run_fd(const Solver& solver, const params::Vec9& q, const params::Vec9& qd, const params::Vec6& F,
+           const params::Vec3& M, std::ostream& out, std::ostream& err);
 
 }  // namespace flightsim::cli

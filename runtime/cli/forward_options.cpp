@@ -10,7 +10,7 @@
 #include <utility>
 
 #include "runtime/cli/vector_argument.h"
-#include "runtime/params/params.h"
+#include "params/params.h"
 
 namespace flightsim::cli {
 namespace {
@@ -35,7 +35,7 @@ int parse_substeps(const std::string& text) {
   if (text.empty()) return kDefaultSubsteps;
   const double value = parse_number(text, "--substeps");
   if (value != std::floor(value) || std::abs(value) > std::numeric_limits<int>::max())
-    throw ref::InputError(fmt::format("--substeps: must be a whole number, got '{}'", text));
+    throw params::InputError(fmt::format("--substeps: must be a whole number, got '{}'", text));
   return static_cast<int>(value);
 }
 
@@ -70,7 +70,7 @@ std::optional<ClosedLoopOptions> closed_loop_options(const ForwardArgs& args) {
         {{"--substeps", &args.substeps}, {"--kp", &args.kp}, {"--kd", &args.kd}, {"--perturb", &args.perturb}}};
     for (const auto& [flag, value] : forward_only)
       if (!value->empty())
-        throw ref::InputError(fmt::format("{}: applies only to --dynamics forward", flag));
+        throw params::InputError(fmt::format("{}: applies only to --dynamics forward", flag));
     return std::nullopt;
   }
   ClosedLoopOptions options;

@@ -28,7 +28,7 @@ void add_forward_options(CLI::App& simulate, ForwardArgs& args);
 
 /// nullopt for --dynamics inverse, where giving any forward-only option is an input error naming it.
 /// For --dynamics forward the ClosedLoopOptions of the options given, defaults of closed_loop.h for
-/// the others. Throws ref::InputError naming the option when a value is not a (finite) number,
+/// the others. Throws params::InputError naming the option when a value is not a (finite) number,
 /// --substeps is not a whole number, or --perturb has not 9 elements. The values themselves (signs,
 /// ranges, stability at the sample rate) are checked once, by check_closed_loop_options.
 std::optional<ClosedLoopOptions> closed_loop_options(const ForwardArgs& args);

@@ -6,7 +6,7 @@
 namespace flightsim::cli {
 
 std::optional<std::string> describe_leg_limit_violations(
-    const ref::Vec6& legs, const std::optional<ref::LegLimits>& limits) {
+    const params::Vec6& legs, const std::optional<params::LegLimits>& limits) {
   if (!limits) {
     return std::nullopt;
   }

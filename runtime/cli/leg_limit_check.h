@@ -4,7 +4,7 @@
 #include <optional>
 #include <string>
 
-#include "runtime/params/params.h"
+#include "params/params.h"
 #include "runtime/reference/reference.h"
 
 namespace flightsim::cli {
@@ -15,6 +15,6 @@ namespace flightsim::cli {
 /// naming each violating leg (1-based), its length and the limit it crosses, e.g.
 /// "leg 2 length 1.52 m > leg_max 1.4 m".
 std::optional<std::string> describe_leg_limit_violations(
-    const ref::Vec6& legs, const std::optional<ref::LegLimits>& limits);
+    const params::Vec6& legs, const std::optional<params::LegLimits>& limits);
 
 }  // namespace flightsim::cli

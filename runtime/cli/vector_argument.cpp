@@ -9,7 +9,7 @@
 
 #include <fmt/format.h>
 
-#include "runtime/params/params.h"
+#include "params/params.h"
 
 namespace flightsim::cli {
 namespace {
@@ -54,7 +54,7 @@ std::vector<std::string_view> split_on_commas(std::string_view text) {
 double parse_token(std::string_view raw, std::string_view argument_name, std::string_view where) {
   std::string_view token = trim_blanks(raw);
   if (token.empty()) {
-    throw ref::InputError(fmt::format("{}: {} is empty", argument_name, where));
+    throw params::InputError(fmt::format("{}: {} is empty", argument_name, where));
   }
   // from_chars rejects a leading '+', which people do type; "+-1" must stay an error.
   std::string_view digits = token;
@@ -66,15 +66,15 @@ double parse_token(std::string_view raw, std::string_view argument_name, std::st
   const auto [end, error] = std::from_chars(digits.data(), digits_end, value);
   // On out_of_range `end` still marks the matched literal, so "1e400x" is "not a number".
   if (end != digits_end || (error != std::errc{} && error != std::errc::result_out_of_range)) {
-    throw ref::InputError(
+    throw params::InputError(
         fmt::format("{}: {} {} is not a number", argument_name, where, quoted(token)));
   }
   if (error == std::errc::result_out_of_range) {
-    throw ref::InputError(fmt::format("{}: {} {} is out of the range of a double", argument_name,
+    throw params::InputError(fmt::format("{}: {} {} is out of the range of a double", argument_name,
                                       where, quoted(token)));
   }
   if (!std::isfinite(value)) {
-    throw ref::InputError(fmt::format("{}: {} {} is not finite (inf and nan are not allowed)",
+    throw params::InputError(fmt::format("{}: {} {} is not finite (inf and nan are not allowed)",
                                       argument_name, where, quoted(token)));
   }
   return value;
@@ -88,7 +88,7 @@ Eigen::VectorXd parse_vector(std::string_view text, std::string_view argument_na
   const auto count = static_cast<int>(tokens.size());
   if (count != expected_count) {
     const bool has_empty = count > 0 && trim_blanks(tokens.back()).empty();
-    throw ref::InputError(fmt::format(
+    throw params::InputError(fmt::format(
         "{}: expected {} comma-separated number{}, got {}{}", argument_name, expected_count,
         expected_count == 1 ? "" : "s", count, has_empty ? " (the last one is empty)" : ""));
   }
@@ -102,7 +102,7 @@ Eigen::VectorXd parse_vector(std::string_view text, std::string_view argument_na
 
 double parse_number(std::string_view text, std::string_view argument_name) {
   if (text.find(',') != std::string_view::npos) {
-    throw ref::InputError(
+    throw params::InputError(
         fmt::format("{}: expected one number, got {}", argument_name, quoted(text)));
   }
   return parse_token(text, argument_name, "value");
@@ -111,7 +111,7 @@ double parse_number(std::string_view text, std::string_view argument_name) {
 double parse_positive_number(std::string_view text, std::string_view argument_name) {
   const double value = parse_number(text, argument_name);
   if (!(value > 0.0)) {
-    throw ref::InputError(
+    throw params::InputError(
         fmt::format("{}: must be positive, got {}", argument_name, trim_blanks(text)));
   }
   return value;

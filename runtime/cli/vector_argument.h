@@ -15,17 +15,17 @@ namespace flightsim::cli {
 /// Precondition: expected_count >= 1.
 /// Postcondition: the result has expected_count elements, all finite, each the correctly
 /// rounded double of its token.
-/// Throws ref::InputError whose message names `argument_name` and, as applicable, the
+/// Throws params::InputError whose message names `argument_name` and, as applicable, the
 /// expected and actual element counts, or the 1-based position and text of the first bad
 /// token (empty, not a number, out of the range of double, or not finite).
 Eigen::VectorXd parse_vector(std::string_view text, std::string_view argument_name, int expected_count);
 
 /// Parses `text` as one finite number under the same rules as parse_vector.
-/// Throws ref::InputError naming `argument_name` and the token on failure.
+/// Throws params::InputError naming `argument_name` and the token on failure.
 double parse_number(std::string_view text, std::string_view argument_name);
 
 /// Parses `text` as one finite number > 0 (for durations in s, rates in Hz, lengths in m).
-/// Throws ref::InputError naming `argument_name` when the value is not a number, is not
+/// Throws params::InputError naming `argument_name` when the value is not a number, is not
 /// finite, or is <= 0.
 double parse_positive_number(std::string_view text, std::string_view argument_name);
 

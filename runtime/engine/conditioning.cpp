@@ -10,19 +10,19 @@
 
 namespace flightsim {
 
-double condition_number(const ref::Mat6& matrix) {
+double condition_number(const params::Mat6& matrix) {
   if (!matrix.allFinite()) return std::numeric_limits<double>::infinity();
-  const Eigen::JacobiSVD<ref::Mat6> svd(matrix);
+  const Eigen::JacobiSVD<params::Mat6> svd(matrix);
   const auto& sigma = svd.singularValues();  // descending
   const double smallest = sigma(sigma.size() - 1);
   return smallest > 0.0 ? sigma(0) / smallest : std::numeric_limits<double>::infinity();
 }
 
-double leg_jacobian_condition(const Solver& solver, const ref::Vec6& pose) {
+double leg_jacobian_condition(const Solver& solver, const params::Vec6& pose) {
   return condition_number(solver.leg_jacobian(pose));
 }
 
-StateConditioning conditioning_of(const Solver& solver, const ref::Vec9& q) {
+StateConditioning conditioning_of(const Solver& solver, const params::Vec9& q) {
   return {leg_jacobian_condition(solver, q.head<6>()), q(7)};
 }
 

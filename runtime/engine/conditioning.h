@@ -26,17 +26,17 @@ inline constexpr double kSingularCondition = 1.0 / (6.0 * 1.1102230246251565e-16
 inline constexpr double kGimbalCosine = 1.0 / kNearSingularCondition;
 
 /// sigma_max / sigma_min (infinite when sigma_min is 0 or an entry is not finite).
-double condition_number(const ref::Mat6& matrix);
+double condition_number(const params::Mat6& matrix);
 
 /// condition_number of the leg Jacobian at `pose`.
-double leg_jacobian_condition(const Solver& solver, const ref::Vec6& pose);
+double leg_jacobian_condition(const Solver& solver, const params::Vec6& pose);
 
 /// What the checks below read of a state, computed once (one SVD of the leg Jacobian).
 struct StateConditioning {
   double leg_condition = 1.0;  ///< leg_jacobian_condition at q1..q6
   double q8 = 0.0;             ///< middle ring angle, rad
 };
-StateConditioning conditioning_of(const Solver& solver, const ref::Vec9& q);
+StateConditioning conditioning_of(const Solver& solver, const params::Vec9& q);
 
 /// Warnings for a valid but ill-conditioned state: near a leg singularity (condition number in
 /// (kNearSingularCondition, kSingularCondition]) and near the gimbal singularity.

@@ -1,4 +1,4 @@
-// Adapter from ref::Params / ref:: value types to the generated parameterized solver.
+// Adapter from params::Params / ref:: value types to the generated parameterized solver.
 #include "runtime/engine/generated_engine.h"
 
 #include "flightsim/solver.hpp"
@@ -14,7 +14,7 @@ gen::Vec<double, N> vec(const double* values) {
 }
 
 /// The file's values in the generated Params<double> aggregate (field for field, INTERFACE.md order).
-gen::Params<double> to_generated(const ref::Params& p) {
+gen::Params<double> to_generated(const params::Params& p) {
   gen::Params<double> g = gen::default_params<double>();
   g.n1 = p.n1;
   g.m1 = p.m1;
@@ -40,34 +40,34 @@ gen::Params<double> to_generated(const ref::Params& p) {
 
 }  // namespace
 
-ref::Vec6 leg_lengths(const ref::Params& p, const ref::Vec6& pose) { return gen::leg_lengths(to_generated(p), pose); }
+params::Vec6 leg_lengths(const params::Params& p, const params::Vec6& pose) { return gen::leg_lengths(to_generated(p), pose); }
 
-ref::Mat6 leg_jacobian(const ref::Params& p, const ref::Vec6& pose) { return gen::leg_jacobian(to_generated(p), pose); }
+params::Mat6 leg_jacobian(const params::Params& p, const params::Vec6& pose) { return gen::leg_jacobian(to_generated(p), pose); }
 
-ref::Vec6 leg_rates(const ref::Params& p, const ref::Vec6& pose, const ref::Vec6& pose_rate) {
+params::Vec6 leg_rates(const params::Params& p, const params::Vec6& pose, const params::Vec6& pose_rate) {
   return gen::leg_rates(to_generated(p), pose, pose_rate);
 }
 
-ref::Vec6 leg_accelerations(const ref::Params& p, const ref::Vec6& pose, const ref::Vec6& pose_rate,
-                            const ref::Vec6& pose_acc) {
+params::Vec6 leg_accelerations(const params::Params& p, const params::Vec6& pose, const params::Vec6& pose_rate,
+                            const params::Vec6& pose_acc) {
   return gen::leg_accelerations(to_generated(p), pose, pose_rate, pose_acc);
 }
 
-ref::Efforts inverse_dynamics(const ref::Params& p, const ref::Vec9& q, const ref::Vec9& qd, const ref::Vec9& qdd) {
-  ref::Efforts efforts;
+params::Efforts inverse_dynamics(const params::Params& p, const params::Vec9& q, const params::Vec9& qd, const params::Vec9& qdd) {
+  params::Efforts efforts;
   gen::inverse_dynamics(to_generated(p), q, qd, qdd, efforts.F, efforts.M);
   return efforts;
 }
 
-ref::Vec9 forward_dynamics(const ref::Params& p, const ref::Vec9& q, const ref::Vec9& qd, const ref::Vec6& F,
-                           const ref::Vec3& M) {
+params::Vec9 forward_dynamics(const params::Params& p, const params::Vec9& q, const params::Vec9& qd, const params::Vec6& F,
+                           const params::Vec3& M) {
   return gen::forward_dynamics(to_generated(p), q, qd, F, M);
 }
 
-ref::LegModel leg_model(const ref::Params& p) {
+ref::LegModel leg_model(const params::Params& p) {
   const gen::Params<double> params = to_generated(p);
-  return {[params](const ref::Vec6& pose) -> ref::Vec6 { return gen::leg_lengths(params, pose); },
-          [params](const ref::Vec6& pose) -> ref::Mat6 { return gen::leg_jacobian(params, pose); }};
+  return {[params](const params::Vec6& pose) -> params::Vec6 { return gen::leg_lengths(params, pose); },
+          [params](const params::Vec6& pose) -> params::Mat6 { return gen::leg_jacobian(params, pose); }};
 }
 
 }  // namespace flightsim::generated_engine

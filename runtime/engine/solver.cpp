@@ -7,36 +7,36 @@
 
 namespace flightsim {
 
-Solver::Solver(ref::Params params, Engine engine) : params_(std::move(params)), engine_(engine) {}
+Solver::Solver(params::Params params, Engine engine) : params_(std::move(params)), engine_(engine) {}
 
-const ref::Params& Solver::params() const { return params_; }
+const params::Params& Solver::params() const { return params_; }
 
 Engine Solver::engine() const { return engine_; }
 
-ref::Vec6 Solver::leg_lengths(const ref::Vec6& pose) const { return engine_ == Engine::Generated ? generated_engine::leg_lengths(params_, pose)
+params::Vec6 Solver::leg_lengths(const params::Vec6& pose) const { return engine_ == Engine::Generated ? generated_engine::leg_lengths(params_, pose)
                                      : ref::leg_lengths(params_, pose); }
 
-ref::Mat6 Solver::leg_jacobian(const ref::Vec6& pose) const { return engine_ == Engine::Generated ? generated_engine::leg_jacobian(params_, pose)
+params::Mat6 Solver::leg_jacobian(const params::Vec6& pose) const { return engine_ == Engine::Generated ? generated_engine::leg_jacobian(params_, pose)
                                      : ref::leg_jacobian(params_, pose); }
 
-ref::Vec6 Solver::leg_rates(const ref::Vec6& pose, const ref::Vec6& pose_rate) const {
+params::Vec6 Solver::leg_rates(const params::Vec6& pose, const params::Vec6& pose_rate) const {
   return engine_ == Engine::Generated ? generated_engine::leg_rates(params_, pose, pose_rate)
                                      : ref::leg_rates(params_, pose, pose_rate);
 }
 
-ref::Vec6 Solver::leg_accelerations(const ref::Vec6& pose, const ref::Vec6& pose_rate,
-                                    const ref::Vec6& pose_acc) const {
+params::Vec6 Solver::leg_accelerations(const params::Vec6& pose, const params::Vec6& pose_rate,
+                                    const params::Vec6& pose_acc) const {
   return engine_ == Engine::Generated ? generated_engine::leg_accelerations(params_, pose, pose_rate, pose_acc)
                                      : ref::leg_accelerations(params_, pose, pose_rate, pose_acc);
 }
 
-ref::Efforts Solver::inverse_dynamics(const ref::Vec9& q, const ref::Vec9& qd, const ref::Vec9& qdd) const {
+params::Efforts Solver::inverse_dynamics(const params::Vec9& q, const params::Vec9& qd, const params::Vec9& qdd) const {
   return engine_ == Engine::Generated ? generated_engine::inverse_dynamics(params_, q, qd, qdd)
                                      : ref::inverse_dynamics(params_, q, qd, qdd);
 }
 
-ref::Vec9 Solver::forward_dynamics(const ref::Vec9& q, const ref::Vec9& qd, const ref::Vec6& F,
-                                   const ref::Vec3& M) const {
+params::Vec9 Solver::forward_dynamics(const params::Vec9& q, const params::Vec9& qd, const params::Vec6& F,
+                                   const params::Vec3& M) const {
   return engine_ == Engine::Generated ? generated_engine::forward_dynamics(params_, q, qd, F, M)
                                      : ref::forward_dynamics(params_, q, qd, F, M);
 }
@@ -44,16 +44,16 @@ ref::Vec9 Solver::forward_dynamics(const ref::Vec9& q, const ref::Vec9& qd, cons
 ref::LegModel Solver::leg_model() const {
   return engine_ == Engine::Generated
              ? generated_engine::leg_model(params_)
-             : ref::LegModel{[params = params_](const ref::Vec6& pose) { return ref::leg_lengths(params, pose); },
-                             [params = params_](const ref::Vec6& pose) { return ref::leg_jacobian(params, pose); }};
+             : ref::LegModel{[params = params_](const params::Vec6& pose) { return ref::leg_lengths(params, pose); },
+                             [params = params_](const params::Vec6& pose) { return ref::leg_jacobian(params, pose); }};
 }
 
-ref::FkResult Solver::forward_kinematics(const ref::Vec6& legs, const ref::Vec6& guess, int max_iterations,
+ref::FkResult Solver::forward_kinematics(const params::Vec6& legs, const params::Vec6& guess, int max_iterations,
                                          double tolerance) const {
   return ref::newton_forward_kinematics(leg_model(), legs, guess, max_iterations, tolerance);
 }
 
-ref::MachineFkResult Solver::machine_forward_kinematics(const ref::Vec6& legs, const ref::Vec6& guess,
+ref::MachineFkResult Solver::machine_forward_kinematics(const params::Vec6& legs, const params::Vec6& guess,
                                                         const ref::ContinuationLimits& limits) const {
   return ref::machine_forward_kinematics(params_, leg_model(), legs, guess, limits);
 }

@@ -1,7 +1,7 @@
 // The solver facade the CLI and the simulation use: validated parameters plus a choice of engine.
 #pragma once
 
-#include "runtime/params/params.h"
+#include "params/params.h"
 #include "runtime/reference/fk_algorithms.h"
 #include "runtime/reference/reference.h"
 
@@ -14,36 +14,36 @@ enum class Engine { Generated, Reference };
 /// and preconditions are those of the same-named functions in runtime/reference/reference.h.
 class Solver {
  public:
-  /// `params` must be valid (from ref::default_params() or ref::parse_params()).
-  Solver(ref::Params params, Engine engine);
+  /// `params` must be valid (from params::default_params() or params::parse_params()).
+  Solver(params::Params params, Engine engine);
 
-  const ref::Params& params() const;
+  const params::Params& params() const;
   Engine engine() const;
 
   /// L (m) for a pose (q1..q6).
-  ref::Vec6 leg_lengths(const ref::Vec6& pose) const;
+  params::Vec6 leg_lengths(const params::Vec6& pose) const;
   /// ∂L/∂(q1..q6).
-  ref::Mat6 leg_jacobian(const ref::Vec6& pose) const;
+  params::Mat6 leg_jacobian(const params::Vec6& pose) const;
   /// L̇ (m/s).
-  ref::Vec6 leg_rates(const ref::Vec6& pose, const ref::Vec6& pose_rate) const;
+  params::Vec6 leg_rates(const params::Vec6& pose, const params::Vec6& pose_rate) const;
   /// L̈ (m/s²).
-  ref::Vec6 leg_accelerations(const ref::Vec6& pose, const ref::Vec6& pose_rate, const ref::Vec6& pose_acc) const;
+  params::Vec6 leg_accelerations(const params::Vec6& pose, const params::Vec6& pose_rate, const params::Vec6& pose_acc) const;
   /// Leg forces (N) and ring torques (N·m) producing q̈ (coupled model).
-  ref::Efforts inverse_dynamics(const ref::Vec9& q, const ref::Vec9& qd, const ref::Vec9& qdd) const;
+  params::Efforts inverse_dynamics(const params::Vec9& q, const params::Vec9& qd, const params::Vec9& qdd) const;
   /// q̈ under leg forces F (N) and ring torques M (N·m).
-  ref::Vec9 forward_dynamics(const ref::Vec9& q, const ref::Vec9& qd, const ref::Vec6& F, const ref::Vec3& M) const;
+  params::Vec9 forward_dynamics(const params::Vec9& q, const params::Vec9& qd, const params::Vec6& F, const params::Vec3& M) const;
   /// Pose from six leg lengths by Newton–Raphson from `guess` (a result value, never throws).
-  ref::FkResult forward_kinematics(const ref::Vec6& legs, const ref::Vec6& guess, int max_iterations = 50,
+  ref::FkResult forward_kinematics(const params::Vec6& legs, const params::Vec6& guess, int max_iterations = 50,
                                    double tolerance = 1e-12) const;
   /// The machine's pose from six leg lengths: continuation from `guess` along the leg-length path,
   /// with the assembly-mode margins of the result (answered() says whether it is an answer).
-  ref::MachineFkResult machine_forward_kinematics(const ref::Vec6& legs, const ref::Vec6& guess,
+  ref::MachineFkResult machine_forward_kinematics(const params::Vec6& legs, const params::Vec6& guess,
                                                   const ref::ContinuationLimits& limits = {}) const;
   /// This engine's L(q) and dL/dq.
   ref::LegModel leg_model() const;
 
  private:
-  ref::Params params_;
+  params::Params params_;
   Engine engine_;
 };
 

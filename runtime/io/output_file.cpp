@@ -8,7 +8,7 @@
 #include <fstream>
 #include <system_error>
 
-#include "runtime/params/params.h"
+#include "params/params.h"
 
 namespace flightsim {
 
@@ -23,15 +23,15 @@ void write_file_atomically(const std::filesystem::path& path, const std::functio
   };
   try {
     std::ofstream file(temp, std::ios::binary | std::ios::trunc);
-    if (!file) throw ref::InputError(fmt::format("--out: cannot create {}", temp));
+    if (!file) throw params::InputError(fmt::format("--out: cannot create {}", temp));
     write(file);
     file.flush();
-    if (!file) throw ref::InputError(fmt::format("--out: error while writing {} (disk full?)", temp));
+    if (!file) throw params::InputError(fmt::format("--out: error while writing {} (disk full?)", temp));
     file.close();
-    if (!file) throw ref::InputError(fmt::format("--out: error while closing {}", temp));
+    if (!file) throw params::InputError(fmt::format("--out: error while closing {}", temp));
     std::error_code error;
     std::filesystem::rename(temp, path, error);
-    if (error) throw ref::InputError(fmt::format("--out: cannot rename {} to {}: {}", temp, path, error.message()));
+    if (error) throw params::InputError(fmt::format("--out: cannot rename {} to {}: {}", temp, path, error.message()));
   } catch (...) {
     remove_temp();
     throw;
@@ -41,9 +41,9 @@ void write_file_atomically(const std::filesystem::path& path, const std::functio
 void ensure_output_directory(const std::filesystem::path& dir) {
   std::error_code error;
   std::filesystem::create_directories(dir, error);
-  if (error) throw ref::InputError(fmt::format("--out: cannot create directory {}: {}", dir, error.message()));
+  if (error) throw params::InputError(fmt::format("--out: cannot create directory {}: {}", dir, error.message()));
   if (!std::filesystem::is_directory(dir, error))
-    throw ref::InputError(fmt::format("--out: {} exists and is not a directory", dir));
+    throw params::InputError(fmt::format("--out: {} exists and is not a directory", dir));
 }
 
 }  // namespace flightsim

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <complex>
 
-#include "runtime/params/params.h"
+#include "params/params.h"
 #include "runtime/motion/rk4.h"
 
 namespace flightsim {
@@ -16,7 +16,7 @@ namespace {
 
 constexpr std::size_t kProgressStride = 256;  // samples between progress callbacks
 
-MechanismState make_state(const ref::Vec9& q, const ref::Vec9& qd) {
+MechanismState make_state(const params::Vec9& q, const params::Vec9& qd) {
   MechanismState x;
   x << q, qd;
   return x;
@@ -38,23 +38,23 @@ bool stable(const TrackingGains& gains, double h) {
 
 void check_gain(double value, const char* flag, const char* unit) {
   if (!std::isfinite(value) || value < 0.0)
-    throw ref::InputError(fmt::format(
+    throw params::InputError(fmt::format(
         "{}: must be a finite number >= 0 ({}), got {}; a negative gain makes the tracking error grow", flag, unit,
         value));
 }
 
 // The simulated state's sample: q̈ is what the plant does under the applied efforts.
-Sample simulated_sample(const Solver& solver, double t, const ref::Vec9& q, const ref::Vec9& qd,
-                        const ref::Efforts& efforts) {
+Sample simulated_sample(const Solver& solver, double t, const params::Vec9& q, const params::Vec9& qd,
+                        const params::Efforts& efforts) {
   return make_sample(solver, t, {q, qd, solver.forward_dynamics(q, qd, efforts.F, efforts.M)}, efforts);
 }
 
 }  // namespace
 
 MechanismState state_rate(const Solver& solver, const EffortLaw& law, double t, const MechanismState& x) {
-  const ref::Vec9 q = x.head<9>();
-  const ref::Vec9 qd = x.tail<9>();
-  const ref::Efforts efforts = law(t, q, qd);
+  const params::Vec9 q = x.head<9>();
+  const params::Vec9 qd = x.tail<9>();
+  const params::Efforts efforts = law(t, q, qd);
   return make_state(qd, solver.forward_dynamics(q, qd, efforts.F, efforts.M));
 }
 
@@ -66,13 +66,13 @@ MechanismState integrate_forward_dynamics(const Solver& solver, const EffortLaw&
   return x;
 }
 
-ref::Vec9 commanded_acceleration(const MotionState& reference, const ref::Vec9& q, const ref::Vec9& qd,
+params::Vec9 commanded_acceleration(const MotionState& reference, const params::Vec9& q, const params::Vec9& qd,
                                  const TrackingGains& gains) {
   return reference.qdd + gains.kd * (reference.qd - qd) + gains.kp * (reference.q - q);
 }
 
 EffortLaw tracking_law(const Solver& solver, const MotionFunction& reference, const TrackingGains& gains) {
-  return [&solver, &reference, gains](double t, const ref::Vec9& q, const ref::Vec9& qd) {
+  return [&solver, &reference, gains](double t, const params::Vec9& q, const params::Vec9& qd) {
     return solver.inverse_dynamics(q, qd, commanded_acceleration(reference(t), q, qd, gains));
   };
 }
@@ -93,14 +93,14 @@ void check_closed_loop_options(const ClosedLoopOptions& options, double rate) {
   check_gain(options.gains.kd, "--kd", "1/s");
   for (int i = 0; i < 9; ++i)
     if (!std::isfinite(options.perturbation[i]))
-      throw ref::InputError(fmt::format("--perturb: element {} is not finite", i + 1));
+      throw params::InputError(fmt::format("--perturb: element {} is not finite", i + 1));
   if (options.substeps < 1 || options.substeps > kMaxSubsteps)
-    throw ref::InputError(
+    throw params::InputError(
         fmt::format("--substeps: must be a whole number from 1 to {}, got {}", kMaxSubsteps, options.substeps));
   const int needed = min_stable_substeps(options.gains, rate);
   if (options.substeps < needed) {
     const auto lambda = error_eigenvalues(options.gains)[1];
-    throw ref::InputError(fmt::format(
+    throw params::InputError(fmt::format(
         "--substeps: {} RK4 steps per sample at {} Hz (h = {:.6g} s) are unstable for the error dynamics of "
         "--kp {} --kd {} (eigenvalue {:.6g}{:+.6g}i /s, |h lambda| = {:.4g}); {}",
         options.substeps, rate, 1.0 / (rate * options.substeps), options.gains.kp, options.gains.kd, lambda.real(),
@@ -125,8 +125,8 @@ Run simulate_closed_loop(const Solver& solver, const MotionFunction& reference, 
   run.tracking_errors.reserve(grid.count);
   for (std::size_t k = 0; k < grid.count; ++k) {
     const double t = grid.time(k);
-    const ref::Vec9 q = x.head<9>();
-    const ref::Vec9 qd = x.tail<9>();
+    const params::Vec9 q = x.head<9>();
+    const params::Vec9 qd = x.tail<9>();
     run.samples.push_back(simulated_sample(solver, t, q, qd, law(t, q, qd)));
     run.tracking_errors.push_back(reference(t).q - q);
     if (k + 1 < grid.count) {

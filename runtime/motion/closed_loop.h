@@ -44,11 +44,11 @@ struct TrackingGains {
 struct ClosedLoopOptions {
   TrackingGains gains;
   int substeps = kDefaultSubsteps;              ///< RK4 steps per sample interval, 1..kMaxSubsteps
-  ref::Vec9 perturbation = ref::Vec9::Zero();  ///< added to q_ref(0) (m, rad); q̇(0) = q̇_ref(0)
+  params::Vec9 perturbation = params::Vec9::Zero();  ///< added to q_ref(0) (m, rad); q̇(0) = q̇_ref(0)
 };
 
 /// Efforts (F in N, M in N·m) as a function of time (s) and state.
-using EffortLaw = std::function<ref::Efforts(double t, const ref::Vec9& q, const ref::Vec9& qd)>;
+using EffortLaw = std::function<params::Efforts(double t, const params::Vec9& q, const params::Vec9& qd)>;
 
 /// ẋ = (q̇, q̈) with q̈ = solver.forward_dynamics(q, q̇, F, M) for (F, M) = law(t, q, q̇).
 MechanismState state_rate(const Solver& solver, const EffortLaw& law, double t, const MechanismState& x);
@@ -58,7 +58,7 @@ MechanismState integrate_forward_dynamics(const Solver& solver, const EffortLaw&
                                           const MechanismState& x0, double h, int steps);
 
 /// The tracking law's commanded acceleration q̈* = q̈_ref + Kd (q̇_ref − q̇) + Kp (q_ref − q).
-ref::Vec9 commanded_acceleration(const MotionState& reference, const ref::Vec9& q, const ref::Vec9& qd,
+params::Vec9 commanded_acceleration(const MotionState& reference, const params::Vec9& q, const params::Vec9& qd,
                                  const TrackingGains& gains);
 
 /// The computed-torque law: (F, M) = solver.inverse_dynamics(q, q̇, q̈*) with the reference at time t.
@@ -74,7 +74,7 @@ int min_stable_substeps(const TrackingGains& gains, double rate);
 /// (a position error then persists). An error shrinks roughly like e^{−rate·t}.
 double slowest_error_decay_rate(const TrackingGains& gains);
 
-/// The one check of the closed-loop options (the CLI only parses them). Throws ref::InputError naming
+/// The one check of the closed-loop options (the CLI only parses them). Throws params::InputError naming
 /// --kp, --kd, --substeps or --perturb when a gain is negative or not finite, substeps is outside
 /// 1..kMaxSubsteps or below min_stable_substeps, or a perturbation is not finite.
 void check_closed_loop_options(const ClosedLoopOptions& options, double rate);

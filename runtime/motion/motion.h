@@ -11,9 +11,9 @@ namespace flightsim {
 /// The state and acceleration of the mechanism at one instant (MODEL.md: generalised coordinates).
 /// q: q1..q3 in m, q4..q9 in rad; qd in m/s, rad/s; qdd in m/s², rad/s².
 struct MotionState {
-  ref::Vec9 q = ref::Vec9::Zero();
-  ref::Vec9 qd = ref::Vec9::Zero();
-  ref::Vec9 qdd = ref::Vec9::Zero();
+  params::Vec9 q = params::Vec9::Zero();
+  params::Vec9 qd = params::Vec9::Zero();
+  params::Vec9 qdd = params::Vec9::Zero();
 };
 
 /// A motion: time t (s, t >= 0) to q(t), q̇(t), q̈(t). Built-in scenarios and trajectory files are such

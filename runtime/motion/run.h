@@ -12,7 +12,7 @@ namespace flightsim {
 struct Run {
   std::vector<Sample> samples;
   /// Empty, or one per sample: e = q_ref − q (m for q1..q3, rad for q4..q9).
-  std::vector<ref::Vec9> tracking_errors;
+  std::vector<params::Vec9> tracking_errors;
   bool has_tracking() const { return !tracking_errors.empty(); }
 };
 

@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "runtime/params/params.h"
+#include "params/params.h"
 
 namespace flightsim {
 namespace {
@@ -15,30 +15,30 @@ constexpr std::size_t kProgressStride = 1024;  // samples between progress callb
 
 SampleGrid make_sample_grid(double duration, double rate) {
   if (!std::isfinite(rate) || !(rate > 0.0))
-    throw ref::InputError(fmt::format("--rate: must be a positive finite number of Hz, got {}", rate));
+    throw params::InputError(fmt::format("--rate: must be a positive finite number of Hz, got {}", rate));
   if (!std::isfinite(duration) || !(duration > 0.0))
-    throw ref::InputError(fmt::format("--duration: must be a positive finite number of seconds, got {}", duration));
+    throw params::InputError(fmt::format("--duration: must be a positive finite number of seconds, got {}", duration));
   const double intervals = duration * rate;
   const double rounded = std::round(intervals);
   if (std::abs(intervals - rounded) > kIntegerTolerance * std::max(1.0, rounded) || rounded < 1.0)
-    throw ref::InputError(fmt::format(
+    throw params::InputError(fmt::format(
         "--duration/--rate: duration × rate = {} s × {} Hz = {} is not a whole number of sample intervals, so "
         "samples at t = k/rate cannot end at the duration; choose e.g. --duration {}",
         duration, rate, intervals, std::max(1.0, rounded) / rate));
   if (rounded + 1.0 > static_cast<double>(kMaxSamples))
-    throw ref::InputError(fmt::format("--duration/--rate: {} s at {} Hz gives {} samples; at most {} are allowed",
+    throw params::InputError(fmt::format("--duration/--rate: {} s at {} Hz gives {} samples; at most {} are allowed",
                                       duration, rate, rounded + 1.0, kMaxSamples));
   return {rate, static_cast<std::size_t>(rounded) + 1};
 }
 
-Sample make_sample(const Solver& solver, double t, const MotionState& state, const ref::Efforts& efforts) {
+Sample make_sample(const Solver& solver, double t, const MotionState& state, const params::Efforts& efforts) {
   Sample sample;
   sample.t = t;
   sample.q = state.q;
   sample.qd = state.qd;
   sample.qdd = state.qdd;
-  const ref::Vec6 pose = state.q.head<6>();
-  const ref::Vec6 pose_rate = state.qd.head<6>();
+  const params::Vec6 pose = state.q.head<6>();
+  const params::Vec6 pose_rate = state.qd.head<6>();
   sample.L = solver.leg_lengths(pose);
   sample.Ld = solver.leg_rates(pose, pose_rate);
   sample.F = efforts.F;

@@ -17,10 +17,10 @@ namespace flightsim {
 /// One row of DIR/trajectory.csv: the motion and what the solver computes from it.
 struct Sample {
   double t = 0.0;        ///< s
-  ref::Vec9 q, qd, qdd;  ///< MODEL.md coordinates: m, rad and their rates
-  ref::Vec6 L, Ld;       ///< leg lengths (m) and rates (m/s)
-  ref::Vec6 F;           ///< leg forces, N (> 0 pushes the platform away from the base)
-  ref::Vec3 M;           ///< ring torques M1..M3, N·m
+  params::Vec9 q, qd, qdd;  ///< MODEL.md coordinates: m, rad and their rates
+  params::Vec6 L, Ld;       ///< leg lengths (m) and rates (m/s)
+  params::Vec6 F;           ///< leg forces, N (> 0 pushes the platform away from the base)
+  params::Vec3 M;           ///< ring torques M1..M3, N·m
 };
 
 /// Samples at t_k = k / rate for k = 0..count-1; the last one is the duration (up to rounding).
@@ -35,14 +35,14 @@ struct SampleGrid {
 /// Upper bound on samples per run, to keep memory (≈ 400 B per sample) and the CSV (≈ 1 kB per row) sane.
 inline constexpr std::size_t kMaxSamples = 2'000'000;
 
-/// The grid for `duration` s at `rate` Hz. Throws ref::InputError naming --duration / --rate when
+/// The grid for `duration` s at `rate` Hz. Throws params::InputError naming --duration / --rate when
 /// either is not positive and finite, when duration·rate is not an integer (relative tolerance 1e-9,
 /// so that 0.07 s at 100 Hz (7.000000000000001) is accepted and 0.105 s at 100 Hz is not), or the grid would exceed
 /// kMaxSamples.
 SampleGrid make_sample_grid(double duration, double rate);
 
 /// The sample of `state` under `efforts` at time t: L and L̇ of the pose q1..q6 from the solver's kinematics.
-Sample make_sample(const Solver& solver, double t, const MotionState& state, const ref::Efforts& efforts);
+Sample make_sample(const Solver& solver, double t, const MotionState& state, const params::Efforts& efforts);
 
 /// The inverse-dynamics sample: make_sample with the efforts solver.inverse_dynamics(q, q̇, q̈).
 Sample evaluate_sample(const Solver& solver, double t, const MotionState& state);

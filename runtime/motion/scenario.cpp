@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "runtime/params/params.h"
+#include "params/params.h"
 
 namespace flightsim {
 namespace {
@@ -113,7 +113,7 @@ Motion spin_scenario() {
 Motion builtin_scenario(std::string_view name) {
   if (name == "paper") return paper_scenario();
   if (name == "spin") return spin_scenario();
-  throw ref::InputError("--scenario: unknown scenario '" + std::string(name) + "' (expected 'paper' or 'spin')");
+  throw params::InputError("--scenario: unknown scenario '" + std::string(name) + "' (expected 'paper' or 'spin')");
 }
 
 }  // namespace flightsim

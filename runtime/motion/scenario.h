@@ -45,7 +45,7 @@ Motion paper_scenario();
 Motion spin_scenario();
 
 /// The built-in scenario called `name` ("paper" or "spin").
-/// Throws ref::InputError naming --scenario and the accepted names for anything else.
+/// Throws params::InputError naming --scenario and the accepted names for anything else.
 Motion builtin_scenario(std::string_view name);
 
 }  // namespace flightsim

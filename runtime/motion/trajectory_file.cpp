@@ -9,7 +9,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "runtime/params/params.h"
+#include "params/params.h"
 #include "runtime/motion/cubic_spline.h"
 
 namespace flightsim {
@@ -36,7 +36,7 @@ std::string_view trim(std::string_view s) {
 }
 
 [[noreturn]] void fail_at(std::string_view source, std::size_t line, std::size_t column, const std::string& why) {
-  throw ref::InputError(
+  throw params::InputError(
       fmt::format("{}: line {}, column {} ({}): {}", source, line, column + 1, kColumnNames[column], why));
 }
 
@@ -56,22 +56,22 @@ void check_header(std::string_view line, std::string_view source) {
   const auto fields = split(line, ',');
   for (std::size_t c = 0; c < kColumnNames.size(); ++c) {
     if (c >= fields.size())
-      throw ref::InputError(
+      throw params::InputError(
           fmt::format("{}: line 1, column {}: header ends early; expected exactly '{}'", source, c + 1, kHeader));
     if (fields[c] != kColumnNames[c])
-      throw ref::InputError(
+      throw params::InputError(
           fmt::format("{}: line 1, column {}: header has '{}' where '{}' belongs; expected "
                       "exactly '{}'",
                       source, c + 1, fields[c], kColumnNames[c], kHeader));
   }
-  throw ref::InputError(fmt::format("{}: line 1, column {}: header has extra columns; expected exactly '{}'", source,
+  throw params::InputError(fmt::format("{}: line 1, column {}: header has extra columns; expected exactly '{}'", source,
                                     kColumnNames.size() + 1, kHeader));
 }
 
 void parse_row(std::string_view line, std::size_t line_number, std::string_view source, TrajectoryTable& table) {
   const auto fields = split(line, ',');
   if (fields.size() != kColumnNames.size())
-    throw ref::InputError(fmt::format("{}: line {}, column {}: expected {} columns (t,q1..q9), got {}", source,
+    throw params::InputError(fmt::format("{}: line {}, column {}: expected {} columns (t,q1..q9), got {}", source,
                                       line_number, std::min(fields.size(), kColumnNames.size()) + 1,
                                       kColumnNames.size(), fields.size()));
   const double t = parse_field(fields[0], source, line_number, 0);
@@ -92,15 +92,15 @@ TrajectoryTable parse_trajectory_csv(std::string_view text, std::string_view sou
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
   while (!lines.empty() && trim(lines.back()).empty()) lines.pop_back();  // trailing blank lines
   if (lines.empty())
-    throw ref::InputError(fmt::format("{}: line 1: empty file; expected header '{}'", source, kHeader));
+    throw params::InputError(fmt::format("{}: line 1: empty file; expected header '{}'", source, kHeader));
   check_header(lines[0], source);
   for (std::size_t i = 1; i < lines.size(); ++i) {
     if (trim(lines[i]).empty())
-      throw ref::InputError(fmt::format("{}: line {}, column 1 (t): blank line inside the data", source, i + 1));
+      throw params::InputError(fmt::format("{}: line {}, column 1 (t): blank line inside the data", source, i + 1));
     parse_row(lines[i], i + 1, source, table);
   }
   if (table.t.size() < kMinTrajectoryRows)
-    throw ref::InputError(
+    throw params::InputError(
         fmt::format("{}: line {}, column 1 (t): only {} data rows; at least {} are needed for "
                     "the cubic spline",
                     source, lines.size() + 1, table.t.size(), kMinTrajectoryRows));
@@ -109,10 +109,10 @@ TrajectoryTable parse_trajectory_csv(std::string_view text, std::string_view sou
 
 TrajectoryTable read_trajectory_file(const std::string& path) {
   std::ifstream file(path, std::ios::binary);
-  if (!file) throw ref::InputError(fmt::format("--trajectory: cannot read '{}'", path));
+  if (!file) throw params::InputError(fmt::format("--trajectory: cannot read '{}'", path));
   std::ostringstream text;
   text << file.rdbuf();
-  if (file.bad()) throw ref::InputError(fmt::format("--trajectory: error while reading '{}'", path));
+  if (file.bad()) throw params::InputError(fmt::format("--trajectory: error while reading '{}'", path));
   return parse_trajectory_csv(text.str(), path);
 }
 

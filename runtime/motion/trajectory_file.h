@@ -28,12 +28,12 @@ struct TrajectoryTable {
 inline constexpr std::size_t kMinTrajectoryRows = 4;
 
 /// Parses the CSV text of a trajectory file. `source` names it in messages.
-/// Throws ref::InputError naming source, the 1-based line number and the column (number and name)
+/// Throws params::InputError naming source, the 1-based line number and the column (number and name)
 /// for: a wrong header, a wrong number of fields, a field that is not a number, a non-finite value,
 /// a time not greater than the previous row's, fewer than kMinTrajectoryRows rows.
 TrajectoryTable parse_trajectory_csv(std::string_view text, std::string_view source);
 
-/// Reads and parses the file at `path`; an unreadable file also throws ref::InputError.
+/// Reads and parses the file at `path`; an unreadable file also throws params::InputError.
 TrajectoryTable read_trajectory_file(const std::string& path);
 
 /// The table as a Motion: label "trajectory <source>" (plus the time shift when t_first != 0), default

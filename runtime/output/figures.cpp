@@ -113,7 +113,7 @@ std::string ring_torques_script(const FigureLabels& labels) {
          time_series("ring torque M (N·m)", kCsvColumnM, 3, "M") + "\n";
 }
 
-std::string leg_lengths_script(const FigureLabels& labels, const std::optional<ref::LegLimits>& limits) {
+std::string leg_lengths_script(const FigureLabels& labels, const std::optional<params::LegLimits>& limits) {
   std::string script = preamble("leg_lengths", "leg lengths L1-L6 over time, with the limits", 1280, 720) +
                        fmt::format("set title {}\n", title("Leg lengths", labels)) +
                        "set offsets 0, 0, graph 0.05, graph 0.05\n" +
@@ -126,7 +126,7 @@ std::string leg_lengths_script(const FigureLabels& labels, const std::optional<r
   return script + "\n";
 }
 
-FigureResult make_figures(const ref::Params& params, const Run& run, const std::filesystem::path& dir,
+FigureResult make_figures(const params::Params& params, const Run& run, const std::filesystem::path& dir,
                           const FigureLabels& labels, double tracking_window, const std::string& gnuplot,
                           std::ostream& err) {
   const std::span<const Sample> samples = run.samples;

@@ -15,7 +15,7 @@
 #include <string_view>
 #include <vector>
 
-#include "runtime/params/params.h"
+#include "params/params.h"
 #include "runtime/motion/run.h"
 #include "runtime/motion/sampling.h"
 
@@ -34,7 +34,7 @@ std::string gnuplot_program();
 std::string leg_forces_script(const FigureLabels& labels);
 std::string ring_torques_script(const FigureLabels& labels);
 /// Draws leg_min and leg_max as dashed lines when `limits` is set.
-std::string leg_lengths_script(const FigureLabels& labels, const std::optional<ref::LegLimits>& limits);
+std::string leg_lengths_script(const FigureLabels& labels, const std::optional<params::LegLimits>& limits);
 
 /// Outcome of make_figures.
 struct FigureResult {
@@ -60,8 +60,8 @@ FigureRun draw_figure(const std::filesystem::path& dir, const std::string& name,
 /// Writes the scripts and mechanism.dat into `dir` (which already holds trajectory.csv of `run`) and
 /// runs `gnuplot` on each; a run with tracking errors adds tracking_error.png, whose top panel spans
 /// the first `tracking_window` s. Messages about a missing or failing gnuplot, with the install hint
-/// `apt-get install gnuplot-nox`, go to `err`. Throws ref::InputError only when a script cannot be written.
-FigureResult make_figures(const ref::Params& params, const Run& run, const std::filesystem::path& dir,
+/// `apt-get install gnuplot-nox`, go to `err`. Throws params::InputError only when a script cannot be written.
+FigureResult make_figures(const params::Params& params, const Run& run, const std::filesystem::path& dir,
                           const FigureLabels& labels, double tracking_window, const std::string& gnuplot,
                           std::ostream& err);
 

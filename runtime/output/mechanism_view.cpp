@@ -23,11 +23,11 @@ constexpr std::array<const char*, kMechanismParts> kPartNames{"base",       "leg
 
 class LineWriter {
  public:
-  void point(const ref::Vec3& p) {
+  void point(const params::Vec3& p) {
     fmt::format_to(std::back_inserter(buffer_), "{:.6f} {:.6f} {:.6f}\n", p.x(), p.y(), p.z());
     extend(p);
   }
-  void vector(const ref::Vec3& from, const ref::Vec3& delta) {
+  void vector(const params::Vec3& from, const params::Vec3& delta) {
     fmt::format_to(std::back_inserter(buffer_), "{:.6f} {:.6f} {:.6f} {:.6f} {:.6f} {:.6f}\n", from.x(), from.y(),
                    from.z(), delta.x(), delta.y(), delta.z());
     extend(from);
@@ -41,7 +41,7 @@ class LineWriter {
   MechanismData finish() { return {fmt::to_string(buffer_), box_}; }
 
  private:
-  void extend(const ref::Vec3& p) {
+  void extend(const params::Vec3& p) {
     box_.x_min = std::min(box_.x_min, p.x());
     box_.x_max = std::max(box_.x_max, p.x());
     box_.y_min = std::min(box_.y_min, p.y());
@@ -55,16 +55,16 @@ class LineWriter {
   ViewBox box_{1e300, -1e300, 1e300, -1e300, 1e300, -1e300};
 };
 
-void closed_polygon(LineWriter& w, const std::array<ref::Vec3, 6>& points) {
+void closed_polygon(LineWriter& w, const std::array<params::Vec3, 6>& points) {
   for (const auto& p : points) w.point(p);
   w.point(points.front());
 }
 
-void draw_instant(LineWriter& w, const ref::Params& params, const ref::HingePoints& hinges, const Sample& s,
+void draw_instant(LineWriter& w, const params::Params& params, const ref::HingePoints& hinges, const Sample& s,
                   double platform_radius) {
   const ref::BodyMotion motion = ref::body_motion(params, s.q, s.qd, s.qdd);
-  const ref::Vec3 p(s.q[0], s.q[1], params.h + s.q[2]);  // MODEL.md: p = (q1, q2, h + q3)
-  std::array<ref::Vec3, 6> top;
+  const params::Vec3 p(s.q[0], s.q[1], params.h + s.q[2]);  // MODEL.md: p = (q1, q2, h + q3)
+  std::array<params::Vec3, 6> top;
   for (std::size_t i = 0; i < 6; ++i) top[i] = p + motion.rotation[0] * hinges.platform[i];
   const std::string when = fmt::format("t = {} s", s.t);
   w.begin_set(when + ": " + kPartNames[0]);
@@ -77,9 +77,9 @@ void draw_instant(LineWriter& w, const ref::Params& params, const ref::HingePoin
   closed_polygon(w, top);
   for (std::size_t k = 0; k < 3; ++k) {
     w.begin_set(when + ": " + kPartNames[k + 3]);
-    const ref::Mat3& r = motion.rotation[k + 1];
-    const ref::Vec3 u = r.col(kRingPlaneAxes[k][0]);
-    const ref::Vec3 v = r.col(kRingPlaneAxes[k][1]);
+    const params::Mat3& r = motion.rotation[k + 1];
+    const params::Vec3 u = r.col(kRingPlaneAxes[k][0]);
+    const params::Vec3 v = r.col(kRingPlaneAxes[k][1]);
     const double radius = kRingRadiusFactor[k] * platform_radius;
     for (int n = 0; n <= kCircleSegments; ++n) {
       const double angle = 2.0 * std::numbers::pi * n / kCircleSegments;
@@ -100,7 +100,7 @@ std::vector<std::size_t> mechanism_instants(std::size_t sample_count) {
   return instants;
 }
 
-MechanismData mechanism_data(const ref::Params& params, std::span<const Sample> samples,
+MechanismData mechanism_data(const params::Params& params, std::span<const Sample> samples,
                              std::span<const std::size_t> instants) {
   const ref::HingePoints hinges = ref::hinge_points(params);
   double platform_radius = 0.0;

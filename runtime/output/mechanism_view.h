@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "runtime/params/params.h"
+#include "params/params.h"
 #include "runtime/motion/sampling.h"
 
 namespace flightsim {
@@ -36,7 +36,7 @@ struct MechanismData {
   std::string text;
   ViewBox box;
 };
-MechanismData mechanism_data(const ref::Params& params, std::span<const Sample> samples,
+MechanismData mechanism_data(const params::Params& params, std::span<const Sample> samples,
                              std::span<const std::size_t> instants);
 
 }  // namespace flightsim

@@ -21,7 +21,7 @@ using report_numbers::secs;
 
 // Per leg the smallest and largest value of one per-leg field of the samples (F or L), with their times.
 template <typename Range>
-std::array<Range, 6> leg_ranges(std::span<const Sample> samples, ref::Vec6 Sample::*field) {
+std::array<Range, 6> leg_ranges(std::span<const Sample> samples, params::Vec6 Sample::*field) {
   std::array<Range, 6> ranges{};
   for (int i = 0; i < 6; ++i) {
     auto& r = ranges[static_cast<std::size_t>(i)];
@@ -54,7 +54,7 @@ GimbalApproach gimbal_approach(std::span<const Sample> samples) {
   return g;
 }
 
-LegConditioning leg_conditioning(const ref::Params& params, std::span<const Sample> samples) {
+LegConditioning leg_conditioning(const params::Params& params, std::span<const Sample> samples) {
   LegConditioning worst;
   for (const Sample& s : samples) {
     const double condition = condition_number(ref::leg_jacobian(params, s.q.head<6>()));
@@ -64,15 +64,15 @@ LegConditioning leg_conditioning(const ref::Params& params, std::span<const Samp
 }
 
 // MODEL.md "Inverse dynamics": the coupled model against the paper's eq. 24/25 simplification.
-CouplingEffect coupling_effect(const ref::Params& params, std::span<const Sample> samples,
+CouplingEffect coupling_effect(const params::Params& params, std::span<const Sample> samples,
                                const ProgressFunction& progress) {
   constexpr std::size_t kProgressStride = 1024;
   CouplingEffect c;
   for (const Sample& s : samples) {
     const auto k = static_cast<std::size_t>(&s - samples.data());
     if (progress && k % kProgressStride == 0) progress(k, samples.size());
-    const ref::Vec6 full = ref::inverse_dynamics(params, s.q, s.qd, s.qdd, ref::Coupling::Full).F;
-    const ref::Vec6 paper = ref::inverse_dynamics(params, s.q, s.qd, s.qdd, ref::Coupling::PaperNeglected).F;
+    const params::Vec6 full = ref::inverse_dynamics(params, s.q, s.qd, s.qdd, ref::Coupling::Full).F;
+    const params::Vec6 paper = ref::inverse_dynamics(params, s.q, s.qd, s.qdd, ref::Coupling::PaperNeglected).F;
     for (int i = 0; i < 6; ++i) {
       const double d = std::abs(full[i] - paper[i]);
       if (d > c.max_difference) {
@@ -104,7 +104,7 @@ NonFiniteSamples non_finite_samples(std::span<const Sample> samples) {
 
 }  // namespace
 
-std::vector<LimitViolation> find_limit_violations(std::span<const Sample> samples, const ref::LegLimits& limits) {
+std::vector<LimitViolation> find_limit_violations(std::span<const Sample> samples, const params::LegLimits& limits) {
   std::vector<LimitViolation> violations;
   for (int i = 0; i < 6; ++i) {
     std::optional<LimitViolation> run;
@@ -127,7 +127,7 @@ std::vector<LimitViolation> find_limit_violations(std::span<const Sample> sample
   return violations;
 }
 
-Report compute_report(const ref::Params& params, std::span<const Sample> samples, const ReportContext& context,
+Report compute_report(const params::Params& params, std::span<const Sample> samples, const ReportContext& context,
                       const ProgressFunction& progress) {
   Report r;
   r.context = context;

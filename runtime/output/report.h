@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "runtime/params/params.h"
+#include "params/params.h"
 #include "runtime/motion/sampling.h"
 #include "runtime/output/extreme.h"
 #include "runtime/output/tracking_report.h"
@@ -86,7 +86,7 @@ struct Report {
   std::array<LegForceRange, 6> leg_forces{};
   std::array<Extreme, 3> ring_torques{};  ///< N·m: the signed torque of largest |M_k| and its time
   std::array<LegLengthRange, 6> leg_lengths{};
-  std::optional<ref::LegLimits> limits;    ///< from the parameters
+  std::optional<params::LegLimits> limits;    ///< from the parameters
   std::vector<LimitViolation> violations;  ///< ordered by leg, then time
   GimbalApproach gimbal;
   LegConditioning conditioning;
@@ -98,11 +98,11 @@ struct Report {
 /// The report of `samples` (as from sample_motion). Recomputes the leg forces with ref::inverse_dynamics
 /// under Coupling::Full and Coupling::PaperNeglected at every sample, the costly part, during which
 /// `progress` (may be empty) is called now and then with (samples done, samples in total).
-Report compute_report(const ref::Params& params, std::span<const Sample> samples, const ReportContext& context,
+Report compute_report(const params::Params& params, std::span<const Sample> samples, const ReportContext& context,
                       const ProgressFunction& progress = {});
 
 /// Runs of consecutive samples outside `limits`, per leg (exposed for tests).
-std::vector<LimitViolation> find_limit_violations(std::span<const Sample> samples, const ref::LegLimits& limits);
+std::vector<LimitViolation> find_limit_violations(std::span<const Sample> samples, const params::LegLimits& limits);
 
 /// The report as markdown, units on every number, the tracking section last when there is one; the same
 /// text goes to stdout and DIR/report.md.

@@ -15,7 +15,7 @@ using report_numbers::num;
 using report_numbers::secs;
 
 // The negation catches NaN: a non-finite error never counts as settled.
-bool within_threshold(const ref::Vec9& error) {
+bool within_threshold(const params::Vec9& error) {
   for (int i = 0; i < 9; ++i)
     if (!(std::abs(error[i]) <= kSettledThreshold)) return false;
   return true;

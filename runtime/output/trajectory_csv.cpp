@@ -35,7 +35,7 @@ char* put(char* out, const Eigen::Matrix<double, N, 1>& values) {
 
 // One CSV line into `row` (kMaxRowChars), the tracking error `extra` (may be null) after the sample's
 // columns; returns one past its '\n'.
-char* format_row(char* row, const Sample& s, const ref::Vec9* extra) {
+char* format_row(char* row, const Sample& s, const params::Vec9* extra) {
   char* out = std::to_chars(row, row + kMaxNumberChars, s.t).ptr;
   out = put(out, s.q);
   out = put(out, s.qd);
@@ -65,7 +65,7 @@ std::string trajectory_csv_header(CsvColumns columns) {
 }
 
 void write_trajectory_csv(std::ostream& out, std::span<const Sample> samples,
-                          std::span<const ref::Vec9> tracking_errors, const ProgressFunction& progress) {
+                          std::span<const params::Vec9> tracking_errors, const ProgressFunction& progress) {
   const bool tracked = !tracking_errors.empty();
   std::string buffer =
       trajectory_csv_header(tracked ? CsvColumns::WithTrackingErrors : CsvColumns::Trajectory) + "\n";

@@ -32,7 +32,7 @@ std::string trajectory_csv_header(CsvColumns columns = CsvColumns::Trajectory);
 /// printed in the shortest form that round-trips (std::to_chars), so reading them back gives the same
 /// doubles. `progress` (may be empty) is called now and then with (rows written, rows in total).
 void write_trajectory_csv(std::ostream& out, std::span<const Sample> samples,
-                          std::span<const ref::Vec9> tracking_errors = {}, const ProgressFunction& progress = {});
+                          std::span<const params::Vec9> tracking_errors = {}, const ProgressFunction& progress = {});
 
 /// The run's samples and tracking errors through write_trajectory_csv into `path`, via
 /// write_file_atomically (never a half-written file).

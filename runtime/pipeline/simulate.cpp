@@ -17,7 +17,7 @@
 #include "runtime/output/figures.h"
 #include "runtime/output/report.h"
 #include "runtime/output/trajectory_csv.h"
-#include "runtime/params/params.h"
+#include "params/params.h"
 
 namespace flightsim {
 namespace {
@@ -123,7 +123,7 @@ double resolve_duration(const SimulateOptions& options, const Motion& motion) {
   if (!options.duration) return motion.default_duration;
   const double duration = *options.duration;
   if (duration > motion.max_duration * (1.0 + kDurationTolerance))
-    throw ref::InputError(fmt::format("--duration: {} s is longer than the {} ({} s); give at most {} s", duration,
+    throw params::InputError(fmt::format("--duration: {} s is longer than the {} ({} s); give at most {} s", duration,
                                       motion.label, motion.max_duration, motion.max_duration));
   return duration;
 }

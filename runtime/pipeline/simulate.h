@@ -47,10 +47,10 @@ struct SimulationOutcome {
   bool completed() const { return status == SimulationStatus::Completed; }
 };
 
-/// The motion the options ask for. Throws ref::InputError for an unknown scenario or a bad trajectory file.
+/// The motion the options ask for. Throws params::InputError for an unknown scenario or a bad trajectory file.
 Motion resolve_motion(const SimulateOptions& options);
 
-/// The duration to sample, s: options.duration or the motion's default. Throws ref::InputError naming
+/// The duration to sample, s: options.duration or the motion's default. Throws params::InputError naming
 /// --duration when it exceeds the motion's maximum (a trajectory file's time span).
 double resolve_duration(const SimulateOptions& options, const Motion& motion);
 
@@ -58,7 +58,7 @@ double resolve_duration(const SimulateOptions& options, const Motion& motion);
 /// unless options.plots is false, prints the report (markdown) on `out` and timing and messages on `err`.
 /// A missing or failing gnuplot only produces a message. Progress appears on stderr only when `err`
 /// is std::cerr, stderr is a terminal and the run has taken more than 2 s.
-/// Throws ref::InputError on bad options or input (check_closed_loop_options included), before any file
+/// Throws params::InputError on bad options or input (check_closed_loop_options included), before any file
 /// is written.
 SimulationOutcome run_simulate(const Solver& solver, const SimulateOptions& options, std::ostream& out,
                                std::ostream& err);

@@ -15,16 +15,21 @@
 #include <array>
 #include <string>
 
-#include "runtime/params/params.h"
+#include "params/params.h"
+#include "params/value_types.h"
 
 namespace flightsim::ref {
 
-using Vec3 = Eigen::Vector3d;
-using Vec6 = Eigen::Matrix<double, 6, 1>;
-using Vec9 = Eigen::Matrix<double, 9, 1>;
-using Mat3 = Eigen::Matrix3d;
-using Mat6 = Eigen::Matrix<double, 6, 6>;
-using Mat9 = Eigen::Matrix<double, 9, 9>;
+// The reference computes on the shared parameter and value types.
+using params::InertiaEntries;
+using params::Params;
+using params::Efforts;
+using params::Mat3;
+using params::Mat6;
+using params::Mat9;
+using params::Vec3;
+using params::Vec6;
+using params::Vec9;
 
 // --- Geometry and rotations ------------------------------------------------------------------------
 
@@ -79,13 +84,6 @@ BodyMotion body_motion(const Params& params, const Vec9& q, const Vec9& qd, cons
 /// platform only as point masses at C (their m·(c̈−g) kept), their angular-momentum rates Ḣ_1..Ḣ_3 dropped
 /// from the leg-force moment equation; ring torques still MODEL.md's.
 enum class Coupling { Full, PaperNeglected };
-
-/// Actuator efforts: leg forces F (N, F > 0 pushes the platform away from the base) and ring motor
-/// torques M = (M1, M2, M3) (N·m) about the joint axes R_P ex, R_1 ey, R_2 ez.
-struct Efforts {
-  Vec6 F;
-  Vec3 M;
-};
 
 /// Efforts that produce q̈ at (q, q̇). Precondition: the leg wrench matrix at q is non-singular.
 Efforts inverse_dynamics(const Params& params, const Vec9& q, const Vec9& qd, const Vec9& qdd,

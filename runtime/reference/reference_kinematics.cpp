@@ -1,7 +1,7 @@
 // Reference kinematics: geometry, rotations, leg lengths/Jacobian/rates/accelerations, body motion.
 #include <cmath>
 
-#include "runtime/params/hexagon.h"
+#include "params/hexagon.h"
 #include "runtime/reference/reference.h"
 #include "runtime/reference/reference_detail.h"
 
@@ -9,8 +9,8 @@ namespace flightsim::ref {
 
 HingePoints hinge_points(const Params& params) {
   // MODEL.md "Geometry": the planar table, lifted to z = 0.
-  const PlanarHexagon a = platform_hexagon(params.n1, params.m1);
-  const PlanarHexagon b = base_hexagon(params.n2, params.m2);
+  const params::PlanarHexagon a = params::platform_hexagon(params.n1, params.m1);
+  const params::PlanarHexagon b = params::base_hexagon(params.n2, params.m2);
   HingePoints points;
   for (std::size_t i = 0; i < 6; ++i) {
     points.platform[i] = Vec3(a[i][0], a[i][1], 0.0);

@@ -27,6 +27,7 @@ using flightsim::Engine;
 using flightsim::Solver;
 using flightsim::cli::run_cli;
 namespace ref = flightsim::ref;
+namespace params = flightsim::params;
 
 constexpr std::uint64_t kStateSeed = 4242;
 constexpr int kStateSamples = 25;
@@ -70,9 +71,9 @@ nlohmann::json check_success(const std::vector<std::string>& arguments) {
 }
 
 // A state inside the default leg limits: pose within a few cm / a few degrees of home.
-ref::Vec9 random_state(std::mt19937_64& generator, double position_scale, double angle_scale) {
+params::Vec9 random_state(std::mt19937_64& generator, double position_scale, double angle_scale) {
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  ref::Vec9 q;
+  params::Vec9 q;
   for (int i = 0; i < 9; ++i) {
     q[i] = unit(generator) * (i < 3 ? position_scale : angle_scale);
   }
@@ -82,10 +83,10 @@ ref::Vec9 random_state(std::mt19937_64& generator, double position_scale, double
 }  // namespace
 
 TEST_CASE("printed leg lengths parse back to exactly the solver's doubles", "[cli]") {
-  const Solver solver(ref::default_params(), Engine::Generated);
+  const Solver solver(params::default_params(), Engine::Generated);
   std::mt19937_64 generator(kStateSeed);
   for (int sample = 0; sample < kStateSamples; ++sample) {
-    const ref::Vec6 pose = random_state(generator, 0.05, 0.1).head<6>();
+    const params::Vec6 pose = random_state(generator, 0.05, 0.1).head<6>();
     CAPTURE(kStateSeed, sample, pose.transpose());
     const nlohmann::json json = check_success({"ik", "--pose", join(pose)});
     CHECK(to_vector(json.at("L")) == solver.leg_lengths(pose));
@@ -123,7 +124,7 @@ TEST_CASE("fd of id's printed efforts returns the accelerations id was given", "
   for (int sample = 0; sample < kStateSamples; ++sample) {
     const std::string q = join(random_state(generator, 0.05, 0.1));
     const std::string qd = join(random_state(generator, 0.2, 0.5));
-    const ref::Vec9 qdd = random_state(generator, 1.0, 2.0);
+    const params::Vec9 qdd = random_state(generator, 1.0, 2.0);
     CAPTURE(kStateSeed + 2, sample, q, qd, qdd.transpose());
     const nlohmann::json efforts = check_success({"id", "--q", q, "--qd", qd, "--qdd", join(qdd)});
     const nlohmann::json result =
@@ -138,7 +139,7 @@ TEST_CASE("fd of id's printed efforts returns the accelerations id was given", "
 TEST_CASE("fk recovers a random pose from its printed leg lengths", "[cli]") {
   std::mt19937_64 generator(kStateSeed + 3);
   for (int sample = 0; sample < kStateSamples; ++sample) {
-    const ref::Vec6 pose = random_state(generator, 0.05, 0.1).head<6>();
+    const params::Vec6 pose = random_state(generator, 0.05, 0.1).head<6>();
     CAPTURE(kStateSeed + 3, sample, pose.transpose());
     const nlohmann::json legs = check_success({"ik", "--pose", join(pose)});
     const nlohmann::json result = check_success({"fk", "--legs", join(to_vector(legs.at("L")))});

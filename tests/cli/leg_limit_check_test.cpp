@@ -9,8 +9,8 @@
 namespace {
 
 using flightsim::cli::describe_leg_limit_violations;
-using flightsim::ref::LegLimits;
-using flightsim::ref::Vec6;
+using flightsim::params::LegLimits;
+using flightsim::params::Vec6;
 
 const LegLimits kLimits{0.9, 1.4};  // INTERFACE.md's example file, m
 

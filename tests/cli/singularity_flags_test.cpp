@@ -18,6 +18,7 @@ using flightsim::Engine;
 using flightsim::Solver;
 namespace cli = flightsim::cli;
 namespace ref = flightsim::ref;
+namespace params = flightsim::params;
 
 using flightsim::test::kQuarterTurn;
 using flightsim::test::state;
@@ -31,22 +32,22 @@ struct Printed {
 
 /// The default machine without stroke limits: with them, q6 = pi/2 is out of reach (legs 2, 4, 6
 /// at 1.64 m > 1.4 m), and a machine whose singularity lies inside its limits is what is tested here.
-ref::Params unlimited_params() {
-  ref::Params params = ref::default_params();
+params::Params unlimited_params() {
+  params::Params params = params::default_params();
   params.limits.reset();
   return params;
 }
 
-Printed id_at(const Solver& solver, const ref::Vec9& q) {
+Printed id_at(const Solver& solver, const params::Vec9& q) {
   std::ostringstream out, err;
-  const int status = cli::run_id(solver, q, ref::Vec9::Zero(), ref::Vec9::Zero(), out, err);
+  const int status = cli::run_id(solver, q, params::Vec9::Zero(), params::Vec9::Zero(), out, err);
   return {status, out.str(), err.str()};
 }
 
-Printed fd_at(const Solver& solver, const ref::Vec9& q) {
+Printed fd_at(const Solver& solver, const params::Vec9& q) {
   std::ostringstream out, err;
-  const ref::Vec6 forces = ref::Vec6::Constant(470.0);
-  const int status = cli::run_fd(solver, q, ref::Vec9::Zero(), forces, ref::Vec3::Zero(), out, err);
+  const params::Vec6 forces = params::Vec6::Constant(470.0);
+  const int status = cli::run_fd(solver, q, params::Vec9::Zero(), forces, params::Vec3::Zero(), out, err);
   return {status, out.str(), err.str()};
 }
 
@@ -73,10 +74,10 @@ TEST_CASE("id refuses the singular pose, and flags a near-singular one while pri
     // amplification the warning is about.
     CHECK(json["F"][0].get<double>() > 10 * 466.93);
 
-    const Printed limited = id_at(Solver(ref::default_params(), engine), state(yawed(kQuarterTurn), 0.0));
+    const Printed limited = id_at(Solver(params::default_params(), engine), state(yawed(kQuarterTurn), 0.0));
     CHECK(limited.err.find("pose outside the leg limits") != std::string::npos);  // checked first
 
-    const Printed home = id_at(solver, state(ref::Vec6::Zero(), 0.0));
+    const Printed home = id_at(solver, state(params::Vec6::Zero(), 0.0));
     CHECK(home.status == cli::kExitOk);
     CHECK(home.err.empty());
     CHECK_FALSE(nlohmann::json::parse(home.out).contains("warnings"));
@@ -84,10 +85,10 @@ TEST_CASE("id refuses the singular pose, and flags a near-singular one while pri
 }
 
 TEST_CASE("id and fd flag the gimbal singularity but still print the (well-defined) result", "[cli]") {
-  const Solver solver(ref::default_params(), Engine::Generated);
+  const Solver solver(params::default_params(), Engine::Generated);
   for (const double q8 : {kQuarterTurn, -kQuarterTurn, 3 * kQuarterTurn - 1e-5}) {
     CAPTURE(q8);
-    for (const Printed& printed : {id_at(solver, state(ref::Vec6::Zero(), q8)), fd_at(solver, state(ref::Vec6::Zero(), q8))}) {
+    for (const Printed& printed : {id_at(solver, state(params::Vec6::Zero(), q8)), fd_at(solver, state(params::Vec6::Zero(), q8))}) {
       CAPTURE(printed.out, printed.err);
       REQUIRE(printed.status == cli::kExitOk);
       const auto json = nlohmann::json::parse(printed.out);

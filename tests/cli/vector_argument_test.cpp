@@ -12,14 +12,14 @@
 #include <catch2/catch.hpp>
 #include <fmt/format.h>
 
-#include "runtime/params/params.h"
+#include "params/params.h"
 
 namespace {
 
 using flightsim::cli::parse_number;
 using flightsim::cli::parse_positive_number;
 using flightsim::cli::parse_vector;
-using flightsim::ref::InputError;
+using flightsim::params::InputError;
 
 constexpr std::uint64_t kRoundTripSeed = 20240611;
 constexpr int kRoundTripSamples = 20000;

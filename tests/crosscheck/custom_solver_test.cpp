@@ -7,7 +7,7 @@
 
 #include "offset_solver.hpp"
 #include "offset_solver_float.hpp"
-#include "runtime/params/params.h"
+#include "params/params.h"
 #include "runtime/reference/reference.h"
 #include "support/compare.h"
 #include "support/random_state.h"
@@ -36,14 +36,14 @@ constexpr double kLegTolerance = 1e-12;  // m
 constexpr std::uint64_t kSeed = 20220601;
 constexpr int kStates = 200;
 
-ref::Params offset_params() { return ref::load_params_file(FLIGHTSIM_CROSSCHECK_OFFSET_PARAMS); }
+params::Params offset_params() { return params::load_params_file(FLIGHTSIM_CROSSCHECK_OFFSET_PARAMS); }
 
 }  // namespace
 
 TEST_CASE("The offset parameter file differs from the defaults in every respect the brief asks for",
           "[crosscheck]") {
-  const ref::Params p = offset_params();
-  const ref::Params d = ref::default_params();
+  const params::Params p = offset_params();
+  const params::Params d = params::default_params();
   CHECK(p.center_offset != d.center_offset);
   for (const double offset : p.center_offset) CHECK(offset != 0.0);
   for (const auto& inertia : {p.platform_inertia, p.rings[0].inertia, p.rings[1].inertia, p.rings[2].inertia}) {
@@ -58,7 +58,7 @@ TEST_CASE("The offset parameter file differs from the defaults in every respect 
 
 TEST_CASE("A solver generated at build time from a parameter file equals the reference with that file",
           "[crosscheck]") {
-  const ref::Params p = offset_params();
+  const params::Params p = offset_params();
   const std::string label = "custom gen_offset vs ref, max relative error ";
   WorstCase lengths(label + "leg_lengths"), jacobian(label + "leg_jacobian"), rates(label + "leg_rates"),
       accelerations(label + "leg_accelerations"), forces(label + "inverse_dynamics F"),
@@ -72,7 +72,7 @@ TEST_CASE("A solver generated at build time from a parameter file equals the ref
   test_support::RandomStates random(kSeed);
   for (int n = 0; n < kStates; ++n) {
     const State s = random.state();
-    const ref::Vec6 pose = s.q.head<6>(), rate = s.qd.head<6>(), acc = s.qdd.head<6>();
+    const params::Vec6 pose = s.q.head<6>(), rate = s.qd.head<6>(), acc = s.qdd.head<6>();
     INFO("seed " << random.seed() << ", state " << n << ":\n" << test_support::describe(s));
     check(lengths, relative_error(gen_offset::leg_lengths(pose), ref::leg_lengths(p, pose)), kDoubleTolerance);
     check(jacobian, relative_error(gen_offset::leg_jacobian(pose), ref::leg_jacobian(p, pose)), kDoubleTolerance);
@@ -80,18 +80,18 @@ TEST_CASE("A solver generated at build time from a parameter file equals the ref
     check(accelerations,
           relative_error(gen_offset::leg_accelerations(pose, rate, acc), ref::leg_accelerations(p, pose, rate, acc)),
           kDoubleTolerance);
-    ref::Vec6 F;
-    ref::Vec3 M;
+    params::Vec6 F;
+    params::Vec3 M;
     gen_offset::inverse_dynamics(s.q, s.qd, s.qdd, F, M);
-    const ref::Efforts expected = ref::inverse_dynamics(p, s.q, s.qd, s.qdd);
+    const params::Efforts expected = ref::inverse_dynamics(p, s.q, s.qd, s.qdd);
     check(forces, relative_error(F, expected.F), kDoubleTolerance);
     check(torques, relative_error(M, expected.M), kDoubleTolerance);
     check(mass, relative_error(gen_offset::mass_matrix(s.q), ref::mass_matrix(p, s.q)), kDoubleTolerance);
     check(bias, relative_error(gen_offset::bias_forces(s.q, s.qd), ref::bias_forces(p, s.q, s.qd)), kDoubleTolerance);
     check(energy, relative_error(gen_offset::energy(s.q, s.qd)(0), ref::energy(p, s.q, s.qd)), kDoubleTolerance);
     check(round_trip, relative_error(gen_offset::forward_dynamics(s.q, s.qd, F, M), s.qdd), kRoundTripTolerance);
-    const ref::Vec6 legs = ref::leg_lengths(p, pose);
-    const ref::Vec6 recovered = gen_offset::forward_kinematics(legs, ref::Vec6(ref::Vec6::Zero()));
+    const params::Vec6 legs = ref::leg_lengths(p, pose);
+    const params::Vec6 recovered = gen_offset::forward_kinematics(legs, params::Vec6(params::Vec6::Zero()));
     check(fk_residual, (ref::leg_lengths(p, recovered) - legs).cwiseAbs().maxCoeff(), kLegTolerance);
   }
   for (const WorstCase* w : {&lengths, &jacobian, &rates, &accelerations, &forces, &torques, &mass, &bias, &energy,
@@ -101,7 +101,7 @@ TEST_CASE("A solver generated at build time from a parameter file equals the ref
 }
 
 TEST_CASE("A SCALAR float solver generated from the same file agrees within float rounding", "[crosscheck]") {
-  const ref::Params p = offset_params();
+  const params::Params p = offset_params();
   WorstCase lengths("custom gen_offset_float leg_lengths vs ref, max relative error");
   WorstCase forces("custom gen_offset_float inverse_dynamics F vs ref, max relative error");
   WorstCase torques("custom gen_offset_float inverse_dynamics M vs ref, max relative error");
@@ -117,7 +117,7 @@ TEST_CASE("A SCALAR float solver generated from the same file agrees within floa
     Eigen::Matrix<float, 6, 1> F;
     Eigen::Matrix<float, 3, 1> M;
     gen_offset_float::inverse_dynamics(q, qd, qdd, F, M);
-    const ref::Efforts expected = ref::inverse_dynamics(p, s.q, s.qd, s.qdd);
+    const params::Efforts expected = ref::inverse_dynamics(p, s.q, s.qd, s.qdd);
     const double errors[3] = {relative_error(length, ref::leg_lengths(p, s.q.head<6>())),
                               relative_error(F, expected.F), relative_error(M, expected.M)};
     CAPTURE(errors[0], errors[1], errors[2]);

@@ -70,15 +70,15 @@ class DynamicsSweep {
         forward_(label + " forward_dynamics") {}
 
   template <typename Solver>
-  void check(const Solver& solver, const ref::Params& p, const State& s) {
+  void check(const Solver& solver, const params::Params& p, const State& s) {
     const auto efforts = solver.inverse_dynamics(s.q, s.qd, s.qdd);
-    const ref::Efforts expected = ref::inverse_dynamics(p, s.q, s.qd, s.qdd);
+    const params::Efforts expected = ref::inverse_dynamics(p, s.q, s.qd, s.qdd);
     check_one(forces_, relative_error(efforts.F, expected.F), "F");
     check_one(torques_, relative_error(efforts.M, expected.M), "M");
     check_one(mass_, relative_error(solver.mass_matrix(s.q), ref::mass_matrix(p, s.q)), "mass matrix");
     check_one(bias_, relative_error(solver.bias_forces(s.q, s.qd), ref::bias_forces(p, s.q, s.qd)), "bias");
     check_one(energy_, relative_error(solver.energy(s.q, s.qd), ref::energy(p, s.q, s.qd)), "energy");
-    const ref::Vec9 expected_qdd = ref::forward_dynamics(p, s.q, s.qd, expected.F, expected.M);
+    const params::Vec9 expected_qdd = ref::forward_dynamics(p, s.q, s.qd, expected.F, expected.M);
     const double forward_error =
         relative_error(solver.forward_dynamics(s.q, s.qd, expected.F, expected.M), expected_qdd);
     INFO("forward_dynamics relative error " << forward_error);
@@ -102,25 +102,25 @@ class DynamicsSweep {
 
 /// The parameter set with every off-diagonal inertia entry negated: what reading the file's entries as
 /// products of inertia (instead of URDF tensor entries, INTERFACE.md) would do.
-ref::Params products_of_inertia(ref::Params p) {
-  const auto negate_off_diagonal = [](ref::InertiaEntries& inertia) {
+params::Params products_of_inertia(params::Params p) {
+  const auto negate_off_diagonal = [](params::InertiaEntries& inertia) {
     for (std::size_t j = 3; j < 6; ++j) inertia[j] = -inertia[j];
   };
   negate_off_diagonal(p.platform_inertia);
-  for (ref::RingParams& ring : p.rings) negate_off_diagonal(ring.inertia);
+  for (params::RingParams& ring : p.rings) negate_off_diagonal(ring.inertia);
   return p;
 }
 
 /// Largest relative error of F and M.
-double effort_error(const test_support::GeneratedEfforts<double>& actual, const ref::Efforts& expected) {
+double effort_error(const test_support::GeneratedEfforts<double>& actual, const params::Efforts& expected) {
   return std::max(relative_error(actual.F, expected.F), relative_error(actual.M, expected.M));
 }
 
 /// Box corners (all 64 sign patterns of pose_box()) and the home pose.
-std::vector<ref::Vec6> corner_poses() {
-  std::vector<ref::Vec6> poses{ref::Vec6::Zero()};
+std::vector<params::Vec6> corner_poses() {
+  std::vector<params::Vec6> poses{params::Vec6::Zero()};
   for (int pattern = 0; pattern < 64; ++pattern) {
-    ref::Vec6 pose;
+    params::Vec6 pose;
     for (int j = 0; j < 6; ++j) pose[j] = ((pattern >> j) & 1 ? 1.0 : -1.0) * test_support::pose_box()[j];
     poses.push_back(pose);
   }
@@ -129,12 +129,12 @@ std::vector<ref::Vec6> corner_poses() {
 
 /// λ_min/λ_max of the symmetric part of M after checking M's symmetry; λ_min/λ_max is 1/κ(M).
 template <typename Solver>
-double check_definite(const Solver& solver, const ref::Vec9& q) {
-  const ref::Mat9 m = solver.mass_matrix(q);
+double check_definite(const Solver& solver, const params::Vec9& q) {
+  const params::Mat9 m = solver.mass_matrix(q);
   const double asymmetry = relative_error(m.transpose(), m);
   INFO("q = " << q.transpose() << "\nasymmetry " << asymmetry);
   CHECK(asymmetry <= kSymmetryTolerance);
-  const Eigen::SelfAdjointEigenSolver<ref::Mat9> eigen(0.5 * (m + m.transpose()), Eigen::EigenvaluesOnly);
+  const Eigen::SelfAdjointEigenSolver<params::Mat9> eigen(0.5 * (m + m.transpose()), Eigen::EigenvaluesOnly);
   const double ratio = eigen.eigenvalues()[0] / eigen.eigenvalues()[8];
   INFO("eigenvalues " << eigen.eigenvalues().transpose());
   CHECK(ratio > kDefinitenessMargin);
@@ -145,7 +145,7 @@ double check_definite(const Solver& solver, const ref::Vec9& q) {
 
 TEST_CASE("Generated dynamics equal the reference at 1000 random states with the defaults (gen and gen_default)",
           "[crosscheck]") {
-  const ref::Params p = ref::default_params();
+  const params::Params p = params::default_params();
   const test_support::ParameterizedSolver<double> parameterized{gen::default_params<double>()};
   DynamicsSweep gen_sweep("dynamics gen (defaults) vs ref, max relative error");
   DynamicsSweep baked_sweep("dynamics gen_default vs ref, max relative error");
@@ -165,7 +165,7 @@ TEST_CASE("Generated dynamics equal the reference with non-default parameter set
   DynamicsSweep sweep("dynamics gen (random parameter sets) vs ref, max relative error");
   test_support::RandomStates random(kParamsSeed);
   for (int k = 0; k < kParameterSets; ++k) {
-    const ref::Params p = random.params();
+    const params::Params p = random.params();
     const test_support::ParameterizedSolver<double> solver{test_support::to_generated<double>(p)};
     for (int n = 0; n < kStatesPerSet; ++n) {
       const State s = random.state();
@@ -178,8 +178,8 @@ TEST_CASE("Generated dynamics equal the reference with non-default parameter set
 }
 
 TEST_CASE("Float inverse dynamics agree with the double reference within float rounding", "[crosscheck]") {
-  const ref::Params defaults = ref::default_params();
-  const ref::Params defaults_as_float = test_support::rounded_to_float(defaults);
+  const params::Params defaults = params::default_params();
+  const params::Params defaults_as_float = test_support::rounded_to_float(defaults);
   const test_support::ParameterizedSolver<float> parameterized{test_support::to_generated<float>(defaults)};
   const test_support::BakedSolver<float> baked;
   WorstCase gen_forces("inverse_dynamics gen<float> F vs ref, max relative error");
@@ -195,8 +195,8 @@ TEST_CASE("Float inverse dynamics agree with the double reference within float r
     INFO("seed " << random.seed() << ", state " << n << ":\n" << test_support::describe(s));
     // The parameterized solver sees float-rounded parameters; the baked one rounds constants derived
     // from the exact defaults.
-    const ref::Efforts expected_rounded = ref::inverse_dynamics(defaults_as_float, s.q, s.qd, s.qdd);
-    const ref::Efforts expected_exact = ref::inverse_dynamics(defaults, s.q, s.qd, s.qdd);
+    const params::Efforts expected_rounded = ref::inverse_dynamics(defaults_as_float, s.q, s.qd, s.qdd);
+    const params::Efforts expected_exact = ref::inverse_dynamics(defaults, s.q, s.qd, s.qdd);
     const auto from_gen = parameterized.inverse_dynamics(q, qd, qdd);
     const auto from_baked = baked.inverse_dynamics(q, qd, qdd);
     const double errors[4] = {relative_error(from_gen.F, expected_rounded.F),
@@ -215,7 +215,7 @@ TEST_CASE("Float inverse dynamics agree with the double reference within float r
 
 TEST_CASE("Generated forward dynamics inverts generated inverse dynamics at 1000 random states", "[crosscheck]") {
   test_support::RandomStates random(kRoundTripSeed);
-  const ref::Params other = random.params();
+  const params::Params other = random.params();
   const test_support::ParameterizedSolver<double> with_defaults{gen::default_params<double>()};
   const test_support::ParameterizedSolver<double> with_other{test_support::to_generated<double>(other)};
   const test_support::BakedSolver<double> baked;
@@ -246,24 +246,24 @@ TEST_CASE("The generated mass matrix is symmetric positive definite over the box
   // included: the rings are separate bodies, so M stays definite there), at the box corners and home,
   // then random states for everything in between.
   test_support::RandomStates random(kDefinitenessSeed);
-  const ref::Params other = random.params();
+  const params::Params other = random.params();
   const test_support::ParameterizedSolver<double> with_defaults{gen::default_params<double>()};
   const test_support::ParameterizedSolver<double> with_other{test_support::to_generated<double>(other)};
   const test_support::BakedSolver<double> baked;
   INFO("other parameters:\n" << test_support::describe(other));
   WorstCase worst_inverse_condition("mass matrix max condition number lambda_max/lambda_min over box and ring angles");
-  const auto check_all = [&](const ref::Vec9& q) {
+  const auto check_all = [&](const params::Vec9& q) {
     for (const double ratio : {check_definite(with_defaults, q), check_definite(baked, q),
                                check_definite(with_other, q)}) {
       worst_inverse_condition.update(1.0 / ratio);
     }
   };
   constexpr double kStep = std::numbers::pi / 4;
-  for (const ref::Vec6& pose : corner_poses()) {
+  for (const params::Vec6& pose : corner_poses()) {
     for (int i = -4; i < 4; ++i) {
       for (int j = -4; j < 4; ++j) {
         for (int k = -4; k < 4; k += 2) {
-          ref::Vec9 q;
+          params::Vec9 q;
           q << pose, i * kStep, j * kStep, k * kStep;
           check_all(q);
         }
@@ -279,7 +279,7 @@ TEST_CASE("The inverse-dynamics comparison resolves modelling slips far beyond i
   // and the product-of-inertia sign convention are the two slips most likely in a hand derivation; the
   // cross-check must see each of them at every state, not just on average.
   test_support::RandomStates random(kSlipSeed);
-  const ref::Params p = random.params();
+  const params::Params p = random.params();
   const test_support::ParameterizedSolver<double> solver{test_support::to_generated<double>(p)};
   INFO("seed " << random.seed() << ", parameters:\n" << test_support::describe(p));
   double smallest_coupling = std::numeric_limits<double>::infinity(), largest_coupling = 0;

@@ -31,12 +31,12 @@ constexpr std::uint64_t kPoseSeed = 20220501;
 constexpr int kPoses = 10000;
 
 /// 10,000 seeded random poses in the box, then its 64 corners (where the rotation is largest).
-std::vector<ref::Vec6> box_poses() {
-  std::vector<ref::Vec6> poses;
+std::vector<params::Vec6> box_poses() {
+  std::vector<params::Vec6> poses;
   test_support::RandomStates random(kPoseSeed);
   for (int n = 0; n < kPoses; ++n) poses.push_back(random.pose());
   for (int pattern = 0; pattern < 64; ++pattern) {
-    ref::Vec6 pose;
+    params::Vec6 pose;
     for (int j = 0; j < 6; ++j) pose[j] = ((pattern >> j) & 1 ? 1.0 : -1.0) * test_support::pose_box()[j];
     poses.push_back(pose);
   }
@@ -45,13 +45,13 @@ std::vector<ref::Vec6> box_poses() {
 
 template <typename Solver>
 void check_recovers_box(const Solver& solver, const std::string& label) {
-  const ref::Params p = ref::default_params();
+  const params::Params p = params::default_params();
   WorstCase residual("forward_kinematics " + label + ", max leg-length residual over the box (m)");
   WorstCase pose_error("forward_kinematics " + label + ", max pose error over the box (m, rad)");
-  const std::vector<ref::Vec6> poses = box_poses();
+  const std::vector<params::Vec6> poses = box_poses();
   for (std::size_t n = 0; n < poses.size(); ++n) {
-    const ref::Vec6 legs = ref::leg_lengths(p, poses[n]);
-    const ref::Vec6 pose = solver.forward_kinematics(legs, ref::Vec6::Zero());
+    const params::Vec6 legs = ref::leg_lengths(p, poses[n]);
+    const params::Vec6 pose = solver.forward_kinematics(legs, params::Vec6::Zero());
     const double r = (ref::leg_lengths(p, pose) - legs).cwiseAbs().maxCoeff();
     INFO("seed " << kPoseSeed << ", pose " << n << ": " << poses[n].transpose() << "\nrecovered "
                  << pose.transpose() << "\nresidual " << r << " m");
@@ -76,15 +76,15 @@ TEST_CASE("The reference needs exactly the generated step count somewhere in the
   // Newton from home on the same poses: the largest iteration count must not exceed the generated steps
   // (else the generated solver would stop short), and must equal it (else one step fewer would do, and
   // the generated code would waste a full Newton step on every call).
-  const ref::Params p = ref::default_params();
-  const std::vector<ref::Vec6> poses = box_poses();
+  const params::Params p = params::default_params();
+  const std::vector<params::Vec6> poses = box_poses();
   int max_iterations = 0;
   int poses_needing_all = 0;
   double worst_short_residual = 0;  // after kSteps − 1 steps
   for (std::size_t n = 0; n < poses.size(); ++n) {
-    const ref::Vec6 legs = ref::leg_lengths(p, poses[n]);
-    const ref::FkResult full = ref::forward_kinematics(p, legs, ref::Vec6::Zero(), 50, kLegTolerance);
-    const ref::FkResult shorter = ref::forward_kinematics(p, legs, ref::Vec6::Zero(), kSteps - 1, kLegTolerance);
+    const params::Vec6 legs = ref::leg_lengths(p, poses[n]);
+    const ref::FkResult full = ref::forward_kinematics(p, legs, params::Vec6::Zero(), 50, kLegTolerance);
+    const ref::FkResult shorter = ref::forward_kinematics(p, legs, params::Vec6::Zero(), kSteps - 1, kLegTolerance);
     INFO("pose " << n << ": " << poses[n].transpose() << ", iterations " << full.iterations);
     CHECK(full.converged);
     CHECK_FALSE(full.singular);
@@ -105,12 +105,12 @@ namespace {
 /// gen's and gen_default's assembly_mode_ok against ref::assembly_mode_margins(...).min() at poses inside
 /// and outside the mode: mirrored below the base, turned over, tilted past singularities.
 template <typename Solver>
-void check_assembly_mode_ok(const Solver& solver, const ref::Params& p, const std::string& label) {
+void check_assembly_mode_ok(const Solver& solver, const params::Params& p, const std::string& label) {
   test_support::RandomStates random(31337);
   WorstCase error("assembly_mode_ok " + label + ", max |generated - reference| margin");
   int inside = 0, outside = 0;
   for (int n = 0; n < 5000; ++n) {
-    ref::Vec6 pose;
+    params::Vec6 pose;
     for (int j = 0; j < 6; ++j) pose[j] = j == 2 ? random.uniform(-2.5, 0.6) : random.uniform(-1.5, 1.5);
     const double expected = ref::assembly_mode_margins(p, pose).min();
     const double actual = solver.assembly_mode_ok(pose);
@@ -130,20 +130,20 @@ void check_assembly_mode_ok(const Solver& solver, const ref::Params& p, const st
 }  // namespace
 
 TEST_CASE("generated assembly_mode_ok matches the reference margins (gen_default, gen)", "[crosscheck][fk]") {
-  const ref::Params defaults = ref::default_params();
+  const params::Params defaults = params::default_params();
   check_assembly_mode_ok(test_support::BakedSolver<double>{}, defaults, "gen_default");
   check_assembly_mode_ok(test_support::ParameterizedSolver<double>{gen::default_params<double>()}, defaults, "gen");
   test_support::RandomStates random(4242);
-  const ref::Params other = random.params();
+  const params::Params other = random.params();
   check_assembly_mode_ok(test_support::ParameterizedSolver<double>{test_support::to_generated<double>(other)}, other,
                          "gen, random parameters");
 }
 
 TEST_CASE("assembly_mode_ok is 1 at home and negative for the mirrored home pose", "[crosscheck][fk]") {
-  const double h = ref::default_params().h;
-  ref::Vec6 mirror = ref::Vec6::Zero();
+  const double h = params::default_params().h;
+  params::Vec6 mirror = params::Vec6::Zero();
   mirror[2] = -2 * h;
-  CHECK(gen_default::assembly_mode_ok(ref::Vec6(ref::Vec6::Zero())) == Approx(1.0).epsilon(1e-12));
+  CHECK(gen_default::assembly_mode_ok(params::Vec6(params::Vec6::Zero())) == Approx(1.0).epsilon(1e-12));
   CHECK(gen_default::assembly_mode_ok(mirror) < 0);
   CHECK(gen_default::assembly_mode_ok<float>(mirror.cast<float>()) < 0);
 }

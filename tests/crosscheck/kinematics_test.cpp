@@ -47,8 +47,8 @@ struct KinematicsErrors {
 };
 
 template <typename Solver>
-KinematicsErrors kinematics_errors(const Solver& solver, const ref::Params& p, const State& s) {
-  const ref::Vec6 pose = s.q.head<6>(), rate = s.qd.head<6>(), acc = s.qdd.head<6>();
+KinematicsErrors kinematics_errors(const Solver& solver, const params::Params& p, const State& s) {
+  const params::Vec6 pose = s.q.head<6>(), rate = s.qd.head<6>(), acc = s.qdd.head<6>();
   return {relative_error(solver.leg_lengths(pose), ref::leg_lengths(p, pose)),
           relative_error(solver.leg_jacobian(pose), ref::leg_jacobian(p, pose)),
           relative_error(solver.leg_rates(pose, rate), ref::leg_rates(p, pose, rate)),
@@ -63,7 +63,7 @@ class KinematicsSweep {
         accelerations_(label + " leg_accelerations") {}
 
   template <typename Solver>
-  void check(const Solver& solver, const ref::Params& p, const State& s) {
+  void check(const Solver& solver, const params::Params& p, const State& s) {
     const KinematicsErrors e = kinematics_errors(solver, p, s);
     CAPTURE(e.lengths, e.jacobian, e.rates, e.accelerations);
     CHECK(e.lengths <= kDoubleTolerance);
@@ -98,9 +98,9 @@ TEST_CASE("The random parameter sets are valid files with off-diagonal inertias 
           "[crosscheck]") {
   test_support::RandomStates random(kParamsSeed);
   for (int k = 0; k < 50; ++k) {
-    const ref::Params p = random.params();
+    const params::Params p = random.params();
     INFO("seed " << random.seed() << ", set " << k << ":\n" << test_support::describe(p));
-    CHECK(ref::parse_params(ref::to_json_text(p), "<random>") == p);
+    CHECK(params::parse_params(params::to_json_text(p), "<random>") == p);
     for (const auto& inertia : {p.platform_inertia, p.rings[0].inertia, p.rings[1].inertia, p.rings[2].inertia}) {
       CHECK(inertia[3] != 0.0);
       CHECK(inertia[4] != 0.0);
@@ -111,12 +111,12 @@ TEST_CASE("The random parameter sets are valid files with off-diagonal inertias 
 }
 
 TEST_CASE("gen::default_params holds exactly the reference's default parameters", "[crosscheck]") {
-  CHECK(same_params(gen::default_params<double>(), test_support::to_generated<double>(ref::default_params())));
+  CHECK(same_params(gen::default_params<double>(), test_support::to_generated<double>(params::default_params())));
 }
 
 TEST_CASE("Generated kinematics equal the reference at 1000 random states with the defaults (gen and gen_default)",
           "[crosscheck]") {
-  const ref::Params p = ref::default_params();
+  const params::Params p = params::default_params();
   const ParameterizedSolver parameterized{gen::default_params<double>()};
   KinematicsSweep gen_sweep("kinematics gen (defaults) vs ref, max relative error");
   KinematicsSweep baked_sweep("kinematics gen_default vs ref, max relative error");
@@ -136,7 +136,7 @@ TEST_CASE("Generated kinematics equal the reference with non-default parameter s
   KinematicsSweep sweep("kinematics gen (random parameter sets) vs ref, max relative error");
   test_support::RandomStates random(kParamsSeed);
   for (int k = 0; k < kParameterSets; ++k) {
-    const ref::Params p = random.params();
+    const params::Params p = random.params();
     const ParameterizedSolver solver{test_support::to_generated<double>(p)};
     for (int n = 0; n < kStatesPerSet; ++n) {
       const State s = random.state();
@@ -150,19 +150,19 @@ TEST_CASE("Generated kinematics equal the reference with non-default parameter s
 
 TEST_CASE("Float instantiations give leg lengths within float rounding of the double reference", "[crosscheck]") {
   // The reference runs on the float-rounded pose and parameters, so only the float arithmetic is measured.
-  const ref::Params defaults = ref::default_params();
-  const ref::Params defaults_as_float = test_support::rounded_to_float(defaults);
+  const params::Params defaults = params::default_params();
+  const params::Params defaults_as_float = test_support::rounded_to_float(defaults);
   const gen::Params<float> float_defaults = test_support::to_generated<float>(defaults);
   test_support::RandomStates random(kFloatSeed);
-  const ref::Params other = random.params();
-  const ref::Params other_as_float = test_support::rounded_to_float(other);
+  const params::Params other = random.params();
+  const params::Params other_as_float = test_support::rounded_to_float(other);
   const gen::Params<float> float_other = test_support::to_generated<float>(other);
   WorstCase gen_worst("leg_lengths gen<float> (defaults) vs ref, max relative error");
   WorstCase baked_worst("leg_lengths gen_default<float> vs ref, max relative error");
   WorstCase other_worst("leg_lengths gen<float> (random parameter set) vs ref, max relative error");
   for (int n = 0; n < kStates; ++n) {
     const Eigen::Matrix<float, 6, 1> pose = test_support::to_float(random.pose());
-    const ref::Vec6 exact_pose = test_support::to_double(pose);
+    const params::Vec6 exact_pose = test_support::to_double(pose);
     INFO("seed " << random.seed() << ", pose " << n << ": " << exact_pose.transpose());
     const double gen_error =
         relative_error(gen::leg_lengths(float_defaults, pose), ref::leg_lengths(defaults_as_float, exact_pose));

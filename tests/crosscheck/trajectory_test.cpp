@@ -68,9 +68,9 @@ struct ActuatorPower {
 template <typename Solver>
 ActuatorPower actuator_power(const Solver& solver, const State& s) {
   const auto efforts = solver.inverse_dynamics(s.q, s.qd, s.qdd);
-  const ref::Vec6 leg_rates = solver.leg_rates(s.q.head<6>(), s.qd.head<6>());
-  const ref::Vec6 leg_power = efforts.F.cwiseProduct(leg_rates);
-  const ref::Vec3 ring_power = efforts.M.cwiseProduct(s.qd.tail<3>());
+  const params::Vec6 leg_rates = solver.leg_rates(s.q.head<6>(), s.qd.head<6>());
+  const params::Vec6 leg_power = efforts.F.cwiseProduct(leg_rates);
+  const params::Vec3 ring_power = efforts.M.cwiseProduct(s.qd.tail<3>());
   return {leg_power.sum() + ring_power.sum(), leg_power.cwiseAbs().sum() + ring_power.cwiseAbs().sum()};
 }
 
@@ -105,7 +105,7 @@ void check_power_balance(const Solver& solver, const std::string& label) {
 
 /// Worst power-balance violation (relative to the gross power) of ref::inverse_dynamics with `coupling`,
 /// against dE/dt of the generated energy along the paper scenario.
-double reference_power_violation(const ref::Params& p, ref::Coupling coupling) {
+double reference_power_violation(const params::Params& p, ref::Coupling coupling) {
   const test_support::ParameterizedSolver<double> solver{test_support::to_generated<double>(p)};
   const test_support::SineMotion paper = test_support::paper_scenario();
   const double step = test_support::balanced_first_step(kEnergyScale, kEnergyThirdDerivative);
@@ -117,9 +117,9 @@ double reference_power_violation(const ref::Params& p, ref::Coupling coupling) {
   for (int n = 0; n * kPowerSampleInterval <= test_support::kPaperDuration; ++n) {
     const double t = n * kPowerSampleInterval;
     const State s = paper(t);
-    const ref::Efforts efforts = ref::inverse_dynamics(p, s.q, s.qd, s.qdd, coupling);
-    const ref::Vec6 leg_power = efforts.F.cwiseProduct(ref::leg_rates(p, s.q.head<6>(), s.qd.head<6>()));
-    const ref::Vec3 ring_power = efforts.M.cwiseProduct(s.qd.tail<3>());
+    const params::Efforts efforts = ref::inverse_dynamics(p, s.q, s.qd, s.qdd, coupling);
+    const params::Vec6 leg_power = efforts.F.cwiseProduct(ref::leg_rates(p, s.q.head<6>(), s.qd.head<6>()));
+    const params::Vec3 ring_power = efforts.M.cwiseProduct(s.qd.tail<3>());
     const double gross = leg_power.cwiseAbs().sum() + ring_power.cwiseAbs().sum();
     const double net = leg_power.sum() + ring_power.sum();
     worst = std::max(worst, std::abs(net - test_support::central_first(energy, t, step)) / gross);
@@ -150,8 +150,8 @@ void check_leg_derivatives(const Solver& solver, const std::string& label) {
   for (int n = 0; n * kLegSampleInterval <= kLegDuration; ++n) {
     const double t = n * kLegSampleInterval;
     const State s = brisk(t);
-    const ref::Vec6 rate = solver.leg_rates(s.q.head<6>(), s.qd.head<6>());
-    const ref::Vec6 acceleration = solver.leg_accelerations(s.q.head<6>(), s.qd.head<6>(), s.qdd.head<6>());
+    const params::Vec6 rate = solver.leg_rates(s.q.head<6>(), s.qd.head<6>());
+    const params::Vec6 acceleration = solver.leg_accelerations(s.q.head<6>(), s.qd.head<6>(), s.qdd.head<6>());
     const double errors[3] = {
         (rate - test_support::central_first(lengths, t, rate_step)).cwiseAbs().maxCoeff(),
         (acceleration - test_support::central_second(lengths, t, acceleration_step)).cwiseAbs().maxCoeff(),
@@ -179,14 +179,14 @@ TEST_CASE("Actuator power equals dE/dt along the paper scenario with the default
 TEST_CASE("Actuator power equals dE/dt along the paper scenario with a non-default parameter set",
           "[crosscheck]") {
   test_support::RandomStates random(kParamsSeed);
-  const ref::Params p = random.params();
+  const params::Params p = random.params();
   INFO("seed " << random.seed() << ", parameters:\n" << test_support::describe(p));
   check_power_balance(test_support::ParameterizedSolver<double>{test_support::to_generated<double>(p)},
                       "gen (random parameter set)");
 }
 
 TEST_CASE("The power balance resolves the paper's neglected ring coupling", "[crosscheck]") {
-  const ref::Params p = ref::default_params();
+  const params::Params p = params::default_params();
   const double coupled = reference_power_violation(p, ref::Coupling::Full);
   const double neglected = reference_power_violation(p, ref::Coupling::PaperNeglected);
   test_support::report("power balance of ref (coupled), max relative violation", coupled);
@@ -198,7 +198,7 @@ TEST_CASE("The power balance resolves the paper's neglected ring coupling", "[cr
 TEST_CASE("Generated leg rates and accelerations are the time derivatives of the generated leg lengths",
           "[crosscheck]") {
   test_support::RandomStates random(kParamsSeed);
-  const ref::Params p = random.params();
+  const params::Params p = random.params();
   INFO("seed " << random.seed() << ", parameters:\n" << test_support::describe(p));
   check_leg_derivatives(test_support::ParameterizedSolver<double>{gen::default_params<double>()}, "gen (defaults)");
   check_leg_derivatives(test_support::BakedSolver<double>{}, "gen_default");

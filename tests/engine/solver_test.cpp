@@ -11,26 +11,26 @@ using ref::testing::State;
 
 // The facade must forward, not recompute: results are bit-identical.
 void check_same_as_reference(const Solver& solver, const State& s) {
-  const ref::Params& p = solver.params();
-  const ref::Vec6 pose = s.q.head<6>(), rate = s.qd.head<6>(), acc = s.qdd.head<6>();
+  const params::Params& p = solver.params();
+  const params::Vec6 pose = s.q.head<6>(), rate = s.qd.head<6>(), acc = s.qdd.head<6>();
   CHECK(solver.leg_lengths(pose) == ref::leg_lengths(p, pose));
   CHECK(solver.leg_jacobian(pose) == ref::leg_jacobian(p, pose));
   CHECK(solver.leg_rates(pose, rate) == ref::leg_rates(p, pose, rate));
   CHECK(solver.leg_accelerations(pose, rate, acc) == ref::leg_accelerations(p, pose, rate, acc));
-  const ref::Efforts efforts = solver.inverse_dynamics(s.q, s.qd, s.qdd);
-  const ref::Efforts expected = ref::inverse_dynamics(p, s.q, s.qd, s.qdd);
+  const params::Efforts efforts = solver.inverse_dynamics(s.q, s.qd, s.qdd);
+  const params::Efforts expected = ref::inverse_dynamics(p, s.q, s.qd, s.qdd);
   CHECK(efforts.F == expected.F);
   CHECK(efforts.M == expected.M);
   CHECK(solver.forward_dynamics(s.q, s.qd, expected.F, expected.M) ==
         ref::forward_dynamics(p, s.q, s.qd, expected.F, expected.M));
-  const ref::FkResult fk = solver.forward_kinematics(ref::leg_lengths(p, pose), ref::Vec6::Zero());
-  CHECK(fk.pose == ref::forward_kinematics(p, ref::leg_lengths(p, pose), ref::Vec6::Zero()).pose);
+  const ref::FkResult fk = solver.forward_kinematics(ref::leg_lengths(p, pose), params::Vec6::Zero());
+  CHECK(fk.pose == ref::forward_kinematics(p, ref::leg_lengths(p, pose), params::Vec6::Zero()).pose);
 }
 
 }  // namespace
 
 TEST_CASE("The solver keeps its parameters and engine", "[reference]") {
-  const ref::Params p = ref::testing::offset_params();
+  const params::Params p = ref::testing::offset_params();
   const Solver solver(p, Engine::Reference);
   CHECK(solver.params() == p);
   CHECK(solver.engine() == Engine::Reference);

@@ -19,10 +19,10 @@ set(fuzz_sanitizers -fsanitize=address,undefined -fno-sanitize-recover=all -fno-
 add_library(flightsim_fuzz_parsers OBJECT
   fuzz_inputs.cpp
   ${PROJECT_SOURCE_DIR}/runtime/cli/vector_argument.cpp
-  ${PROJECT_SOURCE_DIR}/runtime/params/hexagon.cpp
-  ${PROJECT_SOURCE_DIR}/runtime/params/json_locator.cpp
-  ${PROJECT_SOURCE_DIR}/runtime/params/params.cpp
-  ${PROJECT_SOURCE_DIR}/runtime/params/params_checks.cpp
+  ${PROJECT_SOURCE_DIR}/params/hexagon.cpp
+  ${PROJECT_SOURCE_DIR}/params/json_locator.cpp
+  ${PROJECT_SOURCE_DIR}/params/params.cpp
+  ${PROJECT_SOURCE_DIR}/params/params_checks.cpp
   ${PROJECT_SOURCE_DIR}/runtime/motion/cubic_spline.cpp
   ${PROJECT_SOURCE_DIR}/runtime/motion/trajectory_file.cpp
 )

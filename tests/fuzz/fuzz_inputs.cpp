@@ -9,7 +9,7 @@
 #include <string>
 
 #include "runtime/cli/vector_argument.h"
-#include "runtime/params/params.h"
+#include "params/params.h"
 #include "runtime/motion/trajectory_file.h"
 
 namespace flightsim::fuzz {
@@ -26,7 +26,7 @@ Outcome guarded(std::string_view prefix, Parse&& parse) {
   try {
     parse();
     return Outcome::kAccepted;
-  } catch (const ref::InputError& error) {
+  } catch (const params::InputError& error) {
     const std::string_view message = error.what();
     require(message.starts_with(prefix) && message.size() > prefix.size() + 2,
             "InputError message does not start with '" + std::string(prefix) + "' and a reason: " +
@@ -82,9 +82,9 @@ void check_table(const TrajectoryTable& table) {
 
 Outcome fuzz_params(std::string_view data) {
   return guarded(kParamsSource, [&] {
-    const ref::Params params = ref::parse_params(data, kParamsSource);
-    const std::string written = ref::to_json_text(params);
-    const ref::Params again = ref::parse_params(written, "to_json_text");
+    const params::Params params = params::parse_params(data, kParamsSource);
+    const std::string written = params::to_json_text(params);
+    const params::Params again = params::parse_params(written, "to_json_text");
     require(again == params, "to_json_text does not round-trip; it wrote:\n" + written);
   });
 }

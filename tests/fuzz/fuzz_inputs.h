@@ -1,5 +1,5 @@
 // Fuzz - one entry point per fuzzed parser of user input, shared by the libFuzzer targets and the
-// corpus replay test: arbitrary bytes in, and either a valid result or ref::InputError out.
+// corpus replay test: arbitrary bytes in, and either a valid result or params::InputError out.
 #pragma once
 
 #include <stdexcept>
@@ -7,7 +7,7 @@
 
 namespace flightsim::fuzz {
 
-/// A broken promise of a parser: an exception other than ref::InputError escaped it, an InputError
+/// A broken promise of a parser: an exception other than params::InputError escaped it, an InputError
 /// message did not name its source or argument, or an accepted input violated the postconditions.
 /// Uncaught in a libFuzzer target, it aborts and the fuzzer saves the input as a crash.
 class ContractViolation : public std::logic_error {
@@ -23,7 +23,7 @@ inline constexpr std::string_view kParamsSource = "fuzz.json";
 inline constexpr std::string_view kVectorArgument = "--fuzz";
 inline constexpr std::string_view kTrajectorySource = "fuzz.csv";
 
-/// ref::parse_params on `data`. When accepted: to_json_text of the result parses back to an equal
+/// params::parse_params on `data`. When accepted: to_json_text of the result parses back to an equal
 /// Params (params.h's round-trip promise). Throws ContractViolation on any broken promise.
 Outcome fuzz_params(std::string_view data);
 

@@ -1,4 +1,4 @@
-// Fuzz - libFuzzer target for ref::parse_params (parameter files). The checks live in
+// Fuzz - libFuzzer target for params::parse_params (parameter files). The checks live in
 // fuzz_inputs.cpp, which the corpus replay test runs too: a crash here is a broken promise.
 #include <cstddef>
 #include <cstdint>

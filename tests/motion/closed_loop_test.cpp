@@ -31,21 +31,21 @@ constexpr double kForceTolerance = 2e-6;  // N (and N·m for the ring torques)
 constexpr double kRate = 100.0;           // Hz
 constexpr double kOmegaN = 10.0;          // rad/s, √kDefaultKp
 
-ref::Vec9 perturbation() {
-  ref::Vec9 p;
+params::Vec9 perturbation() {
+  params::Vec9 p;
   p << 0.01, -0.005, 0.004, 0.02, -0.01, 0.015, 0.05, -0.04, 0.03;
   return p;
 }
 
 Run run_paper(double duration, const ClosedLoopOptions& options, Engine engine = Engine::Generated) {
-  const Solver solver(ref::default_params(), engine);
+  const Solver solver(params::default_params(), engine);
   const MotionFunction reference = paper_motion;
   return simulate_closed_loop(solver, reference, make_sample_grid(duration, kRate), options);
 }
 
 double max_abs_error(const Run& run) {
   double worst = 0.0;
-  for (const ref::Vec9& e : run.tracking_errors) worst = std::max(worst, e.cwiseAbs().maxCoeff());
+  for (const params::Vec9& e : run.tracking_errors) worst = std::max(worst, e.cwiseAbs().maxCoeff());
   return worst;
 }
 
@@ -59,13 +59,13 @@ TEST_CASE("The closed loop converges to the paper scenario from a perturbed star
   REQUIRE(run.tracking_errors.size() == 1001);
   CHECK(rk4_steps(options, run.samples.size()) == 4000);
   CHECK(run.tracking_errors.front().isApprox(-perturbation()));  // e = q_ref − q
-  const ref::Vec9 final_error = run.tracking_errors.back().cwiseAbs();
+  const params::Vec9 final_error = run.tracking_errors.back().cwiseAbs();
   CAPTURE(final_error.transpose());
   CHECK(final_error.maxCoeff() <= kFinalErrorBound);
 
   // The closed form of the critically damped error, e(t) = e0 (1 + ωn t) e^{−ωn t}, at t = 1 s (sample 100).
   const double t = run.samples[100].t;
-  const ref::Vec9 expected = -perturbation() * (1.0 + kOmegaN * t) * std::exp(-kOmegaN * t);
+  const params::Vec9 expected = -perturbation() * (1.0 + kOmegaN * t) * std::exp(-kOmegaN * t);
   for (int i = 0; i < 9; ++i) {
     CAPTURE(i, run.tracking_errors[100][i], expected[i]);
     CHECK(std::abs(run.tracking_errors[100][i] - expected[i]) <= kTransientRelative * std::abs(expected[i]) + kTrackingBound);
@@ -88,7 +88,7 @@ TEST_CASE("Without perturbation the closed loop tracks up to RK4's h^4 error", "
 TEST_CASE("A forward run without perturbation reproduces the inverse run's efforts", "[simulation][closed-loop]") {
   for (const Engine engine : {Engine::Generated, Engine::Reference}) {
     CAPTURE(engine == Engine::Generated ? "generated" : "reference");
-    const Solver solver(ref::default_params(), engine);
+    const Solver solver(params::default_params(), engine);
     const SampleGrid grid = make_sample_grid(10.0, kRate);
     const std::vector<Sample> inverse = sample_motion(solver, paper_motion, grid);
     const Run forward = simulate_closed_loop(solver, paper_motion, grid, ClosedLoopOptions{});
@@ -105,11 +105,11 @@ TEST_CASE("A forward run without perturbation reproduces the inverse run's effor
 
 TEST_CASE("The commanded acceleration is the feed-forward plus PD feedback", "[simulation][closed-loop]") {
   MotionState reference;
-  reference.q = ref::Vec9::Constant(1.0);
-  reference.qd = ref::Vec9::Constant(2.0);
-  reference.qdd = ref::Vec9::Constant(3.0);
-  const ref::Vec9 qdd = commanded_acceleration(reference, ref::Vec9::Zero(), ref::Vec9::Zero(), {4.0, 5.0});
-  CHECK(qdd.isApprox(ref::Vec9::Constant(3.0 + 5.0 * 2.0 + 4.0 * 1.0)));
+  reference.q = params::Vec9::Constant(1.0);
+  reference.qd = params::Vec9::Constant(2.0);
+  reference.qdd = params::Vec9::Constant(3.0);
+  const params::Vec9 qdd = commanded_acceleration(reference, params::Vec9::Zero(), params::Vec9::Zero(), {4.0, 5.0});
+  CHECK(qdd.isApprox(params::Vec9::Constant(3.0 + 5.0 * 2.0 + 4.0 * 1.0)));
 }
 
 TEST_CASE("Closed-loop options are checked and name the offending option", "[simulation][closed-loop]") {

@@ -34,15 +34,15 @@ double drift_bound(double omega, double h, double duration) {
   return kDriftConstant * duration * omega * std::pow(omega * h, 4) + std::sqrt(steps) * kRoundoffPerStep;
 }
 
-ref::Params weightless_params() {
-  ref::Params p = ref::default_params();
+params::Params weightless_params() {
+  params::Params p = params::default_params();
   p.gravity = 0.0;
   return p;
 }
 
 // A moving start away from the gimbal singularity; ω = 2 rad/s is its largest rate.
 MechanismState moving_start() {
-  ref::Vec9 q, qd;
+  params::Vec9 q, qd;
   q << 0.01, -0.02, 0.03, 0.05, -0.04, 0.1, 0.3, -0.2, 0.5;
   qd << 0.02, -0.01, 0.015, 0.1, -0.05, 0.08, 1.5, -0.8, 2.0;
   MechanismState x;
@@ -51,13 +51,13 @@ MechanismState moving_start() {
 }
 constexpr double kStartRate = 2.0;  // rad/s, max |q̇| of moving_start()
 
-ref::Efforts no_efforts(double, const ref::Vec9&, const ref::Vec9&) {
-  return {ref::Vec6::Zero(), ref::Vec3::Zero()};
+params::Efforts no_efforts(double, const params::Vec9&, const params::Vec9&) {
+  return {params::Vec6::Zero(), params::Vec3::Zero()};
 }
 
 // Largest |E(t) − E(0)| / E(0) over the run, sampled every 0.1 s, integrating at `rate` Hz.
 double max_relative_drift(const Solver& solver, double rate, double duration) {
-  const ref::Params& p = solver.params();
+  const params::Params& p = solver.params();
   MechanismState x = moving_start();
   const double e0 = ref::energy(p, x.head<9>(), x.tail<9>());
   const double h = 1.0 / rate;
@@ -72,8 +72,8 @@ double max_relative_drift(const Solver& solver, double rate, double duration) {
 }
 
 void check_round_trip(const Solver& solver, const test_support::State& s) {
-  const ref::Efforts e = solver.inverse_dynamics(s.q, s.qd, s.qdd);
-  const ref::Vec9 qdd = solver.forward_dynamics(s.q, s.qd, e.F, e.M);
+  const params::Efforts e = solver.inverse_dynamics(s.q, s.qd, s.qdd);
+  const params::Vec9 qdd = solver.forward_dynamics(s.q, s.qd, e.F, e.M);
   const double scale = std::max(1.0, s.qdd.cwiseAbs().maxCoeff());
   INFO("q = " << s.q.transpose() << "\nqd = " << s.qd.transpose() << "\nqdd = " << s.qdd.transpose()
               << "\nFD(ID) = " << qdd.transpose());
@@ -85,7 +85,7 @@ void check_round_trip(const Solver& solver, const test_support::State& s) {
 TEST_CASE("Forward dynamics of inverse dynamics returns the accelerations through the facade, both engines",
           "[simulation][forward]") {
   for (const Engine engine : {Engine::Generated, Engine::Reference}) {
-    const Solver solver(ref::default_params(), engine);
+    const Solver solver(params::default_params(), engine);
     test_support::RandomStates random(kSeed);
     CAPTURE(random.seed(), engine == Engine::Generated ? "generated" : "reference");
     for (int n = 0; n < kRandomStates; ++n) {
@@ -121,7 +121,7 @@ TEST_CASE("RK4's energy drift on free motion shrinks like h^4", "[simulation][fo
 TEST_CASE("Free fall with gravity keeps kinetic plus potential energy", "[simulation][forward][energy]") {
   // The platform falls 4.9 m in 1 s; legs are massless and unactuated, so nothing but gravity acts.
   constexpr double kFallDuration = 1.0;
-  const Solver solver(ref::default_params(), Engine::Generated);
+  const Solver solver(params::default_params(), Engine::Generated);
   const double drift = max_relative_drift(solver, kEnergyRate, kFallDuration);
   CAPTURE(drift);
   CHECK(drift <= drift_bound(kStartRate, 1.0 / kEnergyRate, kFallDuration));

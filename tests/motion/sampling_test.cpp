@@ -6,7 +6,7 @@
 #include <limits>
 #include <sstream>
 
-#include "runtime/params/params.h"
+#include "params/params.h"
 #include "runtime/motion/scenario.h"
 #include "runtime/output/trajectory_csv.h"
 #include "support/csv_reader.h"
@@ -66,7 +66,7 @@ TEST_CASE("Durations and rates that do not give a whole number of samples are re
 
 TEST_CASE("Sampling the spin scenario at rest reproduces MODEL.md's home leg length and static force",
           "[simulation][sampling]") {
-  const Solver solver(ref::default_params(), Engine::Reference);
+  const Solver solver(params::default_params(), Engine::Reference);
   const std::vector<Sample> samples = sample_motion(solver, spin_scenario().evaluate, make_sample_grid(1.0, 10.0));
   REQUIRE(samples.size() == 11);
   CHECK(samples[3].t == 3.0 / 10.0);
@@ -80,7 +80,7 @@ TEST_CASE("Sampling the spin scenario at rest reproduces MODEL.md's home leg len
 
 TEST_CASE("trajectory.csv has the interface header and round-trips every number exactly", "[simulation][csv]") {
   CHECK(trajectory_csv_header() == kExpectedHeader);
-  const Solver solver(ref::default_params(), Engine::Reference);
+  const Solver solver(params::default_params(), Engine::Reference);
   std::vector<Sample> samples = sample_motion(solver, paper_motion, make_sample_grid(2.0, 50.0));
   samples[1].q[0] = -0.0;  // edge cases of number printing
   samples[2].q[1] = 1e-300;

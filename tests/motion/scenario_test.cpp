@@ -5,7 +5,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "runtime/params/params.h"
+#include "params/params.h"
 #include "support/input_error.h"
 
 namespace flightsim {

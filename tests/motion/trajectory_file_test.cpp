@@ -7,7 +7,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "runtime/params/params.h"
+#include "params/params.h"
 #include "support/input_error.h"
 #include "support/temp_dir.h"
 

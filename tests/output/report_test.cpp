@@ -8,7 +8,7 @@
 #include <sstream>
 
 #include "runtime/engine/conditioning.h"
-#include "runtime/params/params.h"
+#include "params/params.h"
 #include "runtime/motion/scenario.h"
 #include "runtime/output/trajectory_csv.h"
 #include "support/csv_reader.h"
@@ -56,7 +56,7 @@ Sample sample_with_legs(double t, double length_leg2) {
 }  // namespace
 
 TEST_CASE("The report's extremes equal those recomputed from trajectory.csv read back", "[simulation][report]") {
-  const ref::Params params = ref::default_params();
+  const params::Params params = params::default_params();
   const Solver solver(params, Engine::Reference);
   const std::vector<Sample> samples = sample_motion(solver, paper_motion, make_sample_grid(10.0, 50.0));
   const Report report = compute_report(params, samples, {"paper scenario", "built-in defaults", "reference", 50.0});
@@ -107,7 +107,7 @@ TEST_CASE("The report's extremes equal those recomputed from trajectory.csv read
 }
 
 TEST_CASE("A run that turns the platform towards its torsion singularity is flagged", "[simulation][report]") {
-  ref::Params params = ref::default_params();
+  params::Params params = params::default_params();
   params.limits.reset();  // q6 = pi/2 lies beyond the default stroke limits
   const Solver solver(params, Engine::Reference);
   const MotionFunction yaw_up = [](double t) {
@@ -124,7 +124,7 @@ TEST_CASE("A run that turns the platform towards its torsion singularity is flag
 }
 
 TEST_CASE("The neglected coupling vanishes when nothing moves", "[simulation][report]") {
-  const ref::Params params = ref::default_params();
+  const params::Params params = params::default_params();
   const Solver solver(params, Engine::Reference);
   const MotionFunction at_rest = [](double) { return MotionState{}; };
   const std::vector<Sample> samples = sample_motion(solver, at_rest, make_sample_grid(1.0, 10.0));
@@ -160,7 +160,7 @@ TEST_CASE("Samples with non-finite solver results are counted as a numerical fai
   for (int k = 0; k < 4; ++k) samples.push_back(sample_with_legs(0.5 * k, 1.1));
   samples[2].F[3] = std::numeric_limits<double>::quiet_NaN();
   samples[3].M[0] = std::numeric_limits<double>::infinity();
-  const Report report = compute_report(ref::default_params(), samples, {"m", "p", "reference", 2.0});
+  const Report report = compute_report(params::default_params(), samples, {"m", "p", "reference", 2.0});
   CHECK(report.non_finite.count == 2);
   CHECK(report.non_finite.first_t == 1.0);
   CHECK_THAT(format_report(report),
@@ -168,7 +168,7 @@ TEST_CASE("Samples with non-finite solver results are counted as a numerical fai
 }
 
 TEST_CASE("The markdown report states every quantity with its unit", "[simulation][report]") {
-  const ref::Params params = ref::default_params();
+  const params::Params params = params::default_params();
   const Solver solver(params, Engine::Reference);
   const std::vector<Sample> samples = sample_motion(solver, spin_scenario().evaluate, make_sample_grid(60.0, 10.0));
   const std::string text =

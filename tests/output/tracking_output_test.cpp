@@ -15,14 +15,14 @@ namespace {
 
 constexpr double kRate = 100.0;  // Hz
 
-ref::Vec9 perturbation() {
-  ref::Vec9 p;
+params::Vec9 perturbation() {
+  params::Vec9 p;
   p << 0.01, -0.005, 0.004, 0.02, -0.01, 0.015, 0.05, -0.04, 0.03;
   return p;
 }
 
 Run run_paper(double duration, const ClosedLoopOptions& options) {
-  const Solver solver(ref::default_params(), Engine::Generated);
+  const Solver solver(params::default_params(), Engine::Generated);
   return simulate_closed_loop(solver, paper_motion, make_sample_grid(duration, kRate), options);
 }
 
@@ -80,7 +80,7 @@ TEST_CASE("The report of a tracked run ends with the tracking section", "[output
   ClosedLoopOptions options;
   options.perturbation = perturbation();
   const Run run = run_paper(1.0, options);
-  Report report = compute_report(ref::default_params(), run.samples, {"paper scenario", "p", "generated", kRate});
+  Report report = compute_report(params::default_params(), run.samples, {"paper scenario", "p", "generated", kRate});
   const std::string plain = format_report(report);
   CHECK(plain.find("## Tracking") == std::string::npos);
   report.tracking = summarize_tracking(run, options, kRate);

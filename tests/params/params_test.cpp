@@ -7,12 +7,12 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "runtime/params/params.h"
+#include "params/params.h"
 
 namespace {
 
-using flightsim::ref::InputError;
-using flightsim::ref::Params;
+using flightsim::params::InputError;
+using flightsim::params::Params;
 using Json = nlohmann::ordered_json;
 
 constexpr const char* kSource = "test.json";
@@ -46,7 +46,7 @@ void check_rejected(const std::string& text, const std::string& key, const std::
   INFO("file text: " << text);
   INFO("expected key: " << key << ", reason containing: " << reason);
   try {
-    flightsim::ref::parse_params(text, kSource);
+    flightsim::params::parse_params(text, kSource);
     FAIL("accepted");
   } catch (const InputError& error) {
     const std::string message = error.what();
@@ -60,18 +60,18 @@ void check_rejected(const Json& file, const std::string& key, const std::string&
   check_rejected(file.dump(), key, reason);
 }
 
-Params parse(const Json& file) { return flightsim::ref::parse_params(file.dump(), kSource); }
+Params parse(const Json& file) { return flightsim::params::parse_params(file.dump(), kSource); }
 
 }  // namespace
 
 TEST_CASE("The committed default parameter file holds MODEL.md's defaults", "[params]") {
-  const Params from_file = flightsim::ref::load_params_file(FLIGHTSIM_DEFAULT_PARAMS_FILE);
-  CHECK(from_file == flightsim::ref::default_params());
-  CHECK(parse(example_file()) == flightsim::ref::default_params());
+  const Params from_file = flightsim::params::load_params_file(FLIGHTSIM_DEFAULT_PARAMS_FILE);
+  CHECK(from_file == flightsim::params::default_params());
+  CHECK(parse(example_file()) == flightsim::params::default_params());
 }
 
 TEST_CASE("Default parameters are MODEL.md's table with limits 0.90/1.40", "[params]") {
-  const Params p = flightsim::ref::default_params();
+  const Params p = flightsim::params::default_params();
   CHECK(p.n1 == 0.90);
   CHECK(p.m1 == 0.20);
   CHECK(p.n2 == 1.30);
@@ -79,17 +79,17 @@ TEST_CASE("Default parameters are MODEL.md's table with limits 0.90/1.40", "[par
   CHECK(p.h == 1.00);
   CHECK(p.gravity == 9.80665);
   CHECK(p.platform_mass == 80.0);
-  CHECK(p.platform_inertia == flightsim::ref::InertiaEntries{12, 12, 22, 0, 0, 0});
+  CHECK(p.platform_inertia == flightsim::params::InertiaEntries{12, 12, 22, 0, 0, 0});
   CHECK(p.rings[0].name == "outer");
   CHECK(p.rings[2].mass == 100.0);
-  CHECK(p.rings[1].inertia == flightsim::ref::InertiaEntries{6, 7, 6, 0, 0, 0});
+  CHECK(p.rings[1].inertia == flightsim::params::InertiaEntries{6, 7, 6, 0, 0, 0});
   REQUIRE(p.limits.has_value());
   CHECK(p.limits->leg_min == 0.90);
   CHECK(p.limits->leg_max == 1.40);
 }
 
 TEST_CASE("to_json_text round-trips every value exactly", "[params]") {
-  Params p = flightsim::ref::default_params();
+  Params p = flightsim::params::default_params();
   SECTION("defaults") {}
   SECTION("awkward numbers, off-diagonal inertia and a centre offset") {
     p.n1 = 0.1 + 0.2;  // 0.30000000000000004 needs 17 digits
@@ -101,9 +101,9 @@ TEST_CASE("to_json_text round-trips every value exactly", "[params]") {
     p.rings[1].mass = 30.000000000000004;
   }
   SECTION("no limits") { p.limits.reset(); }
-  const std::string text = flightsim::ref::to_json_text(p);
+  const std::string text = flightsim::params::to_json_text(p);
   INFO(text);
-  CHECK(flightsim::ref::parse_params(text, kSource) == p);
+  CHECK(flightsim::params::parse_params(text, kSource) == p);
 }
 
 TEST_CASE("Optional keys take their defaults", "[params]") {
@@ -120,7 +120,7 @@ TEST_CASE("Optional keys take their defaults", "[params]") {
 TEST_CASE("Text that is not JSON is rejected with its position", "[params]") {
   const std::string text = "{\n  \"gravity\": 9.8,,\n}";
   try {
-    flightsim::ref::parse_params(text, kSource);
+    flightsim::params::parse_params(text, kSource);
     FAIL("accepted");
   } catch (const InputError& error) {
     const std::string message = error.what();
@@ -128,7 +128,7 @@ TEST_CASE("Text that is not JSON is rejected with its position", "[params]") {
     CHECK(message.rfind("test.json: not JSON (line 2, column 18)", 0) == 0);
     CHECK(message.find("unexpected ','") != std::string::npos);
   }
-  CHECK_THROWS_AS(flightsim::ref::parse_params("", kSource), InputError);
+  CHECK_THROWS_AS(flightsim::params::parse_params("", kSource), InputError);
   check_rejected(Json::array({1, 2}), "top level", "expected an object, got array");
 }
 
@@ -240,5 +240,5 @@ TEST_CASE("Leg limits need leg_min < leg_max", "[params]") {
 
 TEST_CASE("An unreadable parameter file is rejected by path", "[params]") {
   const std::string path = "/nonexistent-dir/params.json";
-  CHECK_THROWS_WITH(flightsim::ref::load_params_file(path), Catch::StartsWith(path + ": cannot open"));
+  CHECK_THROWS_WITH(flightsim::params::load_params_file(path), Catch::StartsWith(path + ": cannot open"));
 }

@@ -24,6 +24,7 @@
 namespace {
 
 namespace ref = flightsim::ref;
+namespace params = flightsim::params;
 
 // Both sides evaluate the same formulas in double in different orders; rounding differences are a few
 // ulps times the condition of the 6x6 leg system (order 10-100 here), i.e. about 1e-13 of the largest
@@ -39,7 +40,7 @@ constexpr int kStates = 200;
 constexpr int kForwardKinematicsSteps = 12;
 
 struct State {
-  ref::Vec9 q, qd, qdd;
+  params::Vec9 q, qd, qdd;
 };
 
 /// |q1,q2| <= 0.1 m, |q3| <= 0.08 m, |q4..q6| <= 0.25 rad, q7..q9 any angle, rates and accelerations N(0,1).
@@ -86,26 +87,26 @@ void check_close(const std::string& what, const Eigen::MatrixBase<A>& actual, co
 /// Runs every peer function against the reference at kStates seeded random states.
 template <typename Peer>
 void check_peer_against_reference(double tolerance = kRelativeTolerance) {
-  const ref::Params params = ref::default_params();
+  const params::Params params = params::default_params();
   std::mt19937_64 rng(kSeed);
   for (int index = 0; index < kStates; ++index) {
     const State s = random_state(rng);
-    const ref::Vec6 pose = s.q.head<6>();
-    const ref::Vec6 pose_rate = s.qd.head<6>();
+    const params::Vec6 pose = s.q.head<6>();
+    const params::Vec6 pose_rate = s.qd.head<6>();
     check_close("leg_lengths", Peer::leg_lengths(pose), ref::leg_lengths(params, pose), index, s, tolerance);
     check_close("leg_jacobian", Peer::leg_jacobian(pose), ref::leg_jacobian(params, pose), index, s, tolerance);
     check_close("leg_rates", Peer::leg_rates(pose, pose_rate), ref::leg_rates(params, pose, pose_rate), index, s,
                 tolerance);
 
-    ref::Vec6 forces;
-    ref::Vec3 torques;
+    params::Vec6 forces;
+    params::Vec3 torques;
     Peer::inverse_dynamics(s.q, s.qd, s.qdd, forces, torques);
-    const ref::Efforts expected = ref::inverse_dynamics(params, s.q, s.qd, s.qdd);
+    const params::Efforts expected = ref::inverse_dynamics(params, s.q, s.qd, s.qdd);
     check_close("inverse_dynamics F", forces, expected.F, index, s, tolerance);
     check_close("inverse_dynamics M", torques, expected.M, index, s, tolerance);
 
-    const ref::Vec6 legs = ref::leg_lengths(params, pose);
-    const ref::Vec6 solved = Peer::forward_kinematics(legs, ref::Vec6::Zero(), kForwardKinematicsSteps);
+    const params::Vec6 legs = ref::leg_lengths(params, pose);
+    const params::Vec6 solved = Peer::forward_kinematics(legs, params::Vec6::Zero(), kForwardKinematicsSteps);
     check_close("forward_kinematics", solved, pose, index, s, tolerance);
   }
 }
@@ -117,20 +118,20 @@ struct HandPeer {
   template <int N>
   static Eigen::Matrix<T, N, 1> in(const Eigen::Matrix<double, N, 1>& v) { return v.template cast<T>(); }
 
-  static ref::Vec6 leg_lengths(const ref::Vec6& p) {
+  static params::Vec6 leg_lengths(const params::Vec6& p) {
     return flightsim::peers::hand::leg_lengths(in(p)).template cast<double>();
   }
-  static ref::Mat6 leg_jacobian(const ref::Vec6& p) {
+  static params::Mat6 leg_jacobian(const params::Vec6& p) {
     return flightsim::peers::hand::leg_jacobian(in(p)).template cast<double>();
   }
-  static ref::Vec6 leg_rates(const ref::Vec6& p, const ref::Vec6& r) {
+  static params::Vec6 leg_rates(const params::Vec6& p, const params::Vec6& r) {
     return flightsim::peers::hand::leg_rates(in(p), in(r)).template cast<double>();
   }
-  static ref::Vec6 forward_kinematics(const ref::Vec6& legs, const ref::Vec6& guess, int steps) {
+  static params::Vec6 forward_kinematics(const params::Vec6& legs, const params::Vec6& guess, int steps) {
     return flightsim::peers::hand::forward_kinematics(in(legs), in(guess), steps).template cast<double>();
   }
-  static void inverse_dynamics(const ref::Vec9& q, const ref::Vec9& qd, const ref::Vec9& qdd, ref::Vec6& f,
-                               ref::Vec3& m) {
+  static void inverse_dynamics(const params::Vec9& q, const params::Vec9& qd, const params::Vec9& qdd, params::Vec6& f,
+                               params::Vec3& m) {
     Eigen::Matrix<T, 6, 1> forces;
     Eigen::Matrix<T, 3, 1> torques;
     flightsim::peers::hand::inverse_dynamics(in(q), in(qd), in(qdd), forces, torques);
@@ -147,14 +148,14 @@ TEST_CASE("The hand-written peer agrees with the reference at seeded random stat
 
 #if defined(FLIGHTSIM_HAVE_SYMPY_PEER)
 struct SympyPeer {
-  static ref::Vec6 leg_lengths(const ref::Vec6& p) { return flightsim::peers::sympy::leg_lengths(p); }
-  static ref::Mat6 leg_jacobian(const ref::Vec6& p) { return flightsim::peers::sympy::leg_jacobian(p); }
-  static ref::Vec6 leg_rates(const ref::Vec6& p, const ref::Vec6& r) { return flightsim::peers::sympy::leg_rates(p, r); }
-  static ref::Vec6 forward_kinematics(const ref::Vec6& legs, const ref::Vec6& guess, int steps) {
+  static params::Vec6 leg_lengths(const params::Vec6& p) { return flightsim::peers::sympy::leg_lengths(p); }
+  static params::Mat6 leg_jacobian(const params::Vec6& p) { return flightsim::peers::sympy::leg_jacobian(p); }
+  static params::Vec6 leg_rates(const params::Vec6& p, const params::Vec6& r) { return flightsim::peers::sympy::leg_rates(p, r); }
+  static params::Vec6 forward_kinematics(const params::Vec6& legs, const params::Vec6& guess, int steps) {
     return flightsim::peers::sympy::forward_kinematics(legs, guess, steps);
   }
-  static void inverse_dynamics(const ref::Vec9& q, const ref::Vec9& qd, const ref::Vec9& qdd, ref::Vec6& f,
-                               ref::Vec3& m) {
+  static void inverse_dynamics(const params::Vec9& q, const params::Vec9& qd, const params::Vec9& qdd, params::Vec6& f,
+                               params::Vec3& m) {
     flightsim::peers::sympy::inverse_dynamics(q, qd, qdd, f, m);
   }
 };
@@ -166,14 +167,14 @@ TEST_CASE("The SymPy peer agrees with the reference at seeded random states", "[
 
 #if defined(FLIGHTSIM_HAVE_GINAC_PEER)
 struct GinacPeer {
-  static ref::Vec6 leg_lengths(const ref::Vec6& p) { return flightsim::peers::ginac::leg_lengths(p); }
-  static ref::Mat6 leg_jacobian(const ref::Vec6& p) { return flightsim::peers::ginac::leg_jacobian(p); }
-  static ref::Vec6 leg_rates(const ref::Vec6& p, const ref::Vec6& r) { return flightsim::peers::ginac::leg_rates(p, r); }
-  static ref::Vec6 forward_kinematics(const ref::Vec6& legs, const ref::Vec6& guess, int steps) {
+  static params::Vec6 leg_lengths(const params::Vec6& p) { return flightsim::peers::ginac::leg_lengths(p); }
+  static params::Mat6 leg_jacobian(const params::Vec6& p) { return flightsim::peers::ginac::leg_jacobian(p); }
+  static params::Vec6 leg_rates(const params::Vec6& p, const params::Vec6& r) { return flightsim::peers::ginac::leg_rates(p, r); }
+  static params::Vec6 forward_kinematics(const params::Vec6& legs, const params::Vec6& guess, int steps) {
     return flightsim::peers::ginac::forward_kinematics(legs, guess, steps);
   }
-  static void inverse_dynamics(const ref::Vec9& q, const ref::Vec9& qd, const ref::Vec9& qdd, ref::Vec6& f,
-                               ref::Vec3& m) {
+  static void inverse_dynamics(const params::Vec9& q, const params::Vec9& qd, const params::Vec9& qdd, params::Vec6& f,
+                               params::Vec3& m) {
     flightsim::peers::ginac::inverse_dynamics(q, qd, qdd, f, m);
   }
 };

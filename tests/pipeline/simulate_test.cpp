@@ -11,7 +11,7 @@
 #include <set>
 #include <sstream>
 
-#include "runtime/params/params.h"
+#include "params/params.h"
 #include "runtime/output/figures.h"
 #include "runtime/output/report.h"
 #include "runtime/io/run_program.h"
@@ -57,7 +57,7 @@ struct RunResult {
   std::string out, err;
 };
 
-RunResult run(const SimulateOptions& options, const ref::Params& params = ref::default_params()) {
+RunResult run(const SimulateOptions& options, const params::Params& params = params::default_params()) {
   const Solver solver(params, Engine::Reference);
   std::ostringstream out, err;
   const SimulationOutcome outcome = run_simulate(solver, options, out, err);
@@ -112,8 +112,8 @@ TEST_CASE("A spin run turns the rings past 2 pi and reports the close gimbal app
 
 TEST_CASE("Legs outside the limits give exit code 3 with the report still written", "[simulation][simulate]") {
   const test::TempDir dir("simulate-limits");
-  ref::Params params = ref::default_params();
-  params.limits = ref::LegLimits{0.90, 1.15};  // the paper scenario lengthens some legs past 1.15 m
+  params::Params params = params::default_params();
+  params.limits = params::LegLimits{0.90, 1.15};  // the paper scenario lengthens some legs past 1.15 m
   const RunResult r = run(options_in(dir, 50.0, 20.0), params);
   CHECK(r.outcome.status == SimulationStatus::LegLimitViolation);
   CHECK_THAT(r.outcome.message, Catch::Matchers::Contains("above leg_max") && Catch::Matchers::Contains("report.md"));
@@ -205,7 +205,7 @@ TEST_CASE("The closed-loop source goes through the same CSV writer, report and o
   SimulateOptions options = options_in(dir, 2.0, 100.0);
   options.closed_loop = ClosedLoopOptions{};
   options.closed_loop->perturbation << 0.01, -0.005, 0.004, 0.02, -0.01, 0.015, 0.05, -0.04, 0.03;
-  const RunResult r = run(options, ref::default_params());
+  const RunResult r = run(options, params::default_params());
   CHECK(r.outcome.completed());
   const test::CsvTable table = test::parse_csv(test::read_text(dir.path() / "out" / "trajectory.csv"));
   CHECK(table.header == trajectory_csv_header(CsvColumns::WithTrackingErrors));
@@ -229,7 +229,7 @@ TEST_CASE("A diverging closed loop ends as non-finite samples, the files still w
   SimulateOptions options = options_in(dir, 1.0, 100.0);
   options.closed_loop = ClosedLoopOptions{};
   options.closed_loop->perturbation[2] = 1e200;  // the legs' lengths overflow: the state is not finite
-  const RunResult r = run(options, ref::default_params());
+  const RunResult r = run(options, params::default_params());
   CHECK(r.outcome.status == SimulationStatus::NonFiniteSamples);
   CHECK_THAT(r.outcome.message, Catch::Matchers::Contains("non-finite") && Catch::Matchers::Contains("closed loop"));
   CHECK(std::filesystem::exists(dir.path() / "out" / "report.md"));

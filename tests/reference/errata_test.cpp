@@ -6,12 +6,14 @@
 #include <numbers>
 
 #include "reference/reference_fixtures.h"
-#include "runtime/params/hexagon.h"
+#include "params/hexagon.h"
 #include "runtime/reference/reference.h"
 
 namespace {
 
 using namespace flightsim::ref;
+namespace params = flightsim::params;
+using params::PlanarHexagon;
 using flightsim::ref::testing::State;
 
 constexpr double kRoundingTolerance = 1e-14;  // O(1 m) geometry, a few roundings
@@ -84,12 +86,12 @@ Vec3 omega_from_rotation(double t) {
 
 TEST_CASE("Erratum 1: the printed base hexagon (y1 = m2/2) is not on one circle and its sides do not alternate",
           "[reference][errata]") {
-  const Params p = default_params();
+  const Params p = params::default_params();
   const PlanarHexagon printed = printed_base_hexagon(p.n2, p.m2);
   INFO("printed radius spread " << radius_spread(printed) << " m");
   CHECK(radius_spread(printed) > kClearlyWrong);
   CHECK_FALSE(sides_alternate(printed, p.m2, p.n2));
-  const PlanarHexagon corrected = base_hexagon(p.n2, p.m2);
+  const PlanarHexagon corrected = params::base_hexagon(p.n2, p.m2);
   CHECK(radius_spread(corrected) <= kRoundingTolerance);
   CHECK(sides_alternate(corrected, p.m2, p.n2));
 }
@@ -100,7 +102,7 @@ TEST_CASE("Erratum 4: the printed eq. 12 is not the angular velocity of R_P = Rx
     const State s = testing::all_axes_trajectory(t);
     const Vec3 truth = omega_from_rotation(t);
     printed_error = std::max(printed_error, (printed_omega(s.q, s.qd) - truth).cwiseAbs().maxCoeff());
-    const BodyMotion motion = body_motion(default_params(), s.q, s.qd, s.qdd);
+    const BodyMotion motion = body_motion(params::default_params(), s.q, s.qd, s.qdd);
     model_error = std::max(model_error, (motion.omega_platform - truth).cwiseAbs().maxCoeff());
   }
   INFO("largest error: printed eq. 12 " << printed_error << " rad/s, MODEL.md " << model_error << " rad/s");
@@ -111,14 +113,14 @@ TEST_CASE("Erratum 4: the printed eq. 12 is not the angular velocity of R_P = Rx
 TEST_CASE("Erratum 5: the printed eq. 13 is not the time derivative of the true ω_P", "[reference][errata]") {
   const auto omega_at = [](double time) {
     const State s = testing::all_axes_trajectory(time);
-    return body_motion(default_params(), s.q, s.qd, s.qdd).omega_platform;
+    return body_motion(params::default_params(), s.q, s.qd, s.qdd).omega_platform;
   };
   double printed_error = 0.0, model_error = 0.0;
   for (double t = 0.0; t < 10.0; t += 0.37) {
     const State s = testing::all_axes_trajectory(t);
     const Vec3 truth = testing::central_difference(omega_at, t, kTimeStep);
     printed_error = std::max(printed_error, (printed_epsilon(s.q, s.qd, s.qdd) - truth).cwiseAbs().maxCoeff());
-    const BodyMotion motion = body_motion(default_params(), s.q, s.qd, s.qdd);
+    const BodyMotion motion = body_motion(params::default_params(), s.q, s.qd, s.qdd);
     model_error = std::max(model_error, (motion.epsilon_platform - truth).cwiseAbs().maxCoeff());
   }
   INFO("largest error: printed eq. 13 " << printed_error << " rad/s², MODEL.md " << model_error << " rad/s²");

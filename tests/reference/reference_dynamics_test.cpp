@@ -12,6 +12,7 @@
 namespace {
 
 using namespace flightsim::ref;
+namespace params = flightsim::params;
 using flightsim::ref::testing::central_difference;
 using flightsim::ref::testing::State;
 
@@ -74,12 +75,12 @@ void check_power_balance(const Params& p, const Trajectory& trajectory, double d
   }
 }
 
-std::vector<Params> both_parameter_sets() { return {default_params(), testing::offset_params()}; }
+std::vector<Params> both_parameter_sets() { return {params::default_params(), testing::offset_params()}; }
 
 }  // namespace
 
 TEST_CASE("Actuator power equals dE/dt along the paper scenario (defaults)", "[reference]") {
-  check_power_balance(default_params(), testing::paper_scenario, 50.0);
+  check_power_balance(params::default_params(), testing::paper_scenario, 50.0);
 }
 
 TEST_CASE("Actuator power equals dE/dt with a centre offset and off-diagonal inertias", "[reference]") {
@@ -91,7 +92,7 @@ TEST_CASE("Actuator power equals dE/dt with a centre offset and off-diagonal ine
 
 TEST_CASE("The paper's neglected ring coupling violates the power balance", "[reference]") {
   // Shows the PaperNeglected variant differs from the model by far more than the FD error.
-  const Params p = default_params();
+  const Params p = params::default_params();
   double worst = 0.0;
   for (double t = 0.0; t <= 50.0; t += 0.25) {
     const State s = testing::paper_scenario(t);
@@ -200,8 +201,8 @@ TEST_CASE("The paper's neglected coupling changes the leg forces only", "[refere
   for (int sample = 0; sample < 20; ++sample) {
     const State s = random.state();
     CAPTURE(seed, sample, s.q.transpose(), s.qd.transpose(), s.qdd.transpose());
-    const Efforts full = inverse_dynamics(default_params(), s.q, s.qd, s.qdd, Coupling::Full);
-    const Efforts neglected = inverse_dynamics(default_params(), s.q, s.qd, s.qdd, Coupling::PaperNeglected);
+    const Efforts full = inverse_dynamics(params::default_params(), s.q, s.qd, s.qdd, Coupling::Full);
+    const Efforts neglected = inverse_dynamics(params::default_params(), s.q, s.qd, s.qdd, Coupling::PaperNeglected);
     CHECK(neglected.M == full.M);
     CHECK((neglected.F - full.F).cwiseAbs().maxCoeff() > 1.0);  // N: ring Ḣ of O(10 N·m) over ~0.5 m arms
   }
@@ -226,7 +227,7 @@ TEST_CASE("Forward kinematics recovers random poses from the home pose", "[refer
 }
 
 TEST_CASE("Forward kinematics reports what happened as result values", "[reference]") {
-  const Params p = default_params();
+  const Params p = params::default_params();
   Vec6 pose;
   pose << 0.05, -0.04, 0.03, 0.1, -0.2, 0.15;
   const Vec6 legs = leg_lengths(p, pose);

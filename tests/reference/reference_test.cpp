@@ -11,6 +11,7 @@
 namespace {
 
 using namespace flightsim::ref;
+namespace params = flightsim::params;
 using flightsim::ref::testing::central_difference;
 using flightsim::ref::testing::State;
 
@@ -40,17 +41,17 @@ void check_close(const std::string& what, const Actual& actual, const Expected& 
   CHECK(error <= tolerance);
 }
 
-std::vector<Params> both_parameter_sets() { return {default_params(), testing::offset_params()}; }
+std::vector<Params> both_parameter_sets() { return {params::default_params(), testing::offset_params()}; }
 
 }  // namespace
 
 TEST_CASE("With the default parameters every home leg is 1.1427 m long", "[reference]") {
-  const Vec6 lengths = leg_lengths(default_params(), Vec6::Zero());
+  const Vec6 lengths = leg_lengths(params::default_params(), Vec6::Zero());
   for (int i = 0; i < 6; ++i) CHECK(lengths[i] == Approx(1.1427).margin(kPublishedLengthMargin));
 }
 
 TEST_CASE("At rest in the home pose every leg carries 466.93 N and the ring motors nothing", "[reference]") {
-  const Efforts efforts = inverse_dynamics(default_params(), Vec9::Zero(), Vec9::Zero(), Vec9::Zero());
+  const Efforts efforts = inverse_dynamics(params::default_params(), Vec9::Zero(), Vec9::Zero(), Vec9::Zero());
   for (int i = 0; i < 6; ++i) CHECK(efforts.F[i] == Approx(466.93).margin(kPublishedForceMargin));
   CHECK(efforts.M.cwiseAbs().maxCoeff() <= kRoundingTolerance);
 }
@@ -59,7 +60,7 @@ TEST_CASE("Both hexagons lie on one circle with alternating sides", "[reference]
   const std::vector<std::pair<double, double>> sides = {{0.90, 0.20}, {1.30, 0.25}, {0.20, 0.90},
                                                         {1.0, 1.0},   {2.0, 0.01},  {0.5, 0.3}};
   for (const auto& [n, m] : sides) {
-    Params p = default_params();
+    Params p = params::default_params();
     p.n1 = p.n2 = n;
     p.m1 = p.m2 = m;
     const HingePoints points = hinge_points(p);
@@ -90,7 +91,7 @@ TEST_CASE("Rotation matrices are orthonormal, proper and turn the right way", "[
   for (int sample = 0; sample < 50; ++sample) {
     const State s = random.state();
     CAPTURE(seed, sample, s.q.transpose());
-    const BodyMotion motion = body_motion(default_params(), s.q, s.qd, s.qdd);
+    const BodyMotion motion = body_motion(params::default_params(), s.q, s.qd, s.qdd);
     check_close("R_P = Rx Ry Rz", motion.rotation[0], rot_x(s.q[3]) * rot_y(s.q[4]) * rot_z(s.q[5]),
                 kRoundingTolerance);
     for (const Mat3& r : motion.rotation) {

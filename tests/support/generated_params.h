@@ -1,4 +1,4 @@
-// ref::Params (the parameter file) as the generated solver's Params<T> aggregate, and the conversions of
+// params::Params (the parameter file) as the generated solver's Params<T> aggregate, and the conversions of
 // ref:: vectors to the generated solver's scalar type.
 #pragma once
 
@@ -6,7 +6,7 @@
 #include <cstddef>
 
 #include "flightsim/solver.hpp"
-#include "runtime/params/params.h"
+#include "params/params.h"
 #include "runtime/reference/reference.h"
 
 namespace flightsim::test_support {
@@ -23,7 +23,7 @@ gen::Vec<T, static_cast<int>(N)> to_vec(const std::array<double, N>& values) {
 /// Field-for-field copy of a parameter file into gen::Params<T> (values rounded to T). Without leg limits
 /// the generated defaults are kept for leg_min/leg_max, which no solver function reads.
 template <typename T>
-gen::Params<T> to_generated(const ref::Params& p) {
+gen::Params<T> to_generated(const params::Params& p) {
   gen::Params<T> g = gen::default_params<T>();
   g.n1 = static_cast<T>(p.n1);
   g.m1 = static_cast<T>(p.m1);
@@ -49,12 +49,12 @@ gen::Params<T> to_generated(const ref::Params& p) {
 
 /// The parameter set exactly as a float solver sees it: every value rounded to float and back, so a
 /// double reference evaluated with it isolates the float solver's arithmetic error from input rounding.
-inline ref::Params rounded_to_float(ref::Params p) {
+inline params::Params rounded_to_float(params::Params p) {
   const auto round = [](double& value) { value = static_cast<double>(static_cast<float>(value)); };
   for (double* value : {&p.n1, &p.m1, &p.n2, &p.m2, &p.h, &p.gravity, &p.platform_mass}) round(*value);
   for (double& value : p.platform_inertia) round(value);
   for (double& value : p.center_offset) round(value);
-  for (ref::RingParams& ring : p.rings) {
+  for (params::RingParams& ring : p.rings) {
     round(ring.mass);
     for (double& value : ring.inertia) round(value);
   }

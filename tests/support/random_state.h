@@ -12,21 +12,21 @@
 
 #include <Eigen/Geometry>
 
-#include "runtime/params/params.h"
+#include "params/params.h"
 #include "runtime/reference/reference.h"
 
 namespace flightsim::test_support {
 
 /// q, q̇, q̈ (9 each; m, rad and their time derivatives) at one instant.
 struct State {
-  ref::Vec9 q = ref::Vec9::Zero();
-  ref::Vec9 qd = ref::Vec9::Zero();
-  ref::Vec9 qdd = ref::Vec9::Zero();
+  params::Vec9 q = params::Vec9::Zero();
+  params::Vec9 qd = params::Vec9::Zero();
+  params::Vec9 qdd = params::Vec9::Zero();
 };
 
 /// Half-widths of the workspace box of q1..q6 (m, m, m, rad, rad, rad) the tests sample from.
-inline ref::Vec6 pose_box() {
-  ref::Vec6 bound;
+inline params::Vec6 pose_box() {
+  params::Vec6 bound;
   bound << 0.1, 0.1, 0.08, 0.25, 0.25, 0.25;
   return bound;
 }
@@ -53,9 +53,9 @@ class RandomStates {
   }
 
   /// A pose q1..q6 uniformly in the box pose_box().
-  ref::Vec6 pose() {
-    const ref::Vec6 bound = pose_box();
-    ref::Vec6 out;
+  params::Vec6 pose() {
+    const params::Vec6 bound = pose_box();
+    params::Vec6 out;
     for (int j = 0; j < 6; ++j) out[j] = uniform(-bound[j], bound[j]);
     return out;
   }
@@ -73,8 +73,8 @@ class RandomStates {
   /// A valid parameter set (parse_params accepts it) that differs from the defaults in every value:
   /// geometry within about ±20 % of MODEL.md's, every inertia a rotated principal tensor (so all three
   /// off-diagonal entries are non-zero), and a centre offset with all three components non-zero.
-  ref::Params params() {
-    ref::Params p = ref::default_params();
+  params::Params params() {
+    params::Params p = params::default_params();
     // n1·n2 >= 0.96 m² stays far from the degenerate n1·n2 = m1·m2 <= 0.12 m² (params_checks.h).
     p.n1 = uniform(0.8, 1.0);
     p.m1 = uniform(0.15, 0.3);
@@ -102,14 +102,14 @@ class RandomStates {
 
   // Q diag(I1, I2, I3) Qᵀ with I1, I2 ~ U(lo, hi) and I3 inside the triangle inequality with a 10 %
   // margin (so the validator's eigenvalue rounding cannot reject it), Q a random rotation.
-  ref::InertiaEntries inertia(double lo, double hi) {
+  params::InertiaEntries inertia(double lo, double hi) {
     const double i1 = uniform(lo, hi), i2 = uniform(lo, hi);
     const double i3_lo = std::abs(i1 - i2) + 0.1 * std::min(i1, i2), i3_hi = 0.9 * (i1 + i2);
     const double i3 = uniform(i3_lo, i3_hi);
     Eigen::Quaterniond rotation(uniform(-1, 1), uniform(-1, 1), uniform(-1, 1), uniform(-1, 1));
     rotation.normalize();
-    const ref::Mat3 q = rotation.toRotationMatrix();
-    const ref::Mat3 tensor = q * ref::Vec3(i1, i2, i3).asDiagonal() * q.transpose();
+    const params::Mat3 q = rotation.toRotationMatrix();
+    const params::Mat3 tensor = q * params::Vec3(i1, i2, i3).asDiagonal() * q.transpose();
     return {tensor(0, 0), tensor(1, 1), tensor(2, 2), tensor(0, 1), tensor(0, 2), tensor(1, 2)};
   }
 
@@ -128,6 +128,6 @@ inline std::string describe(const State& s) {
 }
 
 /// The parameter file of `params` (round-trip precision), for INFO on failure.
-inline std::string describe(const ref::Params& params) { return ref::to_json_text(params); }
+inline std::string describe(const params::Params& params) { return params::to_json_text(params); }
 
 }  // namespace flightsim::test_support

@@ -11,9 +11,9 @@ namespace flightsim::test_support {
 
 /// q_j(t) = amplitude_j sin(rate_j t + phase_j) with its exact first and second derivatives.
 struct SineMotion {
-  ref::Vec9 amplitude = ref::Vec9::Zero();  ///< m or rad
-  ref::Vec9 rate = ref::Vec9::Zero();       ///< rad/s (angular frequency)
-  ref::Vec9 phase = ref::Vec9::Zero();      ///< rad
+  params::Vec9 amplitude = params::Vec9::Zero();  ///< m or rad
+  params::Vec9 rate = params::Vec9::Zero();       ///< rad/s (angular frequency)
+  params::Vec9 phase = params::Vec9::Zero();      ///< rad
 
   /// State at time t (s).
   State operator()(double t) const {

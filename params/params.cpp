@@ -1,5 +1,5 @@
 // Parameter files: defaults, the validating JSON reader and the writer (INTERFACE.md "Parameter file").
-#include "runtime/params/params.h"
+#include "params/params.h"
 
 #include <cmath>
 #include <filesystem>
@@ -9,10 +9,10 @@
 #include <sstream>
 #include <vector>
 
-#include "runtime/params/json_locator.h"
-#include "runtime/params/params_checks.h"
+#include "params/json_locator.h"
+#include "params/params_checks.h"
 
-namespace flightsim::ref {
+namespace flightsim::params {
 namespace {
 
 using Json = nlohmann::ordered_json;
@@ -289,4 +289,4 @@ std::string to_json_text(const Params& params) {
   return collapse_flat_arrays(root.dump(2)) + "\n";
 }
 
-}  // namespace flightsim::ref
+}  // namespace flightsim::params

@@ -5,9 +5,9 @@
 
 #include <string>
 
-#include "runtime/params/params.h"
+#include "params/params.h"
 
-namespace flightsim::ref {
+namespace flightsim::params {
 
 /// Shortest text that reads back as exactly `value` (std::to_chars), e.g. "0.9", "-1", "1e+300".
 std::string format_number(double value);
@@ -31,4 +31,4 @@ std::string geometry_problem(double n1, double m1, double n2, double m2, double 
 /// double precision digits of every leg force would already be lost to conditioning.
 inline constexpr double kDegenerateGeometryRatio = 1e-8;
 
-}  // namespace flightsim::ref
+}  // namespace flightsim::params

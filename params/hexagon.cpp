@@ -1,9 +1,9 @@
 // Hinge-point hexagons: MODEL.md "Geometry" table, k = √3/6.
-#include "runtime/params/hexagon.h"
+#include "params/hexagon.h"
 
 #include <cmath>
 
-namespace flightsim::ref {
+namespace flightsim::params {
 namespace {
 const double kK = std::sqrt(3.0) / 6.0;
 }  // namespace
@@ -28,4 +28,4 @@ PlanarHexagon base_hexagon(double n2, double m2) {
            {kK * (n2 + 2 * m2), -n2 / 2}}};
 }
 
-}  // namespace flightsim::ref
+}  // namespace flightsim::params

@@ -8,7 +8,7 @@
 #include <string>
 #include <string_view>
 
-namespace flightsim::ref {
+namespace flightsim::params {
 
 /// Invalid user input (parameter file, CLI argument, trajectory file): message names the culprit and why.
 class InputError : public std::runtime_error {
@@ -62,4 +62,4 @@ Params load_params_file(const std::string& path);
 /// round-trip precision, so parse_params(to_json_text(p), ...) == p for every valid p.
 std::string to_json_text(const Params& params);
 
-}  // namespace flightsim::ref
+}  // namespace flightsim::params

@@ -1,10 +1,10 @@
 // SAX walk that tracks the key path and stops at the first parse error (see json_locator.h).
-#include "runtime/params/json_locator.h"
+#include "params/json_locator.h"
 
 #include <nlohmann/json.hpp>
 #include <vector>
 
-namespace flightsim::ref {
+namespace flightsim::params {
 namespace {
 
 using Json = nlohmann::json;
@@ -83,4 +83,4 @@ std::string failing_value_path(std::string_view json_text) {
   return tracker.failed() ? tracker.pending_path() : std::string();
 }
 
-}  // namespace flightsim::ref
+}  // namespace flightsim::params

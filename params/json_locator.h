@@ -5,10 +5,10 @@
 #include <string>
 #include <string_view>
 
-namespace flightsim::ref {
+namespace flightsim::params {
 
 /// Dotted key path ("geometry.n1", "platform.inertia[2]") of the value being read where `json_text`
 /// stops parsing; "top level" if the failure is outside any object or array, "" if the text parses.
 std::string failing_value_path(std::string_view json_text);
 
-}  // namespace flightsim::ref
+}  // namespace flightsim::params

@@ -1,14 +1,14 @@
 // Physical validity checks of parameter values (inertia tensors, hexagon geometry).
-#include "runtime/params/params_checks.h"
+#include "params/params_checks.h"
 
 #include <Eigen/Dense>
 #include <algorithm>
 #include <charconv>
 #include <cmath>
 
-#include "runtime/params/hexagon.h"
+#include "params/hexagon.h"
 
-namespace flightsim::ref {
+namespace flightsim::params {
 
 std::string format_number(double value) {
   char buffer[32];
@@ -72,4 +72,4 @@ std::string geometry_problem(double n1, double m1, double n2, double m2, double 
          "of the base)";
 }
 
-}  // namespace flightsim::ref
+}  // namespace flightsim::params

@@ -4,7 +4,7 @@
 
 #include <array>
 
-namespace flightsim::ref {
+namespace flightsim::params {
 
 /// Six planar points (x, y) in m, in leg order i = 1..6 (index 0..5).
 using PlanarHexagon = std::array<std::array<double, 2>, 6>;
@@ -17,4 +17,4 @@ PlanarHexagon platform_hexagon(double n1, double m1);
 /// Sides alternate: b6b1 = b2b3 = b4b5 = n2, b1b2 = b3b4 = b5b6 = m2 (MODEL.md erratum 1: y1 = n2/2).
 PlanarHexagon base_hexagon(double n2, double m2);
 
-}  // namespace flightsim::ref
+}  // namespace flightsim::params

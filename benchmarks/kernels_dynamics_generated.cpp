@@ -1,6 +1,6 @@
 // Benchmarks - dynamics kernels of the generated solvers: gen_default in double and float, and the
 // parameterized gen with a runtime Params<double>.
-#include "benchmarks/generated_params.h"
+#include "runtime/engine/generated_params.h"
 #include "benchmarks/kernel.h"
 #include "flightsim/default_solver.hpp"
 #include "flightsim/solver.hpp"
@@ -23,7 +23,7 @@ void add_default_solver(std::vector<Kernel>& out, const Pool& pool, const char* 
 
 void add_parameterized_solver(std::vector<Kernel>& out, const Pool& pool) {
   const States<double>& s = pool.d;
-  const gen::Params<double> p = to_generated(pool.params);
+  const gen::Params<double> p = generated_engine::to_generated<double>(pool.params);
   out.push_back({"inverse_dynamics", kGeneratedParam, [&s, p](std::size_t k, Sink& sink) {
                    gen::inverse_dynamics(p, s.q[k], s.qd[k], s.qdd[k], sink.v6, sink.v3);
                  }});

@@ -1,6 +1,7 @@
 // flightsim-codegen: writes, checks or reports the generated solvers.
 //
-// Exit status: 0 success; 1 --check found stale files; 2 bad usage or input (message names it).
+// Exit status: 0 success; 1 --check found stale files; 2 bad usage or input (message names it);
+// 3 an internal error (a broken invariant: a bug in flightsim-codegen, not in the input).
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
@@ -20,6 +21,8 @@
 namespace {
 
 using flightsim::model::CatalogOutput;
+
+constexpr int kInternalErrorExit = 3;
 
 struct Options {
   std::string out_dir, check_dir, templates_dir = flightsim::generator::default_templates_dir(), config, name = "solver",
@@ -139,6 +142,9 @@ int main(int argc, char** argv) {
     std::cerr << "flightsim-codegen: " << e.what() << "\n";
   } catch (const std::filesystem::filesystem_error& e) {
     std::cerr << "flightsim-codegen: " << e.what() << "\n";
+  } catch (const flightsim::sym::InternalError& e) {
+    std::cerr << "flightsim-codegen: internal error (please report it): " << e.what() << "\n";
+    return kInternalErrorExit;
   }
   return 2;
 }

@@ -2,6 +2,7 @@
 # (namespace flightsim::params). No generated code: the generator links it too.
 
 add_library(flightsim_params STATIC
+  fields.cpp
   hexagon.cpp
   json_locator.cpp
   params.cpp
@@ -12,5 +13,3 @@ target_include_directories(flightsim_params PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(flightsim_params PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)
 target_compile_features(flightsim_params PUBLIC cxx_std_20)
 flightsim_set_warnings(flightsim_params)
-target_compile_definitions(flightsim_params PUBLIC
-  FLIGHTSIM_DEFAULT_PARAMS_FILE="${CMAKE_CURRENT_SOURCE_DIR}/default_params.json")

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <vector>
 
+#include "params/fields.h"
 #include "params/json_locator.h"
 #include "params/params_checks.h"
 
@@ -37,13 +38,13 @@ class Reader {
   }
 
   // Unknown keys are errors (INTERFACE.md): a misspelt optional key must not silently fall back.
-  void check_keys(const Json& object, const std::string& key, std::initializer_list<const char*> allowed) const {
+  void check_keys(const Json& object, const std::string& key, const std::vector<std::string>& allowed) const {
     for (const auto& item : object.items()) {
       bool known = false;
       std::string list;
-      for (const char* name : allowed) {
+      for (const std::string& name : allowed) {
         known = known || item.key() == name;
-        list += (list.empty() ? "" : ", ") + std::string(name);
+        list += (list.empty() ? "" : ", ") + name;
       }
       if (!known) fail(join(key, item.key()), "unknown key (expected one of " + list + ")");
     }
@@ -62,28 +63,30 @@ class Reader {
     return x;
   }
 
-  double positive(const Json& value, const std::string& key, const char* unit) const {
-    const double x = number(value, key);
-    if (!(x > 0.0)) fail(key, "must be positive, got " + format_number(x) + " " + unit);
+  /// `x` if it satisfies the field's rule (a number rule; arrays are checked as a whole).
+  double checked(double x, const std::string& key, const Field& field) const {
+    const std::string got = format_number(x) + " " + std::string(field.units);
+    if (field.rule == Rule::Positive && !(x > 0.0)) fail(key, "must be positive, got " + got);
+    if (field.rule == Rule::NonNegative && x < 0.0) fail(key, "must not be negative, got " + got);
     return x;
   }
 
-  template <std::size_t N>
-  std::array<double, N> numbers(const Json& value, const std::string& key) const {
-    if (!value.is_array() || value.size() != N) {
-      const std::string got = value.is_array() ? std::to_string(value.size()) + " elements" : type_name(value);
-      fail(key, "expected an array of " + std::to_string(N) + " numbers, got " + got);
+  /// Reads and checks the values of `field` from `value`, into `out` (field.size numbers).
+  void values(const Json& value, const Field& field, std::span<double> out) const {
+    const std::string key(field.key);
+    if (field.size == 1) {
+      out[0] = checked(number(value, key), key, field);
+      return;
     }
-    std::array<double, N> out{};
-    for (std::size_t i = 0; i < N; ++i) out[i] = number(value[i], key + "[" + std::to_string(i) + "]");
-    return out;
-  }
-
-  InertiaEntries inertia(const Json& value, const std::string& key) const {
-    const InertiaEntries entries = numbers<6>(value, key);
-    const std::string problem = inertia_problem(entries);
-    if (!problem.empty()) fail(key, problem);
-    return entries;
+    if (!value.is_array() || value.size() != out.size()) {
+      const std::string got = value.is_array() ? std::to_string(value.size()) + " elements" : type_name(value);
+      fail(key, "expected an array of " + std::to_string(out.size()) + " numbers, got " + got);
+    }
+    for (std::size_t i = 0; i < out.size(); ++i) out[i] = number(value[i], key + "[" + std::to_string(i) + "]");
+    if (field.rule == Rule::Inertia) {
+      const std::string problem = inertia_problem({out[0], out[1], out[2], out[3], out[4], out[5]});
+      if (!problem.empty()) fail(key, problem);
+    }
   }
 
   static std::string join(const std::string& key, const std::string& name) {
@@ -94,15 +97,45 @@ class Reader {
   std::string_view source_;
 };
 
+/// The fields whose key lies directly in the section `section` ("" = top level), in table order.
+std::vector<const Field*> fields_in(std::string_view section) {
+  std::vector<const Field*> out;
+  for (const Field& f : fields()) {
+    const std::size_t dot = f.key.rfind('.');
+    if (f.key.substr(0, dot == std::string_view::npos ? 0 : dot) == section) out.push_back(&f);
+  }
+  return out;
+}
+
+std::string_view member_name(const Field& field) {
+  const std::size_t dot = field.key.rfind('.');
+  return dot == std::string_view::npos ? field.key : field.key.substr(dot + 1);
+}
+
+/// Checks the keys of `object` (the section `section`): its fields, with the structural keys
+/// `before` and `after` them in file order.
+void check_section_keys(const Reader& r, const Json& object, const std::string& section,
+                        std::initializer_list<const char*> before, std::initializer_list<const char*> after = {}) {
+  std::vector<std::string> allowed(before.begin(), before.end());
+  for (const Field* f : fields_in(section)) allowed.emplace_back(member_name(*f));
+  allowed.insert(allowed.end(), after.begin(), after.end());
+  r.check_keys(object, section, allowed);
+}
+
+/// Reads every field of the section `section` from `object` into `p`.
+void read_section(const Reader& r, const Json& object, const std::string& section, Params& p) {
+  for (const Field* f : fields_in(section)) {
+    const std::string name(member_name(*f));
+    if (f->optional && !object.contains(name)) continue;
+    r.values(r.member(object, section, name.c_str()), *f, f->values(p));
+  }
+}
+
 void read_geometry(const Reader& r, const Json& root, Params& p) {
   const Json& g = r.member(root, "", "geometry");
   r.expect_object(g, "geometry");
-  r.check_keys(g, "geometry", {"n1", "m1", "n2", "m2", "h"});
-  p.n1 = r.positive(r.member(g, "geometry", "n1"), "geometry.n1", "m");
-  p.m1 = r.positive(r.member(g, "geometry", "m1"), "geometry.m1", "m");
-  p.n2 = r.positive(r.member(g, "geometry", "n2"), "geometry.n2", "m");
-  p.m2 = r.positive(r.member(g, "geometry", "m2"), "geometry.m2", "m");
-  p.h = r.positive(r.member(g, "geometry", "h"), "geometry.h", "m");
+  check_section_keys(r, g, "geometry", {});
+  read_section(r, g, "geometry", p);
   const std::string problem = geometry_problem(p.n1, p.m1, p.n2, p.m2, p.h);
   if (!problem.empty()) r.fail("geometry", problem);
 }
@@ -110,57 +143,47 @@ void read_geometry(const Reader& r, const Json& root, Params& p) {
 void read_platform(const Reader& r, const Json& root, Params& p) {
   const Json& platform = r.member(root, "", "platform");
   r.expect_object(platform, "platform");
-  r.check_keys(platform, "platform", {"mass", "inertia"});
-  p.platform_mass = r.positive(r.member(platform, "platform", "mass"), "platform.mass", "kg");
-  p.platform_inertia = r.inertia(r.member(platform, "platform", "inertia"), "platform.inertia");
+  check_section_keys(r, platform, "platform", {});
+  read_section(r, platform, "platform", p);
 }
 
-RingParams read_ring(const Reader& r, const Json& ring, const std::string& key, const char* expected_name) {
+void read_ring(const Reader& r, const Json& ring, const std::string& key, std::size_t k, Params& p) {
   r.expect_object(ring, key);
-  r.check_keys(ring, key, {"name", "mass", "inertia"});
+  check_section_keys(r, ring, key, {"name"});
   const Json& name = r.member(ring, key, "name");
   if (!name.is_string()) r.fail(key + ".name", "expected a string, got " + Reader::type_name(name));
-  if (name.get<std::string>() != expected_name) {
-    r.fail(key + ".name", "expected \"" + std::string(expected_name) + "\", got \"" + name.get<std::string>() +
+  if (name.get<std::string>() != kRingNames[k]) {
+    r.fail(key + ".name", "expected \"" + std::string(kRingNames[k]) + "\", got \"" + name.get<std::string>() +
                               "\" (rings are outer, middle, inner in that order)");
   }
-  RingParams out;
-  out.name = expected_name;
-  out.mass = r.positive(r.member(ring, key, "mass"), key + ".mass", "kg");
-  out.inertia = r.inertia(r.member(ring, key, "inertia"), key + ".inertia");
-  return out;
+  p.rings[k].name = kRingNames[k];
+  read_section(r, ring, key, p);
 }
 
 void read_turntable(const Reader& r, const Json& root, Params& p) {
   const Json& turntable = r.member(root, "", "turntable");
   r.expect_object(turntable, "turntable");
-  r.check_keys(turntable, "turntable", {"center_offset", "rings"});
-  if (turntable.contains("center_offset")) {
-    p.center_offset = r.numbers<3>(turntable["center_offset"], "turntable.center_offset");
-  }
+  check_section_keys(r, turntable, "turntable", {}, {"rings"});
+  read_section(r, turntable, "turntable", p);
   const Json& rings = r.member(turntable, "turntable", "rings");
   if (!rings.is_array() || rings.size() != 3) {
     const std::string got = rings.is_array() ? std::to_string(rings.size()) + " rings" : Reader::type_name(rings);
     r.fail("turntable.rings", "expected exactly three rings (outer, middle, inner), got " + got);
   }
-  for (std::size_t k = 0; k < 3; ++k) {
-    p.rings[k] = read_ring(r, rings[k], "turntable.rings[" + std::to_string(k) + "]", kRingNames[k]);
-  }
+  for (std::size_t k = 0; k < 3; ++k) read_ring(r, rings[k], "turntable.rings[" + std::to_string(k) + "]", k, p);
 }
 
 void read_limits(const Reader& r, const Json& root, Params& p) {
   if (!root.contains("limits")) return;
   const Json& limits = root["limits"];
   r.expect_object(limits, "limits");
-  r.check_keys(limits, "limits", {"leg_min", "leg_max"});
-  LegLimits out;
-  out.leg_min = r.positive(r.member(limits, "limits", "leg_min"), "limits.leg_min", "m");
-  out.leg_max = r.positive(r.member(limits, "limits", "leg_max"), "limits.leg_max", "m");
-  if (!(out.leg_min < out.leg_max)) {
-    r.fail("limits", "leg_min (" + format_number(out.leg_min) + " m) must be less than leg_max (" +
-                         format_number(out.leg_max) + " m)");
+  check_section_keys(r, limits, "limits", {});
+  p.limits = LegLimits{};
+  read_section(r, limits, "limits", p);
+  if (!(p.limits->leg_min < p.limits->leg_max)) {
+    r.fail("limits", "leg_min (" + format_number(p.limits->leg_min) + " m) must be less than leg_max (" +
+                         format_number(p.limits->leg_max) + " m)");
   }
-  p.limits = out;
 }
 
 // 1-based line and column of a byte offset, for "not JSON" messages.
@@ -250,11 +273,10 @@ Params parse_params(std::string_view json_text, std::string_view source) {
   const Json root = parse_json(json_text, source);
   const Reader r(source);
   if (!root.is_object()) r.fail("top level", "expected an object, got " + Reader::type_name(root));
-  r.check_keys(root, "", {"geometry", "gravity", "platform", "turntable", "limits"});
+  check_section_keys(r, root, "", {"geometry"}, {"platform", "turntable", "limits"});
   Params p;
   read_geometry(r, root, p);
-  p.gravity = r.number(r.member(root, "", "gravity"), "gravity");
-  if (p.gravity < 0.0) r.fail("gravity", "must not be negative, got " + format_number(p.gravity) + " m/s²");
+  read_section(r, root, "", p);
   read_platform(r, root, p);
   read_turntable(r, root, p);
   read_limits(r, root, p);

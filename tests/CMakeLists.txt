@@ -109,6 +109,8 @@ target_compile_definitions(generated_test PRIVATE FLIGHTSIM_GENERATED_DIR="${com
 flightsim_add_catch_test(params_test
   SOURCES params/params_test.cpp
   LIBRARIES flightsim_params nlohmann_json::nlohmann_json)
+target_compile_definitions(params_test PRIVATE
+  FLIGHTSIM_DEFAULT_PARAMS_FILE="${PROJECT_SOURCE_DIR}/params/default_params.json")
 flightsim_add_catch_test(reference_test
   SOURCES reference/reference_test.cpp reference/reference_dynamics_test.cpp reference/errata_test.cpp
           reference/assembly_mode_test.cpp

@@ -17,24 +17,20 @@ using sym::ExprId;
 using sym::Op;
 
 void count(OpStats& stats, const sym::Node& node) {
-  switch (node.op) {
-    case Op::Add:
-    case Op::Sub: ++stats.adds; break;
-    case Op::Mul: ++stats.muls; break;
-    case Op::Div: ++stats.divs; break;
-    case Op::IntPow: {
+  switch (sym::traits(node.op).cost) {
+    case sym::Cost::AddSub: ++stats.adds; break;
+    case sym::Cost::Mul: ++stats.muls; break;
+    case sym::Cost::Div: ++stats.divs; break;
+    case sym::Cost::Sqrt: ++stats.sqrts; break;
+    case sym::Cost::Trig: ++stats.trig; break;
+    case sym::Cost::Other: ++stats.other; break;
+    case sym::Cost::Power: {
       const int n = static_cast<int>(node.payload);
       stats.muls += multiplications_for_power(std::abs(n));
       if (n < 0) ++stats.divs;
       break;
     }
-    case Op::Sqrt: ++stats.sqrts; break;
-    case Op::Sin:
-    case Op::Cos: ++stats.trig; break;
-    case Op::Neg:
-    case Op::CopySign: ++stats.other; break;
-    case Op::Constant:
-    case Op::Symbol: break;
+    case sym::Cost::None: break;
   }
 }
 

@@ -52,9 +52,8 @@ LegForceSystem leg_force_system(const ModelParameters& p, const Legs& legs, cons
       system.matrix.set(r + 3, i, moment_arm[r]);
     }
   }
-  const sym::Expr ring_mass = p.ring_mass[0] + p.ring_mass[1] + p.ring_mass[2];  // m_r
   const sym::Vector3 g_vec = gravity_vector(p);
-  const sym::Vector3 ring_load = ring_mass * (m.center_acceleration - g_vec);       // m_r (c̈ - g)
+  const sym::Vector3 ring_load = p.ring_total_mass * (m.center_acceleration - g_vec);       // m_r (c̈ - g)
   const sym::Vector3 force = p.platform_mass * (m.platform_acceleration - g_vec) + ring_load;
   const sym::Vector3 offset = m.frames.platform.rotation * p.center_offset;         // R_P d
   const sym::Vector3 moment = m.platform_momentum_rate + m.ring_momentum_rate[0] + m.ring_momentum_rate[1] +
@@ -77,13 +76,12 @@ sym::Vector3 ring_torques(const BodyMotion& m) {
 sym::Vector<9> generalized_forces(const ModelParameters& p, const Coordinates& c, const BodyMotion& m) {
   const sym::Vector3 g_vec = gravity_vector(p);
   const sym::Vector3 position_rate = sym::time_derivative(platform_position(p, c), c.rates);
-  const sym::Expr ring_mass = p.ring_mass[0] + p.ring_mass[1] + p.ring_mass[2];
   // Partial velocities ∂v/∂q̇_j and ∂ω/∂q̇_j are Jacobians with respect to the rate symbols.
   const auto pv_platform = sym::jacobian(position_rate, c.qd);
   const auto pv_center = sym::jacobian(m.center_velocity, c.qd);
   const auto pw_platform = sym::jacobian(m.frames.platform.angular_velocity, c.qd);
   const sym::Vector3 platform_force = p.platform_mass * (m.platform_acceleration - g_vec);
-  const sym::Vector3 ring_force = ring_mass * (m.center_acceleration - g_vec);
+  const sym::Vector3 ring_force = p.ring_total_mass * (m.center_acceleration - g_vec);
   sym::Vector<9> q_force = pv_platform.transpose() * platform_force + pv_center.transpose() * ring_force +
                            pw_platform.transpose() * m.platform_momentum_rate;
   for (std::size_t k = 0; k < 3; ++k) {
@@ -100,11 +98,10 @@ sym::Expr energy(const ModelParameters& p, const Coordinates& c, const BodyMotio
     return 0.5 * sym::dot(omega_b, inertia * omega_b);
   };
   const sym::Vector3 position = platform_position(p, c);
-  const sym::Expr ring_mass = p.ring_mass[0] + p.ring_mass[1] + p.ring_mass[2];
   sym::Expr e = 0.5 * p.platform_mass * sym::squared_norm(sym::time_derivative(position, c.rates)) +
                 rotational(m.frames.platform, p.platform_inertia) +
-                0.5 * ring_mass * sym::squared_norm(m.center_velocity) +
-                p.gravity * (p.platform_mass * position[2] + ring_mass * m.center[2]);
+                0.5 * p.ring_total_mass * sym::squared_norm(m.center_velocity) +
+                p.gravity * (p.platform_mass * position[2] + p.ring_total_mass * m.center[2]);
   for (std::size_t k = 0; k < 3; ++k) e = e + rotational(m.frames.rings[k], p.ring_inertia[k]);
   return e;
 }

@@ -13,16 +13,6 @@
 
 namespace flightsim::model {
 
-/// One field of the emitted Params<T> struct, in the order of the parameter file.
-struct ParameterField {
-  std::string name;   ///< C++ field name
-  int size;           ///< 1 for a scalar, else a Vec<T, size>
-  std::string doc;    ///< including units
-};
-
-/// Every field of Params<T>, in file order (INTERFACE.md "Parameter file").
-std::vector<ParameterField> parameter_fields();
-
 /// The parameters as expressions (MODEL.md "Default parameters" names).
 struct ModelParameters {
   sym::Expr n1, m1, n2, m2, h;               ///< m
@@ -32,6 +22,7 @@ struct ModelParameters {
   sym::Vector3 center_offset;                ///< m, platform frame (d)
   std::array<sym::Expr, 3> ring_mass;        ///< kg: outer, middle, inner
   std::array<sym::Matrix3, 3> ring_inertia;  ///< kg·m², about C in each ring's frame
+  sym::Expr ring_total_mass;                 ///< kg: m_r = outer + middle + inner, the rings' point mass at C
 };
 
 /// Parameters as symbols named like the Params<T> fields (`n1`, `platform_inertia_0`, ...), plus

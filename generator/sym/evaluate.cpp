@@ -19,7 +19,15 @@ std::vector<double> evaluate(const Graph& graph, std::span<const ExprId> roots, 
         break;
       }
       case Op::IntPow: value[id.value] = evaluate_op(Op::IntPow, value[node.a.value], node.payload); break;
-      default: value[id.value] = evaluate_op(node.op, value[node.a.value], value[node.b.value]); break;
+      case Op::Add:
+      case Op::Sub:
+      case Op::Mul:
+      case Op::Div:
+      case Op::Neg:
+      case Op::Sqrt:
+      case Op::Sin:
+      case Op::Cos:
+      case Op::CopySign: value[id.value] = evaluate_op(node.op, value[node.a.value], value[node.b.value]); break;
     }
   }
   std::vector<double> result;

@@ -14,7 +14,6 @@ class Expr {
   Graph& graph() const { return *graph_; }
   ExprId id() const { return id_; }
   const Node& node() const { return graph_->node(id_); }
-  bool is_constant(double value) const { return graph_->is_constant_value(id_, value); }
 
   /// Structural identity (hash-consing makes it structural equality of the expressions).
   bool same_as(const Expr& other) const { return graph_ == other.graph_ && id_ == other.id_; }

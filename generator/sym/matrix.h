@@ -149,19 +149,7 @@ inline Vector3 cross(const Vector3& a, const Vector3& b) {
   return Vector3(a.graph(), {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]});
 }
 
-/// [v]x, the matrix with skew(v) * w == cross(v, w).
-inline Matrix3 skew(const Vector3& v) {
-  const Expr zero = constant(v.graph(), 0.0);
-  return Matrix3(v.graph(), {zero, -v[2], v[1], v[2], zero, -v[0], -v[1], v[0], zero});
-}
-
-/// The vector of a skew-symmetric matrix (inverse of skew; reads the lower triangle).
+/// The vector v of a skew-symmetric matrix [v]x (reads the lower triangle).
 inline Vector3 vee(const Matrix3& m) { return Vector3(m.graph(), {m(2, 1), m(0, 2), m(1, 0)}); }
-
-/// Column vector from a list of expressions.
-template <int N>
-Vector<N> vector_of(Graph& graph, std::initializer_list<Expr> elements) {
-  return Vector<N>(graph, elements);
-}
 
 }  // namespace flightsim::sym

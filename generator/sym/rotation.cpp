@@ -21,11 +21,4 @@ Matrix3 rot_z(const Expr& angle) {
   return Matrix3(g, {c, -s, zero, s, c, zero, zero, zero, one});
 }
 
-Vector3 unit_axis(Graph& graph, int axis) {
-  FLIGHTSIM_CHECK(axis >= 0 && axis < 3, "unit_axis: axis must be 0, 1 or 2");
-  Vector3 v(graph);
-  v.set(axis, constant(graph, 1.0));
-  return v;
-}
-
 }  // namespace flightsim::sym

@@ -11,7 +11,5 @@ Matrix3 rot_x(const Expr& angle);
 Matrix3 rot_y(const Expr& angle);
 /// Rz(t) = [[c,-s,0],[s,c,0],[0,0,1]].
 Matrix3 rot_z(const Expr& angle);
-/// The unit vector along axis 0 (X), 1 (Y) or 2 (Z).
-Vector3 unit_axis(Graph& graph, int axis);
 
 }  // namespace flightsim::sym

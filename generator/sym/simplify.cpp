@@ -112,7 +112,12 @@ std::optional<Polynomial> normalize(const Graph& graph, ExprId root, std::size_t
         }
         break;
       }
-      default: out = atom(graph, id); break;  // symbols, trig, sqrt, division: atoms of the normal form
+      case Op::Symbol:  // symbols, trig, sqrt, division: atoms of the normal form
+      case Op::Div:
+      case Op::Sqrt:
+      case Op::Sin:
+      case Op::Cos:
+      case Op::CopySign: out = atom(graph, id); break;
     }
     if (out && out->size() > max_terms) out.reset();
     form[id.value] = std::move(out);

@@ -20,7 +20,15 @@ std::vector<ExprId> substitute(Graph& graph, std::span<const ExprId> roots, cons
       case Op::IntPow:
         rebuilt[id.value] = graph.int_pow(rebuilt[node.a.value], static_cast<int>(node.payload));
         break;
-      default: {
+      case Op::Add:
+      case Op::Sub:
+      case Op::Mul:
+      case Op::Div:
+      case Op::Neg:
+      case Op::Sqrt:
+      case Op::Sin:
+      case Op::Cos:
+      case Op::CopySign: {
         const bool binary = traits(node.op).arity == 2;
         rebuilt[id.value] = graph.make(node.op, rebuilt[node.a.value], binary ? rebuilt[node.b.value] : ExprId{});
         break;

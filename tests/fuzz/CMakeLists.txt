@@ -19,6 +19,7 @@ set(fuzz_sanitizers -fsanitize=address,undefined -fno-sanitize-recover=all -fno-
 add_library(flightsim_fuzz_parsers OBJECT
   fuzz_inputs.cpp
   ${PROJECT_SOURCE_DIR}/runtime/cli/vector_argument.cpp
+  ${PROJECT_SOURCE_DIR}/params/fields.cpp
   ${PROJECT_SOURCE_DIR}/params/hexagon.cpp
   ${PROJECT_SOURCE_DIR}/params/json_locator.cpp
   ${PROJECT_SOURCE_DIR}/params/params.cpp

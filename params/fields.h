@@ -1,0 +1,43 @@
+// The parameter schema as one table: every number or array of numbers a parameter file holds, with
+// its flat name, its key in the file, its size, units, validity rule and meaning. The JSON reader's
+// value checks and messages, the generator's parameter symbols and struct, and to_generated all read
+// this table by name, so a new field is one new row (plus its member in Params).
+#pragma once
+
+#include <span>
+#include <string_view>
+
+#include "params/params.h"
+
+namespace flightsim::params {
+
+/// What a valid value of a field is (the reader's check and message).
+enum class Rule {
+  Finite,       ///< any finite number
+  Positive,     ///< > 0
+  NonNegative,  ///< >= 0
+  Inertia,      ///< six entries of a physical inertia tensor (inertia_problem)
+};
+
+struct Field {
+  std::string_view name;   ///< flat name: generated Params<T> member and generator symbol, e.g. outer_mass
+  std::string_view key;    ///< dotted path in the parameter file, e.g. turntable.rings[0].mass
+  int size;                ///< 1: a number; N > 1: an array of N numbers
+  Rule rule;
+  bool optional;           ///< may be absent from its section: Params keeps its initial value
+  std::string_view units;  ///< SI units as the reader's messages write them, e.g. "kg·m²"
+  std::string_view doc;    ///< one line incl. units, for the generated Params<T>
+  /// Where a Params holds the values; an empty span when the field's optional section is absent.
+  std::span<double> (*values)(Params& params);
+};
+
+/// Every field, in the order of INTERFACE.md's parameter file.
+std::span<const Field> fields();
+
+/// The field called `name`. Throws std::invalid_argument for an unknown name (a programming error).
+const Field& field(std::string_view name);
+
+/// The values of field `name` in `params` (empty when its optional section is absent).
+std::span<const double> values(const Params& params, std::string_view name);
+
+}  // namespace flightsim::params

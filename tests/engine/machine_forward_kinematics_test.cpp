@@ -12,6 +12,7 @@ namespace {
 using flightsim::Engine;
 using flightsim::Solver;
 using namespace flightsim::ref;
+using flightsim::params::default_params;
 using flightsim::test_support::mirrored;
 using flightsim::test_support::pose_distance;
 using flightsim::test_support::workspace_pose;

@@ -13,6 +13,7 @@
 namespace {
 
 using namespace flightsim::ref;
+using flightsim::params::default_params;
 using flightsim::test_support::mirrored;
 using flightsim::test_support::pose_distance;
 using flightsim::test_support::workspace_pose;

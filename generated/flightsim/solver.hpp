@@ -17,7 +17,7 @@ namespace flightsim { namespace gen {
 template <typename Scalar, int N>
 using Vec = Eigen::Matrix<Scalar, N, 1>;
 
-/// Every value of a parameter file (INTERFACE.md), SI units.
+/// Every value of a parameter file (docs/parameters.md), SI units.
 template <typename T>
 struct Params {
   T n1;  ///< platform hexagon long side (m)
@@ -39,7 +39,7 @@ struct Params {
   T leg_max;  ///< longest allowed leg length (m); not used by the solver functions
 };
 
-/// The default values of Params (MODEL.md, "Default parameters").
+/// The default values of Params: those it was generated with (a parameter file, or the built-in defaults).
 template <typename T>
 inline Params<T> default_params() noexcept {
   Params<T> p;
@@ -592,7 +592,7 @@ inline Vec<T, 6> solve_6x6(const Eigen::Matrix<T, 6, 6>& A, const Vec<T, 6>& b) 
 }
 
 
-/// Leg lengths L_i = |p + R_P a_i - b_i| (MODEL.md, Kinematics).
+/// Leg lengths L_i = |p + R_P a_i - b_i| (docs/model.md, Kinematics).
 ///
 /// Inputs:
 ///   params [SI]: all model parameters (see Params)
@@ -3202,7 +3202,7 @@ inline T assembly_mode_ok(const Params<T>& params, const Vec<T, 6>& pose) noexce
 }
 
 
-/// Coupled Newton-Euler inverse dynamics (MODEL.md): leg forces from the 6x6 system of eq. 25 with the
+/// Coupled Newton-Euler inverse dynamics (docs/model.md, Dynamics): leg forces from the 6x6 system of eq. 25 with the
 /// rings' reaction (branch-free Householder solve), and ring torques carrying the outboard rings.
 ///
 /// Inputs:
@@ -5726,7 +5726,7 @@ inline Eigen::Matrix<T, 9, 9> mass_matrix(const Params<T>& params, const Vec<T, 
 }
 
 
-/// Accelerations qdd from M(q) qdd + h(q, qd) = (J_L^T F ; M1, M2, M3) (MODEL.md, Forward dynamics),
+/// Accelerations qdd from M(q) qdd + h(q, qd) = (J_L^T F ; M1, M2, M3) (docs/model.md, Dynamics),
 /// solved by a branch-free LDL^T factorisation of the mass matrix.
 ///
 /// Inputs:
@@ -9235,7 +9235,7 @@ inline Vec<T, 9> bias_forces(const Params<T>& params, const Vec<T, 9>& q, const 
 }
 
 
-/// Total energy E (kinetic + potential, MODEL.md power balance).
+/// Total energy E (kinetic + potential, docs/model.md power balance).
 ///
 /// Inputs:
 ///   params [SI]: all model parameters (see Params)

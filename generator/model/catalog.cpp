@@ -160,7 +160,7 @@ std::vector<FunctionSpec> solver_functions(sym::Graph& g, const ModelParameters&
   const Argument legs_in = input("legs", measured, "measured leg lengths L1..L6", "m");
   return {
       solve_6x6_spec(g),
-      {"leg_lengths", "Leg lengths L_i = |p + R_P a_i - b_i| (MODEL.md, Kinematics).", {pose_in},
+      {"leg_lengths", "Leg lengths L_i = |p + R_P a_i - b_i| (docs/model.md, Kinematics).", {pose_in},
        {output("lengths", legs_at_q.length, "leg lengths L1..L6", "m")}},
       {"leg_jacobian", "Leg Jacobian dL/d(q1..q6), derived symbolically.", {pose_in},
        {output("jacobian", jacobian, "row i: gradient of L_i", "m/m, m/rad")}},
@@ -179,7 +179,7 @@ std::vector<FunctionSpec> solver_functions(sym::Graph& g, const ModelParameters&
        {pose_in},
        {scalar_output("margin", assembly_mode_margin(g, p, c, legs_at_q), "assembly-mode margin, > 0 inside", "1")}},
       {"inverse_dynamics",
-       "Coupled Newton-Euler inverse dynamics (MODEL.md): leg forces from the 6x6 system of eq. 25 with the\n"
+       "Coupled Newton-Euler inverse dynamics (docs/model.md, Dynamics): leg forces from the 6x6 system of eq. 25 with the\n"
        "rings' reaction (branch-free Householder solve), and ring torques carrying the outboard rings.",
        {q_in, qd_in, qdd_in},
        {output("F", vector_of<6>(g, forces), "leg forces F1..F6", "N"), output("M", torques, "ring torques M1..M3", "N m")},
@@ -187,12 +187,12 @@ std::vector<FunctionSpec> solver_functions(sym::Graph& g, const ModelParameters&
       {"mass_matrix", "Mass matrix M(q) = dQ/dqdd of the generalised forces (symmetric positive definite).", {q_in},
        {output("mass", mass, "9x9 mass matrix in q coordinates", "kg, kg m, kg m^2")}},
       {"forward_dynamics",
-       "Accelerations qdd from M(q) qdd + h(q, qd) = (J_L^T F ; M1, M2, M3) (MODEL.md, Forward dynamics),\n"
+       "Accelerations qdd from M(q) qdd + h(q, qd) = (J_L^T F ; M1, M2, M3) (docs/model.md, Dynamics),\n"
        "solved by a branch-free LDL^T factorisation of the mass matrix.",
        {q_in, qd_in, f_in, m_in}, {output("qdd", qdd, "accelerations qdd1..qdd9", "m/s^2, rad/s^2")}},
       {"bias_forces", "Velocity and gravity terms h(q, qd) = Q(q, qd, 0).", {q_in, qd_in},
        {output("bias", bias, "h1..h9", "N, N m")}},
-      {"energy", "Total energy E (kinetic + potential, MODEL.md power balance).", {q_in, qd_in},
+      {"energy", "Total energy E (kinetic + potential, docs/model.md power balance).", {q_in, qd_in},
        {output("energy", e, "E", "J")}},
   };
 }
@@ -291,7 +291,7 @@ CatalogOutput generate_committed(const codegen::Templates& templates) {
     all.report.insert(all.report.end(), part.report.begin(), part.report.end());
   };
   append(generate_solver({"flightsim/default_solver.hpp", "flightsim::gen_default", "", false, defaults,
-                          "generator/model with the default parameters of MODEL.md", kRegenerateCommitted},
+                          "generator/model with the default parameters of docs/model.md", kRegenerateCommitted},
                          templates));
   append(generate_solver({"flightsim/solver.hpp", "flightsim::gen", "", true, defaults,
                           "generator/model, parameters as a runtime input", kRegenerateCommitted},

@@ -74,7 +74,7 @@ ModelParameters constant_parameters(sym::Graph& graph, const params::Params& par
 }
 
 codegen::StructSpec params_struct(const params::Params& defaults) {
-  codegen::StructSpec spec{"Params", "Every value of a parameter file (INTERFACE.md), SI units.", "default_params", {}};
+  codegen::StructSpec spec{"Params", "Every value of a parameter file (docs/parameters.md), SI units.", "default_params", {}};
   for (const params::Field& f : params::fields()) {
     spec.fields.push_back({std::string(f.name), f.size == 1 ? "T" : fmt::format("Vec<T, {}>", f.size),
                            std::string(f.doc), field_values(defaults, f)});

@@ -244,7 +244,7 @@ void format_gimbal_and_coupling(fmt::memory_buffer& b, const Report& r) {
   fmt::format_to(out, "## Coupling the paper neglects\n\n");
   fmt::format_to(out,
                  "Leg forces recomputed by the reference model with the rings' angular-momentum rates dropped "
-                 "from the moment balance (paper eq. 24/25) differ from the coupled model (MODEL.md) by at most "
+                 "from the moment balance (paper eq. 24/25) differ from the coupled model (docs/model.md) by at most "
                  "{} N (leg {}, t = {} s), which is {} % of the largest |F| of the run ({} N).\n",
                  num(c.max_difference), c.leg, secs(c.t), num(c.percent), num(c.max_abs_force));
 }

@@ -26,7 +26,7 @@ struct Gains {
   Vec<T, 2> offsets;  ///< added (m)
 };
 
-/// The default values of Gains (MODEL.md, "Default parameters").
+/// The default values of Gains: those it was generated with (a parameter file, or the built-in defaults).
 template <typename T>
 inline Gains<T> default_gains() noexcept {
   Gains<T> p;

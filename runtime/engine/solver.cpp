@@ -13,39 +13,39 @@ const params::Params& Solver::params() const { return params_; }
 
 Engine Solver::engine() const { return engine_; }
 
-params::Vec6 Solver::leg_lengths(const params::Vec6& pose) const { return engine_ == Engine::Generated ? generated_engine::leg_lengths(params_, pose)
-                                     : ref::leg_lengths(params_, pose); }
+params::Vec6 Solver::leg_lengths(const params::Vec6& pose) const {
+  return engine_ == Engine::Generated ? generated_engine::leg_lengths(params_, pose) : ref::leg_lengths(params_, pose);
+}
 
-params::Mat6 Solver::leg_jacobian(const params::Vec6& pose) const { return engine_ == Engine::Generated ? generated_engine::leg_jacobian(params_, pose)
-                                     : ref::leg_jacobian(params_, pose); }
+params::Mat6 Solver::leg_jacobian(const params::Vec6& pose) const {
+  return engine_ == Engine::Generated ? generated_engine::leg_jacobian(params_, pose)
+                                      : ref::leg_jacobian(params_, pose);
+}
 
 params::Vec6 Solver::leg_rates(const params::Vec6& pose, const params::Vec6& pose_rate) const {
   return engine_ == Engine::Generated ? generated_engine::leg_rates(params_, pose, pose_rate)
-                                     : ref::leg_rates(params_, pose, pose_rate);
+                                      : ref::leg_rates(params_, pose, pose_rate);
 }
 
 params::Vec6 Solver::leg_accelerations(const params::Vec6& pose, const params::Vec6& pose_rate,
-                                    const params::Vec6& pose_acc) const {
+                                       const params::Vec6& pose_acc) const {
   return engine_ == Engine::Generated ? generated_engine::leg_accelerations(params_, pose, pose_rate, pose_acc)
-                                     : ref::leg_accelerations(params_, pose, pose_rate, pose_acc);
+                                      : ref::leg_accelerations(params_, pose, pose_rate, pose_acc);
 }
 
 params::Efforts Solver::inverse_dynamics(const params::Vec9& q, const params::Vec9& qd, const params::Vec9& qdd) const {
   return engine_ == Engine::Generated ? generated_engine::inverse_dynamics(params_, q, qd, qdd)
-                                     : ref::inverse_dynamics(params_, q, qd, qdd);
+                                      : ref::inverse_dynamics(params_, q, qd, qdd);
 }
 
 params::Vec9 Solver::forward_dynamics(const params::Vec9& q, const params::Vec9& qd, const params::Vec6& F,
-                                   const params::Vec3& M) const {
+                                      const params::Vec3& M) const {
   return engine_ == Engine::Generated ? generated_engine::forward_dynamics(params_, q, qd, F, M)
-                                     : ref::forward_dynamics(params_, q, qd, F, M);
+                                      : ref::forward_dynamics(params_, q, qd, F, M);
 }
 
 ref::LegModel Solver::leg_model() const {
-  return engine_ == Engine::Generated
-             ? generated_engine::leg_model(params_)
-             : ref::LegModel{[params = params_](const params::Vec6& pose) { return ref::leg_lengths(params, pose); },
-                             [params = params_](const params::Vec6& pose) { return ref::leg_jacobian(params, pose); }};
+  return engine_ == Engine::Generated ? generated_engine::leg_model(params_) : ref::reference_leg_model(params_);
 }
 
 ref::FkResult Solver::forward_kinematics(const params::Vec6& legs, const params::Vec6& guess, int max_iterations,

@@ -14,6 +14,9 @@ struct LegModel {
   std::function<Mat6(const Vec6&)> jacobian;
 };
 
+/// The reference's own L and ∂L/∂q for `params` (the model holds a copy of them).
+LegModel reference_leg_model(const Params& params);
+
 /// Plain Newton–Raphson from `guess` (the contract of ref::forward_kinematics).
 FkResult newton_forward_kinematics(const LegModel& model, const Vec6& legs, const Vec6& guess, int max_iterations,
                                    double tolerance);

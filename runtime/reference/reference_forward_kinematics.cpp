@@ -5,11 +5,14 @@
 
 namespace flightsim::ref {
 
+LegModel reference_leg_model(const Params& params) {
+  return {[params](const Vec6& pose) { return leg_lengths(params, pose); },
+          [params](const Vec6& pose) { return leg_jacobian(params, pose); }};
+}
+
 FkResult forward_kinematics(const Params& params, const Vec6& legs, const Vec6& guess, int max_iterations,
                             double tolerance) {
-  const LegModel model{[&params](const Vec6& pose) { return leg_lengths(params, pose); },
-                       [&params](const Vec6& pose) { return leg_jacobian(params, pose); }};
-  return newton_forward_kinematics(model, legs, guess, max_iterations, tolerance);
+  return newton_forward_kinematics(reference_leg_model(params), legs, guess, max_iterations, tolerance);
 }
 
 }  // namespace flightsim::ref

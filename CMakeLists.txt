@@ -16,6 +16,10 @@ else()
 endif()
 option(FLIGHTSIM_BUILD_TESTS "Build the test suite" ${flightsim_full_default})
 option(FLIGHTSIM_BUILD_BENCHMARKS "Build the benchmarks" ${flightsim_full_default})
+# The 3-D page of `flightsim simulate` and `flightsim view` (viewer/); needs node and npm at build time.
+# ON for the full build; OFF inside a user's add_subdirectory and with FLIGHTSIM_GENERATOR_ONLY.
+option(FLIGHTSIM_VIEWER "Build the 3-D viewer page into flightsim (OFF: view.html is not written)"
+       ${flightsim_full_default})
 option(FLIGHTSIM_WERROR "Treat warnings as errors" OFF)
 option(FLIGHTSIM_REGENERATE "Regenerate the solvers at build time (OFF: use the committed generated/)" ON)
 option(FLIGHTSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
@@ -44,6 +48,9 @@ endif()
 # params/ first: the parameter library both the generator and the runtime link. runtime/ defines
 # nothing with FLIGHTSIM_GENERATOR_ONLY.
 add_subdirectory(params)
+if(NOT FLIGHTSIM_GENERATOR_ONLY)
+  add_subdirectory(viewer)
+endif()
 add_subdirectory(runtime)
 add_subdirectory(generator)
 add_subdirectory(generated)

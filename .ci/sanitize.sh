@@ -21,5 +21,8 @@ cmake --build "$build" -j2
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=1:strict_string_checks=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 # The packaging tests build separate consumer projects (a build-system check, already run by the
-# main suite); under the sanitizers they would only rebuild the generator uninstrumented.
-ctest --test-dir "$build" --output-on-failure --no-tests=error -j2 --timeout 600 -E 'benchmark|_smoke|^packaging\.'
+# main suite); under the sanitizers they would only rebuild the generator uninstrumented. The browser
+# test (label browser) checks the page in Chromium, already run by the main suite; the page's data
+# writer runs here in output_test.
+ctest --test-dir "$build" --output-on-failure --no-tests=error -j2 --timeout 600 -E 'benchmark|_smoke|^packaging\.' \
+  -LE browser

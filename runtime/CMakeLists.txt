@@ -26,21 +26,25 @@ add_library(flightsim_runtime STATIC
   motion/trajectory_file.cpp
   # output: trajectory.csv, the report, the figures
   output/figures.cpp
+  output/float_pack.cpp
   output/mechanism_view.cpp
   output/report.cpp
   output/tracking_figure.cpp
   output/tracking_report.cpp
   output/trajectory_csv.cpp
+  output/view_geometry.cpp
+  output/view_page.cpp
   # io: files and child processes
   io/output_file.cpp
   io/run_program.cpp
-  # pipeline: flightsim simulate, motion source -> samples -> outputs
+  # pipeline: flightsim simulate, motion source -> samples -> outputs; flightsim view
   pipeline/simulate.cpp
+  pipeline/view_pose.cpp
 )
 add_library(flightsim::runtime ALIAS flightsim_runtime)
 target_link_libraries(flightsim_runtime
   PUBLIC flightsim_params Eigen3::Eigen flightsim_generated
-  PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
+  PRIVATE fmt::fmt nlohmann_json::nlohmann_json flightsim_viewer_page)
 flightsim_set_warnings(flightsim_runtime)
 
 # --- flightsim: the CLI (a library, so that its tests link what the executable runs)

@@ -154,10 +154,18 @@ flightsim_add_catch_test(motion_test
   SOURCES motion/scenario_test.cpp motion/cubic_spline_test.cpp motion/trajectory_file_test.cpp
           motion/sampling_test.cpp motion/forward_dynamics_test.cpp motion/closed_loop_test.cpp
   LIBRARIES flightsim_runtime fmt::fmt)
-# runtime/output: the report, the CSV columns and the tracking section
+# runtime/output: the report, the CSV columns, the tracking section and the 3-D page's data
 flightsim_add_catch_test(output_test
-  SOURCES output/report_test.cpp output/tracking_output_test.cpp
-  LIBRARIES flightsim_runtime fmt::fmt)
+  SOURCES output/report_test.cpp output/tracking_output_test.cpp output/view_page_test.cpp
+  LIBRARIES flightsim_runtime fmt::fmt nlohmann_json::nlohmann_json)
+# viewer/: the page in headless Chromium (skipped without chromium unless FLIGHTSIM_REQUIRE_BROWSER=1)
+if(FLIGHTSIM_VIEWER)
+  add_test(NAME viewer.browser
+    COMMAND ${FLIGHTSIM_NODE} ${PROJECT_SOURCE_DIR}/viewer/test/browser_test.mjs --flightsim $<TARGET_FILE:flightsim>
+            --node-modules ${FLIGHTSIM_VIEWER_NODE_MODULES} --work ${CMAKE_CURRENT_BINARY_DIR}/viewer_browser
+            --screenshot ${CMAKE_CURRENT_BINARY_DIR}/viewer_browser-view.png)
+  set_tests_properties(viewer.browser PROPERTIES LABELS browser SKIP_RETURN_CODE 77 TIMEOUT 300)
+endif()
 # runtime/pipeline: run_simulate end to end
 flightsim_add_catch_test(pipeline_test
   SOURCES pipeline/simulate_test.cpp

@@ -177,6 +177,28 @@ CLI::App* define_simulate(CLI::App& app, SimulateArgs& args) {
   return command;
 }
 
+CLI::App* define_view(CLI::App& app, ViewArgs& args) {
+  CLI::App* command = app.add_subcommand(
+      "view", "Write a 3-D page of the machine at one pose, to check a parameter file.");
+  command->add_option("--pose", args.pose, "Platform pose q1..q6 (m, m, m, rad, rad, rad); rings at 0")
+      ->type_name("q1,..,q6")
+      ->capture_default_str();
+  command->add_option("--out", args.out_file, "The page to write (HTML, opens offline in a browser)")
+      ->type_name("FILE")
+      ->check(require_non_empty, "", "NonEmpty")
+      ->capture_default_str();
+  add_common_options(*command, args.common);
+  command->footer(
+      "Writes one self-contained HTML file: base, legs, platform, rings and cabin at the pose, with\n"
+      "the hinge numbers (b1..b6 on the base, a1..a6 on the platform), the frames of B and of every\n"
+      "body and each leg's stroke range leg_min..leg_max drawn; the table gives L, the static leg\n"
+      "forces F and the stroke margins. Exit 3 if the pose puts a leg outside the leg limits (the\n"
+      "page is still written, to show which) or its leg lengths are not finite.\n"
+      "Example (the default machine, platform raised 5 cm and turned 10 degrees):\n"
+      "  flightsim view --pose 0,0,0.05,0,0,0.1745 --out view.html");
+  return command;
+}
+
 namespace {
 
 // CLI11's own wording, our prefix, and a pointer to the help of the command being parsed.

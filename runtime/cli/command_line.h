@@ -61,6 +61,13 @@ struct SimulateArgs {
   ForwardArgs forward;  ///< --dynamics and the closed-loop options
 };
 
+/// `view [--pose] [--out]`: the pose (unparsed) and the page to write.
+struct ViewArgs {
+  CommonArgs common;
+  std::string pose = "0,0,0,0,0,0";
+  std::string out_file = "view.html";
+};
+
 /// The values of all commands; only the chosen command's fields are filled by parsing.
 struct Arguments {
   IkArgs ik;
@@ -68,6 +75,7 @@ struct Arguments {
   IdArgs id;
   FdArgs fd;
   SimulateArgs simulate;
+  ViewArgs view;
 };
 
 /// Sets up `app` as the flightsim command line: description and footer (units, exit statuses), at most
@@ -81,5 +89,6 @@ CLI::App* define_fk(CLI::App& app, FkArgs& args);
 CLI::App* define_id(CLI::App& app, IdArgs& args);
 CLI::App* define_fd(CLI::App& app, FdArgs& args);
 CLI::App* define_simulate(CLI::App& app, SimulateArgs& args);
+CLI::App* define_view(CLI::App& app, ViewArgs& args);
 
 }  // namespace flightsim::cli

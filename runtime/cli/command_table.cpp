@@ -10,10 +10,12 @@
 #include "runtime/cli/commands.h"
 #include "runtime/cli/exit_codes.h"
 #include "runtime/cli/forward_options.h"
+#include "runtime/cli/leg_limit_check.h"
 #include "runtime/cli/vector_argument.h"
 #include "runtime/engine/solver.h"
 #include "params/params.h"
 #include "runtime/pipeline/simulate.h"
+#include "runtime/pipeline/view_pose.h"
 
 namespace flightsim::cli {
 namespace {
@@ -86,12 +88,35 @@ int run_simulate_command(const Arguments& all, std::ostream& out, std::ostream& 
   return kExitNumericalFailure;
 }
 
-constexpr std::array<CommandEntry, 5> kCommands{{
+// The page is written even for a pose outside the leg limits: seeing which leg is out is the point.
+int run_view_command(const Arguments& all, std::ostream& /*out*/, std::ostream& err) {
+  const ViewArgs& args = all.view;
+  ViewPoseOptions options;
+  options.pose = parse_vector(args.pose, "--pose", 6);
+  options.out_file = args.out_file;
+  options.params_label = args.common.config.empty() ? kDefaultsLabel : args.common.config;
+  const Solver solver = make_solver(args.common);
+  const Sample sample = pose_sample(solver, options.pose);
+  if (!sample.L.allFinite()) {
+    err << "flightsim view: numerical failure: non-finite leg lengths at --pose " << args.pose << '\n';
+    return kExitNumericalFailure;
+  }
+  write_pose_page(solver, sample, options);
+  err << "flightsim view: wrote " << options.out_file << '\n';
+  if (const auto violation = describe_leg_limit_violations(sample.L, solver.params().limits)) {
+    err << "flightsim view: numerical failure: pose outside the leg limits: " << *violation << '\n';
+    return kExitNumericalFailure;
+  }
+  return kExitOk;
+}
+
+constexpr std::array<CommandEntry, 6> kCommands{{
     {[](CLI::App& app, Arguments& args) { return define_ik(app, args.ik); }, run_ik_command},
     {[](CLI::App& app, Arguments& args) { return define_fk(app, args.fk); }, run_fk_command},
     {[](CLI::App& app, Arguments& args) { return define_id(app, args.id); }, run_id_command},
     {[](CLI::App& app, Arguments& args) { return define_fd(app, args.fd); }, run_fd_command},
     {[](CLI::App& app, Arguments& args) { return define_simulate(app, args.simulate); }, run_simulate_command},
+    {[](CLI::App& app, Arguments& args) { return define_view(app, args.view); }, run_view_command},
 }};
 
 }  // namespace

@@ -9,15 +9,13 @@
 #include <iterator>
 #include <numbers>
 
+#include "runtime/output/ring_drawing.h"
 #include "runtime/reference/reference.h"
 
 namespace flightsim {
 namespace {
 
 constexpr int kCircleSegments = 72;
-constexpr std::array<double, 3> kRingRadiusFactor{0.8, 0.65, 0.5};
-// Body axes spanning each ring's drawing plane (columns of R_k): outer X-Y, middle Y-Z, inner Z-X.
-constexpr std::array<std::array<int, 2>, 3> kRingPlaneAxes{{{0, 1}, {1, 2}, {2, 0}}};
 constexpr std::array<const char*, kMechanismParts> kPartNames{"base",       "legs",        "platform",
                                                               "outer ring", "middle ring", "inner ring"};
 
@@ -60,8 +58,7 @@ void closed_polygon(LineWriter& w, const std::array<params::Vec3, 6>& points) {
   w.point(points.front());
 }
 
-void draw_instant(LineWriter& w, const params::Params& params, const ref::HingePoints& hinges, const Sample& s,
-                  double platform_radius) {
+void draw_instant(LineWriter& w, const params::Params& params, const ref::HingePoints& hinges, const Sample& s) {
   const ref::BodyMotion motion = ref::body_motion(params, s.q, s.qd, s.qdd);
   const params::Vec3 p(s.q[0], s.q[1], params.h + s.q[2]);  // MODEL.md: p = (q1, q2, h + q3)
   std::array<params::Vec3, 6> top;
@@ -80,7 +77,7 @@ void draw_instant(LineWriter& w, const params::Params& params, const ref::HingeP
     const params::Mat3& r = motion.rotation[k + 1];
     const params::Vec3 u = r.col(kRingPlaneAxes[k][0]);
     const params::Vec3 v = r.col(kRingPlaneAxes[k][1]);
-    const double radius = kRingRadiusFactor[k] * platform_radius;
+    const double radius = drawn_ring_radius(k, hinges.platform);
     for (int n = 0; n <= kCircleSegments; ++n) {
       const double angle = 2.0 * std::numbers::pi * n / kCircleSegments;
       w.point(motion.center + radius * (std::cos(angle) * u + std::sin(angle) * v));
@@ -103,10 +100,8 @@ std::vector<std::size_t> mechanism_instants(std::size_t sample_count) {
 MechanismData mechanism_data(const params::Params& params, std::span<const Sample> samples,
                              std::span<const std::size_t> instants) {
   const ref::HingePoints hinges = ref::hinge_points(params);
-  double platform_radius = 0.0;
-  for (const auto& a : hinges.platform) platform_radius = std::max(platform_radius, a.norm());
   LineWriter writer;
-  for (const std::size_t k : instants) draw_instant(writer, params, hinges, samples[k], platform_radius);
+  for (const std::size_t k : instants) draw_instant(writer, params, hinges, samples[k]);
   return writer.finish();
 }
 

@@ -1,10 +1,7 @@
 // Output - the 3-D picture of the mechanism (base, legs, platform, three rings) at a few instants.
 //
 // Geometry only: the points come from ref::hinge_points, ref::body_motion's rotations and the turntable
-// centre c (MODEL.md "Geometry", "Kinematics"). Each ring is drawn as a circle in a plane that contains
-// its own joint axis, so its turning shows: outer ring in its X-Y plane (joint axis X), middle ring in
-// its Y-Z plane (axis Y), inner ring in its Z-X plane (axis Z); radii 0.8, 0.65, 0.5 × the platform's
-// circumradius so the nested rings stay apart.
+// centre c (MODEL.md "Geometry", "Kinematics"). Rings are circles drawn as ring_drawing.h says.
 #pragma once
 
 #include <cstddef>

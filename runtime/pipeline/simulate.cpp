@@ -17,6 +17,7 @@
 #include "runtime/output/figures.h"
 #include "runtime/output/report.h"
 #include "runtime/output/trajectory_csv.h"
+#include "runtime/output/view_page.h"
 #include "params/params.h"
 
 namespace flightsim {
@@ -112,6 +113,17 @@ SimulationOutcome outcome_of(const Report& report, const Run& run, const std::fi
   return {};
 }
 
+// DIR/view.html, or a line saying why not.
+void write_replay_page(const params::Params& params, const Run& run, const std::filesystem::path& dir,
+                       const std::string& label, const std::string& params_label, std::ostream& err) {
+  const std::optional<ViewerBundle> bundle = viewer_bundle();
+  if (!bundle) {
+    err << "flightsim simulate: view.html not written: " << kNoViewerMessage << '\n';
+    return;
+  }
+  write_view_page(dir / "view.html", *bundle, params, run, {ViewMode::Replay, label, params_label});
+}
+
 }  // namespace
 
 Motion resolve_motion(const SimulateOptions& options) {
@@ -159,9 +171,11 @@ SimulationOutcome run_simulate(const Solver& solver, const SimulateOptions& opti
       run.samples.size(), source_work(options, grid, sampling_time), sampling_time, csv_time,
       seconds_since(start) - sampling_time - csv_time, (dir / "trajectory.csv").string());
 
-  if (options.plots)
+  if (options.plots) {
     make_figures(solver.params(), run, dir, {label, options.params_label}, tracking_window(options, grid),
                  gnuplot_program(), err);
+    write_replay_page(solver.params(), run, dir, label, options.params_label, err);
+  }
   return outcome_of(report, run, dir);
 }
 

@@ -1,0 +1,57 @@
+// Output - the machine as the 3-D page draws it: which bodies there are (static description) and where
+// each is at one sample (poses and hinge points), both from the numeric reference.
+//
+// machine_frame() is the one place that turns a sample into drawn geometry. The page itself computes no
+// kinematics: it places what this returns. A machine with another ring count or hinge layout changes
+// only these two functions; the page format (a list of bodies) already allows 0..3 rings.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <array>
+#include <string>
+#include <vector>
+
+#include "params/params.h"
+#include "params/value_types.h"
+#include "runtime/motion/sampling.h"
+
+namespace flightsim {
+
+/// What a body looks like, in its own frame.
+struct BodyShape {
+  enum class Kind { Platform, Ring };
+  Kind kind = Kind::Platform;
+  std::string name;          ///< "platform", "outer ring", ...
+  /// Ring: drawn radius (m, ring_drawing.h), the two body axes spanning its circle's plane and the
+  /// body axis it turns about (0 = x, 1 = y, 2 = z). Unused for the platform.
+  double radius = 0.0;
+  std::array<int, 2> plane_axes{};
+  int joint_axis = 0;
+};
+
+/// The machine's fixed geometry: base and platform hinge points in their own frames (index i−1 for
+/// leg i) and the moving bodies, platform first, then the rings from the outside in.
+struct MachineShape {
+  std::array<params::Vec3, 6> base_hinges;      ///< b_i in B, m
+  std::array<params::Vec3, 6> platform_hinges;  ///< a_i in the platform frame, m
+  std::vector<BodyShape> bodies;
+};
+
+/// A body's pose in B: orientation (body frame to B) and the position of its frame's origin (m).
+struct BodyPose {
+  Eigen::Quaterniond rotation;
+  params::Vec3 position;
+};
+
+/// Where everything is at one sample.
+struct MachineFrame {
+  std::vector<BodyPose> bodies;                 ///< as MachineShape::bodies
+  std::array<params::Vec3, 6> platform_hinges;  ///< p + R_P a_i in B, m: the legs' upper ends
+};
+
+MachineShape machine_shape(const params::Params& params);
+
+/// The bodies' poses and the upper leg ends at `sample` (its q; q̇, q̈ do not move anything).
+MachineFrame machine_frame(const params::Params& params, const MachineShape& shape, const Sample& sample);
+
+}  // namespace flightsim

@@ -1,0 +1,24 @@
+// Pipeline - the check page of one pose.
+#include "runtime/pipeline/view_pose.h"
+
+#include <string>
+
+#include "params/params.h"
+#include "runtime/output/view_page.h"
+
+namespace flightsim {
+
+Sample pose_sample(const Solver& solver, const params::Vec6& pose) {
+  MotionState state;
+  state.q.head<6>() = pose;
+  return evaluate_sample(solver, 0.0, state);
+}
+
+void write_pose_page(const Solver& solver, const Sample& sample, const ViewPoseOptions& options) {
+  const std::optional<ViewerBundle> bundle = viewer_bundle();
+  if (!bundle) throw params::InputError("flightsim view: " + std::string(kNoViewerMessage));
+  const ViewPageOptions page{ViewMode::Check, "pose check", options.params_label};
+  write_view_page(options.out_file, *bundle, solver.params(), Run{{sample}, {}}, page);
+}
+
+}  // namespace flightsim

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "params/params.h"
+#include "runtime/io/output_file.h"
 #include "runtime/output/view_page.h"
 
 namespace flightsim {
@@ -18,7 +19,9 @@ void write_pose_page(const Solver& solver, const Sample& sample, const ViewPoseO
   const std::optional<ViewerBundle> bundle = viewer_bundle();
   if (!bundle) throw params::InputError("flightsim view: " + std::string(kNoViewerMessage));
   const ViewPageOptions page{ViewMode::Check, "pose check", options.params_label};
-  write_view_page(options.out_file, *bundle, solver.params(), Run{{sample}, {}}, page);
+  const std::filesystem::path file(options.out_file);
+  if (file.has_parent_path()) ensure_output_directory(file.parent_path());
+  write_view_page(file, *bundle, solver.params(), Run{{sample}, {}}, page);
 }
 
 }  // namespace flightsim

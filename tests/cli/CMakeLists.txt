@@ -81,7 +81,7 @@ flightsim_add_cli_test("fk reads the legs ik printed and returns the home pose" 
   STDOUT "^{\"pose\":\\[${number}(,${number})*\\],\"iterations\":[0-3],\"residual\":${number}}\n$"
   TINY pose:11 residual:11)
 flightsim_add_cli_test("help goes to stdout and exits 0" EXIT 0 ARGS --help
-  STDOUT "ik.*fk.*id.*fd.*simulate.*rad.*N·m.*Exit status")
+  STDOUT "ik.*fk.*id.*fd.*simulate.*view.*rad.*N·m.*Exit status")
 flightsim_add_cli_test("a bad vector exits 2 with the message on stderr only" EXIT 2 STDOUT_EMPTY
   ARGS ik --pose 1,2,3 STDERR "--pose: expected 6 comma-separated numbers, got 3")
 flightsim_add_cli_test("a command-line parse error exits 2, not CLI11's own status" EXIT 2 STDOUT_EMPTY
@@ -95,6 +95,24 @@ set(sim_out ${CMAKE_CURRENT_BINARY_DIR}/simulate_out)
 flightsim_add_cli_test("simulate rejects a bad option with exit 2" EXIT 2 STDOUT_EMPTY
   ARGS simulate --duration -5 --no-plots --out ${sim_out}/negative
   STDERR "--duration: must be a positive finite number of seconds, got -5")
+if(FLIGHTSIM_VIEWER)
+  flightsim_add_cli_test("simulate with figures writes the 3-D replay page" EXIT 0
+    ARGS simulate --duration 0.1 --rate 50 --out ${sim_out}/view
+    REMOVE ${sim_out}/view FILE ${sim_out}/view/view.html
+    FILE_REGEX "\"format\":\"flightsim-view 1\",\"mode\":\"replay\"")
+  set(view_out ${CMAKE_CURRENT_BINARY_DIR}/view_out)
+  flightsim_add_cli_test("view writes the check page of a pose" EXIT 0 STDOUT_EMPTY
+    ARGS view --pose 0,0,0.05,0,0,0.1745 --out ${view_out}/pose.html
+    REMOVE ${view_out}/pose.html FILE ${view_out}/pose.html STDERR "wrote .*pose.html"
+    FILE_REGEX "\"mode\":\"check\"")
+  flightsim_add_cli_test("view of a pose outside the leg limits exits 3 and still writes the page" EXIT 3
+    STDOUT_EMPTY ARGS view --pose 0,0,0.4,0,0,0 --out ${view_out}/outside.html
+    REMOVE ${view_out}/outside.html FILE ${view_out}/outside.html STDERR "view: numerical failure: pose outside the leg limits")
+endif()
+flightsim_add_cli_test("view rejects a bad pose with exit 2" EXIT 2 STDOUT_EMPTY
+  ARGS view --pose 1,2 STDERR "--pose: expected 6 comma-separated numbers, got 2")
+flightsim_add_cli_test("view names an --out it cannot write with exit 2" EXIT 2 STDOUT_EMPTY
+  ARGS view --out ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt/view.html STDERR "--out: cannot create directory .*CMakeLists.txt")
 flightsim_add_cli_test("simulate writes the trajectory CSV" EXIT 0
   ARGS simulate --duration 0.1 --rate 50 --no-plots --out ${sim_out}/short
   REMOVE ${sim_out}/short FILE ${sim_out}/short/trajectory.csv

@@ -1,6 +1,8 @@
 // Tests - run_simulate end to end: files written, outcomes, trajectory files, the closed loop, gnuplot missing
 // or present.
 #include "runtime/pipeline/simulate.h"
+#include "runtime/pipeline/view_pose.h"
+#include "runtime/output/viewer_bundle.h"
 
 #include <fmt/format.h>
 
@@ -198,6 +200,38 @@ TEST_CASE("With gnuplot installed the four figures are drawn", "[simulation][sim
     REQUIRE(png.size() > 8);
     CHECK(png.substr(1, 3) == "PNG");
   }
+}
+
+TEST_CASE("With plots simulate writes view.html, with --no-plots not", "[simulation][simulate][view]") {
+  const test::TempDir dir("simulate-view");
+  const ScopedEnv env("FLIGHTSIM_GNUPLOT", "/nonexistent/bin/gnuplot");  // the figures are not the point here
+  SimulateOptions options = options_in(dir, 1.0, 50.0);
+  run(options);
+  CHECK_FALSE(std::filesystem::exists(dir.path() / "out" / "view.html"));
+  options.plots = true;
+  const RunResult r = run(options);
+  if (!viewer_bundle()) {
+    CHECK_THAT(r.err, Catch::Matchers::Contains("view.html not written") &&
+                          Catch::Matchers::Contains("FLIGHTSIM_VIEWER"));
+    return;
+  }
+  const std::string page = test::read_text(dir.path() / "out" / "view.html");
+  CHECK_THAT(page, Catch::Matchers::StartsWith("<!DOCTYPE html>") &&
+                       Catch::Matchers::Contains("\"format\":\"flightsim-view 1\",\"mode\":\"replay\"") &&
+                       Catch::Matchers::Contains("\"sample_count\":51,"));
+}
+
+TEST_CASE("The pose of flightsim view stands still: L and the static leg forces of that pose", "[pipeline][view]") {
+  const Solver solver(params::default_params(), Engine::Generated);
+  const params::Vec6 pose(0.01, -0.02, 0.05, 0.03, -0.04, 0.2);
+  const Sample s = pose_sample(solver, pose);
+  params::Vec9 q = params::Vec9::Zero();
+  q.head<6>() = pose;
+  CHECK(s.q == q);
+  CHECK(s.qd.isZero());
+  CHECK(s.qdd.isZero());
+  CHECK(s.L == solver.leg_lengths(pose));
+  CHECK(s.F == solver.inverse_dynamics(q, params::Vec9::Zero(), params::Vec9::Zero()).F);
 }
 
 TEST_CASE("The closed-loop source goes through the same CSV writer, report and outcome", "[pipeline][closed-loop]") {

@@ -76,8 +76,7 @@ Json worst_values(const Run& run, const std::optional<params::LegLimits>& limits
 }
 
 // The per-frame arrays, frame-major, as float_pack.h strings.
-Json frame_arrays(const params::Params& params, const Run& run, std::size_t stride) {
-  const MachineShape shape = machine_shape(params);
+Json frame_arrays(const params::Params& params, const MachineShape& shape, const Run& run, std::size_t stride) {
   const std::size_t n = run.samples.size();
   std::vector<double> t, position, quaternion, hinges, lengths, forces, margins;
   std::size_t count = 0;
@@ -109,8 +108,7 @@ Json frame_arrays(const params::Params& params, const Run& run, std::size_t stri
   return frames;
 }
 
-Json machine_json(const params::Params& params) {
-  const MachineShape shape = machine_shape(params);
+Json machine_json(const params::Params& params, const MachineShape& shape) {
   Json bodies = Json::array();
   for (const BodyShape& body : shape.bodies) bodies.push_back(body_json(body));
   Json limits = nullptr;
@@ -138,10 +136,11 @@ std::string view_page_data(const params::Params& params, const Run& run, const V
             {"mode", options.mode == ViewMode::Replay ? "replay" : "check"},
             {"title", options.title},
             {"params", options.params_label}};
-  data.update(machine_json(params));
+  const MachineShape shape = machine_shape(params);
+  data.update(machine_json(params, shape));
   data["sample_count"] = n;
   data["stride"] = stride;
-  data["frames"] = frame_arrays(params, run, stride);
+  data["frames"] = frame_arrays(params, shape, run, stride);
   data["worst"] = worst_values(run, params.limits);
   std::string text = data.dump();
   std::string safe;

@@ -1,6 +1,8 @@
 // Pipeline - the check page of one pose.
 #include "runtime/pipeline/view_pose.h"
 
+#include <fmt/format.h>
+
 #include <string>
 
 #include "params/params.h"
@@ -18,7 +20,10 @@ Sample pose_sample(const Solver& solver, const params::Vec6& pose) {
 void write_pose_page(const Solver& solver, const Sample& sample, const ViewPoseOptions& options) {
   const std::optional<ViewerBundle> bundle = viewer_bundle();
   if (!bundle) throw params::InputError("flightsim view: " + std::string(kNoViewerMessage));
-  const ViewPageOptions page{ViewMode::Check, "pose check", options.params_label};
+  const params::Vec6& q = options.pose;
+  const std::string title = fmt::format("pose q1..q6 = ({}, {}, {} m; {}, {}, {} rad), rings at 0", q[0], q[1], q[2],
+                                        q[3], q[4], q[5]);
+  const ViewPageOptions page{ViewMode::Check, title, options.params_label};
   const std::filesystem::path file(options.out_file);
   if (file.has_parent_path()) ensure_output_directory(file.parent_path());
   write_view_page(file, *bundle, solver.params(), Run{{sample}, {}}, page);

@@ -14,8 +14,10 @@ function niceRange(values) {
 }
 
 export class ForcePlot {
-  constructor(canvas, data, onSeek) {
+  // `cursor`: an element laid over the canvas, moved instead of redrawing the plot every frame.
+  constructor(canvas, cursor, data, onSeek) {
     this.canvas = canvas;
+    this.cursor = cursor;
     this.data = data;
     const ratio = window.devicePixelRatio || 1;
     this.width = canvas.clientWidth;
@@ -27,7 +29,8 @@ export class ForcePlot {
     this.t0 = data.time(0);
     this.t1 = data.time(data.frameCount - 1);
     this.range = niceRange(data.allForces);
-    this.background = this.drawCurves();
+    this.drawCurves();
+    cursor.style.height = `${this.height - PAD.top - PAD.bottom}px`;
     const seek = (event) => {
       const box = canvas.getBoundingClientRect();
       const fraction = (event.clientX - box.left - PAD.left) / (this.width - PAD.left - PAD.right);
@@ -80,18 +83,11 @@ export class ForcePlot {
       c.fillStyle = LEG_COLOURS[leg];
       c.fillText(`F${leg + 1}`, this.width - PAD.right - 6 * 22 + 22 * leg, 12);
     }
-    return c.getImageData(0, 0, this.canvas.width, this.canvas.height);
   }
 
   showCursor(t) {
-    const c = this.context;
-    c.putImageData(this.background, 0, 0);
-    const x = this.x(t);
-    c.strokeStyle = '#ffffff';
-    c.lineWidth = 1.5;
-    c.beginPath();
-    c.moveTo(x, PAD.top);
-    c.lineTo(x, this.height - PAD.bottom);
-    c.stroke();
+    // The canvas is anchored to the window's corner: read its place each time (the window may resize).
+    this.cursor.style.left = `${this.canvas.offsetLeft + this.x(t) - 1}px`;
+    this.cursor.style.top = `${this.canvas.offsetTop + PAD.top}px`;
   }
 }

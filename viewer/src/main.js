@@ -74,10 +74,11 @@ function showFrame(frame) {
   const lengths = data.legLengths(frame);
   const forces = data.legForces(frame);
   const margins = data.strokeMargins ? data.strokeMargins(frame) : null;
-  $('legs').innerHTML = lengths
-    .map((L, i) => `<tr><td style="color:${LEG_COLOURS[i]}">${i + 1}</td><td>${L.toFixed(4)}</td><td>${forces[i].toFixed(1)}</td>` +
-      `<td>${margins ? (1000 * margins[i]).toFixed(1) : '–'}</td></tr>`)
-    .join('');
+  legCells.forEach(([L, F, margin], i) => {
+    L.textContent = lengths[i].toFixed(4);
+    F.textContent = forces[i].toFixed(1);
+    margin.textContent = margins ? (1000 * margins[i]).toFixed(1) : '–';
+  });
   plot.showCursor(t);
 }
 
@@ -93,38 +94,62 @@ function updatePlayButton() {
   $('speed').textContent = `${playback.speed}×`;
 }
 
-const plot = new ForcePlot($('plot'), data, (t) => {
+// The legs table: rows made once, their texts changed per frame.
+const legCells = LEG_COLOURS.map((colour, i) => {
+  const row = $('legs').insertRow();
+  const number = row.insertCell();
+  number.textContent = String(i + 1);
+  number.style.color = colour;
+  return [row.insertCell(), row.insertCell(), row.insertCell()];
+});
+
+const plot = new ForcePlot($('plot'), $('plot-cursor'), data, (t) => {
   playback.seek(t);
   showFrame(data.frameAt(t));
 });
 
 // --- controls: mouse on the buttons, keys for everything
 $('title').textContent = `${data.title} — ${data.params}`;
+const over = data.frameCount === 1 ? 'at this pose' : 'of the run';
 $('worst').innerHTML =
-  `largest |F| of the run: ${describe(data.worst.force, scales.force)}` +
-  (scales.margin ? `<br>smallest stroke margin: ${describe(data.worst.stroke_margin, scales.margin)}` : '');
+  `largest |F| ${over}: ${describe(data.worst.force, scales.force)}` +
+  (scales.margin ? `<br>smallest stroke margin ${over}: ${describe(data.worst.stroke_margin, scales.margin)}` : '');
 $('slider').max = String(data.frameCount - 1);
 $('slider').addEventListener('input', () => {
   const frame = Number($('slider').value);
   playback.seek(data.time(frame));
   showFrame(frame);
 });
-$('play').addEventListener('click', () => { playback.toggle(); updatePlayButton(); });
-$('slower').addEventListener('click', () => { playback.changeSpeed(-1); updatePlayButton(); });
-$('faster').addEventListener('click', () => { playback.changeSpeed(1); updatePlayButton(); });
-$('colour-by').addEventListener('change', () => setScale($('colour-by').value));
+// A clicked button gives the focus back, so that Space does not press it again besides playing.
+function onClick(id, action) {
+  $(id).addEventListener('click', (event) => {
+    action();
+    updatePlayButton();
+    event.currentTarget.blur();
+  });
+}
+onClick('play', () => playback.toggle());
+onClick('slower', () => playback.changeSpeed(-1));
+onClick('faster', () => playback.changeSpeed(1));
+$('colour-by').addEventListener('change', () => { setScale($('colour-by').value); $('colour-by').blur(); });
 $('frames').checked = overlays.visible;
-$('frames').addEventListener('change', () => { overlays.visible = $('frames').checked; });
+$('frames').addEventListener('change', () => { overlays.visible = $('frames').checked; $('frames').blur(); });
 if (!scales.margin) $('colour-by').querySelector('option[value=margin]').disabled = true;
-if (data.frameCount === 1) $('playback').hidden = true;
+// One pose: nothing to play, no force history to plot.
+if (data.frameCount === 1) {
+  for (const id of ['playback', 'time', 'plot', 'plot-cursor']) $(id).hidden = true;
+}
 
 function step(frames) {
   const frame = Math.min(data.frameCount - 1, Math.max(0, shownFrame + frames));
   playback.seek(data.time(frame));
   showFrame(frame);
 }
+// Keys that the focused slider handles itself are left to it.
+const SLIDER_KEYS = new Set(['ArrowRight', 'ArrowLeft', 'ArrowUp', 'ArrowDown', 'PageUp', 'PageDown', 'Home', 'End']);
 window.addEventListener('keydown', (event) => {
   if (event.target instanceof HTMLSelectElement) return;
+  if (event.target === $('slider') && SLIDER_KEYS.has(event.key)) return;
   const actions = {
     ' ': () => { playback.toggle(); updatePlayButton(); },
     ArrowRight: () => step(1),
@@ -192,6 +217,7 @@ window.flightsimView = {
   play: () => { if (!playback.playing) playback.toggle(); updatePlayButton(); },
   pause: () => { if (playback.playing) playback.toggle(); updatePlayButton(); },
   // The last `count` screen-frame intervals and the page's work in each of those frames, ms.
-  frameTiming: (count) => ({ intervals: frameIntervals.slice(-count), work: frameWork.slice(-count) }),
+  frameTiming: (count) => ({ intervals: frameIntervals.slice(-count), work: frameWork.slice(-count),
+    drawCalls: renderer.info.render.calls, triangles: renderer.info.render.triangles }),
   camera: () => new Vector3().copy(camera.position).toArray(),
 };

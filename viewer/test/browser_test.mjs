@@ -199,7 +199,8 @@ try {
       `95th percentile ${sorted[Math.floor(0.95 * sorted.length)].toFixed(1)} ms`;
   };
   console.log(`timing while playing (${timing.intervals.length} screen frames): frame interval ${summary(timing.intervals)}; ` +
-    `page work per frame (scene update and WebGL calls, main thread) ${summary(timing.work)}`);
+    `page work per frame (scene update and WebGL calls, main thread) ${summary(timing.work)}; ` +
+    `${timing.drawCalls} draw calls, ${timing.triangles} triangles per frame`);
   check(problems.length === 0, `replay page: no console error, page error or network request${problems.length ? `: ${problems.join('; ')}` : ''}`);
   await page.close();
 

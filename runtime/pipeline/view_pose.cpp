@@ -19,7 +19,7 @@ Sample pose_sample(const Solver& solver, const params::Vec6& pose) {
 
 void write_pose_page(const Solver& solver, const Sample& sample, const ViewPoseOptions& options) {
   const std::optional<ViewerBundle> bundle = viewer_bundle();
-  if (!bundle) throw params::InputError("flightsim view: " + std::string(kNoViewerMessage));
+  if (!bundle) throw params::InputError(std::string(kNoViewerMessage));
   const params::Vec6& q = options.pose;
   const std::string title = fmt::format("pose q1..q6 = ({}, {}, {} m; {}, {}, {} rad), rings at 0", q[0], q[1], q[2],
                                         q[3], q[4], q[5]);

@@ -157,6 +157,7 @@ flightsim_add_catch_test(motion_test
 # runtime/output: the report, the CSV columns, the tracking section and the 3-D page's data
 flightsim_add_catch_test(output_test
   SOURCES output/report_test.cpp output/tracking_output_test.cpp output/view_page_test.cpp
+          output/view_geometry_test.cpp
   LIBRARIES flightsim_runtime fmt::fmt nlohmann_json::nlohmann_json)
 # viewer/: the page in headless Chromium (skipped without chromium unless FLIGHTSIM_REQUIRE_BROWSER=1)
 if(FLIGHTSIM_VIEWER)

@@ -1,0 +1,62 @@
+// Tests - the bodies and poses the 3-D page places (runtime/output/view_geometry.h) against the reference.
+#include "runtime/output/view_geometry.h"
+
+#include <catch2/catch.hpp>
+
+#include "params/params.h"
+#include "runtime/output/ring_drawing.h"
+#include "runtime/reference/reference.h"
+
+namespace flightsim {
+namespace {
+
+// Quaternion from a rotation matrix and back: a few roundings of unit-sized numbers.
+constexpr double kRotationTolerance = 1e-14;
+
+}  // namespace
+
+TEST_CASE("The page's bodies are the platform, then the rings from the outside in", "[view]") {
+  const params::Params params = params::default_params();
+  const MachineShape shape = machine_shape(params);
+  REQUIRE(shape.bodies.size() == 4);
+  CHECK(shape.bodies[0].kind == BodyShape::Kind::Platform);
+  const ref::HingePoints hinges = ref::hinge_points(params);
+  CHECK(shape.base_hinges == hinges.base);
+  CHECK(shape.platform_hinges == hinges.platform);
+  double circumradius = 0.0;
+  for (const auto& a : hinges.platform) circumradius = std::max(circumradius, a.norm());
+  for (std::size_t k = 0; k < 3; ++k) {
+    const BodyShape& ring = shape.bodies[k + 1];
+    CHECK(ring.kind == BodyShape::Kind::Ring);
+    CHECK(ring.name == params.rings[k].name + " ring");
+    CHECK(ring.radius == kRingRadiusFactor[k] * circumradius);
+    CHECK(ring.joint_axis == static_cast<int>(k));  // x, y, z: MODEL.md's ring joints
+  }
+  CHECK(shape.bodies[1].radius > shape.bodies[2].radius);
+  CHECK(shape.bodies[2].radius > shape.bodies[3].radius);
+}
+
+TEST_CASE("Each body sits where the reference puts it: platform at p, rings at C, turned by R_k", "[view]") {
+  params::Params params = params::default_params();
+  params.center_offset = {0.02, -0.03, 0.25};  // C away from the platform centre
+  const MachineShape shape = machine_shape(params);
+  Sample sample;
+  sample.q << 0.03, -0.02, 0.04, 0.1, -0.05, 0.3, 0.7, -0.4, 2.5;
+  sample.qd.setConstant(5.0);  // rates must not move anything
+  sample.qdd.setConstant(-7.0);
+  const MachineFrame frame = machine_frame(params, shape, sample);
+  const ref::BodyMotion motion = ref::body_motion(params, sample.q, sample.qd, sample.qdd);
+  const params::Vec3 p(sample.q[0], sample.q[1], params.h + sample.q[2]);
+  REQUIRE(frame.bodies.size() == 4);
+  CHECK(frame.bodies[0].position == p);
+  for (std::size_t k = 0; k < 4; ++k) {
+    INFO("body " << k);
+    CHECK((frame.bodies[k].rotation.toRotationMatrix() - motion.rotation[k]).norm() <= kRotationTolerance);
+    if (k > 0) CHECK((frame.bodies[k].position - motion.center).norm() <= kRotationTolerance);
+  }
+  CHECK((motion.center - (p + motion.rotation[0] * params::Vec3(0.02, -0.03, 0.25))).norm() <= kRotationTolerance);
+  for (std::size_t i = 0; i < 6; ++i)
+    CHECK(frame.platform_hinges[i] == p + motion.rotation[0] * shape.platform_hinges[i]);
+}
+
+}  // namespace flightsim

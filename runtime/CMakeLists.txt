@@ -10,7 +10,9 @@ endif()
 # --- flightsim_runtime: reference model, engine, motion sources, outputs, the simulate pipeline
 add_library(flightsim_runtime STATIC
   reference/fk_algorithms.cpp
+  reference/mechanism.cpp
   reference/reference_assembly_mode.cpp
+  reference/reference_body_motion.cpp
   reference/reference_dynamics.cpp
   reference/reference_forward_kinematics.cpp
   reference/reference_kinematics.cpp

@@ -113,7 +113,7 @@ int run_fk(const Solver& solver, const params::Vec6& legs, const params::Vec6& g
   }
   if (!result.converged) {
     // A guess outside the machine's mode explains the failure: no path of its legs leads back into it.
-    const std::string guess_mode = ref::assembly_mode_violations(ref::assembly_mode_margins(solver.params(), guess));
+    const std::string guess_mode = ref::assembly_mode_violations(ref::assembly_mode_margins(solver.mechanism(), guess));
     return numerical_failure(
         err, "fk",
         fmt::format("not converged: the leg-length path from the guess could not be followed within {} "

@@ -21,7 +21,9 @@ params::Vec6 leg_accelerations(const params::Params& p, const params::Vec6& pose
 
 params::Efforts inverse_dynamics(const params::Params& p, const params::Vec9& q, const params::Vec9& qd, const params::Vec9& qdd) {
   params::Efforts efforts;
-  gen::inverse_dynamics(to_generated<double>(p), q, qd, qdd, efforts.F, efforts.M);
+  params::Vec3 ring_torques;  // the generated solver writes a fixed-size M
+  gen::inverse_dynamics(to_generated<double>(p), q, qd, qdd, efforts.F, ring_torques);
+  efforts.M = ring_torques;
   return efforts;
 }
 

@@ -7,45 +7,48 @@
 
 namespace flightsim {
 
-Solver::Solver(params::Params params, Engine engine) : params_(std::move(params)), engine_(engine) {}
+Solver::Solver(params::Params params, Engine engine)
+    : params_(std::move(params)), mechanism_(ref::mechanism_of(params_)), engine_(engine) {}
 
 const params::Params& Solver::params() const { return params_; }
+
+const ref::Mechanism& Solver::mechanism() const { return mechanism_; }
 
 Engine Solver::engine() const { return engine_; }
 
 params::Vec6 Solver::leg_lengths(const params::Vec6& pose) const {
-  return engine_ == Engine::Generated ? generated_engine::leg_lengths(params_, pose) : ref::leg_lengths(params_, pose);
+  return engine_ == Engine::Generated ? generated_engine::leg_lengths(params_, pose) : ref::leg_lengths(mechanism_, pose);
 }
 
 params::Mat6 Solver::leg_jacobian(const params::Vec6& pose) const {
   return engine_ == Engine::Generated ? generated_engine::leg_jacobian(params_, pose)
-                                      : ref::leg_jacobian(params_, pose);
+                                      : ref::leg_jacobian(mechanism_, pose);
 }
 
 params::Vec6 Solver::leg_rates(const params::Vec6& pose, const params::Vec6& pose_rate) const {
   return engine_ == Engine::Generated ? generated_engine::leg_rates(params_, pose, pose_rate)
-                                      : ref::leg_rates(params_, pose, pose_rate);
+                                      : ref::leg_rates(mechanism_, pose, pose_rate);
 }
 
 params::Vec6 Solver::leg_accelerations(const params::Vec6& pose, const params::Vec6& pose_rate,
                                        const params::Vec6& pose_acc) const {
   return engine_ == Engine::Generated ? generated_engine::leg_accelerations(params_, pose, pose_rate, pose_acc)
-                                      : ref::leg_accelerations(params_, pose, pose_rate, pose_acc);
+                                      : ref::leg_accelerations(mechanism_, pose, pose_rate, pose_acc);
 }
 
 params::Efforts Solver::inverse_dynamics(const params::Vec9& q, const params::Vec9& qd, const params::Vec9& qdd) const {
   return engine_ == Engine::Generated ? generated_engine::inverse_dynamics(params_, q, qd, qdd)
-                                      : ref::inverse_dynamics(params_, q, qd, qdd);
+                                      : ref::inverse_dynamics(mechanism_, q, qd, qdd);
 }
 
 params::Vec9 Solver::forward_dynamics(const params::Vec9& q, const params::Vec9& qd, const params::Vec6& F,
                                       const params::Vec3& M) const {
-  return engine_ == Engine::Generated ? generated_engine::forward_dynamics(params_, q, qd, F, M)
-                                      : ref::forward_dynamics(params_, q, qd, F, M);
+  if (engine_ == Engine::Generated) return generated_engine::forward_dynamics(params_, q, qd, F, M);
+  return ref::forward_dynamics(mechanism_, q, qd, F, M);
 }
 
 ref::LegModel Solver::leg_model() const {
-  return engine_ == Engine::Generated ? generated_engine::leg_model(params_) : ref::reference_leg_model(params_);
+  return engine_ == Engine::Generated ? generated_engine::leg_model(params_) : ref::reference_leg_model(mechanism_);
 }
 
 ref::FkResult Solver::forward_kinematics(const params::Vec6& legs, const params::Vec6& guess, int max_iterations,
@@ -55,7 +58,7 @@ ref::FkResult Solver::forward_kinematics(const params::Vec6& legs, const params:
 
 ref::MachineFkResult Solver::machine_forward_kinematics(const params::Vec6& legs, const params::Vec6& guess,
                                                         const ref::ContinuationLimits& limits) const {
-  return ref::machine_forward_kinematics(params_, leg_model(), legs, guess, limits);
+  return ref::machine_forward_kinematics(mechanism_, leg_model(), legs, guess, limits);
 }
 
 }  // namespace flightsim

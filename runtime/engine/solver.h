@@ -18,6 +18,8 @@ class Solver {
   Solver(params::Params params, Engine engine);
 
   const params::Params& params() const;
+  /// The same parameters resolved for the reference (ref::mechanism_of, computed once).
+  const ref::Mechanism& mechanism() const;
   Engine engine() const;
 
   /// L (m) for a pose (q1..q6).
@@ -44,6 +46,7 @@ class Solver {
 
  private:
   params::Params params_;
+  ref::Mechanism mechanism_;
   Engine engine_;
 };
 

@@ -58,26 +58,27 @@ void closed_polygon(LineWriter& w, const std::array<params::Vec3, 6>& points) {
   w.point(points.front());
 }
 
-void draw_instant(LineWriter& w, const params::Params& params, const ref::HingePoints& hinges, const Sample& s) {
-  const ref::BodyMotion motion = ref::body_motion(params, s.q, s.qd, s.qdd);
-  const params::Vec3 p(s.q[0], s.q[1], params.h + s.q[2]);  // MODEL.md: p = (q1, q2, h + q3)
+void draw_instant(LineWriter& w, const ref::Mechanism& mech, const Sample& s) {
+  const ref::BodyMotion motion = ref::body_motion(mech, s.q, s.qd, s.qdd);
+  const params::Vec3 p(s.q[0], s.q[1], mech.h + s.q[2]);  // MODEL.md: p = (q1, q2, h + q3)
+  const std::array<params::Vec3, 6>& base = mech.base_hinges;
   std::array<params::Vec3, 6> top;
-  for (std::size_t i = 0; i < 6; ++i) top[i] = p + motion.rotation[0] * hinges.platform[i];
+  for (std::size_t i = 0; i < 6; ++i) top[i] = p + motion.bodies[0].rotation * mech.platform_hinges[i];
   const std::string when = fmt::format("t = {} s", s.t);
   w.begin_set(when + ": " + kPartNames[0]);
-  closed_polygon(w, hinges.base);
+  closed_polygon(w, base);
   w.begin_set(when + ": " + kPartNames[1]);
   // One "x y z dx dy dz" line per leg, drawn `with vectors nohead`: as 2-point scans separated by blank
   // lines, splot would take the legs for a grid and also join their ends across scans.
-  for (std::size_t i = 0; i < 6; ++i) w.vector(hinges.base[i], top[i] - hinges.base[i]);
+  for (std::size_t i = 0; i < 6; ++i) w.vector(base[i], top[i] - base[i]);
   w.begin_set(when + ": " + kPartNames[2]);
   closed_polygon(w, top);
-  for (std::size_t k = 0; k < 3; ++k) {
+  for (std::size_t k = 0; k + 1 < motion.bodies.size() && k < 3; ++k) {
     w.begin_set(when + ": " + kPartNames[k + 3]);
-    const params::Mat3& r = motion.rotation[k + 1];
+    const params::Mat3& r = motion.bodies[k + 1].rotation;
     const params::Vec3 u = r.col(kRingPlaneAxes[k][0]);
     const params::Vec3 v = r.col(kRingPlaneAxes[k][1]);
-    const double radius = drawn_ring_radius(k, hinges.platform);
+    const double radius = drawn_ring_radius(k, mech.platform_hinges);
     for (int n = 0; n <= kCircleSegments; ++n) {
       const double angle = 2.0 * std::numbers::pi * n / kCircleSegments;
       w.point(motion.center + radius * (std::cos(angle) * u + std::sin(angle) * v));
@@ -99,9 +100,9 @@ std::vector<std::size_t> mechanism_instants(std::size_t sample_count) {
 
 MechanismData mechanism_data(const params::Params& params, std::span<const Sample> samples,
                              std::span<const std::size_t> instants) {
-  const ref::HingePoints hinges = ref::hinge_points(params);
+  const ref::Mechanism mech = ref::mechanism_of(params);
   LineWriter writer;
-  for (const std::size_t k : instants) draw_instant(writer, params, hinges, samples[k]);
+  for (const std::size_t k : instants) draw_instant(writer, mech, samples[k]);
   return writer.finish();
 }
 

@@ -1,6 +1,6 @@
 // Output - the 3-D picture of the mechanism (base, legs, platform, three rings) at a few instants.
 //
-// Geometry only: the points come from ref::hinge_points, ref::body_motion's rotations and the turntable
+// Geometry only: the points come from ref::Mechanism's hinges, ref::body_motion's rotations and the turntable
 // centre c (MODEL.md "Geometry", "Kinematics"). Rings are circles drawn as ring_drawing.h says.
 #pragma once
 

@@ -56,8 +56,9 @@ GimbalApproach gimbal_approach(std::span<const Sample> samples) {
 
 LegConditioning leg_conditioning(const params::Params& params, std::span<const Sample> samples) {
   LegConditioning worst;
+  const ref::Mechanism mech = ref::mechanism_of(params);
   for (const Sample& s : samples) {
-    const double condition = condition_number(ref::leg_jacobian(params, s.q.head<6>()));
+    const double condition = condition_number(ref::leg_jacobian(mech, s.q.head<6>()));
     if (condition > worst.max_condition || std::isnan(condition)) worst = {condition, s.t};
   }
   return worst;
@@ -68,11 +69,12 @@ CouplingEffect coupling_effect(const params::Params& params, std::span<const Sam
                                const ProgressFunction& progress) {
   constexpr std::size_t kProgressStride = 1024;
   CouplingEffect c;
+  const ref::Mechanism mech = ref::mechanism_of(params);
   for (const Sample& s : samples) {
     const auto k = static_cast<std::size_t>(&s - samples.data());
     if (progress && k % kProgressStride == 0) progress(k, samples.size());
-    const params::Vec6 full = ref::inverse_dynamics(params, s.q, s.qd, s.qdd, ref::Coupling::Full).F;
-    const params::Vec6 paper = ref::inverse_dynamics(params, s.q, s.qd, s.qdd, ref::Coupling::PaperNeglected).F;
+    const params::Vec6 full = ref::inverse_dynamics(mech, s.q, s.qd, s.qdd, ref::Coupling::Full).F;
+    const params::Vec6 paper = ref::inverse_dynamics(mech, s.q, s.qd, s.qdd, ref::Coupling::PaperNeglected).F;
     for (int i = 0; i < 6; ++i) {
       const double d = std::abs(full[i] - paper[i]);
       if (d > c.max_difference) {

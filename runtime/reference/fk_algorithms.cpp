@@ -105,11 +105,11 @@ FkResult continuation_forward_kinematics(const LegModel& model, const Vec6& legs
   return result;
 }
 
-MachineFkResult machine_forward_kinematics(const Params& params, const LegModel& model, const Vec6& legs,
+MachineFkResult machine_forward_kinematics(const Mechanism& mech, const LegModel& model, const Vec6& legs,
                                            const Vec6& guess, const ContinuationLimits& limits) {
   MachineFkResult result{continuation_forward_kinematics(model, legs, guess, limits), {}};
   result.fk.pose = canonical_pose(result.fk.pose);
-  result.margins = assembly_mode_margins(params, result.fk.pose);
+  result.margins = assembly_mode_margins(mech, result.fk.pose);
   return result;
 }
 

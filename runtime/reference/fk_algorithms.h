@@ -14,8 +14,8 @@ struct LegModel {
   std::function<Mat6(const Vec6&)> jacobian;
 };
 
-/// The reference's own L and ∂L/∂q for `params` (the model holds a copy of them).
-LegModel reference_leg_model(const Params& params);
+/// The reference's own L and ∂L/∂q for `mech` (the model holds a copy of it).
+LegModel reference_leg_model(const Mechanism& mech);
 
 /// Plain Newton–Raphson from `guess` (the contract of ref::forward_kinematics).
 FkResult newton_forward_kinematics(const LegModel& model, const Vec6& legs, const Vec6& guess, int max_iterations,
@@ -49,7 +49,7 @@ struct MachineFkResult {
   bool answered() const { return fk.converged && margins.min() > 0; }
 };
 
-MachineFkResult machine_forward_kinematics(const Params& params, const LegModel& model, const Vec6& legs,
+MachineFkResult machine_forward_kinematics(const Mechanism& mech, const LegModel& model, const Vec6& legs,
                                            const Vec6& guess, const ContinuationLimits& limits = {});
 
 }  // namespace flightsim::ref

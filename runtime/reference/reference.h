@@ -1,108 +1,119 @@
-// Hand-written numeric reference of MODEL.md (Eigen, double): kinematics, Newton–Euler dynamics,
-// mass matrix, energy and forward kinematics. Written for clarity, not speed.
+// Hand-written numeric reference of MODEL.md (Eigen, double) for any mechanism of its "General
+// mechanisms" family: kinematics, virtual-power dynamics, mass matrix, energy, gimbal determinant and
+// forward kinematics. Written for clarity, not speed.
 //
 // It is the independent second opinion the generated solvers are tested against: every formula here
 // is transcribed from MODEL.md by hand, rates and accelerations are derived by hand (product rule on
 // the angular-velocity formulas), and nothing uses finite differences.
 //
-// Conventions (MODEL.md): q = (q1..q9); pose = q1..q6; p = (q1, q2, h + q3);
-// R_P = Rx(q4) Ry(q5) Rz(q6), R_1 = R_P Rx(q7), R_2 = R_1 Ry(q8), R_3 = R_2 Rz(q9); all vectors in B.
-// Preconditions common to all functions: params valid (as returned by parse_params/default_params),
-// inputs finite. Functions that solve the 6×6 leg system additionally need a non-singular pose.
+// Conventions (MODEL.md): q = (q1..q(6+n)) for a mechanism with n rings; pose = q1..q6;
+// p = (q1, q2, h + q3); R_P = Rx(q4) Ry(q5) Rz(q6), R_k = R_{k−1} Rot(u_k, q_{6+k}); all vectors in B.
+// Preconditions common to all functions: the mechanism comes from a valid parameter set, inputs are
+// finite. A q, q̇, q̈ or M of the wrong length for the mechanism's ring count throws
+// std::invalid_argument (a programming error). Functions that solve the 6×6 leg system additionally
+// need a non-singular pose; the dynamics need the platform's masses (params::InputError naming
+// "platform" when the file has none).
 #pragma once
 
 #include <Eigen/Dense>
 #include <array>
 #include <string>
+#include <vector>
 
 #include "params/params.h"
 #include "params/value_types.h"
+#include "runtime/reference/mechanism.h"
 
 namespace flightsim::ref {
 
 // The reference computes on the shared parameter and value types.
-using params::InertiaEntries;
 using params::Params;
 using params::Efforts;
-using params::Mat3;
 using params::Mat6;
 using params::Mat9;
-using params::Vec3;
+using params::MatQ;
 using params::Vec6;
 using params::Vec9;
+using params::VecM;
+using params::VecQ;
 
-// --- Geometry and rotations ------------------------------------------------------------------------
-
-/// Hinge points: a_i in the platform frame (z = 0), b_i in B (z = 0), m; index i−1 for leg i.
-struct HingePoints {
-  std::array<Vec3, 6> platform;
-  std::array<Vec3, 6> base;
-};
-
-/// MODEL.md "Geometry" (paper eqs. 1–2 corrected).
-HingePoints hinge_points(const Params& params);
+// --- Rotations ------------------------------------------------------------------------------------
 
 /// Active rotations about the x, y, z axes by `angle` rad (MODEL.md "Generalised coordinates").
 Mat3 rot_x(double angle);
 Mat3 rot_y(double angle);
 Mat3 rot_z(double angle);
 
+/// Rot(u, θ) = I + sin θ [u]× + (1 − cos θ) [u]×² (Rodrigues) about the unit axis u.
+Mat3 axis_rotation(const Vec3& axis, double angle);
+
 /// R_P = Rx(q4) Ry(q5) Rz(q6): platform frame to B.
 Mat3 platform_rotation(const Vec6& pose);
 
-/// The 3×3 tensor [[Ixx, Ixy, Ixz], [Ixy, Iyy, Iyz], [Ixz, Iyz, Izz]] (kg·m²) of URDF-style entries.
-Mat3 inertia_tensor(const InertiaEntries& entries);
-
-// --- Kinematics (MODEL.md "Kinematics") -----------------------------------------------------------
+// --- Kinematics (MODEL.md "Kinematics"; pose-only, any 3-D hinge points) ---------------------------
 
 /// L_i = |p + R_P a_i − b_i| (m).
-Vec6 leg_lengths(const Params& params, const Vec6& pose);
+Vec6 leg_lengths(const Mechanism& mech, const Vec6& pose);
 
 /// ∂L_i/∂q_j (row i, column j = 1..6): m/m for q1..q3, m/rad for q4..q6. Analytic.
-Mat6 leg_jacobian(const Params& params, const Vec6& pose);
+Mat6 leg_jacobian(const Mechanism& mech, const Vec6& pose);
 
 /// L̇ (m/s) for pose rates q̇1..q̇6 (m/s, rad/s).
-Vec6 leg_rates(const Params& params, const Vec6& pose, const Vec6& pose_rate);
+Vec6 leg_rates(const Mechanism& mech, const Vec6& pose, const Vec6& pose_rate);
 
 /// L̈ (m/s²) for pose accelerations q̈1..q̈6 (m/s², rad/s²).
-Vec6 leg_accelerations(const Params& params, const Vec6& pose, const Vec6& pose_rate, const Vec6& pose_acc);
+Vec6 leg_accelerations(const Mechanism& mech, const Vec6& pose, const Vec6& pose_rate, const Vec6& pose_acc);
 
-/// Rotations, angular velocities/accelerations and the turntable centre's motion, everything in B.
+/// Motion of one body, everything in B.
+struct BodyState {
+  Mat3 rotation;                 ///< body frame to B
+  Vec3 omega, alpha;             ///< angular velocity (rad/s) and acceleration (rad/s²)
+  Vec3 com, com_velocity, com_acceleration;  ///< mass centre r_k (m), ṙ_k, r̈_k
+};
+
+/// Every body's motion: body 0 is the platform (alpha = ε_P), body k = 1..n ring k.
 struct BodyMotion {
-  std::array<Mat3, 4> rotation;               ///< R_P, R_1, R_2, R_3
-  Vec3 omega_platform, epsilon_platform;      ///< ω_P (rad/s), ε_P (rad/s²)
-  std::array<Vec3, 3> omega_ring, alpha_ring; ///< ω_k, α_k (k = outer, middle, inner)
+  std::vector<BodyState> bodies;
+  std::vector<Vec3> joint_axes;  ///< e_k = R_{k−1} u_k, k = 1..n (index k−1): ring k's axis in B
   Vec3 center, center_velocity, center_acceleration;  ///< c = p + R_P d (m), ċ, c̈
 };
 
-/// MODEL.md "Kinematics": ω and their exact time derivatives for the state (q, q̇, q̈).
-BodyMotion body_motion(const Params& params, const Vec9& q, const Vec9& qd, const Vec9& qdd);
+/// MODEL.md "General mechanisms": rotations, ω, α and the mass centres' motion for the state
+/// (q, q̇, q̈) of length 6 + n. A kinematics-only mechanism puts the platform's mass centre at A.
+BodyMotion body_motion(const Mechanism& mech, const VecQ& q, const VecQ& qd, const VecQ& qdd);
+
+/// det W, W = [R_P u_1, R_1 u_2, R_2 u_3] (unit world axes as columns), for 3 rings: zero at the gimbal
+/// singularity, cos q8 for the default axes. With fewer rings the ring rates can always be produced
+/// (MODEL.md: no gimbal singularity), and the function returns 1, the value of an orthogonal gimbal.
+double gimbal_determinant(const Mechanism& mech, const VecQ& q);
 
 // --- Dynamics (MODEL.md "Inverse dynamics", "Forward dynamics") -------------------------------------
 
-/// Full: MODEL.md's coupled model. PaperNeglected: the paper's simplification (eq. 24/25): rings act on the
-/// platform only as point masses at C (their m·(c̈−g) kept), their angular-momentum rates Ḣ_1..Ḣ_3 dropped
-/// from the leg-force moment equation; ring torques still MODEL.md's.
+/// Full: MODEL.md's coupled model. PaperNeglected: the paper's simplification (eq. 24/25): the rings act on
+/// the platform only as point masses at their mass centres (their m_k·(r̈_k − g) kept), their angular-
+/// momentum rates Ḣ_1..Ḣ_n dropped from the leg-force moment equation; ring torques still MODEL.md's.
 enum class Coupling { Full, PaperNeglected };
 
-/// Efforts that produce q̈ at (q, q̇). Precondition: the leg wrench matrix at q is non-singular.
-Efforts inverse_dynamics(const Params& params, const Vec9& q, const Vec9& qd, const Vec9& qdd,
+/// Efforts (F, M of length n) that produce q̈ at (q, q̇). Precondition: the leg wrench matrix at q is
+/// non-singular. With off-centre masses M includes the gravity moments about the ring axes.
+Efforts inverse_dynamics(const Mechanism& mech, const VecQ& q, const VecQ& qd, const VecQ& qdd,
                          Coupling coupling = Coupling::Full);
 
-/// MODEL.md power-balance energy E = kinetic + potential (J); potential is zero at z = 0 of B.
-double energy(const Params& params, const Vec9& q, const Vec9& qd);
+/// MODEL.md power-balance energy E = Σ_k ½ m_k|ṙ_k|² + ½ ω_kᵀ J_kw ω_k + m_k g0 z(r_k) (J), bodies
+/// k = 0..n; potential is zero at z = 0 of B.
+double energy(const Mechanism& mech, const VecQ& q, const VecQ& qd);
 
-/// Q = (J_Lᵀ F ; M1, M2, M3): generalised forces of the efforts (N for q1..q3, N·m for q4..q9).
-Vec9 generalized_forces(const Params& params, const Vec9& q, const Efforts& efforts);
+/// Q = (J_Lᵀ F ; M1..Mn): generalised forces of the efforts (N for q1..q3, N·m for q4..q(6+n)).
+VecQ generalized_forces(const Mechanism& mech, const VecQ& q, const Efforts& efforts);
 
-/// M(q) of M(q) q̈ + h(q, q̇) = Q (kg, kg·m, kg·m² blocks). Symmetric positive definite.
-Mat9 mass_matrix(const Params& params, const Vec9& q);
+/// M(q) of M(q) q̈ + h(q, q̇) = Q (kg, kg·m, kg·m² blocks), (6+n)×(6+n). Symmetric positive definite.
+MatQ mass_matrix(const Mechanism& mech, const VecQ& q);
 
 /// h(q, q̇): velocity-product and gravity terms, so that Q = M q̈ + h.
-Vec9 bias_forces(const Params& params, const Vec9& q, const Vec9& qd);
+VecQ bias_forces(const Mechanism& mech, const VecQ& q, const VecQ& qd);
 
 /// q̈ solving M(q) q̈ = Q(F, M) − h(q, q̇) (LDLT). Preconditions as inverse_dynamics.
-Vec9 forward_dynamics(const Params& params, const Vec9& q, const Vec9& qd, const Vec6& F, const Vec3& M);
+VecQ forward_dynamics(const Mechanism& mech, const VecQ& q, const VecQ& qd, const Vec6& F, const VecM& M);
 
 // --- Assembly mode (README "Forward kinematics: the machine's assembly mode") -----------------------
 
@@ -110,7 +121,7 @@ Vec9 forward_dynamics(const Params& params, const Vec9& q, const Vec9& qd, const
 /// the platform centre), so ∂L/∂q = leg_line_matrix · diag(I, U(q4, q5)). Unlike det ∂L/∂q, whose sign
 /// also flips with cos q5 (the angle parameterization), its determinant depends on the physical pose
 /// only and vanishes exactly at the mechanism's parallel singularities.
-Mat6 leg_line_matrix(const Params& params, const Vec6& pose);
+Mat6 leg_line_matrix(const Mechanism& mech, const Vec6& pose);
 
 /// The three tests that put a pose in the machine's own assembly mode, each a dimensionless margin:
 /// 1 at home, positive inside the mode, zero on its border.
@@ -122,7 +133,7 @@ struct AssemblyModeMargins {
   double min() const;
 };
 
-AssemblyModeMargins assembly_mode_margins(const Params& params, const Vec6& pose);
+AssemblyModeMargins assembly_mode_margins(const Mechanism& mech, const Vec6& pose);
 
 /// What the margins that are not positive mean, joined by "; " (empty inside the mode), e.g.
 /// "a platform hinge below the base plane (clearance margin -0.99)".
@@ -150,7 +161,7 @@ inline constexpr double kFkSingularRatio = 6 * 2.220446049250313e-16;
 /// Newton–Raphson on L(q) − legs with the analytic Jacobian, from `guess`; residual = max |L_i(pose) − legs_i| (m).
 /// Stops when converged, when the Jacobian is singular, when the residual is not finite, or after
 /// max_iterations steps.
-FkResult forward_kinematics(const Params& params, const Vec6& legs, const Vec6& guess,
+FkResult forward_kinematics(const Mechanism& mech, const Vec6& legs, const Vec6& guess,
                             int max_iterations = 50, double tolerance = 1e-12);
 
 }  // namespace flightsim::ref

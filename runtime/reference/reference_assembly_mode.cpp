@@ -29,8 +29,8 @@ std::string margin_text(double margin) {
 
 }  // namespace
 
-Mat6 leg_line_matrix(const Params& params, const Vec6& pose) {
-  const detail::LegVectors legs = detail::leg_vectors(params, pose);
+Mat6 leg_line_matrix(const Mechanism& mech, const Vec6& pose) {
+  const detail::LegVectors legs = detail::leg_vectors(mech, pose);
   Mat6 lines;
   for (int i = 0; i < 6; ++i) {
     const auto k = static_cast<std::size_t>(i);
@@ -43,12 +43,12 @@ Mat6 leg_line_matrix(const Params& params, const Vec6& pose) {
 
 double AssemblyModeMargins::min() const { return std::min({leg_lines, base_clearance, facing}); }
 
-AssemblyModeMargins assembly_mode_margins(const Params& params, const Vec6& pose) {
+AssemblyModeMargins assembly_mode_margins(const Mechanism& mech, const Vec6& pose) {
   const Vec6 home = Vec6::Zero();
-  const detail::LegVectors legs = detail::leg_vectors(params, pose);
-  const detail::LegVectors home_legs = detail::leg_vectors(params, home);
+  const detail::LegVectors legs = detail::leg_vectors(mech, pose);
+  const detail::LegVectors home_legs = detail::leg_vectors(mech, home);
   AssemblyModeMargins margins;
-  margins.leg_lines = leg_line_matrix(params, pose).determinant() / leg_line_matrix(params, home).determinant();
+  margins.leg_lines = leg_line_matrix(mech, pose).determinant() / leg_line_matrix(mech, home).determinant();
   margins.base_clearance = legs.leg[0].z() / home_legs.leg[0].z();
   for (std::size_t i = 1; i < 6; ++i) {
     margins.base_clearance = std::min(margins.base_clearance, legs.leg[i].z() / home_legs.leg[i].z());

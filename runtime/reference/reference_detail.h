@@ -6,7 +6,7 @@
 namespace flightsim::ref::detail {
 
 /// p = (q1, q2, h + q3) (m): position of the platform centre A in B.
-Vec3 platform_position(const Params& params, const Vec6& pose);
+Vec3 platform_position(const Mechanism& mech, const Vec6& pose);
 
 /// U(q4, q5) = [ex, Rx(q4) ey, Rx(q4) Ry(q5) ez]: ω_P = U (q̇4, q̇5, q̇6).
 Mat3 angular_velocity_map(const Vec6& pose);
@@ -20,9 +20,9 @@ struct LegVectors {
   std::array<Vec3, 6> lever;
   std::array<Vec3, 6> leg;
 };
-LegVectors leg_vectors(const Params& params, const Vec6& pose);
+LegVectors leg_vectors(const Mechanism& mech, const Vec6& pose);
 
-/// J_w = R J Rᵀ: a body-frame inertia tensor expressed in B.
-Mat3 world_inertia(const Mat3& rotation, const InertiaEntries& entries);
+/// Throws std::invalid_argument unless `vector` has `expected` entries; `name` says which argument.
+void require_size(const char* name, Eigen::Index size, int expected);
 
 }  // namespace flightsim::ref::detail

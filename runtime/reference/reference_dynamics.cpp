@@ -1,5 +1,6 @@
-// Reference dynamics: coupled Newton–Euler inverse dynamics, energy, generalised forces, M(q), h(q, q̇)
-// and forward dynamics (MODEL.md "Inverse dynamics", "Forward dynamics").
+// Reference dynamics in virtual-power form (MODEL.md "General mechanisms"): inverse dynamics, energy,
+// generalised forces, M(q), h(q, q̇) and forward dynamics, for any hinge points, ring axes and mass
+// centres. With every mass centre on its joint this is MODEL.md's coupled Newton–Euler form.
 #include <Eigen/Cholesky>
 #include <Eigen/QR>
 
@@ -9,22 +10,80 @@
 namespace flightsim::ref {
 namespace {
 
-double ring_mass(const Params& params) {
-  return params.rings[0].mass + params.rings[1].mass + params.rings[2].mass;
+const MassProperties& platform_of(const Mechanism& mech) {
+  if (!mech.platform) {
+    throw params::InputError("the dynamics need the key \"platform\" (platform mass and inertia), which the parameter file does not give");
+  }
+  return *mech.platform;
 }
 
-Vec3 gravity_vector(const Params& params) { return {0.0, 0.0, -params.gravity}; }
+/// Body k's mass properties, k = 0 (platform) .. n.
+const MassProperties& mass_of(const Mechanism& mech, std::size_t body) {
+  return body == 0 ? platform_of(mech) : mech.rings[body - 1].body;
+}
 
-// Ḣ = J_w α + ω × (J_w ω): rate of angular momentum about the mass centre (MODEL.md "Inverse dynamics").
-Vec3 angular_momentum_rate(const Mat3& rotation, const InertiaEntries& inertia, const Vec3& omega,
-                           const Vec3& alpha) {
-  const Mat3 jw = detail::world_inertia(rotation, inertia);
-  return jw * alpha + omega.cross(jw * omega);
+/// What body k asks of the bodies that carry it: the force f_k = m_k (r̈_k − g) at its mass centre and
+/// the rate of angular momentum about that centre Ḣ_k = J_kw α_k + ω_k × (J_kw ω_k).
+struct InertialLoad {
+  Vec3 force, momentum_rate;
+};
+
+std::vector<InertialLoad> inertial_loads(const Mechanism& mech, const BodyMotion& m) {
+  const Vec3 g(0.0, 0.0, -mech.gravity);
+  std::vector<InertialLoad> loads;
+  for (std::size_t k = 0; k < m.bodies.size(); ++k) {
+    const BodyState& body = m.bodies[k];
+    const MassProperties& mass = mass_of(mech, k);
+    const Mat3 jw = body.rotation * mass.inertia * body.rotation.transpose();
+    loads.push_back({mass.mass * (body.com_acceleration - g), jw * body.alpha + body.omega.cross(jw * body.omega)});
+  }
+  return loads;
+}
+
+/// The virtual-power sums Σ_k [f_k · ∂ṙ_k/∂v + Ḣ_k · ∂ω_k/∂v] for the platform's twist and the ring rates.
+/// A twist (v_A, ω_P) moves every body rigidly about A (∂ṙ_k/∂ω_P = [·] × (r_k − p)), ring rate q̇_{6+k}
+/// turns bodies k..n about the axis e_k through C; so the sums are resultants and moments of the loads.
+struct GeneralizedLoads {
+  Vec3 force;     ///< Σ f_k: pairs with v_A = (q̇1, q̇2, q̇3)
+  Vec3 moment;    ///< Σ (r_k − p) × f_k + Ḣ_k about A: pairs with ω_P
+  VecM ring;      ///< e_k · Σ_{j>=k} (r_j − c) × f_j + Ḣ_j: pairs with q̇_{6+k}
+};
+
+GeneralizedLoads generalized_loads(const Mechanism& mech, const VecQ& q, const VecQ& qd, const VecQ& qdd,
+                                   Coupling coupling) {
+  const BodyMotion m = body_motion(mech, q, qd, qdd);
+  const std::vector<InertialLoad> loads = inertial_loads(mech, m);
+  const Vec3 p = detail::platform_position(mech, q.head<6>());
+  const int n = mech.ring_count();
+  GeneralizedLoads out{Vec3::Zero(), Vec3::Zero(), VecM::Zero(n)};
+  // Ring torques from the innermost ring outwards: motor k carries ring k and every ring inside it.
+  Vec3 carried = Vec3::Zero();  // Σ_{j>=k} about C
+  for (int k = n; k >= 1; --k) {
+    const auto j = static_cast<std::size_t>(k);
+    carried += (m.bodies[j].com - m.center).cross(loads[j].force) + loads[j].momentum_rate;
+    out.ring[k - 1] = m.joint_axes[j - 1].dot(carried);
+  }
+  for (std::size_t k = 0; k < loads.size(); ++k) {
+    out.force += loads[k].force;
+    out.moment += (m.bodies[k].com - p).cross(loads[k].force);
+    // PaperNeglected: the rings load the platform only as point masses at their mass centres.
+    if (k == 0 || coupling == Coupling::Full) out.moment += loads[k].momentum_rate;
+  }
+  return out;
+}
+
+/// Q(q, q̇, q̈) in q coordinates: Q_{1..3} = Σ f_k, Q_{4..6} = Uᵀ (moment about A) as ω_P = U q̇_{4..6},
+/// Q_{6+k} = the ring sums.
+VecQ generalized_inertial_forces(const Mechanism& mech, const VecQ& q, const VecQ& qd, const VecQ& qdd) {
+  const GeneralizedLoads loads = generalized_loads(mech, q, qd, qdd, Coupling::Full);
+  VecQ forces(mech.coordinate_count());
+  forces << loads.force, detail::angular_velocity_map(q.head<6>()).transpose() * loads.moment, loads.ring;
+  return forces;
 }
 
 // Columns (s_i ; r_i × s_i): the wrench about A of a unit force along leg i (paper eq. 25's [S; R]).
-Mat6 leg_wrench_matrix(const Params& params, const Vec6& pose) {
-  const detail::LegVectors legs = detail::leg_vectors(params, pose);
+Mat6 leg_wrench_matrix(const Mechanism& mech, const Vec6& pose) {
+  const detail::LegVectors legs = detail::leg_vectors(mech, pose);
   Mat6 wrenches;
   for (int i = 0; i < 6; ++i) {
     const Vec3 s = legs.leg[i].normalized();
@@ -35,90 +94,65 @@ Mat6 leg_wrench_matrix(const Params& params, const Vec6& pose) {
 
 }  // namespace
 
-Efforts inverse_dynamics(const Params& params, const Vec9& q, const Vec9& qd, const Vec9& qdd, Coupling coupling) {
-  const BodyMotion m = body_motion(params, q, qd, qdd);
-  const Vec3 g = gravity_vector(params);
-  const double m_r = ring_mass(params);
-  const Vec3 platform_force = params.platform_mass * (qdd.head<3>() - g);
-  // The turntable's mass centre is C, so the rings load the platform with m_r (c̈ − g) at C.
-  const Vec3 ring_force = m_r * (m.center_acceleration - g);
-  const Vec3 offset = m.rotation[0] * Eigen::Map<const Vec3>(params.center_offset.data());
-
-  std::array<Vec3, 3> ring_h_dot;  // Ḣ_1, Ḣ_2, Ḣ_3 about C
-  for (std::size_t k = 0; k < 3; ++k) {
-    ring_h_dot[k] =
-        angular_momentum_rate(m.rotation[k + 1], params.rings[k].inertia, m.omega_ring[k], m.alpha_ring[k]);
-  }
-  const Vec3 platform_h_dot =
-      angular_momentum_rate(m.rotation[0], params.platform_inertia, m.omega_platform, m.epsilon_platform);
-
-  // MODEL.md "Inverse dynamics", six leg forces: Σ F_i s_i = m0 (p̈ − g) + m_r (c̈ − g) and
-  // Σ F_i (r_i × s_i) = Ḣ_P + Ḣ_1 + Ḣ_2 + Ḣ_3 + r_d × m_r (c̈ − g). PaperNeglected drops Ḣ_1..Ḣ_3.
-  Vec3 moment = platform_h_dot + offset.cross(ring_force);
-  if (coupling == Coupling::Full) moment += ring_h_dot[0] + ring_h_dot[1] + ring_h_dot[2];
-  Vec6 rhs;
-  rhs << platform_force + ring_force, moment;
-
+Efforts inverse_dynamics(const Mechanism& mech, const VecQ& q, const VecQ& qd, const VecQ& qdd, Coupling coupling) {
+  const GeneralizedLoads loads = generalized_loads(mech, q, qd, qdd, coupling);
+  // Q_{1..6} = J_Lᵀ F with J_L = (leg wrench matrix)ᵀ diag(I, U): in twist coordinates the leg forces
+  // balance (Σ f_k ; moment about A) directly, which needs no inverse of U (singular at cos q5 = 0).
+  Vec6 wrench;
+  wrench << loads.force, loads.moment;
   Efforts efforts;
   // Column-pivoting QR: rank-revealing and backward stable, so near-singular poses degrade gracefully.
-  efforts.F = leg_wrench_matrix(params, q.head<6>()).colPivHouseholderQr().solve(rhs);
-  // MODEL.md ring torques: each motor carries its own ring and every ring inside it.
-  const Vec3 axis1 = m.rotation[0].col(0), axis2 = m.rotation[1].col(1), axis3 = m.rotation[2].col(2);
-  efforts.M << axis1.dot(ring_h_dot[0] + ring_h_dot[1] + ring_h_dot[2]),  //
-      axis2.dot(ring_h_dot[1] + ring_h_dot[2]),                             //
-      axis3.dot(ring_h_dot[2]);
+  efforts.F = leg_wrench_matrix(mech, q.head<6>()).colPivHouseholderQr().solve(wrench);
+  efforts.M = loads.ring;
   return efforts;
 }
 
-double energy(const Params& params, const Vec9& q, const Vec9& qd) {
-  // MODEL.md "Inverse dynamics", power balance: E = ½ m0|ṗ|² + ½ ω_Pᵀ J0w ω_P
-  //   + Σ_k (½ m_k'|ċ|² + ½ ω_kᵀ J_kw ω_k) + g0 (m0 p_z + m_r c_z).
-  const BodyMotion m = body_motion(params, q, qd, Vec9::Zero());
-  const Vec3& omega_p = m.omega_platform;
-  double kinetic = 0.5 * params.platform_mass * qd.head<3>().squaredNorm() +
-                   0.5 * omega_p.dot(detail::world_inertia(m.rotation[0], params.platform_inertia) * omega_p);
-  for (std::size_t k = 0; k < 3; ++k) {
-    const Vec3& omega = m.omega_ring[k];
-    kinetic += 0.5 * params.rings[k].mass * m.center_velocity.squaredNorm() +
-               0.5 * omega.dot(detail::world_inertia(m.rotation[k + 1], params.rings[k].inertia) * omega);
+double energy(const Mechanism& mech, const VecQ& q, const VecQ& qd) {
+  const BodyMotion m = body_motion(mech, q, qd, VecQ::Zero(q.size()));
+  double total = 0;
+  for (std::size_t k = 0; k < m.bodies.size(); ++k) {
+    const BodyState& body = m.bodies[k];
+    const MassProperties& mass = mass_of(mech, k);
+    const Vec3 spin = body.rotation.transpose() * body.omega;  // ω in the body frame: ωᵀ J_w ω = spinᵀ J spin
+    total += 0.5 * mass.mass * body.com_velocity.squaredNorm() + 0.5 * spin.dot(mass.inertia * spin) +
+             mass.mass * mech.gravity * body.com.z();
   }
-  const double p_z = params.h + q[2];
-  const double potential = params.gravity * (params.platform_mass * p_z + ring_mass(params) * m.center.z());
-  return kinetic + potential;
+  return total;
 }
 
-Vec9 generalized_forces(const Params& params, const Vec9& q, const Efforts& efforts) {
-  // MODEL.md "Forward dynamics": Q = (J_Lᵀ F ; M1, M2, M3), by virtual work with L̇ = J_L q̇_{1..6}.
-  Vec9 forces;
-  forces << leg_jacobian(params, q.head<6>()).transpose() * efforts.F, efforts.M;
+VecQ generalized_forces(const Mechanism& mech, const VecQ& q, const Efforts& efforts) {
+  // MODEL.md "Forward dynamics": Q = (J_Lᵀ F ; M1..Mn), by virtual work with L̇ = J_L q̇_{1..6}.
+  detail::require_size("q", q.size(), mech.coordinate_count());
+  detail::require_size("M", efforts.M.size(), mech.ring_count());
+  VecQ forces(mech.coordinate_count());
+  forces << leg_jacobian(mech, q.head<6>()).transpose() * efforts.F, efforts.M;
   return forces;
 }
 
-// Q(q, q̇, q̈) = generalized_forces(inverse_dynamics(q, q̇, q̈)) equals M(q) q̈ + h(q, q̇) and is affine
-// in q̈ (the leg system's matrix does not depend on q̈; its right-hand side and the ring torques are
-// affine in q̈). So column j of M is Q at q̇ = 0, q̈ = e_j with gravity switched off (then h = 0
-// exactly: no velocity products and no weight), and h is Q at q̈ = 0 with gravity kept.
-Mat9 mass_matrix(const Params& params, const Vec9& q) {
-  Params weightless = params;
+// Q(q, q̇, q̈) = M(q) q̈ + h(q, q̇) is affine in q̈ (the loads are), so column j of M is Q at q̇ = 0,
+// q̈ = e_j with gravity switched off (then h = 0 exactly: no velocity products and no weight), and h is
+// Q at q̈ = 0 with gravity kept.
+MatQ mass_matrix(const Mechanism& mech, const VecQ& q) {
+  Mechanism weightless = mech;
   weightless.gravity = 0.0;
-  Mat9 mass;
-  for (int j = 0; j < 9; ++j) {
-    const Vec9 unit = Vec9::Unit(j);
-    mass.col(j) = generalized_forces(weightless, q, inverse_dynamics(weightless, q, Vec9::Zero(), unit));
+  const int size = mech.coordinate_count();
+  MatQ mass(size, size);
+  for (int j = 0; j < size; ++j) {
+    mass.col(j) = generalized_inertial_forces(weightless, q, VecQ::Zero(size), VecQ::Unit(size, j));
   }
   return mass;
 }
 
-Vec9 bias_forces(const Params& params, const Vec9& q, const Vec9& qd) {
-  return generalized_forces(params, q, inverse_dynamics(params, q, qd, Vec9::Zero()));
+VecQ bias_forces(const Mechanism& mech, const VecQ& q, const VecQ& qd) {
+  return generalized_inertial_forces(mech, q, qd, VecQ::Zero(mech.coordinate_count()));
 }
 
-Vec9 forward_dynamics(const Params& params, const Vec9& q, const Vec9& qd, const Vec6& F, const Vec3& M) {
+VecQ forward_dynamics(const Mechanism& mech, const VecQ& q, const VecQ& qd, const Vec6& F, const VecM& M) {
   // MODEL.md "Forward dynamics": M(q) q̈ = Q − h. M is symmetric in exact arithmetic; averaging it with
   // its transpose removes the rounding asymmetry before LDLT reads one triangle.
-  const Mat9 mass = mass_matrix(params, q);
-  const Mat9 symmetric = 0.5 * (mass + mass.transpose());
-  const Vec9 rhs = generalized_forces(params, q, Efforts{F, M}) - bias_forces(params, q, qd);
+  const MatQ mass = mass_matrix(mech, q);
+  const MatQ symmetric = 0.5 * (mass + mass.transpose());
+  const VecQ rhs = generalized_forces(mech, q, Efforts{F, M}) - bias_forces(mech, q, qd);
   return symmetric.ldlt().solve(rhs);
 }
 

@@ -5,14 +5,14 @@
 
 namespace flightsim::ref {
 
-LegModel reference_leg_model(const Params& params) {
-  return {[params](const Vec6& pose) { return leg_lengths(params, pose); },
-          [params](const Vec6& pose) { return leg_jacobian(params, pose); }};
+LegModel reference_leg_model(const Mechanism& mech) {
+  return {[mech](const Vec6& pose) { return leg_lengths(mech, pose); },
+          [mech](const Vec6& pose) { return leg_jacobian(mech, pose); }};
 }
 
-FkResult forward_kinematics(const Params& params, const Vec6& legs, const Vec6& guess, int max_iterations,
+FkResult forward_kinematics(const Mechanism& mech, const Vec6& legs, const Vec6& guess, int max_iterations,
                             double tolerance) {
-  return newton_forward_kinematics(reference_leg_model(params), legs, guess, max_iterations, tolerance);
+  return newton_forward_kinematics(reference_leg_model(mech), legs, guess, max_iterations, tolerance);
 }
 
 }  // namespace flightsim::ref

@@ -1,23 +1,10 @@
-// Reference kinematics: geometry, rotations, leg lengths/Jacobian/rates/accelerations, body motion.
+// Reference kinematics: rotations, leg lengths/Jacobian/rates/accelerations (pose-only).
 #include <cmath>
 
-#include "params/hexagon.h"
 #include "runtime/reference/reference.h"
 #include "runtime/reference/reference_detail.h"
 
 namespace flightsim::ref {
-
-HingePoints hinge_points(const Params& params) {
-  // MODEL.md "Geometry": the planar table, lifted to z = 0.
-  const params::PlanarHexagon a = params::platform_hexagon(params.n1, params.m1);
-  const params::PlanarHexagon b = params::base_hexagon(params.n2, params.m2);
-  HingePoints points;
-  for (std::size_t i = 0; i < 6; ++i) {
-    points.platform[i] = Vec3(a[i][0], a[i][1], 0.0);
-    points.base[i] = Vec3(b[i][0], b[i][1], 0.0);
-  }
-  return points;
-}
 
 Mat3 rot_x(double angle) {
   const double c = std::cos(angle), s = std::sin(angle);
@@ -46,19 +33,19 @@ Mat3 rot_z(double angle) {
   return r;
 }
 
-Mat3 platform_rotation(const Vec6& pose) { return rot_x(pose[3]) * rot_y(pose[4]) * rot_z(pose[5]); }
-
-Mat3 inertia_tensor(const InertiaEntries& e) {
-  Mat3 j;
-  j << e[0], e[3], e[4],  //
-      e[3], e[1], e[5],   //
-      e[4], e[5], e[2];
-  return j;
+Mat3 axis_rotation(const Vec3& axis, double angle) {
+  Mat3 skew;
+  skew << 0, -axis.z(), axis.y(),  //
+      axis.z(), 0, -axis.x(),      //
+      -axis.y(), axis.x(), 0;
+  return Mat3::Identity() + std::sin(angle) * skew + (1 - std::cos(angle)) * skew * skew;
 }
+
+Mat3 platform_rotation(const Vec6& pose) { return rot_x(pose[3]) * rot_y(pose[4]) * rot_z(pose[5]); }
 
 namespace detail {
 
-Vec3 platform_position(const Params& params, const Vec6& pose) { return {pose[0], pose[1], params.h + pose[2]}; }
+Vec3 platform_position(const Mechanism& mech, const Vec6& pose) { return {pose[0], pose[1], mech.h + pose[2]}; }
 
 Mat3 angular_velocity_map(const Vec6& pose) {
   // MODEL.md "Kinematics": ω_P = ex q̇4 + Rx(q4) ey q̇5 + Rx(q4) Ry(q5) ez q̇6.
@@ -85,35 +72,30 @@ Vec3 platform_epsilon(const Vec6& pose, const Vec6& pose_rate, const Vec6& pose_
   return u * pose_acc.tail<3>() + u2_dot * qd5 + u3_dot * qd6;
 }
 
-LegVectors leg_vectors(const Params& params, const Vec6& pose) {
+LegVectors leg_vectors(const Mechanism& mech, const Vec6& pose) {
   // MODEL.md "Kinematics": l_i = p + R_P a_i − b_i.
-  const HingePoints points = hinge_points(params);
   const Mat3 rp = platform_rotation(pose);
-  const Vec3 p = platform_position(params, pose);
+  const Vec3 p = platform_position(mech, pose);
   LegVectors out;
   for (std::size_t i = 0; i < 6; ++i) {
-    out.lever[i] = rp * points.platform[i];
-    out.leg[i] = p + out.lever[i] - points.base[i];
+    out.lever[i] = rp * mech.platform_hinges[i];
+    out.leg[i] = p + out.lever[i] - mech.base_hinges[i];
   }
   return out;
 }
 
-Mat3 world_inertia(const Mat3& rotation, const InertiaEntries& entries) {
-  return rotation * inertia_tensor(entries) * rotation.transpose();
-}
-
 }  // namespace detail
 
-Vec6 leg_lengths(const Params& params, const Vec6& pose) {
-  const detail::LegVectors legs = detail::leg_vectors(params, pose);
+Vec6 leg_lengths(const Mechanism& mech, const Vec6& pose) {
+  const detail::LegVectors legs = detail::leg_vectors(mech, pose);
   Vec6 lengths;
   for (int i = 0; i < 6; ++i) lengths[i] = legs.leg[i].norm();
   return lengths;
 }
 
-Mat6 leg_jacobian(const Params& params, const Vec6& pose) {
+Mat6 leg_jacobian(const Mechanism& mech, const Vec6& pose) {
   // ∂l_i/∂p = I and ∂l_i/∂q_{3+j} = u_j × r_i, so ∂L_i/∂q = (s_i ; Uᵀ (r_i × s_i)).
-  const detail::LegVectors legs = detail::leg_vectors(params, pose);
+  const detail::LegVectors legs = detail::leg_vectors(mech, pose);
   const Mat3 u = detail::angular_velocity_map(pose);
   Mat6 jacobian;
   for (int i = 0; i < 6; ++i) {
@@ -124,9 +106,9 @@ Mat6 leg_jacobian(const Params& params, const Vec6& pose) {
   return jacobian;
 }
 
-Vec6 leg_rates(const Params& params, const Vec6& pose, const Vec6& pose_rate) {
+Vec6 leg_rates(const Mechanism& mech, const Vec6& pose, const Vec6& pose_rate) {
   // MODEL.md "Kinematics": L̇_i = s_i · (ṗ + ω_P × R_P a_i).
-  const detail::LegVectors legs = detail::leg_vectors(params, pose);
+  const detail::LegVectors legs = detail::leg_vectors(mech, pose);
   const Vec3 omega = detail::platform_omega(pose, pose_rate);
   const Vec3 p_dot = pose_rate.head<3>();
   Vec6 rates;
@@ -134,10 +116,10 @@ Vec6 leg_rates(const Params& params, const Vec6& pose, const Vec6& pose_rate) {
   return rates;
 }
 
-Vec6 leg_accelerations(const Params& params, const Vec6& pose, const Vec6& pose_rate, const Vec6& pose_acc) {
+Vec6 leg_accelerations(const Mechanism& mech, const Vec6& pose, const Vec6& pose_rate, const Vec6& pose_acc) {
   // L = |l| gives L̇ = l·l̇ / L and L̈ = (|l̇|² + l·l̈ − L̇²) / L, with
   // l̇ = ṗ + ω × r and l̈ = p̈ + ε × r + ω × (ω × r) (r = R_P a_i rotates with the platform).
-  const detail::LegVectors legs = detail::leg_vectors(params, pose);
+  const detail::LegVectors legs = detail::leg_vectors(mech, pose);
   const Vec3 omega = detail::platform_omega(pose, pose_rate);
   const Vec3 epsilon = detail::platform_epsilon(pose, pose_rate, pose_acc);
   Vec6 accelerations;
@@ -151,36 +133,6 @@ Vec6 leg_accelerations(const Params& params, const Vec6& pose, const Vec6& pose_
     accelerations[i] = (l_dot.squaredNorm() + l.dot(l_ddot) - rate * rate) / length;
   }
   return accelerations;
-}
-
-BodyMotion body_motion(const Params& params, const Vec9& q, const Vec9& qd, const Vec9& qdd) {
-  const Vec6 pose = q.head<6>(), rate = qd.head<6>(), acc = qdd.head<6>();
-  BodyMotion m;
-  // MODEL.md "Generalised coordinates": R_1 = R_P Rx(q7), R_2 = R_1 Ry(q8), R_3 = R_2 Rz(q9).
-  m.rotation[0] = platform_rotation(pose);
-  m.rotation[1] = m.rotation[0] * rot_x(q[6]);
-  m.rotation[2] = m.rotation[1] * rot_y(q[7]);
-  m.rotation[3] = m.rotation[2] * rot_z(q[8]);
-  m.omega_platform = detail::platform_omega(pose, rate);
-  m.epsilon_platform = detail::platform_epsilon(pose, rate, acc);
-  // MODEL.md "Kinematics": ω_k = ω_{k−1} + e_k q̇_{6+k}, joint axes e_1 = R_P ex, e_2 = R_1 ey,
-  // e_3 = R_2 ez. Each axis is fixed in the carrier body k−1, so ė_k = ω_{k−1} × e_k and
-  // α_k = α_{k−1} + e_k q̈_{6+k} + q̇_{6+k} ω_{k−1} × e_k.
-  Vec3 omega_carrier = m.omega_platform, alpha_carrier = m.epsilon_platform;
-  for (int k = 0; k < 3; ++k) {
-    const Vec3 axis = m.rotation[k].col(k);
-    m.omega_ring[k] = omega_carrier + axis * qd[6 + k];
-    m.alpha_ring[k] = alpha_carrier + axis * qdd[6 + k] + omega_carrier.cross(axis) * qd[6 + k];
-    omega_carrier = m.omega_ring[k];
-    alpha_carrier = m.alpha_ring[k];
-  }
-  // MODEL.md "Kinematics": c = p + R_P d, d fixed in the platform.
-  const Vec3 offset = m.rotation[0] * Eigen::Map<const Vec3>(params.center_offset.data());
-  const Vec3 omega = m.omega_platform;
-  m.center = detail::platform_position(params, pose) + offset;
-  m.center_velocity = rate.head<3>() + omega.cross(offset);
-  m.center_acceleration = acc.head<3>() + m.epsilon_platform.cross(offset) + omega.cross(omega.cross(offset));
-  return m;
 }
 
 }  // namespace flightsim::ref

@@ -40,6 +40,7 @@ Pool make_pool(const params::Params& params, std::size_t size, std::uint64_t see
   std::normal_distribution<double> rate(0.0, 1.0);
 
   Pool pool{params, {}, {}};
+  const ref::Mechanism mech = ref::mechanism_of(params);
   reserve_all(pool.d, size);
   reserve_all(pool.f, size);
   for (std::size_t k = 0; k < size; ++k) {
@@ -50,8 +51,8 @@ Pool make_pool(const params::Params& params, std::size_t size, std::uint64_t see
     for (int i = 0; i < 9; ++i) qdd(i) = rate(rng);
     const params::Vec6 pose = q.head<6>();
     const params::Vec6 pose_rate = qd.head<6>();
-    const params::Vec6 legs = ref::leg_lengths(params, pose);
-    const params::Efforts efforts = ref::inverse_dynamics(params, q, qd, qdd);
+    const params::Vec6 legs = ref::leg_lengths(mech, pose);
+    const params::Efforts efforts = ref::inverse_dynamics(mech, q, qd, qdd);
 
     pool.d.pose.push_back(pose);
     pool.d.pose_rate.push_back(pose_rate);

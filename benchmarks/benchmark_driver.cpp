@@ -81,7 +81,7 @@ const Kernel* find(const std::vector<Kernel>& kernels, const std::string& functi
 /// Leg-length residual max_i |L_i(pose) - legs_i| (m) of a forward-kinematics result, in double.
 double leg_residual(const Pool& pool, std::size_t k, const Sink& s, bool single) {
   const params::Vec6 pose = single ? params::Vec6(s.v6f.cast<double>()) : s.v6;
-  return (ref::leg_lengths(pool.params, pose) - pool.d.legs[k]).cwiseAbs().maxCoeff();
+  return (ref::leg_lengths(ref::mechanism_of(pool.params), pose) - pool.d.legs[k]).cwiseAbs().maxCoeff();
 }
 
 /// One kernel against the reference of its function at every state; prints what it found (the reference

@@ -74,25 +74,25 @@ TEST_CASE("A solver generated at build time from a parameter file equals the ref
     const State s = random.state();
     const params::Vec6 pose = s.q.head<6>(), rate = s.qd.head<6>(), acc = s.qdd.head<6>();
     INFO("seed " << random.seed() << ", state " << n << ":\n" << test_support::describe(s));
-    check(lengths, relative_error(gen_offset::leg_lengths(pose), ref::leg_lengths(p, pose)), kDoubleTolerance);
-    check(jacobian, relative_error(gen_offset::leg_jacobian(pose), ref::leg_jacobian(p, pose)), kDoubleTolerance);
-    check(rates, relative_error(gen_offset::leg_rates(pose, rate), ref::leg_rates(p, pose, rate)), kDoubleTolerance);
+    check(lengths, relative_error(gen_offset::leg_lengths(pose), ref::leg_lengths(ref::mechanism_of(p), pose)), kDoubleTolerance);
+    check(jacobian, relative_error(gen_offset::leg_jacobian(pose), ref::leg_jacobian(ref::mechanism_of(p), pose)), kDoubleTolerance);
+    check(rates, relative_error(gen_offset::leg_rates(pose, rate), ref::leg_rates(ref::mechanism_of(p), pose, rate)), kDoubleTolerance);
     check(accelerations,
-          relative_error(gen_offset::leg_accelerations(pose, rate, acc), ref::leg_accelerations(p, pose, rate, acc)),
+          relative_error(gen_offset::leg_accelerations(pose, rate, acc), ref::leg_accelerations(ref::mechanism_of(p), pose, rate, acc)),
           kDoubleTolerance);
     params::Vec6 F;
     params::Vec3 M;
     gen_offset::inverse_dynamics(s.q, s.qd, s.qdd, F, M);
-    const params::Efforts expected = ref::inverse_dynamics(p, s.q, s.qd, s.qdd);
+    const params::Efforts expected = ref::inverse_dynamics(ref::mechanism_of(p), s.q, s.qd, s.qdd);
     check(forces, relative_error(F, expected.F), kDoubleTolerance);
     check(torques, relative_error(M, expected.M), kDoubleTolerance);
-    check(mass, relative_error(gen_offset::mass_matrix(s.q), ref::mass_matrix(p, s.q)), kDoubleTolerance);
-    check(bias, relative_error(gen_offset::bias_forces(s.q, s.qd), ref::bias_forces(p, s.q, s.qd)), kDoubleTolerance);
-    check(energy, relative_error(gen_offset::energy(s.q, s.qd)(0), ref::energy(p, s.q, s.qd)), kDoubleTolerance);
+    check(mass, relative_error(gen_offset::mass_matrix(s.q), ref::mass_matrix(ref::mechanism_of(p), s.q)), kDoubleTolerance);
+    check(bias, relative_error(gen_offset::bias_forces(s.q, s.qd), ref::bias_forces(ref::mechanism_of(p), s.q, s.qd)), kDoubleTolerance);
+    check(energy, relative_error(gen_offset::energy(s.q, s.qd)(0), ref::energy(ref::mechanism_of(p), s.q, s.qd)), kDoubleTolerance);
     check(round_trip, relative_error(gen_offset::forward_dynamics(s.q, s.qd, F, M), s.qdd), kRoundTripTolerance);
-    const params::Vec6 legs = ref::leg_lengths(p, pose);
+    const params::Vec6 legs = ref::leg_lengths(ref::mechanism_of(p), pose);
     const params::Vec6 recovered = gen_offset::forward_kinematics(legs, params::Vec6(params::Vec6::Zero()));
-    check(fk_residual, (ref::leg_lengths(p, recovered) - legs).cwiseAbs().maxCoeff(), kLegTolerance);
+    check(fk_residual, (ref::leg_lengths(ref::mechanism_of(p), recovered) - legs).cwiseAbs().maxCoeff(), kLegTolerance);
   }
   for (const WorstCase* w : {&lengths, &jacobian, &rates, &accelerations, &forces, &torques, &mass, &bias, &energy,
                              &round_trip, &fk_residual}) {
@@ -117,8 +117,8 @@ TEST_CASE("A SCALAR float solver generated from the same file agrees within floa
     Eigen::Matrix<float, 6, 1> F;
     Eigen::Matrix<float, 3, 1> M;
     gen_offset_float::inverse_dynamics(q, qd, qdd, F, M);
-    const params::Efforts expected = ref::inverse_dynamics(p, s.q, s.qd, s.qdd);
-    const double errors[3] = {relative_error(length, ref::leg_lengths(p, s.q.head<6>())),
+    const params::Efforts expected = ref::inverse_dynamics(ref::mechanism_of(p), s.q, s.qd, s.qdd);
+    const double errors[3] = {relative_error(length, ref::leg_lengths(ref::mechanism_of(p), s.q.head<6>())),
                               relative_error(F, expected.F), relative_error(M, expected.M)};
     CAPTURE(errors[0], errors[1], errors[2]);
     CHECK(errors[0] <= kFloatLengthTolerance);

@@ -72,13 +72,13 @@ class DynamicsSweep {
   template <typename Solver>
   void check(const Solver& solver, const params::Params& p, const State& s) {
     const auto efforts = solver.inverse_dynamics(s.q, s.qd, s.qdd);
-    const params::Efforts expected = ref::inverse_dynamics(p, s.q, s.qd, s.qdd);
+    const params::Efforts expected = ref::inverse_dynamics(ref::mechanism_of(p), s.q, s.qd, s.qdd);
     check_one(forces_, relative_error(efforts.F, expected.F), "F");
     check_one(torques_, relative_error(efforts.M, expected.M), "M");
-    check_one(mass_, relative_error(solver.mass_matrix(s.q), ref::mass_matrix(p, s.q)), "mass matrix");
-    check_one(bias_, relative_error(solver.bias_forces(s.q, s.qd), ref::bias_forces(p, s.q, s.qd)), "bias");
-    check_one(energy_, relative_error(solver.energy(s.q, s.qd), ref::energy(p, s.q, s.qd)), "energy");
-    const params::Vec9 expected_qdd = ref::forward_dynamics(p, s.q, s.qd, expected.F, expected.M);
+    check_one(mass_, relative_error(solver.mass_matrix(s.q), ref::mass_matrix(ref::mechanism_of(p), s.q)), "mass matrix");
+    check_one(bias_, relative_error(solver.bias_forces(s.q, s.qd), ref::bias_forces(ref::mechanism_of(p), s.q, s.qd)), "bias");
+    check_one(energy_, relative_error(solver.energy(s.q, s.qd), ref::energy(ref::mechanism_of(p), s.q, s.qd)), "energy");
+    const params::Vec9 expected_qdd = ref::forward_dynamics(ref::mechanism_of(p), s.q, s.qd, expected.F, expected.M);
     const double forward_error =
         relative_error(solver.forward_dynamics(s.q, s.qd, expected.F, expected.M), expected_qdd);
     INFO("forward_dynamics relative error " << forward_error);
@@ -195,8 +195,8 @@ TEST_CASE("Float inverse dynamics agree with the double reference within float r
     INFO("seed " << random.seed() << ", state " << n << ":\n" << test_support::describe(s));
     // The parameterized solver sees float-rounded parameters; the baked one rounds constants derived
     // from the exact defaults.
-    const params::Efforts expected_rounded = ref::inverse_dynamics(defaults_as_float, s.q, s.qd, s.qdd);
-    const params::Efforts expected_exact = ref::inverse_dynamics(defaults, s.q, s.qd, s.qdd);
+    const params::Efforts expected_rounded = ref::inverse_dynamics(ref::mechanism_of(defaults_as_float), s.q, s.qd, s.qdd);
+    const params::Efforts expected_exact = ref::inverse_dynamics(ref::mechanism_of(defaults), s.q, s.qd, s.qdd);
     const auto from_gen = parameterized.inverse_dynamics(q, qd, qdd);
     const auto from_baked = baked.inverse_dynamics(q, qd, qdd);
     const double errors[4] = {relative_error(from_gen.F, expected_rounded.F),
@@ -289,8 +289,8 @@ TEST_CASE("The inverse-dynamics comparison resolves modelling slips far beyond i
     INFO("state " << n << ":\n" << test_support::describe(s));
     const auto efforts = solver.inverse_dynamics(s.q, s.qd, s.qdd);
     const double coupling =
-        effort_error(efforts, ref::inverse_dynamics(p, s.q, s.qd, s.qdd, ref::Coupling::PaperNeglected));
-    const double sign = effort_error(efforts, ref::inverse_dynamics(products_of_inertia(p), s.q, s.qd, s.qdd));
+        effort_error(efforts, ref::inverse_dynamics(ref::mechanism_of(p), s.q, s.qd, s.qdd, ref::Coupling::PaperNeglected));
+    const double sign = effort_error(efforts, ref::inverse_dynamics(ref::mechanism_of(products_of_inertia(p)), s.q, s.qd, s.qdd));
     CHECK(coupling >= kSlipFloor);
     CHECK(sign >= kSlipFloor);
     smallest_coupling = std::min(smallest_coupling, coupling);

@@ -50,9 +50,9 @@ void check_recovers_box(const Solver& solver, const std::string& label) {
   WorstCase pose_error("forward_kinematics " + label + ", max pose error over the box (m, rad)");
   const std::vector<params::Vec6> poses = box_poses();
   for (std::size_t n = 0; n < poses.size(); ++n) {
-    const params::Vec6 legs = ref::leg_lengths(p, poses[n]);
+    const params::Vec6 legs = ref::leg_lengths(ref::mechanism_of(p), poses[n]);
     const params::Vec6 pose = solver.forward_kinematics(legs, params::Vec6::Zero());
-    const double r = (ref::leg_lengths(p, pose) - legs).cwiseAbs().maxCoeff();
+    const double r = (ref::leg_lengths(ref::mechanism_of(p), pose) - legs).cwiseAbs().maxCoeff();
     INFO("seed " << kPoseSeed << ", pose " << n << ": " << poses[n].transpose() << "\nrecovered "
                  << pose.transpose() << "\nresidual " << r << " m");
     CHECK(r <= kLegTolerance);
@@ -82,9 +82,9 @@ TEST_CASE("The reference needs exactly the generated step count somewhere in the
   int poses_needing_all = 0;
   double worst_short_residual = 0;  // after kSteps − 1 steps
   for (std::size_t n = 0; n < poses.size(); ++n) {
-    const params::Vec6 legs = ref::leg_lengths(p, poses[n]);
-    const ref::FkResult full = ref::forward_kinematics(p, legs, params::Vec6::Zero(), 50, kLegTolerance);
-    const ref::FkResult shorter = ref::forward_kinematics(p, legs, params::Vec6::Zero(), kSteps - 1, kLegTolerance);
+    const params::Vec6 legs = ref::leg_lengths(ref::mechanism_of(p), poses[n]);
+    const ref::FkResult full = ref::forward_kinematics(ref::mechanism_of(p), legs, params::Vec6::Zero(), 50, kLegTolerance);
+    const ref::FkResult shorter = ref::forward_kinematics(ref::mechanism_of(p), legs, params::Vec6::Zero(), kSteps - 1, kLegTolerance);
     INFO("pose " << n << ": " << poses[n].transpose() << ", iterations " << full.iterations);
     CHECK(full.converged);
     CHECK_FALSE(full.singular);
@@ -112,7 +112,7 @@ void check_assembly_mode_ok(const Solver& solver, const params::Params& p, const
   for (int n = 0; n < 5000; ++n) {
     params::Vec6 pose;
     for (int j = 0; j < 6; ++j) pose[j] = j == 2 ? random.uniform(-2.5, 0.6) : random.uniform(-1.5, 1.5);
-    const double expected = ref::assembly_mode_margins(p, pose).min();
+    const double expected = ref::assembly_mode_margins(ref::mechanism_of(p), pose).min();
     const double actual = solver.assembly_mode_ok(pose);
     INFO(label << " pose " << n << ": " << pose.transpose() << "\nreference " << expected << ", generated " << actual);
     // Both are a few hundred roundings of O(1) quantities (a 6x6 determinant ratio, heights over h):

@@ -49,10 +49,10 @@ struct KinematicsErrors {
 template <typename Solver>
 KinematicsErrors kinematics_errors(const Solver& solver, const params::Params& p, const State& s) {
   const params::Vec6 pose = s.q.head<6>(), rate = s.qd.head<6>(), acc = s.qdd.head<6>();
-  return {relative_error(solver.leg_lengths(pose), ref::leg_lengths(p, pose)),
-          relative_error(solver.leg_jacobian(pose), ref::leg_jacobian(p, pose)),
-          relative_error(solver.leg_rates(pose, rate), ref::leg_rates(p, pose, rate)),
-          relative_error(solver.leg_accelerations(pose, rate, acc), ref::leg_accelerations(p, pose, rate, acc))};
+  return {relative_error(solver.leg_lengths(pose), ref::leg_lengths(ref::mechanism_of(p), pose)),
+          relative_error(solver.leg_jacobian(pose), ref::leg_jacobian(ref::mechanism_of(p), pose)),
+          relative_error(solver.leg_rates(pose, rate), ref::leg_rates(ref::mechanism_of(p), pose, rate)),
+          relative_error(solver.leg_accelerations(pose, rate, acc), ref::leg_accelerations(ref::mechanism_of(p), pose, rate, acc))};
 }
 
 /// Worst errors of one solver over a sweep, reported under `label`.
@@ -165,11 +165,11 @@ TEST_CASE("Float instantiations give leg lengths within float rounding of the do
     const params::Vec6 exact_pose = test_support::to_double(pose);
     INFO("seed " << random.seed() << ", pose " << n << ": " << exact_pose.transpose());
     const double gen_error =
-        relative_error(gen::leg_lengths(float_defaults, pose), ref::leg_lengths(defaults_as_float, exact_pose));
+        relative_error(gen::leg_lengths(float_defaults, pose), ref::leg_lengths(ref::mechanism_of(defaults_as_float), exact_pose));
     // The baked header rounds constants derived from the exact defaults, so compare with those.
-    const double baked_error = relative_error(gen_default::leg_lengths(pose), ref::leg_lengths(defaults, exact_pose));
+    const double baked_error = relative_error(gen_default::leg_lengths(pose), ref::leg_lengths(ref::mechanism_of(defaults), exact_pose));
     const double other_error =
-        relative_error(gen::leg_lengths(float_other, pose), ref::leg_lengths(other_as_float, exact_pose));
+        relative_error(gen::leg_lengths(float_other, pose), ref::leg_lengths(ref::mechanism_of(other_as_float), exact_pose));
     CHECK(gen_error <= kFloatLengthTolerance);
     CHECK(baked_error <= kFloatLengthTolerance);
     CHECK(other_error <= kFloatLengthTolerance);

@@ -117,8 +117,8 @@ double reference_power_violation(const params::Params& p, ref::Coupling coupling
   for (int n = 0; n * kPowerSampleInterval <= test_support::kPaperDuration; ++n) {
     const double t = n * kPowerSampleInterval;
     const State s = paper(t);
-    const params::Efforts efforts = ref::inverse_dynamics(p, s.q, s.qd, s.qdd, coupling);
-    const params::Vec6 leg_power = efforts.F.cwiseProduct(ref::leg_rates(p, s.q.head<6>(), s.qd.head<6>()));
+    const params::Efforts efforts = ref::inverse_dynamics(ref::mechanism_of(p), s.q, s.qd, s.qdd, coupling);
+    const params::Vec6 leg_power = efforts.F.cwiseProduct(ref::leg_rates(ref::mechanism_of(p), s.q.head<6>(), s.qd.head<6>()));
     const params::Vec3 ring_power = efforts.M.cwiseProduct(s.qd.tail<3>());
     const double gross = leg_power.cwiseAbs().sum() + ring_power.cwiseAbs().sum();
     const double net = leg_power.sum() + ring_power.sum();

@@ -13,18 +13,18 @@ using ref::testing::State;
 void check_same_as_reference(const Solver& solver, const State& s) {
   const params::Params& p = solver.params();
   const params::Vec6 pose = s.q.head<6>(), rate = s.qd.head<6>(), acc = s.qdd.head<6>();
-  CHECK(solver.leg_lengths(pose) == ref::leg_lengths(p, pose));
-  CHECK(solver.leg_jacobian(pose) == ref::leg_jacobian(p, pose));
-  CHECK(solver.leg_rates(pose, rate) == ref::leg_rates(p, pose, rate));
-  CHECK(solver.leg_accelerations(pose, rate, acc) == ref::leg_accelerations(p, pose, rate, acc));
+  CHECK(solver.leg_lengths(pose) == ref::leg_lengths(ref::mechanism_of(p), pose));
+  CHECK(solver.leg_jacobian(pose) == ref::leg_jacobian(ref::mechanism_of(p), pose));
+  CHECK(solver.leg_rates(pose, rate) == ref::leg_rates(ref::mechanism_of(p), pose, rate));
+  CHECK(solver.leg_accelerations(pose, rate, acc) == ref::leg_accelerations(ref::mechanism_of(p), pose, rate, acc));
   const params::Efforts efforts = solver.inverse_dynamics(s.q, s.qd, s.qdd);
-  const params::Efforts expected = ref::inverse_dynamics(p, s.q, s.qd, s.qdd);
+  const params::Efforts expected = ref::inverse_dynamics(ref::mechanism_of(p), s.q, s.qd, s.qdd);
   CHECK(efforts.F == expected.F);
   CHECK(efforts.M == expected.M);
   CHECK(solver.forward_dynamics(s.q, s.qd, expected.F, expected.M) ==
-        ref::forward_dynamics(p, s.q, s.qd, expected.F, expected.M));
-  const ref::FkResult fk = solver.forward_kinematics(ref::leg_lengths(p, pose), params::Vec6::Zero());
-  CHECK(fk.pose == ref::forward_kinematics(p, ref::leg_lengths(p, pose), params::Vec6::Zero()).pose);
+        ref::forward_dynamics(ref::mechanism_of(p), s.q, s.qd, expected.F, expected.M));
+  const ref::FkResult fk = solver.forward_kinematics(ref::leg_lengths(ref::mechanism_of(p), pose), params::Vec6::Zero());
+  CHECK(fk.pose == ref::forward_kinematics(ref::mechanism_of(p), ref::leg_lengths(ref::mechanism_of(p), pose), params::Vec6::Zero()).pose);
 }
 
 }  // namespace

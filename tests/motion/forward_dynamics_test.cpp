@@ -59,14 +59,14 @@ params::Efforts no_efforts(double, const params::Vec9&, const params::Vec9&) {
 double max_relative_drift(const Solver& solver, double rate, double duration) {
   const params::Params& p = solver.params();
   MechanismState x = moving_start();
-  const double e0 = ref::energy(p, x.head<9>(), x.tail<9>());
+  const double e0 = ref::energy(ref::mechanism_of(p), x.head<9>(), x.tail<9>());
   const double h = 1.0 / rate;
   const int chunk = static_cast<int>(std::lround(0.1 * rate));
   const int chunks = static_cast<int>(std::lround(duration * rate)) / chunk;
   double worst = 0.0;
   for (int c = 0; c < chunks; ++c) {
     x = integrate_forward_dynamics(solver, no_efforts, c * chunk * h, x, h, chunk);
-    worst = std::max(worst, std::abs(ref::energy(p, x.head<9>(), x.tail<9>()) - e0) / e0);
+    worst = std::max(worst, std::abs(ref::energy(ref::mechanism_of(p), x.head<9>(), x.tail<9>()) - e0) / e0);
   }
   return worst;
 }

@@ -93,19 +93,19 @@ void check_peer_against_reference(double tolerance = kRelativeTolerance) {
     const State s = random_state(rng);
     const params::Vec6 pose = s.q.head<6>();
     const params::Vec6 pose_rate = s.qd.head<6>();
-    check_close("leg_lengths", Peer::leg_lengths(pose), ref::leg_lengths(params, pose), index, s, tolerance);
-    check_close("leg_jacobian", Peer::leg_jacobian(pose), ref::leg_jacobian(params, pose), index, s, tolerance);
-    check_close("leg_rates", Peer::leg_rates(pose, pose_rate), ref::leg_rates(params, pose, pose_rate), index, s,
+    check_close("leg_lengths", Peer::leg_lengths(pose), ref::leg_lengths(ref::mechanism_of(params), pose), index, s, tolerance);
+    check_close("leg_jacobian", Peer::leg_jacobian(pose), ref::leg_jacobian(ref::mechanism_of(params), pose), index, s, tolerance);
+    check_close("leg_rates", Peer::leg_rates(pose, pose_rate), ref::leg_rates(ref::mechanism_of(params), pose, pose_rate), index, s,
                 tolerance);
 
     params::Vec6 forces;
     params::Vec3 torques;
     Peer::inverse_dynamics(s.q, s.qd, s.qdd, forces, torques);
-    const params::Efforts expected = ref::inverse_dynamics(params, s.q, s.qd, s.qdd);
+    const params::Efforts expected = ref::inverse_dynamics(ref::mechanism_of(params), s.q, s.qd, s.qdd);
     check_close("inverse_dynamics F", forces, expected.F, index, s, tolerance);
     check_close("inverse_dynamics M", torques, expected.M, index, s, tolerance);
 
-    const params::Vec6 legs = ref::leg_lengths(params, pose);
+    const params::Vec6 legs = ref::leg_lengths(ref::mechanism_of(params), pose);
     const params::Vec6 solved = Peer::forward_kinematics(legs, params::Vec6::Zero(), kForwardKinematicsSteps);
     check_close("forward_kinematics", solved, pose, index, s, tolerance);
   }

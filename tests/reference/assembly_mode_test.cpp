@@ -21,7 +21,7 @@ using flightsim::test_support::workspace_pose;
 }  // namespace
 
 TEST_CASE("home is inside the assembly mode with every margin 1", "[assembly_mode]") {
-  const AssemblyModeMargins m = assembly_mode_margins(default_params(), Vec6::Zero());
+  const AssemblyModeMargins m = assembly_mode_margins(mechanism_of(default_params()), Vec6::Zero());
   CHECK(m.leg_lines == Approx(1.0).epsilon(1e-12));
   CHECK(m.base_clearance == Approx(1.0).epsilon(1e-12));
   CHECK(m.facing == Approx(1.0).epsilon(1e-12));
@@ -31,13 +31,14 @@ TEST_CASE("home is inside the assembly mode with every margin 1", "[assembly_mod
 TEST_CASE("the mirror image through the base plane fails the determinant and clearance tests",
           "[assembly_mode]") {
   const Params p = default_params();
+  const Mechanism mech = mechanism_of(p);
   flightsim::test_support::RandomStates random(1701);
   for (int n = 0; n < 200; ++n) {
     const Vec6 pose = workspace_pose(p, random);
     const Vec6 mirror = mirrored(p, pose);
     INFO(n);
-    REQUIRE((leg_lengths(p, mirror) - leg_lengths(p, pose)).cwiseAbs().maxCoeff() < 1e-13);
-    const AssemblyModeMargins m = assembly_mode_margins(p, mirror);
+    REQUIRE((leg_lengths(mech, mirror) - leg_lengths(mech, pose)).cwiseAbs().maxCoeff() < 1e-13);
+    const AssemblyModeMargins m = assembly_mode_margins(mech, mirror);
     CHECK(m.leg_lines < 0);  // the reflection has determinant -1 in (p, angles): det N changes sign
     CHECK(m.base_clearance < 0);
     CHECK(assembly_mode_violations(m).find("below the base plane") != std::string::npos);
@@ -48,7 +49,7 @@ TEST_CASE("a platform turned over fails the facing test", "[assembly_mode]") {
   Vec6 pose = Vec6::Zero();
   pose[3] = std::numbers::pi;
   pose[2] = 0.5;  // well above the base
-  const AssemblyModeMargins m = assembly_mode_margins(default_params(), pose);
+  const AssemblyModeMargins m = assembly_mode_margins(mechanism_of(default_params()), pose);
   CHECK(m.facing < 0);
   CHECK(assembly_mode_violations(m).find("turned over") != std::string::npos);
 }

@@ -102,8 +102,8 @@ TEST_CASE("Erratum 4: the printed eq. 12 is not the angular velocity of R_P = Rx
     const State s = testing::all_axes_trajectory(t);
     const Vec3 truth = omega_from_rotation(t);
     printed_error = std::max(printed_error, (printed_omega(s.q, s.qd) - truth).cwiseAbs().maxCoeff());
-    const BodyMotion motion = body_motion(params::default_params(), s.q, s.qd, s.qdd);
-    model_error = std::max(model_error, (motion.omega_platform - truth).cwiseAbs().maxCoeff());
+    const BodyMotion motion = body_motion(mechanism_of(params::default_params()), s.q, s.qd, s.qdd);
+    model_error = std::max(model_error, (motion.bodies[0].omega - truth).cwiseAbs().maxCoeff());
   }
   INFO("largest error: printed eq. 12 " << printed_error << " rad/s, MODEL.md " << model_error << " rad/s");
   CHECK(printed_error > kClearlyWrong);
@@ -113,15 +113,15 @@ TEST_CASE("Erratum 4: the printed eq. 12 is not the angular velocity of R_P = Rx
 TEST_CASE("Erratum 5: the printed eq. 13 is not the time derivative of the true ω_P", "[reference][errata]") {
   const auto omega_at = [](double time) {
     const State s = testing::all_axes_trajectory(time);
-    return body_motion(params::default_params(), s.q, s.qd, s.qdd).omega_platform;
+    return body_motion(mechanism_of(params::default_params()), s.q, s.qd, s.qdd).bodies[0].omega;
   };
   double printed_error = 0.0, model_error = 0.0;
   for (double t = 0.0; t < 10.0; t += 0.37) {
     const State s = testing::all_axes_trajectory(t);
     const Vec3 truth = testing::central_difference(omega_at, t, kTimeStep);
     printed_error = std::max(printed_error, (printed_epsilon(s.q, s.qd, s.qdd) - truth).cwiseAbs().maxCoeff());
-    const BodyMotion motion = body_motion(params::default_params(), s.q, s.qd, s.qdd);
-    model_error = std::max(model_error, (motion.epsilon_platform - truth).cwiseAbs().maxCoeff());
+    const BodyMotion motion = body_motion(mechanism_of(params::default_params()), s.q, s.qd, s.qdd);
+    model_error = std::max(model_error, (motion.bodies[0].alpha - truth).cwiseAbs().maxCoeff());
   }
   INFO("largest error: printed eq. 13 " << printed_error << " rad/s², MODEL.md " << model_error << " rad/s²");
   CHECK(printed_error > kClearlyWrong);

@@ -48,13 +48,13 @@ void check_close(const std::string& what, const Actual& actual, const Expected& 
 }
 
 // Σ F_i L̇_i + M · q̇_{7..9}: power delivered by the actuators (W).
-double actuator_power(const Params& p, const State& s, Coupling coupling) {
+double actuator_power(const Mechanism& p, const State& s, Coupling coupling) {
   const Efforts efforts = inverse_dynamics(p, s.q, s.qd, s.qdd, coupling);
   return efforts.F.dot(leg_rates(p, s.q.head<6>(), s.qd.head<6>())) + efforts.M.dot(s.qd.tail<3>());
 }
 
 template <typename Trajectory>
-double energy_rate(const Params& p, const Trajectory& trajectory, double t) {
+double energy_rate(const Mechanism& p, const Trajectory& trajectory, double t) {
   return central_difference(
       [&](double time) {
         const State s = trajectory(time);
@@ -64,7 +64,7 @@ double energy_rate(const Params& p, const Trajectory& trajectory, double t) {
 }
 
 template <typename Trajectory>
-void check_power_balance(const Params& p, const Trajectory& trajectory, double duration) {
+void check_power_balance(const Mechanism& p, const Trajectory& trajectory, double duration) {
   for (double t = 0.0; t <= duration; t += 0.25) {
     CAPTURE(t);
     const State s = trajectory(t);
@@ -75,24 +75,22 @@ void check_power_balance(const Params& p, const Trajectory& trajectory, double d
   }
 }
 
-std::vector<Params> both_parameter_sets() { return {params::default_params(), testing::offset_params()}; }
-
 }  // namespace
 
 TEST_CASE("Actuator power equals dE/dt along the paper scenario (defaults)", "[reference]") {
-  check_power_balance(params::default_params(), testing::paper_scenario, 50.0);
+  check_power_balance(mechanism_of(params::default_params()), testing::paper_scenario, 50.0);
 }
 
 TEST_CASE("Actuator power equals dE/dt with a centre offset and off-diagonal inertias", "[reference]") {
-  SECTION("paper scenario") { check_power_balance(testing::offset_params(), testing::paper_scenario, 50.0); }
+  SECTION("paper scenario") { check_power_balance(mechanism_of(testing::offset_params()), testing::paper_scenario, 50.0); }
   SECTION("every coordinate moving") {
-    check_power_balance(testing::offset_params(), testing::all_axes_trajectory, 10.0);
+    check_power_balance(mechanism_of(testing::offset_params()), testing::all_axes_trajectory, 10.0);
   }
 }
 
 TEST_CASE("The paper's neglected ring coupling violates the power balance", "[reference]") {
   // Shows the PaperNeglected variant differs from the model by far more than the FD error.
-  const Params p = params::default_params();
+  const Mechanism p = mechanism_of(params::default_params());
   double worst = 0.0;
   for (double t = 0.0; t <= 50.0; t += 0.25) {
     const State s = testing::paper_scenario(t);
@@ -106,7 +104,7 @@ TEST_CASE("The paper's neglected ring coupling violates the power balance", "[re
 TEST_CASE("Forward dynamics inverts inverse dynamics at random states", "[reference]") {
   const unsigned seed = 21;
   testing::RandomStates random(seed);
-  for (const Params& p : both_parameter_sets()) {
+  for (const Mechanism& p : testing::both_mechanisms()) {
     for (int sample = 0; sample < 50; ++sample) {
       const State s = random.state();
       CAPTURE(seed, sample, s.q.transpose(), s.qd.transpose(), s.qdd.transpose());
@@ -127,8 +125,8 @@ TEST_CASE("Forward dynamics inverts inverse dynamics at random states", "[refere
 TEST_CASE("The mass matrix is symmetric positive definite and carries the kinetic energy", "[reference]") {
   const unsigned seed = 22;
   testing::RandomStates random(seed);
-  for (const Params& p : both_parameter_sets()) {
-    Params weightless = p;
+  for (const Mechanism& p : testing::both_mechanisms()) {
+    Mechanism weightless = p;
     weightless.gravity = 0.0;
     for (int sample = 0; sample < 50; ++sample) {
       const State s = random.state();
@@ -146,7 +144,7 @@ TEST_CASE("The mass matrix is symmetric positive definite and carries the kineti
 TEST_CASE("At rest the bias forces are the gradient of the potential energy", "[reference]") {
   const unsigned seed = 23;
   testing::RandomStates random(seed);
-  for (const Params& p : both_parameter_sets()) {
+  for (const Mechanism& p : testing::both_mechanisms()) {
     for (int sample = 0; sample < 20; ++sample) {
       const State s = random.state();
       CAPTURE(seed, sample, s.q.transpose());
@@ -170,8 +168,8 @@ TEST_CASE("The velocity terms of h agree with Lagrange's equations of the energy
   // ω × (J ω) do no work, so the power balance cannot see them; this test does.
   const unsigned seed = 25;
   testing::RandomStates random(seed);
-  for (const Params& p : both_parameter_sets()) {
-    Params weightless = p;
+  for (const Mechanism& p : testing::both_mechanisms()) {
+    Mechanism weightless = p;
     weightless.gravity = 0.0;
     for (int sample = 0; sample < 20; ++sample) {
       const State s = random.state();
@@ -201,8 +199,8 @@ TEST_CASE("The paper's neglected coupling changes the leg forces only", "[refere
   for (int sample = 0; sample < 20; ++sample) {
     const State s = random.state();
     CAPTURE(seed, sample, s.q.transpose(), s.qd.transpose(), s.qdd.transpose());
-    const Efforts full = inverse_dynamics(params::default_params(), s.q, s.qd, s.qdd, Coupling::Full);
-    const Efforts neglected = inverse_dynamics(params::default_params(), s.q, s.qd, s.qdd, Coupling::PaperNeglected);
+    const Efforts full = inverse_dynamics(mechanism_of(params::default_params()), s.q, s.qd, s.qdd, Coupling::Full);
+    const Efforts neglected = inverse_dynamics(mechanism_of(params::default_params()), s.q, s.qd, s.qdd, Coupling::PaperNeglected);
     CHECK(neglected.M == full.M);
     CHECK((neglected.F - full.F).cwiseAbs().maxCoeff() > 1.0);  // N: ring Ḣ of O(10 N·m) over ~0.5 m arms
   }
@@ -211,7 +209,7 @@ TEST_CASE("The paper's neglected coupling changes the leg forces only", "[refere
 TEST_CASE("Forward kinematics recovers random poses from the home pose", "[reference]") {
   const unsigned seed = 24;
   testing::RandomStates random(seed);
-  for (const Params& p : both_parameter_sets()) {
+  for (const Mechanism& p : testing::both_mechanisms()) {
     for (int sample = 0; sample < 100; ++sample) {
       const Vec6 pose = random.pose();
       CAPTURE(seed, sample, pose.transpose());
@@ -227,7 +225,7 @@ TEST_CASE("Forward kinematics recovers random poses from the home pose", "[refer
 }
 
 TEST_CASE("Forward kinematics reports what happened as result values", "[reference]") {
-  const Params p = params::default_params();
+  const Mechanism p = mechanism_of(params::default_params());
   Vec6 pose;
   pose << 0.05, -0.04, 0.03, 0.1, -0.2, 0.15;
   const Vec6 legs = leg_lengths(p, pose);
@@ -246,8 +244,9 @@ TEST_CASE("Forward kinematics reports what happened as result values", "[referen
   SECTION("a singular Jacobian stops the iteration") {
     // A platform that is a scaled copy of the base (n1·n2 = m1·m2) is singular at home; parse_params
     // rejects such a file, so the value is built directly.
-    Params degenerate = p;
-    degenerate.m2 = p.n1 * p.n2 / p.m1;
+    Params scaled_copy = params::default_params();
+    scaled_copy.m2 = scaled_copy.n1 * scaled_copy.n2 / scaled_copy.m1;
+    const Mechanism degenerate = mechanism_of(scaled_copy);
     const FkResult fk = forward_kinematics(degenerate, leg_lengths(degenerate, pose), Vec6::Zero());
     CHECK(fk.singular);
     CHECK_FALSE(fk.converged);

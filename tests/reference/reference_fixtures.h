@@ -6,6 +6,7 @@
 #include <numbers>
 #include <random>
 #include <type_traits>
+#include <vector>
 
 #include "params/params.h"
 #include "runtime/reference/reference.h"
@@ -57,6 +58,11 @@ inline Params offset_params() {
   p.rings[2].inertia = {14, 13, 10, 0.5, 0.3, -0.4};
   p.center_offset = {0.02, -0.03, 0.15};
   return p;
+}
+
+/// Both parameter sets, resolved for the reference.
+inline std::vector<Mechanism> both_mechanisms() {
+  return {mechanism_of(params::default_params()), mechanism_of(offset_params())};
 }
 
 /// Seeded random states: |q1|,|q2| <= 0.1 m, |q3| <= 0.08 m, |q4..6| <= 0.25 rad, q7..9 any angle,

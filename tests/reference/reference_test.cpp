@@ -41,17 +41,15 @@ void check_close(const std::string& what, const Actual& actual, const Expected& 
   CHECK(error <= tolerance);
 }
 
-std::vector<Params> both_parameter_sets() { return {params::default_params(), testing::offset_params()}; }
-
 }  // namespace
 
 TEST_CASE("With the default parameters every home leg is 1.1427 m long", "[reference]") {
-  const Vec6 lengths = leg_lengths(params::default_params(), Vec6::Zero());
+  const Vec6 lengths = leg_lengths(mechanism_of(params::default_params()), Vec6::Zero());
   for (int i = 0; i < 6; ++i) CHECK(lengths[i] == Approx(1.1427).margin(kPublishedLengthMargin));
 }
 
 TEST_CASE("At rest in the home pose every leg carries 466.93 N and the ring motors nothing", "[reference]") {
-  const Efforts efforts = inverse_dynamics(params::default_params(), Vec9::Zero(), Vec9::Zero(), Vec9::Zero());
+  const Efforts efforts = inverse_dynamics(mechanism_of(params::default_params()), Vec9::Zero(), Vec9::Zero(), Vec9::Zero());
   for (int i = 0; i < 6; ++i) CHECK(efforts.F[i] == Approx(466.93).margin(kPublishedForceMargin));
   CHECK(efforts.M.cwiseAbs().maxCoeff() <= kRoundingTolerance);
 }
@@ -63,20 +61,20 @@ TEST_CASE("Both hexagons lie on one circle with alternating sides", "[reference]
     Params p = params::default_params();
     p.n1 = p.n2 = n;
     p.m1 = p.m2 = m;
-    const HingePoints points = hinge_points(p);
+    const Mechanism points = mechanism_of(p);
     CAPTURE(n, m);
     const double radius = std::sqrt((n * n + n * m + m * m) / 3);
     for (int i = 0; i < 6; ++i) {
       CAPTURE(i);
-      CHECK(points.platform[i].norm() == Approx(radius).margin(kRoundingTolerance));
-      CHECK(points.base[i].norm() == Approx(radius).margin(kRoundingTolerance));
-      CHECK(points.platform[i].z() == 0.0);
-      CHECK(points.base[i].z() == 0.0);
+      CHECK(points.platform_hinges[i].norm() == Approx(radius).margin(kRoundingTolerance));
+      CHECK(points.base_hinges[i].norm() == Approx(radius).margin(kRoundingTolerance));
+      CHECK(points.platform_hinges[i].z() == 0.0);
+      CHECK(points.base_hinges[i].z() == 0.0);
       // Side from point i to i+1: platform n1 after odd-numbered points (a1a2, a3a4, a5a6), base m2.
       const int next = (i + 1) % 6;
       const bool after_odd = i % 2 == 0;
-      CHECK((points.platform[next] - points.platform[i]).norm() == Approx(after_odd ? n : m).margin(kRoundingTolerance));
-      CHECK((points.base[next] - points.base[i]).norm() == Approx(after_odd ? m : n).margin(kRoundingTolerance));
+      CHECK((points.platform_hinges[next] - points.platform_hinges[i]).norm() == Approx(after_odd ? n : m).margin(kRoundingTolerance));
+      CHECK((points.base_hinges[next] - points.base_hinges[i]).norm() == Approx(after_odd ? m : n).margin(kRoundingTolerance));
     }
   }
 }
@@ -91,10 +89,11 @@ TEST_CASE("Rotation matrices are orthonormal, proper and turn the right way", "[
   for (int sample = 0; sample < 50; ++sample) {
     const State s = random.state();
     CAPTURE(seed, sample, s.q.transpose());
-    const BodyMotion motion = body_motion(params::default_params(), s.q, s.qd, s.qdd);
-    check_close("R_P = Rx Ry Rz", motion.rotation[0], rot_x(s.q[3]) * rot_y(s.q[4]) * rot_z(s.q[5]),
+    const BodyMotion motion = body_motion(mechanism_of(params::default_params()), s.q, s.qd, s.qdd);
+    check_close("R_P = Rx Ry Rz", motion.bodies[0].rotation, rot_x(s.q[3]) * rot_y(s.q[4]) * rot_z(s.q[5]),
                 kRoundingTolerance);
-    for (const Mat3& r : motion.rotation) {
+    for (const BodyState& body : motion.bodies) {
+      const Mat3& r = body.rotation;
       check_close("R Rᵀ", r * r.transpose(), Mat3::Identity(), kRoundingTolerance);
       CHECK(r.determinant() == Approx(1.0).margin(kRoundingTolerance));
     }
@@ -104,7 +103,7 @@ TEST_CASE("Rotation matrices are orthonormal, proper and turn the right way", "[
 TEST_CASE("The leg Jacobian matches central differences of the leg lengths", "[reference]") {
   const unsigned seed = 12;
   testing::RandomStates random(seed);
-  for (const Params& p : both_parameter_sets()) {
+  for (const Mechanism& p : testing::both_mechanisms()) {
     for (int sample = 0; sample < 40; ++sample) {
       const Vec6 pose = random.pose();
       CAPTURE(seed, sample, pose.transpose());
@@ -128,14 +127,14 @@ TEST_CASE("Leg rates equal the leg Jacobian times the pose rates", "[reference]"
   for (int sample = 0; sample < 40; ++sample) {
     const State s = random.state();
     CAPTURE(seed, sample, s.q.transpose(), s.qd.transpose());
-    const Params p = testing::offset_params();
+    const Mechanism p = mechanism_of(testing::offset_params());
     check_close("L̇", leg_rates(p, s.q.head<6>(), s.qd.head<6>()),
                 (leg_jacobian(p, s.q.head<6>()) * s.qd.head<6>()).eval(), kIdentityTolerance);
   }
 }
 
 TEST_CASE("Angular velocities equal vee(Ṙ Rᵀ) of their rotation matrices", "[reference]") {
-  const Params p = testing::offset_params();
+  const Mechanism p = mechanism_of(testing::offset_params());
   for (double t = 0.0; t < 10.0; t += 0.37) {
     CAPTURE(t);
     const State s = testing::all_axes_trajectory(t);
@@ -144,18 +143,18 @@ TEST_CASE("Angular velocities equal vee(Ṙ Rᵀ) of their rotation matrices", "
       CAPTURE(body);
       const auto rotation_at = [&](double time) {
         const State moved = testing::all_axes_trajectory(time);
-        return body_motion(p, moved.q, moved.qd, moved.qdd).rotation[body];
+        return body_motion(p, moved.q, moved.qd, moved.qdd).bodies[body].rotation;
       };
       const Mat3 r_dot = central_difference(rotation_at, t, kTimeStep);
-      const Vec3 expected = testing::vee(r_dot * motion.rotation[body].transpose());
-      const Vec3 actual = body == 0 ? motion.omega_platform : motion.omega_ring[body - 1];
+      const Vec3 expected = testing::vee(r_dot * motion.bodies[body].rotation.transpose());
+      const Vec3 actual = motion.bodies[body].omega;
       check_close("ω of body (0 = platform, 1..3 = rings)", actual, expected, kTimeDerivativeTolerance);
     }
   }
 }
 
 TEST_CASE("ε_P, α_k and the centre's motion match central differences along a smooth trajectory", "[reference]") {
-  const Params p = testing::offset_params();
+  const Mechanism p = mechanism_of(testing::offset_params());
   const auto motion_at = [&](double time) {
     const State s = testing::all_axes_trajectory(time);
     return body_motion(p, s.q, s.qd, s.qdd);
@@ -166,11 +165,9 @@ TEST_CASE("ε_P, α_k and the centre's motion match central differences along a 
     const auto d_dt = [&](auto member) {
       return central_difference([&](double time) { return member(motion_at(time)); }, t, kTimeStep);
     };
-    check_close("ε_P", motion.epsilon_platform, d_dt([](const BodyMotion& m) { return m.omega_platform; }),
-                kTimeDerivativeTolerance);
-    for (int k = 0; k < 3; ++k) {
+    for (std::size_t k = 0; k < motion.bodies.size(); ++k) {
       CAPTURE(k);
-      check_close("α_k", motion.alpha_ring[k], d_dt([k](const BodyMotion& m) { return m.omega_ring[k]; }),
+      check_close("α_k (k = 0: ε_P)", motion.bodies[k].alpha, d_dt([k](const BodyMotion& m) { return m.bodies[k].omega; }),
                   kTimeDerivativeTolerance);
     }
     check_close("ċ", motion.center_velocity, d_dt([](const BodyMotion& m) { return m.center; }),
@@ -181,7 +178,7 @@ TEST_CASE("ε_P, α_k and the centre's motion match central differences along a 
 }
 
 TEST_CASE("Leg rates and accelerations match central differences of the leg lengths", "[reference]") {
-  for (const Params& p : both_parameter_sets()) {
+  for (const Mechanism& p : testing::both_mechanisms()) {
     const auto lengths_at = [&](double time) { return leg_lengths(p, testing::all_axes_trajectory(time).q.head<6>()); };
     const auto rates_at = [&](double time) {
       const State s = testing::all_axes_trajectory(time);

@@ -25,9 +25,9 @@ inline params::Vec6 workspace_pose(const params::Params& p, RandomStates& random
   for (;;) {
     params::Vec6 pose;
     for (int j = 0; j < 6; ++j) pose[j] = j < 3 ? random.uniform(-0.6, 0.6) : random.uniform(-1.2, 1.2);
-    const params::Vec6 legs = ref::leg_lengths(p, pose);
+    const params::Vec6 legs = ref::leg_lengths(ref::mechanism_of(p), pose);
     if (legs.minCoeff() >= p.limits->leg_min && legs.maxCoeff() <= p.limits->leg_max &&
-        ref::assembly_mode_margins(p, pose).min() > 0) {
+        ref::assembly_mode_margins(ref::mechanism_of(p), pose).min() > 0) {
       return ref::canonical_pose(pose);
     }
   }

@@ -18,7 +18,9 @@ set(flightsim_bench_flags_portable -O2 -g)
 
 set(flightsim_bench_reference_sources
   ${PROJECT_SOURCE_DIR}/runtime/reference/fk_algorithms.cpp
+  ${PROJECT_SOURCE_DIR}/runtime/reference/mechanism.cpp
   ${PROJECT_SOURCE_DIR}/runtime/reference/reference_assembly_mode.cpp
+  ${PROJECT_SOURCE_DIR}/runtime/reference/reference_body_motion.cpp
   ${PROJECT_SOURCE_DIR}/runtime/reference/reference_dynamics.cpp
   ${PROJECT_SOURCE_DIR}/runtime/reference/reference_forward_kinematics.cpp
   ${PROJECT_SOURCE_DIR}/runtime/reference/reference_kinematics.cpp

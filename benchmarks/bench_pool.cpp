@@ -60,8 +60,9 @@ Pool make_pool(const params::Params& params, std::size_t size, std::uint64_t see
     pool.d.q.push_back(q);
     pool.d.qd.push_back(qd);
     pool.d.qdd.push_back(qdd);
+    const params::Vec3 torques = efforts.M;  // the default machine: three rings
     pool.d.forces.push_back(efforts.F);
-    pool.d.torques.push_back(efforts.M);
+    pool.d.torques.push_back(torques);
 
     pool.f.pose.push_back(to_float(pose));
     pool.f.pose_rate.push_back(to_float(pose_rate));
@@ -70,7 +71,7 @@ Pool make_pool(const params::Params& params, std::size_t size, std::uint64_t see
     pool.f.qd.push_back(to_float(qd));
     pool.f.qdd.push_back(to_float(qdd));
     pool.f.forces.push_back(to_float(efforts.F));
-    pool.f.torques.push_back(to_float(efforts.M));
+    pool.f.torques.push_back(to_float(torques));
   }
   return pool;
 }

@@ -29,7 +29,7 @@ TEST_CASE("fk(ik(pose)) from home returns every sampled workspace pose, both eng
   flightsim::test_support::RandomStates random(2024);
   for (int n = 0; n < 500; ++n) {
     const Vec6 pose = workspace_pose(p, random);
-    const Vec6 legs = leg_lengths(p, pose);
+    const Vec6 legs = leg_lengths(mechanism_of(p), pose);
     for (const Solver& solver : engines) {
       const MachineFkResult r = solver.machine_forward_kinematics(legs, Vec6::Zero());
       INFO(n << " engine " << (solver.engine() == Engine::Generated ? "generated" : "reference"));
@@ -46,7 +46,7 @@ TEST_CASE("a mirror-mode guess is refused, not answered, by both engines", "[ass
   for (int n = 0; n < 100; ++n) {
     const Vec6 pose = workspace_pose(p, random);
     for (const Solver& solver : engines) {
-      const MachineFkResult r = solver.machine_forward_kinematics(leg_lengths(p, pose), mirrored(p, pose));
+      const MachineFkResult r = solver.machine_forward_kinematics(leg_lengths(mechanism_of(p), pose), mirrored(p, pose));
       INFO(n);
       REQUIRE(r.fk.converged);
       CHECK_FALSE(r.answered());
@@ -64,8 +64,8 @@ TEST_CASE("far guesses: both engines give the same answer or the same refusal", 
     const Vec6 pose = workspace_pose(p, random);
     Vec6 guess;  // 2.7 times the certified box, so refusals occur too
     for (int j = 0; j < 6; ++j) guess[j] = j < 3 ? random.uniform(-0.6, 0.6) : random.uniform(-1.2, 1.2);
-    const MachineFkResult a = generated.machine_forward_kinematics(leg_lengths(p, pose), guess);
-    const MachineFkResult b = reference.machine_forward_kinematics(leg_lengths(p, pose), guess);
+    const MachineFkResult a = generated.machine_forward_kinematics(leg_lengths(mechanism_of(p), pose), guess);
+    const MachineFkResult b = reference.machine_forward_kinematics(leg_lengths(mechanism_of(p), pose), guess);
     INFO(n);
     REQUIRE(a.answered() == b.answered());
     REQUIRE(a.fk.converged == b.fk.converged);
@@ -90,7 +90,7 @@ TEST_CASE("any guess in the certified box finds the workspace pose, both engines
     Vec6 guess;
     for (int j = 0; j < 6; ++j) guess[j] = j < 3 ? random.uniform(-0.225, 0.225) : random.uniform(-0.45, 0.45);
     for (const Solver& solver : engines) {
-      const MachineFkResult r = solver.machine_forward_kinematics(leg_lengths(p, pose), guess);
+      const MachineFkResult r = solver.machine_forward_kinematics(leg_lengths(mechanism_of(p), pose), guess);
       INFO(n);
       REQUIRE(r.answered());
       CHECK(pose_distance(r.fk.pose, pose) < kPoseTolerance);

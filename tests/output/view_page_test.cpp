@@ -87,7 +87,7 @@ TEST_CASE("The page data holds each frame's L and F as in trajectory.csv, and le
   std::ostringstream csv;
   write_trajectory_csv(csv, run.samples);
   const test::CsvTable table = test::parse_csv(csv.str());
-  const ref::HingePoints reference_hinges = ref::hinge_points(params);
+  const ref::Mechanism reference = ref::mechanism_of(params);
   for (std::size_t i = 0; i < count; ++i) {
     const std::size_t k = std::min(10 * i, run.samples.size() - 1);
     const std::vector<double>& row = table.rows[k];
@@ -100,7 +100,7 @@ TEST_CASE("The page data holds each frame's L and F as in trajectory.csv, and le
       CHECK(margin[6 * i + leg] == static_cast<float>(limit_margin));
       // The leg the page draws, from the base hinge to the upper end it is given, is L long.
       const params::Vec3 top(hinges[18 * i + 3 * leg], hinges[18 * i + 3 * leg + 1], hinges[18 * i + 3 * leg + 2]);
-      CHECK(std::abs((top - reference_hinges.base[leg]).norm() - csv_L) <= kFloat32HalfUlp * top.norm() + kSolverAgreement);
+      CHECK(std::abs((top - reference.base_hinges[leg]).norm() - csv_L) <= kFloat32HalfUlp * top.norm() + kSolverAgreement);
     }
     // The platform body sits at p = (q1, q2, h + q3), its quaternion is R_P.
     const params::Vec6 pose(row.data() + kCsvColumnQ - 1);

@@ -83,7 +83,10 @@ double condition_number(const MatQ& m) {
 /// Σ F_i L̇_i + Σ M_k q̇_{6+k} (W).
 double actuator_power(const Mechanism& mech, const GeneralState& s) {
   const Efforts efforts = inverse_dynamics(mech, s.q, s.qd, s.qdd);
-  return efforts.F.dot(leg_rates(mech, s.q.head<6>(), s.qd.head<6>())) + efforts.M.dot(s.qd.tail(mech.ring_count()));
+  double power = efforts.F.dot(leg_rates(mech, s.q.head<6>(), s.qd.head<6>()));
+  // An explicit sum: GCC 12 misreads Eigen's vectorised dot of the bounded M (-Warray-bounds).
+  for (int k = 0; k < mech.ring_count(); ++k) power += efforts.M[k] * s.qd[6 + k];
+  return power;
 }
 
 }  // namespace

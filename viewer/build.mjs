@@ -7,10 +7,12 @@ import { createRequire } from 'node:module';
 import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { parseArgs } from 'node:util';
 
 const here = dirname(fileURLToPath(import.meta.url));
-const args = Object.fromEntries(
-  process.argv.slice(2).reduce((pairs, arg, i, all) => (arg.startsWith('--') ? [...pairs, [arg.slice(2), all[i + 1]]] : pairs), []));
+const { values: args } = parseArgs({
+  options: { 'node-modules': { type: 'string' }, out: { type: 'string' }, html: { type: 'string' } },
+});
 if (!args['node-modules'] || !args.out) {
   console.error('usage: node build.mjs --node-modules DIR --out FILE.cpp [--html FILE.html]');
   process.exit(2);

@@ -10,9 +10,10 @@ import { existsSync, mkdirSync, readFileSync, rmSync, statSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import { delimiter, join, resolve } from 'node:path';
 import { pathToFileURL } from 'node:url';
+import { parseArgs } from 'node:util';
 
-const args = Object.fromEntries(
-  process.argv.slice(2).reduce((pairs, arg, i, all) => (arg.startsWith('--') ? [...pairs, [arg.slice(2), all[i + 1]]] : pairs), []));
+const { values: args } = parseArgs({ options: { flightsim: { type: 'string' }, 'node-modules': { type: 'string' }, work: { type: 'string' },
+  screenshot: { type: 'string' } } });
 const MAX_PAGE_BYTES = 5e6;  // the bound for the default paper run at 100 Hz
 // Positions reach the page as float32: each coordinate within 2^-24 of its size (round to nearest).
 const FLOAT32_HALF_ULP = 2 ** -24;

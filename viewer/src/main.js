@@ -66,7 +66,7 @@ function showFrame(frame) {
   const scale = scales[scaleName];
   const values = scale.values(frame);
   machine.show(frame, (leg) => scale.colour(values[leg]));
-  overlays.show();
+  if (overlays.visible) overlays.show();  // hidden ones are placed when shown
   shownFrame = frame;
   const t = data.time(frame);
   $('time').textContent = `t = ${t.toFixed(2)} s of ${playback.t1.toFixed(2)} s`;
@@ -133,7 +133,12 @@ onClick('slower', () => playback.changeSpeed(-1));
 onClick('faster', () => playback.changeSpeed(1));
 $('colour-by').addEventListener('change', () => { setScale($('colour-by').value); $('colour-by').blur(); });
 $('frames').checked = overlays.visible;
-$('frames').addEventListener('change', () => { overlays.visible = $('frames').checked; $('frames').blur(); });
+function showOverlays(on) {
+  overlays.visible = on;
+  $('frames').checked = on;
+  if (on) overlays.show();
+}
+$('frames').addEventListener('change', () => { showOverlays($('frames').checked); $('frames').blur(); });
 if (!scales.margin) $('colour-by').querySelector('option[value=margin]').disabled = true;
 // One pose: nothing to play, no force history to plot.
 if (data.frameCount === 1) {
@@ -161,7 +166,7 @@ window.addEventListener('keydown', (event) => {
     '+': () => { playback.changeSpeed(1); updatePlayButton(); },
     '-': () => { playback.changeSpeed(-1); updatePlayButton(); },
     c: () => { if (scales.margin) setScale(scaleName === 'force' ? 'margin' : 'force'); },
-    f: () => { overlays.visible = !overlays.visible; $('frames').checked = overlays.visible; },
+    f: () => showOverlays(!overlays.visible),
   };
   const action = actions[event.key];
   if (action) {

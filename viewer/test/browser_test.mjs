@@ -188,6 +188,28 @@ try {
     check(statSync(args.screenshot).size > 10000, `screenshot saved: ${args.screenshot}`);
   }
 
+  // The keyboard: a step, the overlays, the colour scale, play.
+  const frameNow = await page.evaluate(() => window.flightsimView.currentFrame());
+  await page.keyboard.press('ArrowRight');
+  const stepped = await page.evaluate(() => window.flightsimView.currentFrame());
+  check(stepped === frameNow + 1, `→ steps one frame (${frameNow} to ${stepped})`);
+  const plain = (await canvasStatistics(page)).pixels;
+  await page.keyboard.press('f');
+  await page.evaluate(() => new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done))));
+  const withOverlays = (await canvasStatistics(page)).pixels;
+  const overlaysOn = await page.evaluate(() => document.getElementById('frames').checked);
+  check(overlaysOn && changedFraction(plain, withOverlays) > 0.002, `F shows frames, hinge numbers and limits (${(100 * changedFraction(plain, withOverlays)).toFixed(2)} % of pixels changed)`);
+  await page.keyboard.press('c');
+  const legend = await page.evaluate(() => document.getElementById('legend').textContent);
+  check(legend.includes('stroke margin') && legend.includes('mm'), `C colours the legs by stroke margin: "${legend}"`);
+  await page.keyboard.press(' ');
+  await new Promise((done) => setTimeout(done, 1500));
+  const played = await page.evaluate(() => window.flightsimView.currentFrame());
+  check(played > stepped, `Space plays: frame ${stepped} to ${played} in 1.5 s (real time: about 150 at 100 Hz)`);
+  await page.keyboard.press(' ');
+  await page.keyboard.press('f');  // back to the default view for the timing
+  await page.keyboard.press('c');
+
   // Screen-frame timing while replaying (not a pass/fail check: it measures this machine).
   await page.evaluate(() => window.flightsimView.play());
   await new Promise((done) => setTimeout(done, 3000));

@@ -20,11 +20,11 @@ TEST_CASE("The page's bodies are the platform, then the rings from the outside i
   const MachineShape shape = machine_shape(params);
   REQUIRE(shape.bodies.size() == 4);
   CHECK(shape.bodies[0].kind == BodyShape::Kind::Platform);
-  const ref::HingePoints hinges = ref::hinge_points(params);
-  CHECK(shape.base_hinges == hinges.base);
-  CHECK(shape.platform_hinges == hinges.platform);
+  const ref::Mechanism mech = ref::mechanism_of(params);
+  CHECK(shape.base_hinges == mech.base_hinges);
+  CHECK(shape.platform_hinges == mech.platform_hinges);
   double circumradius = 0.0;
-  for (const auto& a : hinges.platform) circumradius = std::max(circumradius, a.norm());
+  for (const auto& a : mech.platform_hinges) circumradius = std::max(circumradius, a.norm());
   for (std::size_t k = 0; k < 3; ++k) {
     const BodyShape& ring = shape.bodies[k + 1];
     CHECK(ring.kind == BodyShape::Kind::Ring);
@@ -45,18 +45,18 @@ TEST_CASE("Each body sits where the reference puts it: platform at p, rings at C
   sample.qd.setConstant(5.0);  // rates must not move anything
   sample.qdd.setConstant(-7.0);
   const MachineFrame frame = machine_frame(params, shape, sample);
-  const ref::BodyMotion motion = ref::body_motion(params, sample.q, sample.qd, sample.qdd);
+  const ref::BodyMotion motion = ref::body_motion(ref::mechanism_of(params), sample.q, sample.qd, sample.qdd);
   const params::Vec3 p(sample.q[0], sample.q[1], params.h + sample.q[2]);
   REQUIRE(frame.bodies.size() == 4);
   CHECK(frame.bodies[0].position == p);
   for (std::size_t k = 0; k < 4; ++k) {
     INFO("body " << k);
-    CHECK((frame.bodies[k].rotation.toRotationMatrix() - motion.rotation[k]).norm() <= kRotationTolerance);
+    CHECK((frame.bodies[k].rotation.toRotationMatrix() - motion.bodies[k].rotation).norm() <= kRotationTolerance);
     if (k > 0) CHECK((frame.bodies[k].position - motion.center).norm() <= kRotationTolerance);
   }
-  CHECK((motion.center - (p + motion.rotation[0] * params::Vec3(0.02, -0.03, 0.25))).norm() <= kRotationTolerance);
+  CHECK((motion.center - (p + motion.bodies[0].rotation * params::Vec3(0.02, -0.03, 0.25))).norm() <= kRotationTolerance);
   for (std::size_t i = 0; i < 6; ++i)
-    CHECK(frame.platform_hinges[i] == p + motion.rotation[0] * shape.platform_hinges[i]);
+    CHECK(frame.platform_hinges[i] == p + motion.bodies[0].rotation * shape.platform_hinges[i]);
 }
 
 }  // namespace flightsim

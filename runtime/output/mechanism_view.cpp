@@ -76,8 +76,8 @@ void draw_instant(LineWriter& w, const ref::Mechanism& mech, const Sample& s) {
   for (std::size_t k = 0; k + 1 < motion.bodies.size() && k < 3; ++k) {
     w.begin_set(when + ": " + kPartNames[k + 3]);
     const params::Mat3& r = motion.bodies[k + 1].rotation;
-    const params::Vec3 u = r.col(kRingPlaneAxes[k][0]);
-    const params::Vec3 v = r.col(kRingPlaneAxes[k][1]);
+    const params::Vec3 u = r * mech.rings[k].axis;
+    const params::Vec3 v = r * ring_circle_across(mech.rings[k].axis);
     const double radius = drawn_ring_radius(k, mech.platform_hinges);
     for (int n = 0; n <= kCircleSegments; ++n) {
       const double angle = 2.0 * std::numbers::pi * n / kCircleSegments;

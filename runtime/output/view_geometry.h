@@ -14,6 +14,7 @@
 #include "params/params.h"
 #include "params/value_types.h"
 #include "runtime/motion/sampling.h"
+#include "runtime/reference/mechanism.h"
 
 namespace flightsim {
 
@@ -22,16 +23,17 @@ struct BodyShape {
   enum class Kind { Platform, Ring };
   Kind kind = Kind::Platform;
   std::string name;          ///< "platform", "outer ring", ...
-  /// Ring: drawn radius (m, ring_drawing.h), the two body axes spanning its circle's plane and the
-  /// body axis it turns about (0 = x, 1 = y, 2 = z). Unused for the platform.
+  /// Ring: drawn radius (m) and, in its own frame, the unit axis it turns about and the unit vector
+  /// that spans its circle's plane with it (ring_drawing.h). Unused for the platform.
   double radius = 0.0;
-  std::array<int, 2> plane_axes{};
-  int joint_axis = 0;
+  params::Vec3 joint_axis = params::Vec3::Zero();
+  params::Vec3 across = params::Vec3::Zero();
 };
 
 /// The machine's fixed geometry: base and platform hinge points in their own frames (index i−1 for
-/// leg i) and the moving bodies, platform first, then the rings from the outside in.
+/// leg i) and the moving bodies, platform first, then the rings (0..3) from the outside in.
 struct MachineShape {
+  ref::Mechanism mechanism;                     ///< what the reference computes the poses on
   std::array<params::Vec3, 6> base_hinges;      ///< b_i in B, m
   std::array<params::Vec3, 6> platform_hinges;  ///< a_i in the platform frame, m
   std::vector<BodyShape> bodies;
@@ -52,6 +54,6 @@ struct MachineFrame {
 MachineShape machine_shape(const params::Params& params);
 
 /// The bodies' poses and the upper leg ends at `sample` (its q; q̇, q̈ do not move anything).
-MachineFrame machine_frame(const params::Params& params, const MachineShape& shape, const Sample& sample);
+MachineFrame machine_frame(const MachineShape& shape, const Sample& sample);
 
 }  // namespace flightsim

@@ -33,8 +33,8 @@ Json body_json(const BodyShape& body) {
   return Json{{"name", body.name},
               {"kind", "ring"},
               {"radius", body.radius},
-              {"plane_axes", body.plane_axes},
-              {"joint_axis", body.joint_axis}};
+              {"joint_axis", point(body.joint_axis)},
+              {"across", point(body.across)}};
 }
 
 double stroke_margin(double length, const params::LegLimits& limits) {
@@ -82,7 +82,7 @@ Json frame_arrays(const params::Params& params, const MachineShape& shape, const
   std::size_t count = 0;
   for (std::size_t k = 0;; k = std::min(k + stride, n - 1)) {
     const Sample& s = run.samples[k];
-    const MachineFrame frame = machine_frame(params, shape, s);
+    const MachineFrame frame = machine_frame(shape, s);
     t.push_back(s.t);
     for (const BodyPose& body : frame.bodies) {
       position.insert(position.end(), body.position.data(), body.position.data() + 3);

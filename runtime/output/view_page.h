@@ -6,7 +6,7 @@
 //
 // Format: {"format", "mode": "replay" | "check", "title", "params", "base_hinges": [[x,y,z] × 6] (m, B),
 // "platform_hinges": [[x,y,z] × 6] (m, platform frame), "bodies": [{"name", "kind": "platform" | "ring",
-// "radius", "plane_axes", "joint_axis"}], "limits": {"leg_min", "leg_max"} | null, "sample_count",
+// "radius" (m), "joint_axis", "across" (unit vectors in the ring's frame spanning its circle)}] (0..3 rings), "limits": {"leg_min", "leg_max"} | null, "sample_count",
 // "stride", "frames": {"count", "t", "body_position", "body_quaternion", "platform_hinges", "L", "F",
 // "stroke_margin"}, "worst": {"force", "stroke_margin"}}. Frame i is sample min(i·stride, sample_count−1),
 // so the last sample is always a frame. Per-frame arrays are float32 base64 (float_pack.h), frame-major:

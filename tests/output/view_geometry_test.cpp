@@ -30,10 +30,21 @@ TEST_CASE("The page's bodies are the platform, then the rings from the outside i
     CHECK(ring.kind == BodyShape::Kind::Ring);
     CHECK(ring.name == params.rings[k].name + " ring");
     CHECK(ring.radius == kRingRadiusFactor[k] * circumradius);
-    CHECK(ring.joint_axis == static_cast<int>(k));  // x, y, z: MODEL.md's ring joints
+    CHECK(ring.joint_axis == params::Vec3::Unit(static_cast<Eigen::Index>(k)));  // x, y, z: the default joints
+    // The default circles: outer in its X-Y plane, middle in Y-Z, inner in Z-X.
+    CHECK(ring.across == params::Vec3::Unit(static_cast<Eigen::Index>((k + 1) % 3)));
   }
   CHECK(shape.bodies[1].radius > shape.bodies[2].radius);
   CHECK(shape.bodies[2].radius > shape.bodies[3].radius);
+}
+
+TEST_CASE("A ring's circle spans its joint axis and a unit vector across it, whatever the axis", "[view]") {
+  for (const params::Vec3& axis : {params::Vec3(1, 2, 2).normalized(), params::Vec3(0, -1, 0), params::Vec3(0.6, 0, -0.8)}) {
+    const params::Vec3 across = ring_circle_across(axis);
+    INFO(axis.transpose());
+    CHECK(std::abs(across.norm() - 1.0) <= 1e-15);
+    CHECK(std::abs(across.dot(axis)) <= 1e-15);
+  }
 }
 
 TEST_CASE("Each body sits where the reference puts it: platform at p, rings at C, turned by R_k", "[view]") {
@@ -44,7 +55,7 @@ TEST_CASE("Each body sits where the reference puts it: platform at p, rings at C
   sample.q << 0.03, -0.02, 0.04, 0.1, -0.05, 0.3, 0.7, -0.4, 2.5;
   sample.qd.setConstant(5.0);  // rates must not move anything
   sample.qdd.setConstant(-7.0);
-  const MachineFrame frame = machine_frame(params, shape, sample);
+  const MachineFrame frame = machine_frame(shape, sample);
   const ref::BodyMotion motion = ref::body_motion(ref::mechanism_of(params), sample.q, sample.qd, sample.qdd);
   const params::Vec3 p(sample.q[0], sample.q[1], params.h + sample.q[2]);
   REQUIRE(frame.bodies.size() == 4);

@@ -16,7 +16,6 @@ import {
 } from 'three';
 
 const UP = new Vector3(0, 1, 0);  // CylinderGeometry's axis
-const AXES = [new Vector3(1, 0, 0), new Vector3(0, 1, 0), new Vector3(0, 0, 1)];
 const RING_COLOURS = ['#7f9cc0', '#c9a86a', '#b07aa1'];
 
 // A flat plate through the given points (z = 0 of its frame), `thickness` below that plane.
@@ -40,20 +39,22 @@ function placeStrut(mesh, from, direction, length) {
   mesh.scale.set(1, Math.max(length, 1e-9), 1);
 }
 
-// Ring k's torus in the plane of its body axes plane_axes, a pair of bearing pins on its joint axis.
+// A ring: its torus in the plane of its joint axis and `across` (both unit, in its own frame), a pair of
+// bearing pins on the joint axis.
 function ringBody(body, tube, colour) {
   const group = new Group();
   const material = new MeshStandardMaterial({ color: colour, metalness: 0.4, roughness: 0.45 });
   const torus = new Mesh(new TorusGeometry(body.radius, tube, 16, 96), material);
-  const [a, b] = body.plane_axes;
-  const normal = new Vector3().crossVectors(AXES[a], AXES[b]);
-  torus.quaternion.setFromRotationMatrix(new Matrix4().makeBasis(AXES[a], AXES[b], normal));
+  const axis = new Vector3(...body.joint_axis);
+  const across = new Vector3(...body.across);
+  // TorusGeometry lies in its x-y plane: x along the joint axis, y across.
+  torus.quaternion.setFromRotationMatrix(new Matrix4().makeBasis(axis, across, new Vector3().crossVectors(axis, across)));
   group.add(torus);
   const pinMaterial = new MeshStandardMaterial({ color: '#dddddd', metalness: 0.7, roughness: 0.3 });
   for (const side of [-1, 1]) {
     const pin = strut(tube * 0.6, pinMaterial);
-    const axis = AXES[body.joint_axis].clone().multiplyScalar(side);
-    placeStrut(pin, axis.clone().multiplyScalar(body.radius - tube), axis, 3 * tube);
+    const direction = axis.clone().multiplyScalar(side);
+    placeStrut(pin, direction.clone().multiplyScalar(body.radius - tube), direction, 3 * tube);
     group.add(pin);
   }
   return group;

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "reference/random_mechanism.h"
+#include "reference/reference_checks.h"
 #include "reference/reference_fixtures.h"
 #include "runtime/reference/reference.h"
 
@@ -20,21 +21,18 @@ namespace {
 using namespace flightsim::ref;
 namespace params = flightsim::params;
 using flightsim::ref::testing::central_difference;
+using flightsim::ref::testing::check_close;
+using flightsim::ref::testing::kJacobianTolerance;
+using flightsim::ref::testing::kPoseStep;
+using flightsim::ref::testing::kTimeDerivativeTolerance;
+using flightsim::ref::testing::kTimeStep;
 using flightsim::ref::testing::GeneralState;
 using flightsim::ref::testing::HingeLayout;
 
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 // The mechanisms are drawn as large as the paper's (~1 m, masses 20–100 kg, inertias 2–15 kg·m²), so the
 // step sizes and the truncation/rounding bounds of reference_test.cpp and reference_dynamics_test.cpp
-// carry over; each bound is restated where it is used.
-// ∂L/∂q, step 1e-5: truncation 1e-10/6·|L'''| (|L'''| ≲ 1 for a ~1 m mechanism) plus rounding
-// eps·L/1e-5 ≈ 3e-11.
-constexpr double kPoseStep = 1e-5;
-constexpr double kJacobianTolerance = 1e-9;
-// d/dt along general_trajectory, step 1e-5 s: rates up to ~6 rad/s, so |f'''| ≲ 1e3 for the angular and
-// ~1 m linear quantities: truncation 1.7e-8, rounding eps·10/1e-5 = 2e-10.
-constexpr double kTimeStep = 1e-5;
-constexpr double kTimeDerivativeTolerance = 1e-7;
+// carry over (reference_checks.h for ∂L/∂q and d/dt); the others are restated here.
 // dE/dt, step 2e-5 s: |E| ≲ 6e3 J (weight ≲ 5e3 N at ≲ 1.3 m) gives rounding eps·6e3/2e-5 ≈ 7e-8 W;
 // kinetic energy ≲ 5e2 J turning at ≲ 6 rad/s has |E'''| ≲ 5e2·6³ ≈ 1e5 W/s², truncation 4e-10·1e5/6
 // ≈ 7e-6 W. Actuator powers are O(10–1e3 W).
@@ -50,14 +48,6 @@ constexpr double kFkPoseTolerance = 1e-9;
 
 constexpr HingeLayout kLayouts[] = {HingeLayout::SixSix, HingeLayout::ThreeThree, HingeLayout::SixThree,
                                     HingeLayout::ThreeSix};
-
-template <typename Actual, typename Expected>
-void check_close(const std::string& what, const Actual& actual, const Expected& expected, double tolerance) {
-  const double error = (actual - expected).cwiseAbs().maxCoeff();
-  INFO(what << "\nactual:\n" << actual << "\nexpected:\n" << expected << "\nmax error " << error << " > tolerance "
-            << tolerance);
-  CHECK(error <= tolerance);
-}
 
 /// One mechanism of every layout for every ring count n = 0..3, drawn from `seed`.
 struct Case {
@@ -274,40 +264,35 @@ TEST_CASE("An off-centre cabin at rest loads its ring motors with its gravity mo
   const double expected = -cabin.mass * g0 * ell * std::sin(theta);
   // The torques are sums of O(1e2 N·m) products: a few ulps of that.
   constexpr double kTorqueTolerance = 1e-12;
-  // At rest the legs carry the whole weight: Σ F_i s_i,z (s_i is row i of ∂L/∂(q1..q3)).
-  const auto check_legs_carry_the_weight = [&](const VecQ& q, const Efforts& e) {
+  // Ring torques and leg forces at rest with one ring coordinate turned by θ. Whatever the rings do,
+  // the legs carry the whole weight: Σ F_i s_i,z (s_i is row i of ∂L/∂(q1..q3)).
+  const auto efforts_at_rest = [&](int turned_coordinate) {
+    const VecQ rest = VecQ::Zero(mech.coordinate_count());
+    VecQ q = rest;
+    q[turned_coordinate] = theta;
+    const Efforts e = inverse_dynamics(mech, q, rest, rest);
     double weight = mech.platform->mass * g0;
     for (const Ring& ring : mech.rings) weight += ring.body.mass * g0;
-    const double carried = e.F.dot(leg_jacobian(mech, q.head<6>()).col(2));
-    CHECK(carried == Approx(weight).epsilon(1e-12));
+    CHECK(e.F.dot(leg_jacobian(mech, q.head<6>()).col(2)) == Approx(weight).epsilon(1e-12));
+    return e;
   };
 
   SECTION("one ring about x at q7 = θ: M1 = −m g0 ℓ sin θ") {
     mech.rings = {Ring{Vec3::UnitX(), cabin}};
-    VecQ q = VecQ::Zero(7);
-    q[6] = theta;
-    const Efforts e = inverse_dynamics(mech, q, VecQ::Zero(7), VecQ::Zero(7));
-    CHECK(std::abs(e.M[0] - expected) <= kTorqueTolerance);
-    check_legs_carry_the_weight(q, e);
+    CHECK(std::abs(efforts_at_rest(6).M[0] - expected) <= kTorqueTolerance);
   }
   SECTION("rings about x, y with the cabin inner, at q8 = θ: the middle motor holds it, the outer one nothing") {
     // ρ = ℓ Ry(θ) ez = ℓ (sin θ, 0, cos θ) about e2 = ey: −m g0 ℓ sin θ again; ρ × ez ⟂ ex.
     mech.rings = {Ring{Vec3::UnitX(), frame}, Ring{Vec3::UnitY(), cabin}};
-    VecQ q = VecQ::Zero(8);
-    q[7] = theta;
-    const Efforts e = inverse_dynamics(mech, q, VecQ::Zero(8), VecQ::Zero(8));
+    const Efforts e = efforts_at_rest(7);
     CHECK(std::abs(e.M[1] - expected) <= kTorqueTolerance);
     CHECK(std::abs(e.M[0]) <= kTorqueTolerance);
-    check_legs_carry_the_weight(q, e);
   }
   SECTION("the same at q7 = θ: the outer motor carries the cabin's moment, the middle one nothing") {
     mech.rings = {Ring{Vec3::UnitX(), frame}, Ring{Vec3::UnitY(), cabin}};
-    VecQ q = VecQ::Zero(8);
-    q[6] = theta;
-    const Efforts e = inverse_dynamics(mech, q, VecQ::Zero(8), VecQ::Zero(8));
+    const Efforts e = efforts_at_rest(6);
     CHECK(std::abs(e.M[0] - expected) <= kTorqueTolerance);
     CHECK(std::abs(e.M[1]) <= kTorqueTolerance);  // e2 = Rx(θ) ey lies in the plane of ρ and ez
-    check_legs_carry_the_weight(q, e);
   }
 }
 

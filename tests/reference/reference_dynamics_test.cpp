@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "reference/reference_checks.h"
 #include "reference/reference_fixtures.h"
 #include "runtime/reference/reference.h"
 
@@ -14,6 +15,8 @@ namespace {
 using namespace flightsim::ref;
 namespace params = flightsim::params;
 using flightsim::ref::testing::central_difference;
+using flightsim::ref::testing::check_close;
+using flightsim::ref::testing::kPoseStep;
 using flightsim::ref::testing::State;
 
 // dE/dt by central differences with step kEnergyStep. Truncation kEnergyStep²/6·|E'''|: the paper
@@ -30,7 +33,6 @@ constexpr double kSymmetryTolerance = 1e-11;
 constexpr double kEnergyIdentityTolerance = 1e-10;
 // ∂V/∂q by central differences (step kPoseStep): V is O(2.5e3 J) and smooth on a 1 m scale, truncation
 // kPoseStep²/6·|V'''| ≲ 1e-10·2.5e3 and rounding eps·V/kPoseStep ≈ 5e-8 N.
-constexpr double kPoseStep = 1e-5;
 constexpr double kGravityTolerance = 1e-6;  // N or N·m
 // Lagrange's velocity terms Ṁ q̇ − ∂T/∂q by central differences (step kPoseStep along q̇ and q_j):
 // M entries O(2.5e2) and T O(1e2 J) for |q̇| ~ 3, so truncation ≲ kPoseStep²/6·2.5e2·|q̇|² ≈ 4e-8 and
@@ -38,14 +40,6 @@ constexpr double kGravityTolerance = 1e-6;  // N or N·m
 constexpr double kLagrangeTolerance = 1e-6;
 // FK: residual tolerance 1e-12 m in L maps to ≲ ‖J⁻¹‖·1e-12 ≈ 1e-11 in the pose.
 constexpr double kFkPoseTolerance = 1e-10;
-
-template <typename Actual, typename Expected>
-void check_close(const std::string& what, const Actual& actual, const Expected& expected, double tolerance) {
-  const double error = (actual - expected).cwiseAbs().maxCoeff();
-  INFO(what << "\nactual:\n" << actual << "\nexpected:\n" << expected << "\nmax error " << error << " > tolerance "
-            << tolerance);
-  CHECK(error <= tolerance);
-}
 
 // Σ F_i L̇_i + M · q̇_{7..9}: power delivered by the actuators (W).
 double actuator_power(const Mechanism& p, const State& s, Coupling coupling) {

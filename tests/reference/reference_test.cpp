@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "reference/reference_checks.h"
 #include "reference/reference_fixtures.h"
 #include "runtime/reference/reference.h"
 
@@ -13,6 +14,11 @@ namespace {
 using namespace flightsim::ref;
 namespace params = flightsim::params;
 using flightsim::ref::testing::central_difference;
+using flightsim::ref::testing::check_close;
+using flightsim::ref::testing::kJacobianTolerance;
+using flightsim::ref::testing::kPoseStep;
+using flightsim::ref::testing::kTimeDerivativeTolerance;
+using flightsim::ref::testing::kTimeStep;
 using flightsim::ref::testing::State;
 
 // MODEL.md prints 1.1427 m and 466.93 N: half a unit of the last printed digit.
@@ -22,24 +28,6 @@ constexpr double kPublishedForceMargin = 0.5e-2;   // N
 constexpr double kRoundingTolerance = 1e-14;
 // Two ways of writing the same product (J_L q̇ vs s·(ṗ + ω × r)): both rounded, O(1) values.
 constexpr double kIdentityTolerance = 1e-13;
-// ∂L/∂q by central differences with step kPoseStep ≈ eps^(1/3): truncation kPoseStep²/6·|L'''| with
-// |L'''| ≲ 1 (m per m³ or rad³ for a ~1 m mechanism) gives 2e-11, rounding eps·L/kPoseStep 3e-11.
-constexpr double kPoseStep = 1e-5;
-constexpr double kJacobianTolerance = 1e-9;
-// d/dt by central differences with step kTimeStep along all_axes_trajectory: its fastest term
-// (3 rad at 1.5 rad/s, ring rates up to ~10 rad/s) gives |f'''| ≲ 1e3 in SI units, so truncation
-// ≲ kTimeStep²/6·1e3 = 1.7e-8; rounding eps·|f|/kTimeStep ≲ 2.2e-16·10/1e-5 = 2e-10.
-constexpr double kTimeStep = 1e-5;
-constexpr double kTimeDerivativeTolerance = 1e-7;
-
-// Reports input, result and expectation together.
-template <typename Actual, typename Expected>
-void check_close(const std::string& what, const Actual& actual, const Expected& expected, double tolerance) {
-  const double error = (actual - expected).cwiseAbs().maxCoeff();
-  INFO(what << "\nactual:\n" << actual << "\nexpected:\n" << expected << "\nmax error " << error << " > tolerance "
-            << tolerance);
-  CHECK(error <= tolerance);
-}
 
 }  // namespace
 

@@ -235,10 +235,14 @@ TEST_CASE("General mechanisms: h(q, 0) is ∂V/∂q and the velocity terms follo
   }
 }
 
-TEST_CASE("General mechanisms: forward kinematics recovers random poses from home", "[reference][general]") {
+TEST_CASE("General mechanisms: forward kinematics recovers random poses from home, inside the assembly mode", "[reference][general]") {
   testing::RandomMechanisms states(37);
   for (const auto& [name, mech] : random_cases(37)) {
     if (mech.ring_count() != 0) continue;  // pose-only: one mechanism per layout is enough
+    const AssemblyModeMargins home = assembly_mode_margins(mech, Vec6::Zero());
+    CHECK(home.leg_lines == Approx(1.0).epsilon(1e-12));
+    CHECK(home.base_clearance == Approx(1.0).epsilon(1e-12));
+    CHECK(home.facing == Approx(1.0).epsilon(1e-12));
     for (int sample = 0; sample < 20; ++sample) {
       const Vec6 pose = states.state(mech).q.head<6>();
       CAPTURE(name, sample, pose.transpose());
@@ -246,6 +250,8 @@ TEST_CASE("General mechanisms: forward kinematics recovers random poses from hom
       INFO("iterations " << fk.iterations << ", residual " << fk.residual);
       CHECK(fk.converged);
       check_close("pose", fk.pose, pose, kFkPoseTolerance);
+      // Near home the pose stays in the machine's assembly mode, whose margins are 1 at home by definition.
+      CHECK(assembly_mode_margins(mech, fk.pose).min() > 0);
     }
   }
 }

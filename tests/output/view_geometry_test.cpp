@@ -38,6 +38,21 @@ TEST_CASE("The page's bodies are the platform, then the rings from the outside i
   CHECK(shape.bodies[2].radius > shape.bodies[3].radius);
 }
 
+TEST_CASE("A mechanism with fewer rings has as many ring bodies per frame", "[view]") {
+  MachineShape shape = machine_shape(params::default_params());
+  for (const std::size_t rings : {0u, 1u}) {
+    shape.mechanism.rings.resize(rings);
+    shape.bodies.resize(1 + rings);
+    Sample sample;
+    sample.q << 0.01, 0.02, 0.03, 0.04, 0.05, 0.06, 0.7, 0.0, 0.0;  // q8, q9 belong to no ring here
+    const MachineFrame frame = machine_frame(shape, sample);
+    CHECK(frame.bodies.size() == 1 + rings);
+    if (rings == 1)
+      CHECK((frame.bodies[1].rotation.toRotationMatrix() -
+             ref::platform_rotation(sample.q.head<6>()) * ref::rot_x(0.7)).norm() <= kRotationTolerance);
+  }
+}
+
 TEST_CASE("A ring's circle spans its joint axis and a unit vector across it, whatever the axis", "[view]") {
   for (const params::Vec3& axis : {params::Vec3(1, 2, 2).normalized(), params::Vec3(0, -1, 0), params::Vec3(0.6, 0, -0.8)}) {
     const params::Vec3 across = ring_circle_across(axis);

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "params/fields.h"
+#include "params/hexagon.h"
 #include "params/json_locator.h"
 #include "params/params_checks.h"
 
@@ -17,8 +18,6 @@ namespace flightsim::params {
 namespace {
 
 using Json = nlohmann::ordered_json;
-
-constexpr std::array<const char*, 3> kRingNames = {"outer", "middle", "inner"};
 
 // Reads one parameter file; every error names `source` and the dotted key path of the culprit.
 class Reader {
@@ -74,19 +73,49 @@ class Reader {
   /// Reads and checks the values of `field` from `value`, into `out` (field.size numbers).
   void values(const Json& value, const Field& field, std::span<double> out) const {
     const std::string key(field.key);
-    if (field.size == 1) {
+    if (field.rule == Rule::Axis) {
+      axis(value, key, out);
+    } else if (field.shape == Shape::Number) {
       out[0] = checked(number(value, key), key, field);
-      return;
+    } else if (field.shape == Shape::Array) {
+      numbers(value, key, out);
+    } else {
+      const std::size_t count = out.size() / 3;
+      if (!value.is_array() || value.size() != count) {
+        fail(key, "expected an array of " + std::to_string(count) + " points [x, y, z], got " + shape_of(value));
+      }
+      for (std::size_t i = 0; i < count; ++i) numbers(value[i], key + "[" + std::to_string(i) + "]", out.subspan(3 * i, 3));
     }
-    if (!value.is_array() || value.size() != out.size()) {
-      const std::string got = value.is_array() ? std::to_string(value.size()) + " elements" : type_name(value);
-      fail(key, "expected an array of " + std::to_string(out.size()) + " numbers, got " + got);
-    }
-    for (std::size_t i = 0; i < out.size(); ++i) out[i] = number(value[i], key + "[" + std::to_string(i) + "]");
     if (field.rule == Rule::Inertia) {
       const std::string problem = inertia_problem({out[0], out[1], out[2], out[3], out[4], out[5]});
       if (!problem.empty()) fail(key, problem);
     }
+  }
+
+  /// out.size() finite numbers from the array `value`.
+  void numbers(const Json& value, const std::string& key, std::span<double> out) const {
+    if (!value.is_array() || value.size() != out.size()) {
+      fail(key, "expected an array of " + std::to_string(out.size()) + " numbers, got " + shape_of(value));
+    }
+    for (std::size_t i = 0; i < out.size(); ++i) out[i] = number(value[i], key + "[" + std::to_string(i) + "]");
+  }
+
+  /// A unit axis from "x", "y", "z" or a finite non-zero 3-vector (normalised).
+  void axis(const Json& value, const std::string& key, std::span<double> out) const {
+    if (value.is_string()) {
+      const std::string name = value.get<std::string>();
+      if (name != "x" && name != "y" && name != "z") fail(key, "expected \"x\", \"y\", \"z\" or [x, y, z], got \"" + name + "\"");
+      for (std::size_t i = 0; i < 3; ++i) out[i] = name[0] - 'x' == static_cast<int>(i) ? 1.0 : 0.0;
+      return;
+    }
+    numbers(value, key, out);
+    const double norm = std::sqrt(out[0] * out[0] + out[1] * out[1] + out[2] * out[2]);
+    if (!(norm > 0.0) || !std::isfinite(norm)) fail(key, "the axis must be a non-zero vector of finite length");
+    for (double& x : out) x /= norm;
+  }
+
+  static std::string shape_of(const Json& value) {
+    return value.is_array() ? std::to_string(value.size()) + " elements" : type_name(value);
   }
 
   static std::string join(const std::string& key, const std::string& name) {
@@ -131,20 +160,56 @@ void read_section(const Reader& r, const Json& object, const std::string& sectio
   }
 }
 
+/// Reads the named fields of `section` from `object` (each required unless the field is optional).
+void read_fields(const Reader& r, const Json& object, const std::string& section, Params& p,
+                 std::initializer_list<std::string_view> names) {
+  for (const std::string_view name : names) {
+    const Field& f = field(name);
+    const std::string member(member_name(f));
+    if (f.optional && !object.contains(member)) continue;
+    r.values(r.member(object, section, member.c_str()), f, f.values(p));
+  }
+}
+
+void set_hexagon_hinges(Params& p) {
+  const PlanarHexagon a = platform_hexagon(p.hexagon->n1, p.hexagon->m1);
+  const PlanarHexagon b = base_hexagon(p.hexagon->n2, p.hexagon->m2);
+  for (std::size_t i = 0; i < 6; ++i) {
+    p.platform_hinges[i] = {a[i][0], a[i][1], 0.0};
+    p.base_hinges[i] = {b[i][0], b[i][1], 0.0};
+  }
+}
+
 void read_geometry(const Reader& r, const Json& root, Params& p) {
   const Json& g = r.member(root, "", "geometry");
   r.expect_object(g, "geometry");
   check_section_keys(r, g, "geometry", {});
-  read_section(r, g, "geometry", p);
-  const std::string problem = geometry_problem(p.n1, p.m1, p.n2, p.m2, p.h);
+  const bool hexagon = g.contains("n1") || g.contains("m1") || g.contains("n2") || g.contains("m2");
+  const bool points = g.contains("base_hinges") || g.contains("platform_hinges");
+  if (hexagon && points) {
+    r.fail("geometry", "give either the hexagons (n1, m1, n2, m2) or the hinge points (base_hinges, "
+                       "platform_hinges), not both");
+  }
+  if (points) {
+    read_fields(r, g, "geometry", p, {"base_hinges", "platform_hinges", "h"});
+  } else {
+    p.hexagon = Hexagon{};
+    read_fields(r, g, "geometry", p, {"n1", "m1", "n2", "m2", "h"});
+    set_hexagon_hinges(p);
+  }
+  std::string problem = home_singularity_problem(p.base_hinges, p.platform_hinges, p.h);
+  if (!problem.empty() && hexagon) problem += "; e.g. n1·n2 = m1·m2 makes the platform a scaled copy of the base";
   if (!problem.empty()) r.fail("geometry", problem);
 }
 
 void read_platform(const Reader& r, const Json& root, Params& p) {
-  const Json& platform = r.member(root, "", "platform");
+  if (!root.contains("platform")) return;
+  const Json& platform = root["platform"];
   r.expect_object(platform, "platform");
   check_section_keys(r, platform, "platform", {});
+  p.platform = PlatformParams{};
   read_section(r, platform, "platform", p);
+  if (!root.contains("gravity")) r.fail("gravity", "missing key (a file with a platform needs g0 for its dynamics)");
 }
 
 void read_ring(const Reader& r, const Json& ring, const std::string& key, std::size_t k, Params& p) {
@@ -152,25 +217,29 @@ void read_ring(const Reader& r, const Json& ring, const std::string& key, std::s
   check_section_keys(r, ring, key, {"name"});
   const Json& name = r.member(ring, key, "name");
   if (!name.is_string()) r.fail(key + ".name", "expected a string, got " + Reader::type_name(name));
-  if (name.get<std::string>() != kRingNames[k]) {
-    r.fail(key + ".name", "expected \"" + std::string(kRingNames[k]) + "\", got \"" + name.get<std::string>() +
-                              "\" (rings are outer, middle, inner in that order)");
+  if (name.get<std::string>().empty()) r.fail(key + ".name", "must not be empty");
+  for (std::size_t j = 0; j < k; ++j) {
+    if (p.rings[j].name == name.get<std::string>()) {
+      r.fail(key + ".name", "\"" + name.get<std::string>() + "\" is already the name of ring " + std::to_string(j));
+    }
   }
-  p.rings[k].name = kRingNames[k];
+  p.rings.push_back(RingParams{name.get<std::string>(), {}, 0.0, {}, {}});
+  p.rings.back().axis[k] = 1.0;  // default axes x, y, z by position (MODEL.md "General mechanisms")
   read_section(r, ring, key, p);
 }
 
 void read_turntable(const Reader& r, const Json& root, Params& p) {
-  const Json& turntable = r.member(root, "", "turntable");
+  if (!root.contains("turntable")) return;
+  const Json& turntable = root["turntable"];
   r.expect_object(turntable, "turntable");
   check_section_keys(r, turntable, "turntable", {}, {"rings"});
   read_section(r, turntable, "turntable", p);
   const Json& rings = r.member(turntable, "turntable", "rings");
-  if (!rings.is_array() || rings.size() != 3) {
+  if (!rings.is_array() || rings.size() > kMaxRings) {
     const std::string got = rings.is_array() ? std::to_string(rings.size()) + " rings" : Reader::type_name(rings);
-    r.fail("turntable.rings", "expected exactly three rings (outer, middle, inner), got " + got);
+    r.fail("turntable.rings", "expected an array of 0 to 3 rings (outermost first), got " + got);
   }
-  for (std::size_t k = 0; k < 3; ++k) read_ring(r, rings[k], "turntable.rings[" + std::to_string(k) + "]", k, p);
+  for (std::size_t k = 0; k < rings.size(); ++k) read_ring(r, rings[k], "turntable.rings[" + std::to_string(k) + "]", k, p);
 }
 
 void read_limits(const Reader& r, const Json& root, Params& p) {
@@ -244,29 +313,36 @@ std::string collapse_flat_arrays(const std::string& text) {
   return out;
 }
 
-Json inertia_json(const InertiaEntries& entries) {
-  return Json(std::vector<double>(entries.begin(), entries.end()));
-}
-
 }  // namespace
 
 Params default_params() {
   // MODEL.md "Default parameters"; limits as in INTERFACE.md's example file.
   Params p;
-  p.n1 = 0.90;
-  p.m1 = 0.20;
-  p.n2 = 1.30;
-  p.m2 = 0.25;
+  p.hexagon = Hexagon{0.90, 0.20, 1.30, 0.25};
+  set_hexagon_hinges(p);
   p.h = 1.00;
   p.gravity = 9.80665;
-  p.platform_mass = 80.0;
-  p.platform_inertia = {12, 12, 22, 0, 0, 0};
+  p.platform = PlatformParams{80.0, {12, 12, 22, 0, 0, 0}, {0, 0, 0}};
   p.center_offset = {0, 0, 0};
-  p.rings = {{{"outer", 40.0, {9, 7, 7, 0, 0, 0}},
-              {"middle", 30.0, {6, 7, 6, 0, 0, 0}},
-              {"inner", 100.0, {14, 14, 10, 0, 0, 0}}}};
+  p.rings = {{"outer", {1, 0, 0}, 40.0, {9, 7, 7, 0, 0, 0}, {0, 0, 0}},
+             {"middle", {0, 1, 0}, 30.0, {6, 7, 6, 0, 0, 0}, {0, 0, 0}},
+             {"inner", {0, 0, 1}, 100.0, {14, 14, 10, 0, 0, 0}, {0, 0, 0}}};
   p.limits = LegLimits{0.90, 1.40};
   return p;
+}
+
+Params with_hexagon(Params params, const Hexagon& sides) {
+  params.hexagon = sides;
+  set_hexagon_hinges(params);
+  return params;
+}
+
+const PlatformParams& require_platform(const Params& params, std::string_view what) {
+  if (!params.platform) {
+    throw InputError(std::string(what) + " needs the platform's mass and inertia: the parameter file has no "
+                     "\"platform\" key (it describes kinematics only)");
+  }
+  return *params.platform;
 }
 
 Params parse_params(std::string_view json_text, std::string_view source) {
@@ -296,16 +372,43 @@ Params load_params_file(const std::string& path) {
 }
 
 std::string to_json_text(const Params& params) {
+  const auto vector = [](const auto& values) { return Json(std::vector<double>(values.begin(), values.end())); };
+  const auto point_list = [&vector](const std::array<Point3, 6>& points) {
+    Json list = Json::array();
+    for (const Point3& point : points) list.push_back(vector(point));
+    return list;
+  };
+  const auto is_zero = [](const Point3& v) { return v[0] == 0.0 && v[1] == 0.0 && v[2] == 0.0; };
   Json root;
-  root["geometry"] = {{"n1", params.n1}, {"m1", params.m1}, {"n2", params.n2}, {"m2", params.m2}, {"h", params.h}};
-  root["gravity"] = params.gravity;
-  root["platform"] = {{"mass", params.platform_mass}, {"inertia", inertia_json(params.platform_inertia)}};
-  Json rings = Json::array();
-  for (const RingParams& ring : params.rings) {
-    rings.push_back({{"name", ring.name}, {"mass", ring.mass}, {"inertia", inertia_json(ring.inertia)}});
+  if (params.hexagon) {
+    const Hexagon& x = *params.hexagon;
+    root["geometry"] = {{"n1", x.n1}, {"m1", x.m1}, {"n2", x.n2}, {"m2", x.m2}, {"h", params.h}};
+  } else {
+    root["geometry"] = {{"h", params.h},
+                        {"base_hinges", point_list(params.base_hinges)},
+                        {"platform_hinges", point_list(params.platform_hinges)}};
   }
-  const auto& d = params.center_offset;
-  root["turntable"] = {{"center_offset", Json(std::vector<double>{d[0], d[1], d[2]})}, {"rings", rings}};
+  root["gravity"] = params.gravity;
+  if (params.platform) {
+    const PlatformParams& body = *params.platform;
+    root["platform"] = {{"mass", body.mass}, {"inertia", vector(body.inertia)}};
+    if (!is_zero(body.com_offset)) root["platform"]["com_offset"] = vector(body.com_offset);
+  }
+  if (!params.rings.empty() || !is_zero(params.center_offset)) {
+    Json rings = Json::array();
+    for (std::size_t k = 0; k < params.rings.size(); ++k) {
+      const RingParams& ring = params.rings[k];
+      Json entry = {{"name", ring.name}};
+      Point3 default_axis{};
+      default_axis[k] = 1.0;
+      if (ring.axis != default_axis) entry["axis"] = vector(ring.axis);
+      entry["mass"] = ring.mass;
+      entry["inertia"] = vector(ring.inertia);
+      if (!is_zero(ring.com_offset)) entry["com_offset"] = vector(ring.com_offset);
+      rings.push_back(entry);
+    }
+    root["turntable"] = {{"center_offset", vector(params.center_offset)}, {"rings", rings}};
+  }
   if (params.limits) root["limits"] = {{"leg_min", params.limits->leg_min}, {"leg_max", params.limits->leg_max}};
   // nlohmann writes doubles with the shortest round-trip representation.
   return collapse_flat_arrays(root.dump(2)) + "\n";

@@ -3,10 +3,12 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace flightsim::params {
 
@@ -20,13 +22,38 @@ class InputError : public std::runtime_error {
 /// so Ixy = −∫ x y dm is the tensor's own off-diagonal entry, not the product of inertia).
 using InertiaEntries = std::array<double, 6>;
 
-/// One turntable ring: its name ("outer", "middle" or "inner"), mass (kg) and inertia about C.
-struct RingParams {
-  std::string name;
+/// A point or direction in a body's frame (m, or a unit vector).
+using Point3 = std::array<double, 3>;
+
+/// The semi-regular hexagons of MODEL.md "Geometry" (m): platform long/short side n1, m1, base long/short
+/// side n2, m2. A file gives either these or the hinge points themselves.
+struct Hexagon {
+  double n1 = 0, m1 = 0, n2 = 0, m2 = 0;
+  bool operator==(const Hexagon&) const = default;
+};
+
+/// The platform as a rigid body: mass (kg), inertia about its mass centre in the platform frame and the
+/// mass centre c_0 in the platform frame (m, origin A; MODEL.md "General mechanisms").
+struct PlatformParams {
   double mass = 0.0;
   InertiaEntries inertia{};
+  Point3 com_offset{};
+  bool operator==(const PlatformParams&) const = default;
+};
+
+/// One turntable ring: its name, the unit axis u_k it turns about in its carrier's frame, mass (kg),
+/// inertia about its mass centre in its own frame, and the mass centre c_k in its own frame (m, origin C).
+struct RingParams {
+  std::string name;
+  Point3 axis{};
+  double mass = 0.0;
+  InertiaEntries inertia{};
+  Point3 com_offset{};
   bool operator==(const RingParams&) const = default;
 };
+
+/// The most rings a turntable may have (outer, middle, inner).
+inline constexpr std::size_t kMaxRings = 3;
 
 /// Optional actuator stroke limits of every leg (m); leg_min < leg_max.
 struct LegLimits {
@@ -36,17 +63,30 @@ struct LegLimits {
 };
 
 /// Every value of a parameter file. A Params returned by default_params() or parse_params() is valid:
-/// positive lengths and masses, g0 >= 0, physical inertias, a non-degenerate geometry.
+/// positive lengths and masses, g0 >= 0, physical inertias, unit ring axes, 0..3 rings, and a leg
+/// Jacobian that is regular at home.
 struct Params {
-  double n1 = 0, m1 = 0, n2 = 0, m2 = 0, h = 0;  ///< m: platform long/short side, base long/short side, home height
-  double gravity = 0;                            ///< m/s² (g0; gravity is (0, 0, −g0) in B)
-  double platform_mass = 0;                      ///< kg (m0)
-  InertiaEntries platform_inertia{};             ///< J0 about A, platform frame
-  std::array<double, 3> center_offset{};         ///< m, platform frame (d): turntable centre C = p + R_P d
-  std::array<RingParams, 3> rings{};             ///< outer, middle, inner
-  std::optional<LegLimits> limits;               ///< absent: no stroke limits
+  std::optional<Hexagon> hexagon;         ///< set when the file describes the hinges as hexagons
+  std::array<Point3, 6> base_hinges{};    ///< b_i in B (m), leg i at index i−1; always set
+  std::array<Point3, 6> platform_hinges{};///< a_i in the platform frame (m, origin A); always set
+  double h = 0;                           ///< m: home height of A above B
+  double gravity = 0;                     ///< m/s² (g0; gravity is (0, 0, −g0) in B)
+  std::optional<PlatformParams> platform; ///< absent: a kinematics-only file (no dynamics)
+  Point3 center_offset{};                 ///< m, platform frame (d): turntable centre C = p + R_P d
+  std::vector<RingParams> rings;          ///< 0..3 rings, outermost first
+  std::optional<LegLimits> limits;        ///< absent: no stroke limits
   bool operator==(const Params&) const = default;
+
+  /// Number of generalised coordinates, 6 + number of rings.
+  int coordinate_count() const { return 6 + static_cast<int>(rings.size()); }
 };
+
+/// `params` with its hinge points replaced by those of the hexagons `sides` (MODEL.md "Geometry").
+/// The result is valid if `params` was and the sides give a regular home pose (not checked here).
+Params with_hexagon(Params params, const Hexagon& sides);
+
+/// The platform body, or InputError naming the missing "platform" key for `what` (e.g. "id").
+const PlatformParams& require_platform(const Params& params, std::string_view what);
 
 /// MODEL.md "Default parameters", with leg limits 0.90 m / 1.40 m (INTERFACE.md example file).
 Params default_params();

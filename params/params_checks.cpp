@@ -1,4 +1,4 @@
-// Physical validity checks of parameter values (inertia tensors, hexagon geometry).
+// Physical validity checks of parameter values (inertia tensors, hinge geometry).
 #include "params/params_checks.h"
 
 #include <Eigen/Dense>
@@ -6,7 +6,6 @@
 #include <charconv>
 #include <cmath>
 
-#include "params/hexagon.h"
 
 namespace flightsim::params {
 
@@ -51,25 +50,34 @@ std::string inertia_problem(const InertiaEntries& inertia) {
   return {};
 }
 
-std::string geometry_problem(double n1, double m1, double n2, double m2, double h) {
-  const PlanarHexagon a = platform_hexagon(n1, m1);
-  const PlanarHexagon b = base_hexagon(n2, m2);
-  // Moment rows are divided by the circumradius so the test does not depend on the length unit.
-  const double radius = std::sqrt((n1 * n1 + n1 * m1 + m1 * m1) / 3.0);
+std::string home_singularity_problem(const std::array<Point3, 6>& base, const std::array<Point3, 6>& platform,
+                                     double h) {
+  double length = 0.0;
+  for (const Point3& a : platform) length += Eigen::Vector3d(a[0], a[1], a[2]).norm() / 6.0;
+  // Moment rows are divided by the characteristic length so the test does not depend on the length unit.
+  const double scale = length > 0.0 ? 1.0 / length : 1.0;
   Eigen::Matrix<double, 6, 6> wrenches;
   for (int i = 0; i < 6; ++i) {
-    const Eigen::Vector3d ai(a[i][0], a[i][1], 0.0);
-    const Eigen::Vector3d leg = Eigen::Vector3d(0.0, 0.0, h) + ai - Eigen::Vector3d(b[i][0], b[i][1], 0.0);
+    const auto k = static_cast<std::size_t>(i);
+    const Eigen::Vector3d a(platform[k][0], platform[k][1], platform[k][2]);
+    const Eigen::Vector3d leg = Eigen::Vector3d(0.0, 0.0, h) + a - Eigen::Vector3d(base[k][0], base[k][1], base[k][2]);
+    if (!(leg.norm() > 0.0)) return "leg " + std::to_string(i + 1) + " has zero length at home";
     const Eigen::Vector3d s = leg.normalized();
-    wrenches.col(i) << s, ai.cross(s) / radius;
+    wrenches.col(i) << s, scale * a.cross(s);
   }
-  const Eigen::JacobiSVD<Eigen::Matrix<double, 6, 6>> svd(wrenches);
+  const Eigen::JacobiSVD<Eigen::Matrix<double, 6, 6>> svd(wrenches, Eigen::ComputeFullV);
   const auto& sigma = svd.singularValues();
   const double ratio = sigma[5] / sigma[0];
   if (ratio >= kDegenerateGeometryRatio) return {};
-  return "degenerate hexagons: the home pose is singular (leg-wrench singular-value ratio " + format_number(ratio) +
-         " < " + format_number(kDegenerateGeometryRatio) + "; e.g. n1·n2 = m1·m2 makes the platform a scaled copy "
-         "of the base)";
+  // The null combination of leg wrenches: the legs that take part in it are the dependent ones.
+  const Eigen::Matrix<double, 6, 1> combination = svd.matrixV().col(5).cwiseAbs();
+  std::string legs;
+  for (int i = 0; i < 6; ++i) {
+    if (combination[i] < 0.05 * combination.maxCoeff()) continue;
+    legs += (legs.empty() ? "" : ", ") + std::to_string(i + 1);
+  }
+  return "the home pose is singular: the wrenches of legs " + legs + " are linearly dependent (leg-wrench "
+         "singular-value ratio " + format_number(ratio) + " < " + format_number(kDegenerateGeometryRatio) + ")";
 }
 
 }  // namespace flightsim::params

@@ -1,4 +1,4 @@
-// Physical validity checks behind parse_params: inertia tensors and the hexagon geometry.
+// Physical validity checks behind parse_params: inertia tensors and the hinge geometry.
 // Each check returns the reason a value is invalid (empty when it is valid), so the JSON reader can
 // prefix the key path; they never throw.
 #pragma once
@@ -20,12 +20,12 @@ std::string inertia_problem(const InertiaEntries& inertia);
 /// Relative slack of the triangle inequality, scaled by the trace: a few ulps of the eigen solver.
 inline constexpr double kTriangleTolerance = 1e-12;
 
-/// Why the hexagons (n1, m1) and (n2, m2) with home height h give a degenerate mechanism, or "".
-/// Preconditions: all lengths positive and finite. Degenerate means the six home-pose leg wrenches
-/// (s_i ; a_i × s_i / r_a), r_a the platform circumradius, span less than six dimensions numerically:
-/// σ_min/σ_max < kDegenerateGeometryRatio. That happens e.g. when the platform hexagon is a scaled copy
-/// of the base hexagon (n1·n2 = m1·m2: every leg's plane contains the z axis, nothing resists yaw).
-std::string geometry_problem(double n1, double m1, double n2, double m2, double h);
+/// Why legs joining `base` hinge i (in B) to `platform` hinge i (platform frame) give a mechanism whose
+/// home pose (A at (0, 0, h), no rotation) is singular, or "". Singular means the six leg wrenches
+/// (s_i ; a_i × s_i / ℓ), ℓ the mean |a_i| (MODEL.md "Workspace"), span less than six dimensions
+/// numerically: σ_min/σ_max < kDegenerateGeometryRatio. The reason names the singular-value ratio and
+/// the legs of the dependent combination (the singular vector of σ_min). Preconditions: finite inputs.
+std::string home_singularity_problem(const std::array<Point3, 6>& base, const std::array<Point3, 6>& platform, double h);
 
 /// Singular-value ratio below which the home pose counts as singular: about √eps, i.e. half of the
 /// double precision digits of every leg force would already be lost to conditioning.

@@ -110,11 +110,16 @@ std::string render_function(const FileSpec& file, const FunctionSpec& spec, cons
 }
 
 std::string render_struct(const StructSpec& spec, const Templates& templates) {
-  std::vector<std::string> fields, defaults;
+  std::vector<std::string> fields, defaults, visits;
   for (const StructField& f : spec.fields) {
-    fields.push_back(fmt::format("{} {};  ///< {}", f.cpp_type, f.name, f.doc));
-    std::vector<std::string> literals;
-    for (const double v : f.defaults) literals.push_back(literal_text(v));
+    visits.push_back(fmt::format("visit(\"{0}\", p.{0});", f.name));
+    const std::string type = f.rows * f.cols == 1 ? "T"
+                             : f.cols == 1      ? fmt::format("Vec<T, {}>", f.rows)
+                                                : fmt::format("Eigen::Matrix<T, {}, {}>", f.rows, f.cols);
+    fields.push_back(fmt::format("{} {};  ///< {}", type, f.name, f.doc));
+    std::vector<std::string> literals;  // Eigen's comma initializer reads row by row
+    for (int r = 0; r < f.rows; ++r)
+      for (int c = 0; c < f.cols; ++c) literals.push_back(literal_text(f.defaults[static_cast<std::size_t>(r + f.rows * c)]));
     defaults.push_back(f.defaults.size() == 1 ? fmt::format("p.{} = {};", f.name, literals[0])
                                               : fmt::format("p.{} << {};", f.name, join(literals, ", ")));
   }
@@ -124,6 +129,7 @@ std::string render_struct(const StructSpec& spec, const Templates& templates) {
       {"defaults_function", spec.defaults_function},
       {"fields", join(fields, "\n")},
       {"default_values", join(defaults, "\n")},
+      {"field_visits", join(visits, "\n")},
   };
   return render("struct.h.tmpl", templates.params_struct, values);
 }

@@ -14,10 +14,10 @@ namespace flightsim::codegen {
 
 /// One field of the emitted parameter struct.
 struct StructField {
-  std::string name;           ///< e.g. n1
-  std::string cpp_type;       ///< e.g. "T" or "Vec<T, 6>"
+  std::string name;           ///< e.g. h
+  int rows = 1, cols = 1;     ///< 1 x 1: a scalar; N x 1: a vector; else a matrix
   std::string doc;            ///< one line incl. units
-  std::vector<double> defaults;  ///< one value per element
+  std::vector<double> defaults;  ///< rows * cols values, column-major (element (r, c) at r + rows * c)
 };
 
 /// A plain aggregate struct templated on T, plus a function returning its default values.

@@ -45,7 +45,7 @@ sym::Expr branch_free_min(const sym::Expr& a, const sym::Expr& b) {
 /// `e` at the home pose q1..q6 = 0.
 sym::Expr at_home(sym::Graph& g, const Coordinates& c, const sym::Expr& e) {
   sym::Substitution home;
-  for (int i = 0; i < 6; ++i) home.emplace(c.q[i].id(), g.constant(0.0));
+  for (std::size_t i = 0; i < 6; ++i) home.emplace(c.q[i].id(), g.constant(0.0));
   const std::vector<sym::ExprId> root{e.id()};
   return {g, sym::substitute(g, root, home).front()};
 }
@@ -64,13 +64,13 @@ sym::Expr assembly_mode_margin(sym::Graph& g, const ModelParameters& p, const Co
   }
   const sym::Expr det = determinant(lines);
   sym::Expr margin = det / at_home(g, c, det);
-  const HingePoints hinges = hinge_points(g, p);
+  const HingePoints hinges = hinge_points(p);
   const sym::Expr height = platform_position(p, c)[2];
   for (std::size_t i = 0; i < 6; ++i) {
     const sym::Expr rise = height + legs.arm[i][2] - hinges.base[i][2];  // l_i,z
     margin = branch_free_min(margin, rise / at_home(g, c, rise));
   }
-  const sym::Expr facing = body_frames(c).platform.rotation(2, 2);
+  const sym::Expr facing = body_frames(p, c).platform.rotation(2, 2);
   return branch_free_min(margin, facing);
 }
 

@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "generator/codegen/error.h"
 #include "generator/model/assembly_mode.h"
 #include "generator/model/dynamics.h"
 #include "generator/model/kinematics.h"
@@ -119,47 +120,43 @@ FunctionSpec forward_kinematics(sym::Graph& g, const Argument& legs_in, const Ar
           std::move(steps)};
 }
 
-/// Every solver function, built in `g` from parameters `p` (symbols or constants).
-std::vector<FunctionSpec> solver_functions(sym::Graph& g, const ModelParameters& p) {
-  const Coordinates c = make_coordinates(g);
-  const sym::Vector<6> pose = platform_part(c.q), pose_rate = platform_part(c.qd), pose_acc = platform_part(c.qdd);
+/// Entries of `values` as an N-vector.
+template <int N>
+sym::Vector<N> as_vector(sym::Graph& g, const std::vector<sym::Expr>& values) {
+  sym::Vector<N> v(g);
+  for (int i = 0; i < N; ++i) v.set(i, values.at(static_cast<std::size_t>(i)));
+  return v;
+}
+
+/// Names of the coordinates q1..q(6+n) for the doc comments, e.g. "pose, then outer, middle ring angles".
+std::string coordinates_doc(int rings) {
+  static constexpr std::array<const char*, 3> kRing = {"outer", "middle", "inner"};
+  if (rings == 0) return "coordinates q1..q6 (the platform pose)";
+  std::string names;
+  for (int k = 0; k < rings; ++k) names += fmt::format("{}{}", k == 0 ? "" : ", ", kRing[k]);
+  return fmt::format("coordinates q1..q{} (pose, then {} ring angle{})", 6 + rings, names, rings > 1 ? "s" : "");
+}
+
+/// " ; M1, M2, M3" (the ring torques' part of the actuation), "" without rings.
+std::string torque_list(int rings) {
+  std::string list;
+  for (int k = 0; k < rings; ++k) list += fmt::format("{}M{}", k == 0 ? " ; " : ", ", k + 1);
+  return list;
+}
+
+/// The pose-only functions: legs, their rates, the Jacobian, forward kinematics and the assembly mode.
+std::vector<FunctionSpec> kinematics_functions(sym::Graph& g, const ModelParameters& p, const Coordinates& c) {
+  const sym::Vector<6> pose = vector_part<6>(c.q), pose_rate = vector_part<6>(c.qd), pose_acc = vector_part<6>(c.qdd);
   const Legs legs_at_q = legs(g, p, c);
   const sym::Matrix<6, 6> jacobian = leg_jacobian(legs_at_q, c);
   const sym::Vector<6> rates = sym::time_derivative(legs_at_q.length, c.rates);
   const sym::Vector<6> accelerations = sym::time_derivative(rates, c.rates);
   const sym::Vector<6> measured = symbol_vector<6>(g, "L"), guess = symbol_vector<6>(g, "guess");
-  const BodyMotion motion = body_motion(p, c);
-  const LegForceSystem system = leg_force_system(p, legs_at_q, motion);
-  const Argument forces = call_result<6>(g, "leg_forces", "force");
-  const codegen::Call solve_forces{"solve_6x6", {output("A", system.matrix, "", ""), output("b", system.rhs, "", "")}, forces};
-  const sym::Vector3 torques = ring_torques(motion);
-  const sym::Vector<9> q_force = generalized_forces(p, c, motion);
-  const sym::Matrix<9, 9> mass = sym::jacobian(q_force, c.qdd);
-  sym::Substitution at_rest_acc;
-  for (int i = 0; i < 9; ++i) at_rest_acc.emplace(c.qdd[i].id(), g.constant(0.0));
-  const auto bias_ids = sym::substitute(g, q_force.ids(), at_rest_acc);
-  sym::Vector<9> bias(g), actuation(g);
-  const sym::Vector<6> leg_force_in = symbol_vector<6>(g, "F");
-  const sym::Vector3 ring_torque_in = symbol_vector<3>(g, "M");
-  const sym::Vector<6> leg_generalized = jacobian.transpose() * leg_force_in;  // virtual work: J_Lᵀ F
-  for (int i = 0; i < 9; ++i) {
-    bias.set(i, sym::Expr(g, bias_ids[static_cast<std::size_t>(i)]));
-    actuation.set(i, i < 6 ? leg_generalized[i] : ring_torque_in[i - 6]);
-  }
-  const sym::Vector<9> qdd = sym::ldlt_solve(mass, actuation - bias);
-  const sym::Vector<1> e(g, {energy(p, c, motion)});
-
   const Argument pose_in = input("pose", pose, "platform pose q1..q6 (position of A in B, then X-Y-Z angles)", "m, rad");
   const Argument rate_in = input("pose_rate", pose_rate, "pose rates qd1..qd6", "m/s, rad/s");
   const Argument acc_in = input("pose_acc", pose_acc, "pose accelerations qdd1..qdd6", "m/s^2, rad/s^2");
-  const Argument q_in = input("q", c.q, "coordinates q1..q9 (pose, then outer, middle, inner ring angles)", "m, rad");
-  const Argument qd_in = input("qd", c.qd, "rates qd1..qd9", "m/s, rad/s");
-  const Argument qdd_in = input("qdd", c.qdd, "accelerations qdd1..qdd9", "m/s^2, rad/s^2");
-  const Argument f_in = input("F", leg_force_in, "leg forces F1..F6, > 0 pushes the platform away", "N");
-  const Argument m_in = input("M", ring_torque_in, "ring motor torques M1..M3", "N m");
   const Argument legs_in = input("legs", measured, "measured leg lengths L1..L6", "m");
   return {
-      solve_6x6_spec(g),
       {"leg_lengths", "Leg lengths L_i = |p + R_P a_i - b_i| (docs/model.md, Kinematics).", {pose_in},
        {output("lengths", legs_at_q.length, "leg lengths L1..L6", "m")}},
       {"leg_jacobian", "Leg Jacobian dL/d(q1..q6), derived symbolically.", {pose_in},
@@ -178,33 +175,103 @@ std::vector<FunctionSpec> solver_functions(sym::Graph& g, const ModelParameters&
        "The min is branch-free; within a few ulps of the border it may give 0, never the wrong sign.",
        {pose_in},
        {scalar_output("margin", assembly_mode_margin(g, p, c, legs_at_q), "assembly-mode margin, > 0 inside", "1")}},
+  };
+}
+
+/// The functions of the equations of motion for a machine with `Rings` rings (N = 6 + Rings coordinates).
+template <int Rings>
+std::vector<FunctionSpec> dynamics_functions(sym::Graph& g, const ModelParameters& p, const Coordinates& c) {
+  constexpr int N = 6 + Rings;
+  const sym::Vector<N> q = as_vector<N>(g, c.q), qd = as_vector<N>(g, c.qd), qdd = as_vector<N>(g, c.qdd);
+  const Legs legs_at_q = legs(g, p, c);
+  const sym::Matrix<6, 6> jacobian = leg_jacobian(legs_at_q, c);
+  const BodyMotion motion = body_motion(p, c);
+  const LegForceSystem system = leg_force_system(p, legs_at_q, motion);
+  const Argument forces = call_result<6>(g, "leg_forces", "force");
+  const codegen::Call solve_forces{"solve_6x6", {output("A", system.matrix, "", ""), output("b", system.rhs, "", "")}, forces};
+  const sym::Vector<N> q_force = as_vector<N>(g, generalized_forces(p, c, motion));
+  const sym::Matrix<N, N> mass = sym::jacobian(q_force, qdd);
+  sym::Substitution at_rest_acc;
+  for (int i = 0; i < N; ++i) at_rest_acc.emplace(qdd[i].id(), g.constant(0.0));
+  const auto bias_ids = sym::substitute(g, q_force.ids(), at_rest_acc);
+  sym::Vector<N> bias(g), actuation(g);
+  const sym::Vector<6> leg_force_in = symbol_vector<6>(g, "F");
+  const sym::Vector<6> leg_generalized = jacobian.transpose() * leg_force_in;  // virtual work: J_Lᵀ F
+  std::vector<sym::Expr> ring_torque_in;
+  for (int k = 0; k < Rings; ++k) ring_torque_in.push_back(sym::symbol(g, fmt::format("M{}", k + 1)));
+  for (int i = 0; i < N; ++i) {
+    bias.set(i, sym::Expr(g, bias_ids[static_cast<std::size_t>(i)]));
+    actuation.set(i, i < 6 ? leg_generalized[i] : ring_torque_in[static_cast<std::size_t>(i - 6)]);
+  }
+  const sym::Vector<N> accelerations = sym::ldlt_solve(mass, actuation - bias);
+  const sym::Vector<1> e(g, {energy(p, motion)});
+
+  const std::string q_doc = coordinates_doc(Rings);
+  const Argument q_in = input("q", q, q_doc.c_str(), "m, rad");
+  const Argument qd_in = input("qd", qd, fmt::format("rates qd1..qd{}", N).c_str(), "m/s, rad/s");
+  const Argument qdd_in = input("qdd", qdd, fmt::format("accelerations qdd1..qdd{}", N).c_str(), "m/s^2, rad/s^2");
+  const Argument f_in = input("F", leg_force_in, "leg forces F1..F6, > 0 pushes the platform away", "N");
+  std::vector<Argument> id_outputs{output("F", vector_of<6>(g, forces), "leg forces F1..F6", "N")};
+  std::vector<Argument> fd_inputs{q_in, qd_in, f_in};
+  if constexpr (Rings > 0) {
+    const sym::Vector<Rings> torques = as_vector<Rings>(g, ring_torques(p, motion));
+    id_outputs.push_back(output("M", torques, fmt::format("ring torques M1..M{}", Rings).c_str(), "N m"));
+    fd_inputs.push_back(input("M", as_vector<Rings>(g, ring_torque_in), fmt::format("ring motor torques M1..M{}", Rings).c_str(), "N m"));
+  }
+  return {
       {"inverse_dynamics",
        "Coupled Newton-Euler inverse dynamics (docs/model.md, Dynamics): leg forces from the 6x6 system of eq. 25 with the\n"
        "rings' reaction (branch-free Householder solve), and ring torques carrying the outboard rings.",
-       {q_in, qd_in, qdd_in},
-       {output("F", vector_of<6>(g, forces), "leg forces F1..F6", "N"), output("M", torques, "ring torques M1..M3", "N m")},
-       {solve_forces}},
+       {q_in, qd_in, qdd_in}, std::move(id_outputs), {solve_forces}},
       {"mass_matrix", "Mass matrix M(q) = dQ/dqdd of the generalised forces (symmetric positive definite).", {q_in},
-       {output("mass", mass, "9x9 mass matrix in q coordinates", "kg, kg m, kg m^2")}},
+       {output("mass", mass, fmt::format("{0}x{0} mass matrix in q coordinates", N).c_str(), "kg, kg m, kg m^2")}},
       {"forward_dynamics",
-       "Accelerations qdd from M(q) qdd + h(q, qd) = (J_L^T F ; M1, M2, M3) (docs/model.md, Dynamics),\n"
-       "solved by a branch-free LDL^T factorisation of the mass matrix.",
-       {q_in, qd_in, f_in, m_in}, {output("qdd", qdd, "accelerations qdd1..qdd9", "m/s^2, rad/s^2")}},
+       fmt::format("Accelerations qdd from M(q) qdd + h(q, qd) = (J_L^T F{}) (docs/model.md, Dynamics),\n"
+                   "solved by a branch-free LDL^T factorisation of the mass matrix.", torque_list(Rings)),
+       std::move(fd_inputs), {output("qdd", accelerations, fmt::format("accelerations qdd1..qdd{}", N).c_str(), "m/s^2, rad/s^2")}},
       {"bias_forces", "Velocity and gravity terms h(q, qd) = Q(q, qd, 0).", {q_in, qd_in},
-       {output("bias", bias, "h1..h9", "N, N m")}},
+       {output("bias", bias, fmt::format("h1..h{}", N).c_str(), "N, N m")}},
       {"energy", "Total energy E (kinetic + potential, docs/model.md power balance).", {q_in, qd_in},
        {output("energy", e, "E", "J")}},
   };
 }
 
+/// Every solver function for `Rings` rings, built in `g` from parameters `p` (symbols or constants);
+/// the dynamics only when the parameters have a platform body.
+template <int Rings>
+std::vector<FunctionSpec> solver_functions(sym::Graph& g, const ModelParameters& p, bool with_dynamics) {
+  const Coordinates c = make_coordinates(g, Rings);
+  std::vector<FunctionSpec> specs{solve_6x6_spec(g)};
+  for (FunctionSpec& f : kinematics_functions(g, p, c)) specs.push_back(std::move(f));
+  if (with_dynamics)
+    for (FunctionSpec& f : dynamics_functions<Rings>(g, p, c)) specs.push_back(std::move(f));
+  return specs;
+}
+
+std::vector<FunctionSpec> solver_functions(sym::Graph& g, const ModelParameters& p, bool with_dynamics) {
+  switch (p.rings.size()) {
+    case 0: return solver_functions<0>(g, p, with_dynamics);
+    case 1: return solver_functions<1>(g, p, with_dynamics);
+    case 2: return solver_functions<2>(g, p, with_dynamics);
+    case 3: return solver_functions<3>(g, p, with_dynamics);
+    default: throw codegen::Error(fmt::format("{} rings: a turntable has at most 3", p.rings.size()));
+  }
+}
+
 /// Not emitted: the leg-force system A, b and the ring torques before the solve, so that the report
 /// can compare like with like against tools that hand the solve to a library (benchmarks/RESULTS.md).
+template <int Rings>
 FunctionSpec leg_force_system_spec(sym::Graph& g, const ModelParameters& p) {
-  const Coordinates c = make_coordinates(g);
+  constexpr int N = 6 + Rings;
+  const Coordinates c = make_coordinates(g, Rings);
   const BodyMotion motion = body_motion(p, c);
   const LegForceSystem system = leg_force_system(p, legs(g, p, c), motion);
-  return {"inverse_dynamics_system", "", {input("q", c.q, "", ""), input("qd", c.qd, "", ""), input("qdd", c.qdd, "", "")},
-          {output("A", system.matrix, "", ""), output("b", system.rhs, "", ""), output("M", ring_torques(motion), "", "")}};
+  FunctionSpec spec{"inverse_dynamics_system", "",
+                    {input("q", as_vector<N>(g, c.q), "", ""), input("qd", as_vector<N>(g, c.qd), "", ""),
+                     input("qdd", as_vector<N>(g, c.qdd), "", "")},
+                    {output("A", system.matrix, "", ""), output("b", system.rhs, "", "")}};
+  if constexpr (Rings > 0) spec.outputs.push_back(output("M", as_vector<Rings>(g, ring_torques(p, motion)), "", ""));
+  return spec;
 }
 
 /// Adds the Params<T> input to every function that reads a parameter, directly or through a call, and
@@ -246,23 +313,32 @@ CatalogOutput generate_solver(const SolverOptions& options, const codegen::Templ
   sym::Graph g;
   codegen::FileSpec file{options.relative_path, options.namespace_name, "", options.source, options.scalar, {},
                          options.regenerate};
+  const std::size_t rings = options.params.rings.size();
+  const int dof = 6 + static_cast<int>(rings);
   std::vector<FunctionSpec> specs;
   if (options.parameterized) {
-    const SymbolicParameters symbolic = symbolic_parameters(g);
-    specs = solver_functions(g, symbolic.values);
+    // Params<T> always carries the masses, so the runtime-parameter solver always has the dynamics.
+    const SymbolicParameters symbolic = symbolic_parameters(g, rings);
+    specs = solver_functions(g, symbolic.values, true);
     add_parameter_input(g, specs, symbolic.argument);
-    file.description = "9-DOF flight simulator solver; every parameter is a runtime input (Params<T>).";
+    file.description = fmt::format("{}-DOF flight simulator solver; every parameter is a runtime input (Params<T>).", dof);
     file.structs.push_back(params_struct(options.params));
-  } else {
-    const ModelParameters constants = constant_parameters(g, options.params);
-    specs = solver_functions(g, constants);
-    file.description = "9-DOF flight simulator solver with its parameters baked in as constants.";
-    CatalogOutput out = emit_file(g, file, std::move(specs), templates);
-    const FunctionSpec system = leg_force_system_spec(g, constants);
-    out.report.push_back({file.relative_path + " (not emitted)", system.name, codegen::build_program(g, system).stats});
-    return out;
+    return emit_file(g, file, std::move(specs), templates);
   }
-  return emit_file(g, file, std::move(specs), templates);
+  const ModelParameters constants = constant_parameters(g, options.params);
+  const bool with_dynamics = options.params.platform.has_value();
+  specs = solver_functions(g, constants, with_dynamics);
+  file.description = fmt::format("{}-DOF flight simulator solver with its parameters baked in as constants{}.", dof,
+                                 with_dynamics ? "" : " (kinematics only: the parameter file has no platform masses)");
+  CatalogOutput out = emit_file(g, file, std::move(specs), templates);
+  if (with_dynamics) {
+    const FunctionSpec system = rings == 0   ? leg_force_system_spec<0>(g, constants)
+                                : rings == 1 ? leg_force_system_spec<1>(g, constants)
+                                : rings == 2 ? leg_force_system_spec<2>(g, constants)
+                                             : leg_force_system_spec<3>(g, constants);
+    out.report.push_back({file.relative_path + " (not emitted)", system.name, codegen::build_program(g, system).stats});
+  }
+  return out;
 }
 
 namespace {

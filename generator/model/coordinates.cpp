@@ -5,22 +5,16 @@
 
 namespace flightsim::model {
 
-Coordinates make_coordinates(sym::Graph& graph) {
-  Coordinates c{sym::Vector<9>(graph), sym::Vector<9>(graph), sym::Vector<9>(graph), {}};
-  for (int i = 0; i < 9; ++i) {
-    c.q.set(i, sym::symbol(graph, fmt::format("q{}", i + 1)));
-    c.qd.set(i, sym::symbol(graph, fmt::format("qd{}", i + 1)));
-    c.qdd.set(i, sym::symbol(graph, fmt::format("qdd{}", i + 1)));
-    c.rates.emplace(c.q[i].id(), c.qd[i].id());
-    c.rates.emplace(c.qd[i].id(), c.qdd[i].id());
+Coordinates make_coordinates(sym::Graph& graph, int ring_count) {
+  Coordinates c;
+  for (int i = 0; i < 6 + ring_count; ++i) {
+    c.q.push_back(sym::symbol(graph, fmt::format("q{}", i + 1)));
+    c.qd.push_back(sym::symbol(graph, fmt::format("qd{}", i + 1)));
+    c.qdd.push_back(sym::symbol(graph, fmt::format("qdd{}", i + 1)));
+    c.rates.emplace(c.q.back().id(), c.qd.back().id());
+    c.rates.emplace(c.qd.back().id(), c.qdd.back().id());
   }
   return c;
-}
-
-sym::Vector<6> platform_part(const sym::Vector<9>& v) {
-  sym::Vector<6> out(v.graph());
-  for (int i = 0; i < 6; ++i) out.set(i, v[i]);
-  return out;
 }
 
 }  // namespace flightsim::model

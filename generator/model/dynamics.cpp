@@ -1,8 +1,6 @@
 // flightsim::model - Newton-Euler terms as MODEL.md writes them.
 #include "generator/model/dynamics.h"
 
-#include "generator/sym/rotation.h"
-
 namespace flightsim::model {
 namespace {
 
@@ -10,6 +8,14 @@ sym::Vector3 gravity_vector(const ModelParameters& p) {
   sym::Graph& g = p.gravity.graph();
   return sym::Vector3(g, {sym::constant(g, 0.0), sym::constant(g, 0.0), -p.gravity});  // MODEL.md: g = (0, 0, -g0)
 }
+
+bool is_zero(const sym::Vector3& v) {
+  const sym::Graph& g = v.graph();
+  return g.is_constant_value(v[0].id(), 0.0) && g.is_constant_value(v[1].id(), 0.0) &&
+         g.is_constant_value(v[2].id(), 0.0);
+}
+
+bool same(const sym::Vector3& a, const sym::Vector3& b) { return a.ids() == b.ids(); }
 
 /// Ḣ = J_w α + ω x (J_w ω) with J_w = R J Rᵀ (MODEL.md), evaluated as R (J α_b + ω_b x J ω_b) with
 /// body-frame rates ω_b = Rᵀ ω, α_b = Rᵀ α: the same vector, without forming R J Rᵀ.
@@ -20,25 +26,52 @@ sym::Vector3 momentum_rate(const Frame& frame, const sym::Vector3& alpha, const 
   return frame.rotation * (inertia * alpha_b + sym::cross(omega_b, inertia * omega_b));
 }
 
-sym::Vector3 axis_of(const sym::Matrix3& rotation, int axis) { return rotation.column(axis); }
+/// m (r̈ − g): the force the point mass needs.
+sym::Vector3 needed_force(const ModelParameters& p, const PointMass& point) {
+  return point.mass * (point.acceleration - gravity_vector(p));
+}
+
+PointMass moving_point(const Coordinates& c, const sym::Expr& mass, const sym::Vector3& position,
+                       const sym::Vector3& arm_from_platform) {
+  const sym::Vector3 velocity = sym::time_derivative(position, c.rates);
+  return {mass, position, velocity, sym::time_derivative(velocity, c.rates), arm_from_platform};
+}
 
 }  // namespace
 
 BodyMotion body_motion(const ModelParameters& p, const Coordinates& c) {
-  const BodyFrames frames = body_frames(c);
+  sym::Graph& g = p.h.graph();
+  BodyFrames frames = body_frames(p, c);
   const sym::Vector3 position = platform_position(p, c);
   const sym::Vector3 center = turntable_center(p, c, frames);
-  const sym::Vector3 center_velocity = sym::time_derivative(center, c.rates);
-  const sym::Vector3 platform_acc = sym::time_derivative(sym::time_derivative(position, c.rates), c.rates);
+  const sym::Vector3 center_arm = frames.platform.rotation * p.center_offset;  // R_P d
+  const sym::Vector3 platform_arm = frames.platform.rotation * p.platform.com_offset;  // R_P c_0
   const sym::Vector3 epsilon = sym::time_derivative(frames.platform.angular_velocity, c.rates);  // ε_P = dω_P/dt
-  std::array<sym::Vector3, 3> alpha{sym::Vector3(p.h.graph()), sym::Vector3(p.h.graph()), sym::Vector3(p.h.graph())};
-  std::array<sym::Vector3, 3> ring_h = alpha;
-  for (std::size_t k = 0; k < 3; ++k) {
-    alpha[k] = sym::time_derivative(frames.rings[k].angular_velocity, c.rates);  // α_k = dω_k/dt
-    ring_h[k] = momentum_rate(frames.rings[k], alpha[k], p.ring_inertia[k]);
+  BodyMotion m{frames, moving_point(c, p.platform.mass, position + platform_arm, platform_arm), {},
+               momentum_rate(frames.platform, epsilon, p.platform.inertia), {}, {}};
+  for (std::size_t k = 0; k < p.rings.size(); ++k) {
+    const Frame& frame = frames.rings[k];
+    const BodyParameters& body = p.rings[k].body;
+    const sym::Vector3 alpha = sym::time_derivative(frame.angular_velocity, c.rates);  // α_k = dω_k/dt
+    m.ring_momentum_rate.push_back(momentum_rate(frame, alpha, body.inertia));
+    const sym::Vector3 com_arm = frame.rotation * body.com_offset;  // R_k c_k, zero for a centred ring
+    const sym::Vector3 com = center + com_arm;
+    // Rings with coinciding mass centres (the same expression, e.g. all at C) move as one point mass.
+    bool joined = false;
+    for (PointMass& point : m.ring_masses) {
+      if (!same(point.position, com)) continue;
+      point.mass = point.mass + body.mass;
+      joined = true;
+    }
+    if (!joined) m.ring_masses.push_back(moving_point(c, body.mass, com, center_arm + com_arm));
+    sym::Vector3 moment(g);  // (R_k c_k) x m_k (r̈_k - g): the ring's weight and inertia force about C
+    if (!is_zero(com_arm)) {
+      const PointMass own = moving_point(c, body.mass, com, center_arm + com_arm);
+      moment = sym::cross(com_arm, needed_force(p, own));
+    }
+    m.ring_gravity_moment.push_back(moment);
   }
-  return BodyMotion{frames, platform_acc, center, center_velocity, sym::time_derivative(center_velocity, c.rates),
-                    epsilon, alpha, momentum_rate(frames.platform, epsilon, p.platform_inertia), ring_h};
+  return m;
 }
 
 LegForceSystem leg_force_system(const ModelParameters& p, const Legs& legs, const BodyMotion& m) {
@@ -52,12 +85,17 @@ LegForceSystem leg_force_system(const ModelParameters& p, const Legs& legs, cons
       system.matrix.set(r + 3, i, moment_arm[r]);
     }
   }
-  const sym::Vector3 g_vec = gravity_vector(p);
-  const sym::Vector3 ring_load = p.ring_total_mass * (m.center_acceleration - g_vec);       // m_r (c̈ - g)
-  const sym::Vector3 force = p.platform_mass * (m.platform_acceleration - g_vec) + ring_load;
-  const sym::Vector3 offset = m.frames.platform.rotation * p.center_offset;         // R_P d
-  const sym::Vector3 moment = m.platform_momentum_rate + m.ring_momentum_rate[0] + m.ring_momentum_rate[1] +
-                              m.ring_momentum_rate[2] + sym::cross(offset, ring_load);
+  // Force: Σ m (r̈ − g) over the bodies; moment about A: Σ Ḣ + Σ (r − p) x m (r̈ − g).
+  const sym::Vector3 platform_force = needed_force(p, m.platform_mass);
+  sym::Vector3 force = platform_force;
+  sym::Vector3 moment = m.platform_momentum_rate;
+  for (const sym::Vector3& h : m.ring_momentum_rate) moment = moment + h;
+  for (const PointMass& point : m.ring_masses) {
+    const sym::Vector3 load = needed_force(p, point);
+    force = force + load;
+    moment = moment + sym::cross(point.arm_from_platform, load);
+  }
+  moment = moment + sym::cross(m.platform_mass.arm_from_platform, platform_force);
   for (int r = 0; r < 3; ++r) {
     system.rhs.set(r, force[r]);
     system.rhs.set(r + 3, moment[r]);
@@ -65,44 +103,58 @@ LegForceSystem leg_force_system(const ModelParameters& p, const Legs& legs, cons
   return system;
 }
 
-sym::Vector3 ring_torques(const BodyMotion& m) {
-  const auto& h = m.ring_momentum_rate;
-  const sym::Expr m3 = sym::dot(axis_of(m.frames.rings[1].rotation, 2), h[2]);                // (R_2 ez)·Ḣ_3
-  const sym::Expr m2 = sym::dot(axis_of(m.frames.rings[0].rotation, 1), h[1] + h[2]);         // (R_1 ey)·(Ḣ_2+Ḣ_3)
-  const sym::Expr m1 = sym::dot(axis_of(m.frames.platform.rotation, 0), h[0] + h[1] + h[2]);  // (R_P ex)·ΣḢ
-  return sym::Vector3(m3.graph(), {m1, m2, m3});
+std::vector<sym::Expr> ring_torques(const ModelParameters& p, const BodyMotion& m) {
+  // M_k = (R_{k-1} u_k) · Σ_{j >= k} (Ḣ_j + (R_j c_j) x m_j (r̈_j - g)): the motor carries every ring
+  // outboard of it, about C on its own axis.
+  std::vector<sym::Expr> torques;
+  const std::size_t n = p.rings.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    sym::Vector3 carried = m.ring_momentum_rate[k] + m.ring_gravity_moment[k];
+    for (std::size_t j = k + 1; j < n; ++j) carried = carried + m.ring_momentum_rate[j] + m.ring_gravity_moment[j];
+    torques.push_back(sym::dot(ring_axis_in_base(p, m.frames, k), carried));
+  }
+  return torques;
 }
 
-sym::Vector<9> generalized_forces(const ModelParameters& p, const Coordinates& c, const BodyMotion& m) {
-  const sym::Vector3 g_vec = gravity_vector(p);
-  const sym::Vector3 position_rate = sym::time_derivative(platform_position(p, c), c.rates);
-  // Partial velocities ∂v/∂q̇_j and ∂ω/∂q̇_j are Jacobians with respect to the rate symbols.
-  const auto pv_platform = sym::jacobian(position_rate, c.qd);
-  const auto pv_center = sym::jacobian(m.center_velocity, c.qd);
-  const auto pw_platform = sym::jacobian(m.frames.platform.angular_velocity, c.qd);
-  const sym::Vector3 platform_force = p.platform_mass * (m.platform_acceleration - g_vec);
-  const sym::Vector3 ring_force = p.ring_total_mass * (m.center_acceleration - g_vec);
-  sym::Vector<9> q_force = pv_platform.transpose() * platform_force + pv_center.transpose() * ring_force +
-                           pw_platform.transpose() * m.platform_momentum_rate;
-  for (std::size_t k = 0; k < 3; ++k) {
-    const auto pw_ring = sym::jacobian(m.frames.rings[k].angular_velocity, c.qd);
-    q_force = q_force + pw_ring.transpose() * m.ring_momentum_rate[k];
+std::vector<sym::Expr> generalized_forces(const ModelParameters& p, const Coordinates& c, const BodyMotion& m) {
+  // Partial velocities ∂v/∂q̇_j and ∂ω/∂q̇_j are derivatives with respect to the rate symbols.
+  const auto partial = [](const sym::Vector3& v, const sym::Expr& rate) {
+    sym::Graph& g = v.graph();
+    const auto column = sym::directional_derivative(g, v.ids(), {{rate.id(), g.constant(1.0)}});
+    return sym::Vector3(g, {sym::Expr(g, column[0]), sym::Expr(g, column[1]), sym::Expr(g, column[2])});
+  };
+  const sym::Vector3 platform_force = needed_force(p, m.platform_mass);
+  std::vector<sym::Vector3> ring_forces;
+  for (const PointMass& point : m.ring_masses) ring_forces.push_back(needed_force(p, point));
+  std::vector<sym::Expr> q_force;
+  for (const sym::Expr& rate : c.qd) {
+    sym::Expr sum = sym::dot(partial(m.platform_mass.velocity, rate), platform_force);
+    for (std::size_t g = 0; g < m.ring_masses.size(); ++g)
+      sum = sum + sym::dot(partial(m.ring_masses[g].velocity, rate), ring_forces[g]);
+    sum = sum + sym::dot(partial(m.frames.platform.angular_velocity, rate), m.platform_momentum_rate);
+    for (std::size_t k = 0; k < m.frames.rings.size(); ++k)
+      sum = sum + sym::dot(partial(m.frames.rings[k].angular_velocity, rate), m.ring_momentum_rate[k]);
+    q_force.push_back(sum);
   }
   return q_force;
 }
 
-sym::Expr energy(const ModelParameters& p, const Coordinates& c, const BodyMotion& m) {
-  // E = ½ m0|ṗ|² + ½ ω_Pᵀ J0w ω_P + Σ_k (½ m_k|ċ|² + ½ ω_kᵀ J_kw ω_k) + g0 (m0 p_z + m_r c_z)
+sym::Expr energy(const ModelParameters& p, const BodyMotion& m) {
+  // E = Σ_k [½ m_k |ṙ_k|² + ½ ω_kᵀ J_kw ω_k + m_k g0 z(r_k)] (MODEL.md "General mechanisms").
   const auto rotational = [](const Frame& f, const sym::Matrix3& inertia) {
     const sym::Vector3 omega_b = f.rotation.transpose() * f.angular_velocity;
     return 0.5 * sym::dot(omega_b, inertia * omega_b);
   };
-  const sym::Vector3 position = platform_position(p, c);
-  sym::Expr e = 0.5 * p.platform_mass * sym::squared_norm(sym::time_derivative(position, c.rates)) +
-                rotational(m.frames.platform, p.platform_inertia) +
-                0.5 * p.ring_total_mass * sym::squared_norm(m.center_velocity) +
-                p.gravity * (p.platform_mass * position[2] + p.ring_total_mass * m.center[2]);
-  for (std::size_t k = 0; k < 3; ++k) e = e + rotational(m.frames.rings[k], p.ring_inertia[k]);
+  const PointMass& platform = m.platform_mass;
+  sym::Expr e = 0.5 * platform.mass * sym::squared_norm(platform.velocity) +
+                rotational(m.frames.platform, p.platform.inertia);
+  sym::Expr weight = platform.mass * platform.position[2];
+  for (const PointMass& point : m.ring_masses) {
+    e = e + 0.5 * point.mass * sym::squared_norm(point.velocity);
+    weight = weight + point.mass * point.position[2];
+  }
+  e = e + p.gravity * weight;
+  for (std::size_t k = 0; k < p.rings.size(); ++k) e = e + rotational(m.frames.rings[k], p.rings[k].body.inertia);
   return e;
 }
 

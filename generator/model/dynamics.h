@@ -1,41 +1,51 @@
-// flightsim::model - coupled Newton-Euler inverse dynamics, generalised forces, mass matrix and
-// bias, and the energy (MODEL.md "Inverse dynamics", "Forward dynamics").
+// flightsim::model - coupled Newton-Euler inverse dynamics, generalised forces and the energy, for
+// any hinge layout, 0..3 rings about any axes and mass centres off the joints (MODEL.md "Inverse
+// dynamics", "Forward dynamics", "General mechanisms").
 #pragma once
+
+#include <vector>
 
 #include "generator/model/kinematics.h"
 
 namespace flightsim::model {
 
+/// A mass centre in motion: its mass, position r, velocity ṙ and acceleration r̈ in B, and its arm
+/// r − p from the platform centre A. Rings whose mass centres coincide (every c_k zero: all at C)
+/// share one PointMass carrying their summed mass, as MODEL.md's m_r.
+struct PointMass {
+  sym::Expr mass;
+  sym::Vector3 position, velocity, acceleration;
+  sym::Vector3 arm_from_platform;
+};
+
 /// Everything the dynamics needs, derived from positions by time differentiation.
 struct BodyMotion {
   BodyFrames frames;
-  sym::Vector3 platform_acceleration;       ///< p̈ (m/s²)
-  sym::Vector3 center;                      ///< c (m)
-  sym::Vector3 center_velocity;             ///< ċ (m/s)
-  sym::Vector3 center_acceleration;         ///< c̈ (m/s²)
-  sym::Vector3 platform_angular_acceleration;  ///< ε_P (rad/s²)
-  std::array<sym::Vector3, 3> ring_angular_acceleration;  ///< α_k (rad/s²)
-  sym::Vector3 platform_momentum_rate;      ///< Ḣ_P about A (N·m)
-  std::array<sym::Vector3, 3> ring_momentum_rate;  ///< Ḣ_k about C (N·m)
+  PointMass platform_mass;                        ///< the platform's mass centre r_0 = p + R_P c_0
+  std::vector<PointMass> ring_masses;             ///< the rings' mass centres r_k = c + R_k c_k, grouped
+  sym::Vector3 platform_momentum_rate;            ///< Ḣ_0 about r_0 (N·m)
+  std::vector<sym::Vector3> ring_momentum_rate;   ///< Ḣ_k about r_k (N·m)
+  std::vector<sym::Vector3> ring_gravity_moment;  ///< (R_k c_k) x m_k (r̈_k - g) about C; zero vector if c_k = 0
 };
 BodyMotion body_motion(const ModelParameters& p, const Coordinates& c);
 
-/// The 6x6 leg-force system A F = b (paper eq. 25, with the rings' reaction and the offset d).
+/// The 6x6 leg-force system A F = b (paper eq. 25, with the rings' reaction and every offset).
 struct LegForceSystem {
   sym::Matrix<6, 6> matrix;   ///< column i: (s_i ; R_P a_i x s_i)
   sym::Vector<6> rhs;         ///< (force ; moment about A) the legs must supply
 };
 LegForceSystem leg_force_system(const ModelParameters& p, const Legs& legs, const BodyMotion& motion);
 
-/// Motor torques M1..M3 about the ring axes (N·m), each carrying the rings outboard of it.
-sym::Vector3 ring_torques(const BodyMotion& motion);
+/// Motor torques M_k about the ring axes R_{k-1} u_k (N·m), each carrying the rings outboard of it
+/// and the gravity moments of off-centre mass centres; one per ring.
+std::vector<sym::Expr> ring_torques(const ModelParameters& p, const BodyMotion& motion);
 
-/// Generalised forces Q(q, q̇, q̈) the actuators must deliver, by virtual power (Kane):
-/// Q_j = Σ_bodies m (a − g)·∂v/∂q̇_j + Ḣ·∂ω/∂q̇_j. Q = (J_Lᵀ F ; M1, M2, M3) for the efforts of
-/// inverse dynamics. Affine in q̈: M(q) = ∂Q/∂q̈, h(q, q̇) = Q at q̈ = 0.
-sym::Vector<9> generalized_forces(const ModelParameters& p, const Coordinates& c, const BodyMotion& motion);
+/// Generalised forces Q_j(q, q̇, q̈), j = 1..6+n, the actuators must deliver, by virtual power (Kane):
+/// Q_j = Σ_bodies m (r̈ − g)·∂ṙ/∂q̇_j + Ḣ·∂ω/∂q̇_j. Q = (J_Lᵀ F ; M1..Mn) for the efforts of inverse
+/// dynamics. Affine in q̈: M(q) = ∂Q/∂q̈, h(q, q̇) = Q at q̈ = 0.
+std::vector<sym::Expr> generalized_forces(const ModelParameters& p, const Coordinates& c, const BodyMotion& motion);
 
 /// E = kinetic + potential energy (MODEL.md power balance), J.
-sym::Expr energy(const ModelParameters& p, const Coordinates& c, const BodyMotion& motion);
+sym::Expr energy(const ModelParameters& p, const BodyMotion& motion);
 
 }  // namespace flightsim::model

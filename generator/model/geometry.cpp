@@ -1,24 +1,38 @@
-// flightsim::model - the hinge-point table of MODEL.md.
+// flightsim::model - hinge points and the closure test of the hexagon shortcut.
 #include "generator/model/geometry.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace flightsim::model {
 
-HingePoints hinge_points(sym::Graph& g, const ModelParameters& p) {
-  const double k = std::sqrt(3.0) / 6.0;
-  const sym::Expr zero = sym::constant(g, 0.0);
-  const auto point = [&](const sym::Expr& x, const sym::Expr& y) { return sym::Vector3(g, {x, y, zero}); };
-  const sym::Expr &n1 = p.n1, &m1 = p.m1, &n2 = p.n2, &m2 = p.m2;
-  // MODEL.md table; erratum 1: b_1.y is n2/2 (the paper prints m2/2).
-  return HingePoints{
-      {point(k * (2.0 * n1 + m1), m1 / 2.0), point(k * (m1 - n1), (m1 + n1) / 2.0),
-       point(-k * (n1 + 2.0 * m1), n1 / 2.0), point(-k * (n1 + 2.0 * m1), -n1 / 2.0),
-       point(k * (m1 - n1), -(m1 + n1) / 2.0), point(k * (2.0 * n1 + m1), -m1 / 2.0)},
-      {point(k * (n2 + 2.0 * m2), n2 / 2.0), point(k * (n2 - m2), (m2 + n2) / 2.0),
-       point(-k * (2.0 * n2 + m2), m2 / 2.0), point(-k * (2.0 * n2 + m2), -m2 / 2.0),
-       point(k * (n2 - m2), -(m2 + n2) / 2.0), point(k * (n2 + 2.0 * m2), -n2 / 2.0)},
+HingePoints hinge_points(const ModelParameters& p) { return HingePoints{p.platform_hinges, p.base_hinges}; }
+
+std::vector<ClosedTriangle> closed_triangles(const HingePoints& hinges) {
+  const sym::Graph& g = hinges.platform[0].graph();
+  double largest = 0.0;
+  for (const sym::Vector3& a : hinges.platform) {
+    for (int r = 0; r < 3; ++r) {
+      if (!g.is_constant(a[r].id())) return {};
+      largest = std::max(largest, std::abs(g.constant_value(a[r].id())));
+    }
+  }
+  // Summing three coordinates of magnitude <= largest rounds by at most 2 ulps of 3 * largest; the
+  // shortcut then changes an arm by no more than rounding of its own products would.
+  const double tolerance = 8.0 * std::numeric_limits<double>::epsilon() * largest;
+  const auto closes = [&](std::size_t i, std::size_t j, std::size_t k) {
+    for (int r = 0; r < 3; ++r) {
+      const double sum = g.constant_value(hinges.platform[i][r].id()) + g.constant_value(hinges.platform[j][r].id()) +
+                         g.constant_value(hinges.platform[k][r].id());
+      if (std::abs(sum) > tolerance) return false;
+    }
+    return true;
   };
+  std::vector<ClosedTriangle> out;
+  if (closes(0, 2, 4)) out.push_back({0, 2, 4});  // a_1 + a_3 + a_5 = 0
+  if (closes(3, 5, 1)) out.push_back({3, 5, 1});  // a_2 + a_4 + a_6 = 0
+  return out;
 }
 
 }  // namespace flightsim::model

@@ -1,39 +1,86 @@
 // flightsim::model - kinematics as MODEL.md writes it.
 #include "generator/model/kinematics.h"
 
+#include <optional>
+
 #include "generator/sym/rotation.h"
 
 namespace flightsim::model {
+namespace {
 
-sym::Vector3 platform_position(const ModelParameters& p, const Coordinates& c) {
-  return sym::Vector3(c.q.graph(), {c.q[0], c.q[1], p.h + c.q[2]});  // MODEL.md: p = (q1, q2, h + q3)
+/// The elementary rotation by `angle` about `axis` if that is the constant ±e_x, ±e_y or ±e_z.
+std::optional<sym::Matrix3> elementary_rotation(const sym::Vector3& axis, const sym::Expr& angle) {
+  const sym::Graph& g = axis.graph();
+  for (int k = 0; k < 3; ++k) {
+    for (const double sign : {1.0, -1.0}) {
+      bool match = true;
+      for (int r = 0; r < 3; ++r) match = match && g.is_constant_value(axis[r].id(), r == k ? sign : 0.0);
+      if (!match) continue;
+      const sym::Expr turn = sign > 0.0 ? angle : -angle;  // Rot(-e, θ) = Rot(e, -θ)
+      return k == 0 ? sym::rot_x(turn) : k == 1 ? sym::rot_y(turn) : sym::rot_z(turn);
+    }
+  }
+  return std::nullopt;
 }
 
-BodyFrames body_frames(const Coordinates& c) {
-  // MODEL.md: R_P = Rx(q4) Ry(q5) Rz(q6); R_1 = R_P Rx(q7); R_2 = R_1 Ry(q8); R_3 = R_2 Rz(q9).
-  const Frame base = base_frame(c.q.graph());
+/// The frame of a ring turning by q = `angle` about `axis` (carrier frame) on `carrier`. About a
+/// coordinate axis the joint is an elementary rotation whose angular velocity is derived by
+/// differentiation (rotation.h). About any other unit axis it is Rodrigues' Rot(u, q), whose relative
+/// angular velocity is u q̇: deriving that from Ṙ Rᵀ needs |u| = 1, which the graph cannot know of symbols.
+Frame ring_frame(const Frame& carrier, const sym::Vector3& axis, const sym::Expr& angle, const sym::Expr& rate,
+                 const sym::RateMap& rates) {
+  if (const auto joint = elementary_rotation(axis, angle)) return compose(carrier, *joint, rates);
+  return {carrier.rotation * sym::rot_axis(axis, angle),
+          carrier.angular_velocity + rate * (carrier.rotation * axis)};
+}
+
+}  // namespace
+
+sym::Vector3 platform_position(const ModelParameters& p, const Coordinates& c) {
+  return sym::Vector3(c.q[0].graph(), {c.q[0], c.q[1], p.h + c.q[2]});  // MODEL.md: p = (q1, q2, h + q3)
+}
+
+BodyFrames body_frames(const ModelParameters& p, const Coordinates& c) {
+  // MODEL.md: R_P = Rx(q4) Ry(q5) Rz(q6); R_k = R_{k-1} Rot(u_k, q_{6+k}).
+  const Frame base = base_frame(c.q[0].graph());
   const Frame after_x = compose(base, sym::rot_x(c.q[3]), c.rates);
   const Frame after_y = compose(after_x, sym::rot_y(c.q[4]), c.rates);
-  const Frame platform = compose(after_y, sym::rot_z(c.q[5]), c.rates);
-  const Frame outer = compose(platform, sym::rot_x(c.q[6]), c.rates);
-  const Frame middle = compose(outer, sym::rot_y(c.q[7]), c.rates);
-  const Frame inner = compose(middle, sym::rot_z(c.q[8]), c.rates);
-  return {platform, {outer, middle, inner}};
+  BodyFrames frames{compose(after_y, sym::rot_z(c.q[5]), c.rates), {}};
+  for (std::size_t k = 0; k < p.rings.size(); ++k) {
+    const Frame& carrier = k == 0 ? frames.platform : frames.rings[k - 1];
+    frames.rings.push_back(ring_frame(carrier, p.rings[k].axis, c.q[6 + k], c.qd[6 + k], c.rates));
+  }
+  return frames;
+}
+
+sym::Vector3 ring_axis_in_base(const ModelParameters& p, const BodyFrames& frames, std::size_t k) {
+  const sym::Matrix3& carrier = k == 0 ? frames.platform.rotation : frames.rings[k - 1].rotation;
+  const sym::Vector3& u = p.rings[k].axis;
+  const sym::Graph& g = u.graph();
+  for (int axis = 0; axis < 3; ++axis) {  // R e_k is a column of R: no products by 0 and 1
+    bool match = true;
+    for (int r = 0; r < 3; ++r) match = match && g.is_constant_value(u[r].id(), r == axis ? 1.0 : 0.0);
+    if (match) return carrier.column(axis);
+  }
+  return carrier * u;
 }
 
 Legs legs(sym::Graph& g, const ModelParameters& p, const Coordinates& c) {
-  const HingePoints hinges = hinge_points(g, p);
+  const HingePoints hinges = hinge_points(p);
   const sym::Vector3 position = platform_position(p, c);
-  const sym::Matrix3 rotation = body_frames(c).platform.rotation;
+  const sym::Matrix3 rotation = body_frames(p, c).platform.rotation;
   Legs out{{sym::Vector3(g), sym::Vector3(g), sym::Vector3(g), sym::Vector3(g), sym::Vector3(g), sym::Vector3(g)},
            {sym::Vector3(g), sym::Vector3(g), sym::Vector3(g), sym::Vector3(g), sym::Vector3(g), sym::Vector3(g)},
            sym::Vector<6>(g)};
-  // Each triangle of the semi-regular hexagon closes (MODEL.md table: a_1 + a_3 + a_5 = 0 and
-  // a_2 + a_4 + a_6 = 0 for every n1, m1), so two of the six arms R_P a_i are sums of the others:
-  // six fewer products in every function that needs the arms.
-  for (const std::size_t i : {0u, 2u, 3u, 5u}) out.arm[i] = rotation * hinges.platform[i];
-  out.arm[4] = -(out.arm[0] + out.arm[2]);
-  out.arm[1] = -(out.arm[3] + out.arm[5]);
+  // Where a triangle of platform points closes (the semi-regular hexagons: a_1 + a_3 + a_5 = 0 and
+  // a_2 + a_4 + a_6 = 0, verified on the numbers by closed_triangles), its third arm is minus the sum
+  // of the other two: three fewer products per triangle in every function that needs the arms.
+  const std::vector<ClosedTriangle> closed = closed_triangles(hinges);
+  std::array<bool, 6> derived{};
+  for (const ClosedTriangle& t : closed) derived[t.closing] = true;
+  for (std::size_t i = 0; i < 6; ++i)
+    if (!derived[i]) out.arm[i] = rotation * hinges.platform[i];
+  for (const ClosedTriangle& t : closed) out.arm[t.closing] = -(out.arm[t.first] + out.arm[t.second]);
   for (std::size_t i = 0; i < 6; ++i) {
     // MODEL.md: l_i = p + R_P a_i - b_i, summed as (p - b_i) + R_P a_i: hinges with a common base
     // coordinate then share p - b_i (the hexagons are mirror-symmetric).
@@ -46,7 +93,7 @@ Legs legs(sym::Graph& g, const ModelParameters& p, const Coordinates& c) {
 }
 
 sym::Matrix<6, 6> leg_jacobian(const Legs& legs, const Coordinates& c) {
-  return sym::jacobian(legs.length, platform_part(c.q));
+  return sym::jacobian(legs.length, vector_part<6>(c.q));
 }
 
 sym::Vector3 turntable_center(const ModelParameters& p, const Coordinates& c, const BodyFrames& frames) {

@@ -1,10 +1,11 @@
-// flightsim::model - platform pose, legs and body frames (MODEL.md "Kinematics").
+// flightsim::model - platform pose, legs and body frames (MODEL.md "Kinematics", "General mechanisms").
 //
 // Only positions and orientations are written here; every rate and acceleration is obtained with
 // sym::time_derivative over the coordinates' rate map.
 #pragma once
 
 #include <array>
+#include <vector>
 
 #include "generator/model/coordinates.h"
 #include "generator/model/geometry.h"
@@ -15,13 +16,16 @@ namespace flightsim::model {
 /// Platform centre p = (q1, q2, h + q3) in B (m).
 sym::Vector3 platform_position(const ModelParameters& p, const Coordinates& c);
 
-/// Frames of the platform (R_P = Rx(q4) Ry(q5) Rz(q6)) and the rings (R_1 = R_P Rx(q7),
-/// R_2 = R_1 Ry(q8), R_3 = R_2 Rz(q9)), with angular velocities in B.
+/// Frames of the platform (R_P = Rx(q4) Ry(q5) Rz(q6)) and of the rings, outermost first
+/// (R_k = R_{k-1} Rot(u_k, q_{6+k}), R_0 = R_P), with angular velocities in B.
 struct BodyFrames {
   Frame platform;
-  std::array<Frame, 3> rings;
+  std::vector<Frame> rings;
 };
-BodyFrames body_frames(const Coordinates& c);
+BodyFrames body_frames(const ModelParameters& p, const Coordinates& c);
+
+/// Ring k's joint axis in B, R_{k-1} u_k (unit).
+sym::Vector3 ring_axis_in_base(const ModelParameters& p, const BodyFrames& frames, std::size_t k);
 
 /// Leg geometry at a pose: arms R_P a_i, leg vectors l_i = p + R_P a_i - b_i, lengths, unit vectors.
 struct Legs {

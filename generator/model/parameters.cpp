@@ -20,17 +20,33 @@ sym::Matrix3 inertia_tensor(sym::Graph& g, const std::vector<Expr>& e) {
   return sym::Matrix3(g, {e[0], e[3], e[4], e[3], e[1], e[5], e[4], e[5], e[2]});
 }
 
-/// Builds ModelParameters from the fields the model reads.
-ModelParameters assemble(sym::Graph& g, const FieldExprs& f) {
-  const auto scalar = [&f](std::string_view name) { return f.find(name)->second.at(0); };
-  const auto tensor = [&g, &f](std::string_view name) { return inertia_tensor(g, f.find(name)->second); };
-  const std::vector<Expr>& d = f.find("center_offset")->second;
-  const std::array<Expr, 3> ring_mass{scalar("outer_mass"), scalar("middle_mass"), scalar("inner_mass")};
-  return ModelParameters{scalar("n1"), scalar("m1"), scalar("n2"), scalar("m2"), scalar("h"), scalar("gravity"),
-                         scalar("platform_mass"), tensor("platform_inertia"), sym::Vector3(g, {d[0], d[1], d[2]}),
-                         ring_mass,
-                         {tensor("outer_inertia"), tensor("middle_inertia"), tensor("inner_inertia")},
-                         ring_mass[0] + ring_mass[1] + ring_mass[2]};
+sym::Vector3 vector_at(sym::Graph& g, const std::vector<Expr>& e, std::size_t first) {
+  return sym::Vector3(g, {e.at(first), e.at(first + 1), e.at(first + 2)});
+}
+
+/// Ring k's field names are its position's: outer, middle, inner.
+constexpr std::array<std::string_view, params::kMaxRings> kRingFieldPrefix = {"outer", "middle", "inner"};
+
+/// Builds ModelParameters for `ring_count` rings from the fields the model reads.
+ModelParameters assemble(sym::Graph& g, const FieldExprs& f, std::size_t ring_count) {
+  const auto values = [&f](std::string_view name) -> const std::vector<Expr>& { return f.find(name)->second; };
+  const auto scalar = [&values](std::string_view name) { return values(name).at(0); };
+  const auto vector = [&g, &values](std::string_view name) { return vector_at(g, values(name), 0); };
+  const auto tensor = [&g, &values](std::string_view name) { return inertia_tensor(g, values(name)); };
+  const auto points = [&g, &values](std::string_view name) {
+    std::array<sym::Vector3, 6> out{sym::Vector3(g), sym::Vector3(g), sym::Vector3(g),
+                                    sym::Vector3(g), sym::Vector3(g), sym::Vector3(g)};
+    for (std::size_t i = 0; i < 6; ++i) out[i] = vector_at(g, values(name), 3 * i);
+    return out;
+  };
+  ModelParameters p{points("base_hinges"), points("platform_hinges"), scalar("h"), scalar("gravity"),
+                    {scalar("platform_mass"), tensor("platform_inertia"), vector("platform_com_offset")},
+                    vector("center_offset"), {}};
+  for (std::size_t k = 0; k < ring_count; ++k) {
+    const auto name = [k](std::string_view what) { return fmt::format("{}_{}", kRingFieldPrefix[k], what); };
+    p.rings.push_back({vector(name("axis")), {scalar(name("mass")), tensor(name("inertia")), vector(name("com_offset"))}});
+  }
+  return p;
 }
 
 /// Symbol or local name of element k of `field`: the field name for a scalar, else name_k.
@@ -47,37 +63,39 @@ std::vector<double> field_values(const params::Params& p, const params::Field& f
 
 }  // namespace
 
-SymbolicParameters symbolic_parameters(sym::Graph& graph) {
+SymbolicParameters symbolic_parameters(sym::Graph& graph, std::size_t ring_count) {
   FieldExprs fields;
   codegen::Argument argument{"params", "Params<T>", "all model parameters (see Params)", "SI", {}, {}, {}};
-  for (const params::Field& field : params::fields()) {
-    std::vector<Expr>& elements = fields[field.name];
-    for (int k = 0; k < field.size; ++k) {
-      const std::string name = element_name(field, k);
+  for (const params::Field* field : params::solver_fields(ring_count)) {
+    std::vector<Expr>& elements = fields[field->name];
+    for (int k = 0; k < field->size; ++k) {
+      const std::string name = element_name(*field, k);
       elements.push_back(sym::symbol(graph, name));
       argument.elements.push_back(elements.back().id());
       argument.element_names.push_back(name);
-      argument.element_access.push_back(field.size == 1 ? fmt::format("params.{}", field.name)
-                                                        : fmt::format("params.{}({})", field.name, k));
+      argument.element_access.push_back(field->size == 1 ? fmt::format("params.{}", field->name)
+                                                         : fmt::format("params.{}({})", field->name, k));
     }
   }
-  return {assemble(graph, fields), argument};
+  return {assemble(graph, fields, ring_count), argument};
 }
 
 ModelParameters constant_parameters(sym::Graph& graph, const params::Params& params) {
   FieldExprs fields;
-  for (const params::Field& field : params::fields()) {
-    std::vector<Expr>& elements = fields[field.name];
-    for (const double v : field_values(params, field)) elements.push_back(sym::constant(graph, v));
+  for (const params::Field* field : params::solver_fields(params.rings.size())) {
+    std::vector<Expr>& elements = fields[field->name];
+    for (const double v : field_values(params, *field)) elements.push_back(sym::constant(graph, v));
   }
-  return assemble(graph, fields);
+  return assemble(graph, fields, params.rings.size());
 }
 
 codegen::StructSpec params_struct(const params::Params& defaults) {
   codegen::StructSpec spec{"Params", "Every value of a parameter file (docs/parameters.md), SI units.", "default_params", {}};
-  for (const params::Field& f : params::fields()) {
-    spec.fields.push_back({std::string(f.name), f.size == 1 ? "T" : fmt::format("Vec<T, {}>", f.size),
-                           std::string(f.doc), field_values(defaults, f)});
+  for (const params::Field* f : params::solver_fields(defaults.rings.size())) {
+    // A point list is a 3 x N matrix, one point per column (the values' order is then column-major).
+    const bool points = f->shape == params::Shape::PointList;
+    spec.fields.push_back({std::string(f->name), points ? 3 : f->size, points ? f->size / 3 : 1, std::string(f->doc),
+                           field_values(defaults, *f)});
   }
   return spec;
 }

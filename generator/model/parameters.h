@@ -13,30 +13,44 @@
 
 namespace flightsim::model {
 
-/// The parameters as expressions (MODEL.md "Default parameters" names).
-struct ModelParameters {
-  sym::Expr n1, m1, n2, m2, h;               ///< m
-  sym::Expr gravity;                         ///< m/s² (g0)
-  sym::Expr platform_mass;                   ///< kg (m0)
-  sym::Matrix3 platform_inertia;             ///< kg·m², about A in the platform frame
-  sym::Vector3 center_offset;                ///< m, platform frame (d)
-  std::array<sym::Expr, 3> ring_mass;        ///< kg: outer, middle, inner
-  std::array<sym::Matrix3, 3> ring_inertia;  ///< kg·m², about C in each ring's frame
-  sym::Expr ring_total_mass;                 ///< kg: m_r = outer + middle + inner, the rings' point mass at C
+/// A rigid body's inertial parameters: mass (kg), inertia about its mass centre in its own frame
+/// (kg·m²) and the mass centre in its own frame (m).
+struct BodyParameters {
+  sym::Expr mass;
+  sym::Matrix3 inertia;
+  sym::Vector3 com_offset;
 };
 
-/// Parameters as symbols named like the Params<T> fields (`n1`, `platform_inertia_0`, ...), plus
-/// the `params` input argument that reads them in generated code.
+/// One ring of the gimbal chain: its axis u_k in its carrier's frame (unit) and its body.
+struct RingParameters {
+  sym::Vector3 axis;
+  BodyParameters body;
+};
+
+/// The parameters as expressions (MODEL.md "General mechanisms").
+struct ModelParameters {
+  std::array<sym::Vector3, 6> base_hinges;      ///< b_i in B (m)
+  std::array<sym::Vector3, 6> platform_hinges;  ///< a_i in the platform frame, origin A (m)
+  sym::Expr h;                                  ///< m: home height of A
+  sym::Expr gravity;                            ///< m/s² (g0)
+  BodyParameters platform;                      ///< com offset c_0 from A
+  sym::Vector3 center_offset;                   ///< m, platform frame (d)
+  std::vector<RingParameters> rings;            ///< outermost first; com offsets c_k from C
+};
+
+/// Parameters of a solver for `ring_count` rings as symbols named like the Params<T> fields (`h`,
+/// `platform_inertia_0`, ...), plus the `params` input argument that reads them in generated code.
 struct SymbolicParameters {
   ModelParameters values;
   codegen::Argument argument;
 };
-SymbolicParameters symbolic_parameters(sym::Graph& graph);
+SymbolicParameters symbolic_parameters(sym::Graph& graph, std::size_t ring_count);
 
-/// Parameters as constants: everything that depends only on them folds at construction.
+/// Parameters as constants (the rings `params` has): everything that depends only on them folds at
+/// construction. A kinematics-only file gives zero masses and inertias (no dynamics is built from them).
 ModelParameters constant_parameters(sym::Graph& graph, const params::Params& params);
 
-/// The Params<T> aggregate and default_params<T>() of the parameterized solver.
+/// The Params<T> aggregate and default_params<T>() of the parameterized solver for the rings of `defaults`.
 codegen::StructSpec params_struct(const params::Params& defaults);
 
 }  // namespace flightsim::model

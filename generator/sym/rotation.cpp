@@ -21,4 +21,12 @@ Matrix3 rot_z(const Expr& angle) {
   return Matrix3(g, {c, -s, zero, s, c, zero, zero, zero, one});
 }
 
+Matrix3 rot_axis(const Vector3& u, const Expr& angle) {
+  Graph& g = angle.graph();
+  const Expr zero = constant(g, 0.0);
+  const Matrix3 skew(g, {zero, -u[2], u[1], u[2], zero, -u[0], -u[1], u[0], zero});  // [u]x
+  const Expr s = sin(angle), versine = 1.0 - cos(angle);
+  return Matrix3::identity(g) + s * skew + versine * (skew * skew);
+}
+
 }  // namespace flightsim::sym

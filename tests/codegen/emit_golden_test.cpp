@@ -105,7 +105,7 @@ std::string fixed_scalar_with_struct() {
   const codegen::StructSpec gains{"Gains",
                                   "A gain and two offsets.",
                                   "default_gains",
-                                  {{"gain", "T", "multiplier (-)", {1.5}}, {"offsets", "Vec<T, 2>", "added (m)", {0.25, -1e-7}}}};
+                                  {{"gain", 1, 1, "multiplier (-)", {1.5}}, {"offsets", 2, 1, "added (m)", {0.25, -1e-7}}}};
   const codegen::FileSpec file{"fixed_scalar_with_struct.h", "golden_fixed", "Golden emitter output: float, with a struct.",
                                "tests/codegen/emit_golden_test.cpp", "float", {gains}, kRegenerateGolden};
   return emit(g, file, specs);

@@ -46,13 +46,13 @@ TEST_CASE("The offset parameter file differs from the defaults in every respect 
   const params::Params d = params::default_params();
   CHECK(p.center_offset != d.center_offset);
   for (const double offset : p.center_offset) CHECK(offset != 0.0);
-  for (const auto& inertia : {p.platform_inertia, p.rings[0].inertia, p.rings[1].inertia, p.rings[2].inertia}) {
+  for (const auto& inertia : {p.platform->inertia, p.rings[0].inertia, p.rings[1].inertia, p.rings[2].inertia}) {
     CHECK((inertia[3] != 0.0 && inertia[4] != 0.0 && inertia[5] != 0.0));
   }
-  CHECK(p.n1 != d.n1);
-  CHECK(p.m1 != d.m1);
-  CHECK(p.n2 != d.n2);
-  CHECK(p.m2 != d.m2);
+  CHECK(p.hexagon->n1 != d.hexagon->n1);
+  CHECK(p.hexagon->m1 != d.hexagon->m1);
+  CHECK(p.hexagon->n2 != d.hexagon->n2);
+  CHECK(p.hexagon->m2 != d.hexagon->m2);
   CHECK(p.h != d.h);
 }
 

@@ -106,7 +106,7 @@ params::Params products_of_inertia(params::Params p) {
   const auto negate_off_diagonal = [](params::InertiaEntries& inertia) {
     for (std::size_t j = 3; j < 6; ++j) inertia[j] = -inertia[j];
   };
-  negate_off_diagonal(p.platform_inertia);
+  negate_off_diagonal(p.platform->inertia);
   for (params::RingParams& ring : p.rings) negate_off_diagonal(ring.inertia);
   return p;
 }

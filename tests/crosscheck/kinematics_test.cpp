@@ -3,6 +3,9 @@
 #include <catch2/catch.hpp>
 
 #include <cstdint>
+#include <string_view>
+#include <type_traits>
+#include <vector>
 
 #include "flightsim/default_solver.hpp"
 #include "flightsim/solver.hpp"
@@ -84,13 +87,20 @@ class KinematicsSweep {
   WorstCase lengths_, jacobian_, rates_, accelerations_;
 };
 
-bool same_params(const gen::Params<double>& a, const gen::Params<double>& b) {
-  return a.n1 == b.n1 && a.m1 == b.m1 && a.n2 == b.n2 && a.m2 == b.m2 && a.h == b.h && a.gravity == b.gravity &&
-         a.platform_mass == b.platform_mass && a.platform_inertia == b.platform_inertia &&
-         a.center_offset == b.center_offset && a.outer_mass == b.outer_mass && a.outer_inertia == b.outer_inertia &&
-         a.middle_mass == b.middle_mass && a.middle_inertia == b.middle_inertia && a.inner_mass == b.inner_mass &&
-         a.inner_inertia == b.inner_inertia && a.leg_min == b.leg_min && a.leg_max == b.leg_max;
+/// Every value of a generated Params<double>, in member order.
+std::vector<double> values_of(gen::Params<double> p) {
+  std::vector<double> out;
+  gen::for_each_field(p, [&out](std::string_view, const auto& member) {
+    if constexpr (std::is_same_v<std::decay_t<decltype(member)>, double>) {
+      out.push_back(member);
+    } else {
+      for (Eigen::Index i = 0; i < member.size(); ++i) out.push_back(member.data()[i]);
+    }
+  });
+  return out;
 }
+
+bool same_params(const gen::Params<double>& a, const gen::Params<double>& b) { return values_of(a) == values_of(b); }
 
 }  // namespace
 
@@ -101,7 +111,7 @@ TEST_CASE("The random parameter sets are valid files with off-diagonal inertias 
     const params::Params p = random.params();
     INFO("seed " << random.seed() << ", set " << k << ":\n" << test_support::describe(p));
     CHECK(params::parse_params(params::to_json_text(p), "<random>") == p);
-    for (const auto& inertia : {p.platform_inertia, p.rings[0].inertia, p.rings[1].inertia, p.rings[2].inertia}) {
+    for (const auto& inertia : {p.platform->inertia, p.rings[0].inertia, p.rings[1].inertia, p.rings[2].inertia}) {
       CHECK(inertia[3] != 0.0);
       CHECK(inertia[4] != 0.0);
       CHECK(inertia[5] != 0.0);

@@ -72,14 +72,22 @@ TEST_CASE("The committed default parameter file holds MODEL.md's defaults", "[pa
 
 TEST_CASE("Default parameters are MODEL.md's table with limits 0.90/1.40", "[params]") {
   const Params p = flightsim::params::default_params();
-  CHECK(p.n1 == 0.90);
-  CHECK(p.m1 == 0.20);
-  CHECK(p.n2 == 1.30);
-  CHECK(p.m2 == 0.25);
+  REQUIRE(p.hexagon.has_value());
+  CHECK(*p.hexagon == flightsim::params::Hexagon{0.90, 0.20, 1.30, 0.25});
   CHECK(p.h == 1.00);
   CHECK(p.gravity == 9.80665);
-  CHECK(p.platform_mass == 80.0);
-  CHECK(p.platform_inertia == flightsim::params::InertiaEntries{12, 12, 22, 0, 0, 0});
+  REQUIRE(p.platform.has_value());
+  CHECK(p.platform->mass == 80.0);
+  CHECK(p.platform->inertia == flightsim::params::InertiaEntries{12, 12, 22, 0, 0, 0});
+  CHECK(p.platform->com_offset == flightsim::params::Point3{0, 0, 0});
+  REQUIRE(p.rings.size() == 3);
+  CHECK(p.rings[0].axis == flightsim::params::Point3{1, 0, 0});
+  CHECK(p.rings[1].axis == flightsim::params::Point3{0, 1, 0});
+  CHECK(p.rings[2].axis == flightsim::params::Point3{0, 0, 1});
+  // The hexagon table of MODEL.md, e.g. b_1 = (k(n2 + 2 m2), n2/2, 0) with k = √3/6 (erratum 1).
+  CHECK(p.base_hinges[0][0] == Approx(std::sqrt(3.0) / 6 * (1.30 + 2 * 0.25)).epsilon(1e-15));
+  CHECK(p.base_hinges[0][1] == 0.65);
+  CHECK(p.platform_hinges[2][1] == 0.45);
   CHECK(p.rings[0].name == "outer");
   CHECK(p.rings[2].mass == 100.0);
   CHECK(p.rings[1].inertia == flightsim::params::InertiaEntries{6, 7, 6, 0, 0, 0});
@@ -92,15 +100,28 @@ TEST_CASE("to_json_text round-trips every value exactly", "[params]") {
   Params p = flightsim::params::default_params();
   SECTION("defaults") {}
   SECTION("awkward numbers, off-diagonal inertia and a centre offset") {
-    p.n1 = 0.1 + 0.2;  // 0.30000000000000004 needs 17 digits
-    p.m1 = 1.0 / 3.0;
+    // 0.30000000000000004 needs 17 digits
+    p = flightsim::params::with_hexagon(p, {0.1 + 0.2, 1.0 / 3.0, 1.30, 0.25});
     p.h = 1e-3 * 1234.5678901234567;
     p.gravity = 0.0;
-    p.platform_inertia = {12.25, 13.0 / 7.0 + 11, 22, 0.8, -0.5, 0.3};
+    p.platform->inertia = {12.25, 13.0 / 7.0 + 11, 22, 0.8, -0.5, 0.3};
     p.center_offset = {0.02, -1.0 / 30.0, 0.15};
     p.rings[1].mass = 30.000000000000004;
   }
   SECTION("no limits") { p.limits.reset(); }
+  SECTION("hinge points, off-centre masses, one ring about a tilted axis") {
+    p.hexagon.reset();
+    p.base_hinges[2] = {-0.7, 0.1, 0.05};
+    p.platform_hinges[4] = {-0.2, -0.5 + 1e-17, -0.01};
+    p.platform->com_offset = {0.01, 0.0, -0.2};
+    p.rings.resize(1);
+    p.rings[0].axis = {0.6, 0.0, 0.8};
+    p.rings[0].com_offset = {0.0, 0.3, 0.0};
+  }
+  SECTION("kinematics only, no turntable") {
+    p.platform.reset();
+    p.rings.clear();
+  }
   const std::string text = flightsim::params::to_json_text(p);
   INFO(text);
   CHECK(flightsim::params::parse_params(text, kSource) == p);
@@ -134,7 +155,8 @@ TEST_CASE("Text that is not JSON is rejected with its position", "[params]") {
 
 TEST_CASE("A missing key is rejected by name", "[params]") {
   check_rejected(mutated([](Json& f) { f["geometry"].erase("h"); }), "geometry.h", "missing key");
-  check_rejected(mutated([](Json& f) { f.erase("platform"); }), "platform", "missing key");
+  check_rejected(mutated([](Json& f) { f.erase("geometry"); }), "geometry", "missing key");
+  check_rejected(mutated([](Json& f) { f["platform"].erase("mass"); }), "platform.mass", "missing key");
   check_rejected(mutated([](Json& f) { f["turntable"]["rings"][2].erase("mass"); }), "turntable.rings[2].mass",
                  "missing key");
   check_rejected(mutated([](Json& f) { f["limits"].erase("leg_max"); }), "limits.leg_max", "missing key");
@@ -219,17 +241,109 @@ TEST_CASE("An inertia violating the triangle inequality is rejected, a flat plat
 TEST_CASE("Hexagons that make the home pose singular are rejected", "[params]") {
   // n1·n2 = m1·m2: the platform is a scaled copy of the base and nothing resists a yaw moment.
   check_rejected(mutated([](Json& f) { f["geometry"]["m2"] = 0.90 * 1.30 / 0.20; }), "geometry",
-                 "degenerate hexagons");
+                 "the home pose is singular");
+  check_rejected(mutated([](Json& f) { f["geometry"]["m2"] = 0.90 * 1.30 / 0.20; }), "geometry", "n1·n2 = m1·m2");
   CHECK_NOTHROW(parse(mutated([](Json& f) { f["geometry"]["m2"] = 5.0; })));
 }
 
-TEST_CASE("Rings must be exactly outer, middle, inner in that order", "[params]") {
-  check_rejected(mutated([](Json& f) { f["turntable"]["rings"].erase(1); }), "turntable.rings",
-                 "expected exactly three rings (outer, middle, inner), got 2 rings");
+namespace {
+
+/// The default machine's geometry written as hinge points (3 decimals, a valid 6-6 layout).
+Json hinge_geometry() {
+  return {{"h", 1.0},
+          {"base_hinges", {{0.52, 0.65, 0}, {0.303, 0.775, 0}, {-0.823, 0.125, 0}, {-0.823, -0.125, 0},
+                           {0.303, -0.775, 0}, {0.52, -0.65, 0}}},
+          {"platform_hinges", {{0.577, 0.1, 0}, {-0.202, 0.55, 0}, {-0.375, 0.45, 0}, {-0.375, -0.45, 0},
+                               {-0.202, -0.55, 0}, {0.577, -0.1, 0}}}};
+}
+
+}  // namespace
+
+TEST_CASE("Hinge points are an alternative to the hexagons", "[params][general]") {
+  const Params p = parse(mutated([](Json& f) { f["geometry"] = hinge_geometry(); }));
+  CHECK_FALSE(p.hexagon.has_value());
+  CHECK(p.base_hinges[1] == flightsim::params::Point3{0.303, 0.775, 0});
+  CHECK(p.platform_hinges[5] == flightsim::params::Point3{0.577, -0.1, 0});
+  check_rejected(mutated([](Json& f) { f["geometry"]["base_hinges"] = hinge_geometry()["base_hinges"]; }), "geometry",
+                 "not both");
+  check_rejected(mutated([](Json& f) {
+                   f["geometry"] = hinge_geometry();
+                   f["geometry"].erase("platform_hinges");
+                 }),
+                 "geometry.platform_hinges", "missing key");
+  check_rejected(mutated([](Json& f) {
+                   f["geometry"] = hinge_geometry();
+                   f["geometry"]["base_hinges"].erase(5);
+                 }),
+                 "geometry.base_hinges", "expected an array of 6 points [x, y, z], got 5 elements");
+  check_rejected(mutated([](Json& f) {
+                   f["geometry"] = hinge_geometry();
+                   f["geometry"]["platform_hinges"][3] = {1, 2};
+                 }),
+                 "geometry.platform_hinges[3]", "expected an array of 3 numbers");
+  check_rejected(mutated([](Json& f) {
+                   f["geometry"] = hinge_geometry();
+                   f["geometry"]["platform_hinges"][3][2] = "up";
+                 }),
+                 "geometry.platform_hinges[3][2]", "expected a number, got string");
+}
+
+TEST_CASE("Coincident hinge points are valid when the home pose is regular, dependent legs are named",
+          "[params][general]") {
+  // A 6-3 layout: platform points pairwise coincident (legs 1-2, 3-4, 5-6 share a platform joint).
+  CHECK_NOTHROW(parse(mutated([](Json& f) {
+    f["geometry"] = hinge_geometry();
+    f["geometry"]["platform_hinges"] = {{0.4, 0.3, 0}, {0.4, 0.3, 0}, {-0.46, 0.2, 0}, {-0.46, 0.2, 0},
+                                        {0.06, -0.5, 0}, {0.06, -0.5, 0}};
+  })));
+  // Legs 1 and 2 on the same line (same base and platform points): their wrenches are equal.
+  check_rejected(mutated([](Json& f) {
+                   f["geometry"] = hinge_geometry();
+                   f["geometry"]["base_hinges"][1] = f["geometry"]["base_hinges"][0];
+                   f["geometry"]["platform_hinges"][1] = f["geometry"]["platform_hinges"][0];
+                 }),
+                 "geometry", "the wrenches of legs 1, 2 are linearly dependent");
+}
+
+TEST_CASE("A turntable has 0 to 3 rings with optional axes and mass-centre offsets", "[params][general]") {
+  const Params none = parse(mutated([](Json& f) { f.erase("turntable"); }));
+  CHECK(none.rings.empty());
+  CHECK(none.coordinate_count() == 6);
+  CHECK(parse(mutated([](Json& f) { f["turntable"]["rings"] = Json::array(); })).rings.empty());
+  const Params two = parse(mutated([](Json& f) {
+    f["turntable"]["rings"].erase(2);
+    f["turntable"]["rings"][0]["axis"] = "z";
+    f["turntable"]["rings"][1]["axis"] = {0, 3, 4};
+    f["turntable"]["rings"][1]["com_offset"] = {0, 0, -0.25};
+  }));
+  REQUIRE(two.rings.size() == 2);
+  CHECK(two.coordinate_count() == 8);
+  CHECK(two.rings[0].axis == flightsim::params::Point3{0, 0, 1});
+  CHECK(two.rings[1].axis == flightsim::params::Point3{0, 0.6, 0.8});
+  CHECK(two.rings[1].com_offset == flightsim::params::Point3{0, 0, -0.25});
   check_rejected(mutated([](Json& f) { f["turntable"]["rings"].push_back(f["turntable"]["rings"][0]); }),
-                 "turntable.rings", "got 4 rings");
-  check_rejected(mutated([](Json& f) { std::swap(f["turntable"]["rings"][1], f["turntable"]["rings"][2]); }),
-                 "turntable.rings[1].name", "expected \"middle\", got \"inner\"");
+                 "turntable.rings", "expected an array of 0 to 3 rings (outermost first), got 4 rings");
+  check_rejected(mutated([](Json& f) { f["turntable"]["rings"][2]["name"] = "outer"; }), "turntable.rings[2].name",
+                 "already the name of ring 0");
+  check_rejected(mutated([](Json& f) { f["turntable"]["rings"][1]["axis"] = {0, 0, 0}; }),
+                 "turntable.rings[1].axis", "non-zero");
+  check_rejected(mutated([](Json& f) { f["turntable"]["rings"][1]["axis"] = "w"; }), "turntable.rings[1].axis",
+                 "expected \"x\", \"y\", \"z\" or [x, y, z], got \"w\"");
+  check_rejected(mutated([](Json& f) { f["turntable"]["rings"][0]["com_offset"] = {0, 1}; }),
+                 "turntable.rings[0].com_offset", "expected an array of 3 numbers");
+  check_rejected(mutated([](Json& f) { f["platform"]["com_offset"] = {0, 0, "a"}; }), "platform.com_offset[2]",
+                 "expected a number");
+}
+
+TEST_CASE("Without a platform the file describes kinematics only", "[params][general]") {
+  const Params p = parse(mutated([](Json& f) {
+    f.erase("platform");
+    f.erase("gravity");
+  }));
+  CHECK_FALSE(p.platform.has_value());
+  CHECK_THROWS_WITH(flightsim::params::require_platform(p, "id"), Catch::Contains("id needs") &&
+                                                                    Catch::Contains("no \"platform\" key"));
+  check_rejected(mutated([](Json& f) { f.erase("gravity"); }), "gravity", "missing key");
 }
 
 TEST_CASE("Leg limits need leg_min < leg_max", "[params]") {

@@ -86,7 +86,7 @@ Vec3 omega_from_rotation(double t) {
 
 TEST_CASE("Erratum 1: the printed base hexagon (y1 = m2/2) is not on one circle and its sides do not alternate",
           "[reference][errata]") {
-  const Params p = params::default_params();
+  const params::Hexagon p = *params::default_params().hexagon;
   const PlanarHexagon printed = printed_base_hexagon(p.n2, p.m2);
   INFO("printed radius spread " << radius_spread(printed) << " m");
   CHECK(radius_spread(printed) > kClearlyWrong);

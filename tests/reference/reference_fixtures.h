@@ -52,7 +52,7 @@ inline State all_axes_trajectory(double t) {
 /// a turntable centre offset and off-diagonal inertias on every body.
 inline Params offset_params() {
   Params p = params::default_params();
-  p.platform_inertia = {12, 13, 22, 0.8, -0.5, 0.3};
+  p.platform->inertia = {12, 13, 22, 0.8, -0.5, 0.3};
   p.rings[0].inertia = {9, 7, 7.5, 0.4, -0.3, 0.2};
   p.rings[1].inertia = {6, 7, 6.5, -0.2, 0.25, 0.1};
   p.rings[2].inertia = {14, 13, 10, 0.5, 0.3, -0.4};

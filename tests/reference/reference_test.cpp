@@ -46,10 +46,7 @@ TEST_CASE("Both hexagons lie on one circle with alternating sides", "[reference]
   const std::vector<std::pair<double, double>> sides = {{0.90, 0.20}, {1.30, 0.25}, {0.20, 0.90},
                                                         {1.0, 1.0},   {2.0, 0.01},  {0.5, 0.3}};
   for (const auto& [n, m] : sides) {
-    Params p = params::default_params();
-    p.n1 = p.n2 = n;
-    p.m1 = p.m2 = m;
-    const Mechanism points = mechanism_of(p);
+    const Mechanism points = mechanism_of(params::with_hexagon(params::default_params(), {n, m, n, m}));
     CAPTURE(n, m);
     const double radius = std::sqrt((n * n + n * m + m * m) / 3);
     for (int i = 0; i < 6; ++i) {

@@ -74,16 +74,13 @@ class RandomStates {
   /// geometry within about ±20 % of MODEL.md's, every inertia a rotated principal tensor (so all three
   /// off-diagonal entries are non-zero), and a centre offset with all three components non-zero.
   params::Params params() {
-    params::Params p = params::default_params();
     // n1·n2 >= 0.96 m² stays far from the degenerate n1·n2 = m1·m2 <= 0.12 m² (params_checks.h).
-    p.n1 = uniform(0.8, 1.0);
-    p.m1 = uniform(0.15, 0.3);
-    p.n2 = uniform(1.2, 1.4);
-    p.m2 = uniform(0.2, 0.35);
+    const double n1 = uniform(0.8, 1.0), m1 = uniform(0.15, 0.3), n2 = uniform(1.2, 1.4), m2 = uniform(0.2, 0.35);
+    params::Params p = params::with_hexagon(params::default_params(), {n1, m1, n2, m2});
     p.h = uniform(0.9, 1.1);
     p.gravity = uniform(9.7, 9.9);
-    p.platform_mass = uniform(60, 100);
-    p.platform_inertia = inertia(8, 24);
+    p.platform->mass = uniform(60, 100);
+    p.platform->inertia = inertia(8, 24);
     p.center_offset = {signed_magnitude(0.01, 0.05), signed_magnitude(0.01, 0.05), uniform(0.05, 0.2)};
     const double ring_masses[3][2] = {{30, 50}, {20, 40}, {80, 120}};
     for (std::size_t k = 0; k < 3; ++k) {

@@ -36,6 +36,14 @@ inline Gains<T> default_gains() noexcept {
 }
 
 
+/// Calls visit(name, member) for every member of Gains, in declaration order: a loader can fill it
+/// by name (the names are the parameter table's, docs/parameters.md).
+template <typename T, typename Visitor>
+inline void for_each_field(Gains<T>& p, Visitor&& visit) {
+  visit("gain", p.gain);
+  visit("offsets", p.offsets);
+}
+
 /// gain x + offsets.
 ///
 /// Inputs:

@@ -1,9 +1,10 @@
 // Output - the machine as the 3-D page draws it: which bodies there are (static description) and where
 // each is at one sample (poses and hinge points), both from the numeric reference.
 //
-// machine_frame() is the one place that turns a sample into drawn geometry. The page itself computes no
-// kinematics: it places what this returns. A machine with another ring count or hinge layout changes
-// only these two functions; the page format (a list of bodies) already allows 0..3 rings.
+// machine_frame() is the one place that turns a sample into drawn geometry (ref::body_motion on the
+// resolved ref::Mechanism). The page itself computes no kinematics: it places what this returns. Any
+// hinge layout, ring count (0..3) and ring axes come from the mechanism; the page format is a list of
+// bodies.
 #pragma once
 
 #include <Eigen/Geometry>

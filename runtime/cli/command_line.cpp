@@ -164,12 +164,13 @@ CLI::App* define_simulate(CLI::App& app, SimulateArgs& args) {
       ->type_name("DIR")
       ->check(require_non_empty, "", "NonEmpty")
       ->capture_default_str();
-  command->add_flag("--no-plots", args.no_plots, "Write the CSV only, no figures");
+  command->add_flag("--no-plots", args.no_plots, "Write the CSV and the report only: no figures, no view.html");
   add_common_options(*command, args.common);
   command->footer(
       "Writes DIR/trajectory.csv (t, q, qd, qdd, L, Ld, F, M per sample, t from 0 to the\n"
-      "duration inclusive) and figures of leg forces, ring torques and leg lengths; prints the\n"
-      "extremes, limit violations and the closest approach to the gimbal singularity.\n"
+      "duration inclusive), figures of leg forces, ring torques and leg lengths, and the 3-D replay\n"
+      "view.html (opens offline in a browser); prints the extremes, limit violations and the\n"
+      "closest approach to the gimbal singularity.\n"
       "Exit 3 if a leg leaves the leg limits (the files are still written, to show where).\n"
       "Example (the paper's scenario, 10 s at 200 Hz):\n"
       "  flightsim simulate --scenario paper --duration 10 --rate 200 --out out");

@@ -124,8 +124,10 @@ async function openPage(browser, file) {
     if (url.startsWith('file:') || url.startsWith('data:') || url.startsWith('blob:')) request.continue();
     else { problems.push(`network request: ${url}`); request.abort(); }
   });
+  const start = Date.now();
   await page.goto(pathToFileURL(file).href, { waitUntil: 'load' });
   await page.waitForFunction(() => window.flightsimView?.ready === true, { timeout: 30000 });
+  console.log(`loaded ${file} in ${Date.now() - start} ms`);
   await new Promise((done) => setTimeout(done, 500));  // a few rendered frames
   return { page, problems };
 }

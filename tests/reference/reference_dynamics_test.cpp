@@ -238,7 +238,7 @@ TEST_CASE("Forward kinematics reports what happened as result values", "[referen
   SECTION("a singular Jacobian stops the iteration") {
     // A platform that is a scaled copy of the base (n1·n2 = m1·m2) is singular at home; parse_params
     // rejects such a file, so the value is built directly.
-    const params::Hexagon& sides = *params::default_params().hexagon;
+    const params::Hexagon sides = *params::default_params().hexagon;
     const Mechanism degenerate = mechanism_of(
         params::with_hexagon(params::default_params(), {sides.n1, sides.m1, sides.n2, sides.n1 * sides.n2 / sides.m1}));
     const FkResult fk = forward_kinematics(degenerate, leg_lengths(degenerate, pose), Vec6::Zero());

@@ -113,7 +113,7 @@ target_compile_definitions(params_test PRIVATE
   FLIGHTSIM_DEFAULT_PARAMS_FILE="${PROJECT_SOURCE_DIR}/params/default_params.json")
 flightsim_add_catch_test(reference_test
   SOURCES reference/reference_test.cpp reference/reference_dynamics_test.cpp reference/errata_test.cpp
-          reference/assembly_mode_test.cpp reference/general_mechanism_test.cpp
+          reference/assembly_mode_test.cpp reference/general_mechanism_test.cpp reference/mechanism_test.cpp
   LIBRARIES flightsim_runtime)
 # runtime/engine: the Solver facade and the singularity measures
 flightsim_add_catch_test(engine_test

@@ -12,7 +12,8 @@ namespace {
 
 const MassProperties& platform_of(const Mechanism& mech) {
   if (!mech.platform) {
-    throw params::InputError("the dynamics need the key \"platform\" (platform mass and inertia), which the parameter file does not give");
+    throw params::InputError("the dynamics need the platform's mass and inertia: the parameter file has no "
+                             "\"platform\" key (it describes kinematics only)");
   }
   return *mech.platform;
 }

@@ -39,6 +39,9 @@ add_library(flightsim_runtime STATIC
   # io: files and child processes
   io/output_file.cpp
   io/run_program.cpp
+  # import: other programs' machine descriptions (LinuxCNC genhexkins HAL files)
+  import/genhexkins_convention.cpp
+  import/genhexkins_hal.cpp
   # pipeline: flightsim simulate, motion source -> samples -> outputs; flightsim view
   pipeline/simulate.cpp
   pipeline/view_pose.cpp
@@ -56,6 +59,7 @@ add_library(flightsim_cli STATIC
   cli/command_table.cpp
   cli/commands.cpp
   cli/forward_options.cpp
+  cli/import_command.cpp
   cli/leg_limit_check.cpp
   cli/usage_hints.cpp
   cli/vector_argument.cpp

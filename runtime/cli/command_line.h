@@ -6,6 +6,7 @@
 #include <string>
 
 #include "runtime/cli/forward_options.h"
+#include "runtime/cli/import_command.h"
 
 namespace CLI {
 class App;
@@ -76,6 +77,7 @@ struct Arguments {
   FdArgs fd;
   SimulateArgs simulate;
   ViewArgs view;
+  ImportArgs import;
 };
 
 /// Sets up `app` as the flightsim command line: description and footer (units, exit statuses), at most

@@ -10,6 +10,7 @@
 #include "runtime/cli/commands.h"
 #include "runtime/cli/exit_codes.h"
 #include "runtime/cli/forward_options.h"
+#include "runtime/cli/import_command.h"
 #include "runtime/cli/leg_limit_check.h"
 #include "runtime/cli/vector_argument.h"
 #include "runtime/engine/solver.h"
@@ -110,13 +111,18 @@ int run_view_command(const Arguments& all, std::ostream& /*out*/, std::ostream& 
   return kExitOk;
 }
 
-constexpr std::array<CommandEntry, 6> kCommands{{
+int run_import_command(const Arguments& all, std::ostream& out, std::ostream& err) {
+  return run_import(all.import, out, err);
+}
+
+constexpr std::array<CommandEntry, 7> kCommands{{
     {[](CLI::App& app, Arguments& args) { return define_ik(app, args.ik); }, run_ik_command},
     {[](CLI::App& app, Arguments& args) { return define_fk(app, args.fk); }, run_fk_command},
     {[](CLI::App& app, Arguments& args) { return define_id(app, args.id); }, run_id_command},
     {[](CLI::App& app, Arguments& args) { return define_fd(app, args.fd); }, run_fd_command},
     {[](CLI::App& app, Arguments& args) { return define_simulate(app, args.simulate); }, run_simulate_command},
     {[](CLI::App& app, Arguments& args) { return define_view(app, args.view); }, run_view_command},
+    {[](CLI::App& app, Arguments& args) { return define_import(app, args.import); }, run_import_command},
 }};
 
 }  // namespace

@@ -172,6 +172,7 @@ flightsim_add_catch_test(pipeline_test
   SOURCES pipeline/simulate_test.cpp
   LIBRARIES flightsim_runtime fmt::fmt)
 add_subdirectory(cli)
+add_subdirectory(import)
 add_subdirectory(firmware)
 add_subdirectory(packaging)
 option(FLIGHTSIM_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (clang only; .ci/fuzz.sh)" OFF)

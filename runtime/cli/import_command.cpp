@@ -14,30 +14,34 @@
 namespace flightsim::cli {
 
 CLI::App* define_import(CLI::App& app, ImportArgs& args) {
-  CLI::App* command = app.add_subcommand("import", "Write a parameter file from another program's machine description.");
-  command->require_subcommand(1, 1);
-  CLI::App* genhexkins = command->add_subcommand(
-      "genhexkins", "From a LinuxCNC HAL file's genhexkins joint coordinates (kinematics only).");
-  genhexkins->add_option("FILE", args.hal_file, "HAL file with the setp genhexkins.base.N.x/y/z and genhexkins.platform.N.x/y/z lines")
+  CLI::App* command = app.add_subcommand(
+      "import", "Write a kinematics-only parameter file from a LinuxCNC genhexkins HAL file.");
+  command->add_option("FORMAT", args.format, "The description's format; only 'genhexkins' (LinuxCNC) so far")
+      ->check(CLI::IsMember({"genhexkins"}))
       ->required();
-  genhexkins->add_option("--scale", args.scale, "Metres per unit of the HAL file (0.001 for mm, 0.0254 for inches)")
+  command->add_option("FILE", args.hal_file,
+                      "HAL file with the setp lines of genhexkins.base.N.x/y/z and genhexkins.platform.N.x/y/z")
+      ->required();
+  command->add_option("--scale", args.scale, "Metres per unit of the HAL file (0.001 for mm, 0.0254 for inches)")
       ->type_name("S")
       ->required();
-  genhexkins->add_option("--home-height", args.home_height,
-                         "Home height H, m: the height of the platform origin above the base origin at the pose you "
-                         "call home (genhexkins pose 0, 0, H/S, 0, 0, 0)")
+  command->add_option("--home-height", args.home_height,
+                         "Home height, m: platform origin above base origin at home (genhexkins z = H/S)")
       ->type_name("H")
       ->required();
-  genhexkins->add_option("--out", args.out_file, "Parameter file to write; default: stdout")->type_name("FILE");
-  genhexkins->footer(
-      "Reads the 36 joint coordinates (setp NAME VALUE or NAME = VALUE; N = 0..5; comments, other lines and\n"
-      "the other genhexkins pins are ignored) and writes a kinematics-only parameter file: base_hinges =\n"
-      "S * base.N, platform_hinges = S * platform.N, h = H; no platform, turntable or leg limits (add them\n"
-      "by hand). A pose q1..q6 of the result is genhexkins' x = q1/S, y = q2/S, z = (q3 + H)/S with\n"
-      "Rz(c) Ry(b) Rx(a) = Rx(q4) Ry(q5) Rz(q6) (README, \"Your own machine\").\n"
-      "Exit 2 if a coordinate is missing, set twice or not a number (the pin and line are named), S or H is\n"
-      "not a positive number, or the leg Jacobian is singular at home (the parameter file check).\n"
-      "Example (LinuxCNC's default machine in inches, home 20 in above the base):\n"
+  command->add_option("--out", args.out_file, "Parameter file to write (atomically); default: stdout")
+      ->type_name("FILE")
+      ->check([](const std::string& value) { return value.empty() ? std::string("must not be empty") : std::string(); },
+              "", "NonEmpty");
+  command->footer(
+      "Reads the 36 joint coordinates (lines 'setp NAME VALUE' or 'NAME = VALUE', N = 0..5; comments,\n"
+      "other lines and the other genhexkins pins are ignored) and writes a kinematics-only parameter file:\n"
+      "base_hinges = S * base.N, platform_hinges = S * platform.N, h = H; no platform, turntable or leg\n"
+      "limits (add them by hand). A pose q1..q6 of the result is genhexkins' x = q1/S, y = q2/S,\n"
+      "z = (q3 + H)/S with Rz(c) Ry(b) Rx(a) = Rx(q4) Ry(q5) Rz(q6) (README, \"Your own machine\").\n"
+      "Exit 2 if a coordinate is missing, set twice or not a number (the pin and line are named), S or H\n"
+      "is not a positive number, or the leg Jacobian is singular at home (the parameter file check).\n"
+      "Example (LinuxCNC's default machine read as inches, home 20 in above the base):\n"
       "  flightsim import genhexkins hexapod.hal --scale 0.0254 --home-height 0.508 --out hexapod.json");
   return command;
 }

@@ -13,14 +13,14 @@ namespace flightsim::cli {
 /// `import genhexkins FILE --scale S --home-height H [--out FILE]`, unparsed; an empty out_file means
 /// stdout.
 struct ImportArgs {
+  std::string format;  ///< "genhexkins" (checked by CLI11)
   std::string hal_file;
   std::string scale;
   std::string home_height;
   std::string out_file;
 };
 
-/// Adds `import` with its one format subcommand `genhexkins` to `app`, options bound to `args`;
-/// returns the `import` command, owned by `app`.
+/// Adds `import FORMAT FILE` to `app`, options bound to `args`; returns the command, owned by `app`.
 CLI::App* define_import(CLI::App& app, ImportArgs& args);
 
 /// Reads the HAL file, builds the kinematics-only parameter file, validates it as the parser does

@@ -172,6 +172,7 @@ flightsim_add_catch_test(pipeline_test
   SOURCES pipeline/simulate_test.cpp
   LIBRARIES flightsim_runtime fmt::fmt)
 add_subdirectory(cli)
+add_subdirectory(examples)
 add_subdirectory(import)
 add_subdirectory(firmware)
 add_subdirectory(packaging)

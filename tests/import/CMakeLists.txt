@@ -3,4 +3,4 @@
 flightsim_add_catch_test(import_test
   SOURCES genhexkins_hal_test.cpp genhexkins_convention_test.cpp linuxcnc_default_test.cpp import_cli_test.cpp
   LIBRARIES flightsim_cli fmt::fmt nlohmann_json::nlohmann_json)
-target_compile_definitions(import_test PRIVATE FLIGHTSIM_IMPORT_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/fixtures")
+target_compile_definitions(import_test PRIVATE FLIGHTSIM_EXAMPLES="${PROJECT_SOURCE_DIR}/examples")

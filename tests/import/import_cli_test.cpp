@@ -18,7 +18,7 @@ namespace import = flightsim::import;
 namespace params = flightsim::params;
 using flightsim::test::run_flightsim;
 
-std::string fixture() { return std::string(FLIGHTSIM_IMPORT_FIXTURES) + "/linuxcnc_default.hal"; }
+std::string fixture() { return std::string(FLIGHTSIM_EXAMPLES) + "/linuxcnc_default.hal"; }
 
 }  // namespace
 

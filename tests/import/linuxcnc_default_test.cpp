@@ -1,4 +1,4 @@
-// LinuxCNC's own default genhexkins machine (fixtures/linuxcnc_default.hal, the numbers of its
+// LinuxCNC's own default genhexkins machine (examples/linuxcnc_default.hal, the numbers of its
 // genhexkins.h), imported: every pose gives the leg lengths of genhexkins' published formula, through
 // both engines, and `flightsim fk` recovers the pose from them (coincident base joints: a 3-6 platform).
 #include <cmath>
@@ -35,7 +35,7 @@ constexpr double kHome = 0.508;    // 20 in: legs of about 0.76 m at home
 // orders, plus the scaling of each coordinate: a few eps of 1 m each.
 constexpr double kLegTolerance = 1e-14;
 
-std::string fixture() { return std::string(FLIGHTSIM_IMPORT_FIXTURES) + "/linuxcnc_default.hal"; }
+std::string fixture() { return std::string(FLIGHTSIM_EXAMPLES) + "/linuxcnc_default.hal"; }
 
 // Poses a few cm and degrees from home, well inside the machine's assembly mode.
 Vec6 random_pose(std::mt19937_64& generator) {

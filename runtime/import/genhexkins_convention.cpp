@@ -11,8 +11,8 @@ namespace {
 
 constexpr double kDegree = std::numbers::pi / 180.0;
 
-// Below this cos of the middle angle the outer two angles turn about the same axis (gimbal lock) and
-// only their sum is defined: the first is set to 0.
+// Below this cos of the middle angle the outer two angles turn about the same axis (gimbal lock): only
+// their sum or difference is defined, and the first is set to 0.
 constexpr double kLockedCosine = 1e-12;
 
 params::Point3 scaled(const params::Point3& point, double scale) {
@@ -33,12 +33,14 @@ params::Params genhexkins_machine(const GenhexkinsJoints& joints, double scale, 
 
 GenhexkinsPose genhexkins_pose(const params::Vec6& q, double scale, double home_height) {
   const params::Mat3 r = ref::platform_rotation(q);
-  // R = Rz(c) Ry(b) Rx(a): R(2,0) = −sin b, R(2,1..2) = cos b (sin a, cos a), R(0..1,0) = cos b (cos c, sin c).
-  const double cos_b = std::hypot(r(0, 0), r(1, 0));
+  // R = Rz(c) Ry(b) Rx(a): R(2,0) = −sin b, R(2,1..2) = cos b (sin a, cos a). c is then read from
+  // R Rx(a)ᵀ = Rz(c) Ry(b), whose (0,1), (1,1) entries are −sin c, cos c: well conditioned even where
+  // a is not (near the lock), so the three angles always rebuild R.
+  const double cos_b = std::hypot(r(2, 1), r(2, 2));
   const double b = std::atan2(-r(2, 0), cos_b);
-  const bool locked = cos_b < kLockedCosine;
-  const double a = locked ? 0.0 : std::atan2(r(2, 1), r(2, 2));
-  const double c = locked ? std::atan2(-r(0, 1), r(1, 1)) : std::atan2(r(1, 0), r(0, 0));
+  const double a = cos_b < kLockedCosine ? 0.0 : std::atan2(r(2, 1), r(2, 2));
+  const params::Mat3 without_a = r * ref::rot_x(a).transpose();
+  const double c = std::atan2(-without_a(0, 1), without_a(1, 1));
   GenhexkinsPose pose;
   pose.position = params::Vec3(q[0], q[1], q[2] + home_height) / scale;
   pose.abc_degrees = params::Vec3(a, b, c) / kDegree;
@@ -48,15 +50,15 @@ GenhexkinsPose genhexkins_pose(const params::Vec6& q, double scale, double home_
 params::Vec6 project_pose(const GenhexkinsPose& pose, double scale, double home_height) {
   const params::Vec3 abc = pose.abc_degrees * kDegree;
   const params::Mat3 r = ref::rot_z(abc[2]) * ref::rot_y(abc[1]) * ref::rot_x(abc[0]);
-  // R = Rx(q4) Ry(q5) Rz(q6): R(0,2) = sin q5, R(1..2,2) = cos q5 (−sin q4, cos q4),
-  // R(0,0..1) = cos q5 (cos q6, −sin q6).
+  // R = Rx(q4) Ry(q5) Rz(q6): R(0,2) = sin q5, R(1..2,2) = cos q5 (−sin q4, cos q4); q6 from
+  // Rx(q4)ᵀ R = Ry(q5) Rz(q6), whose (1,0), (1,1) entries are sin q6, cos q6 (as above).
   const double cos_q5 = std::hypot(r(1, 2), r(2, 2));
-  const bool locked = cos_q5 < kLockedCosine;
   params::Vec6 q;
   q.head<3>() = pose.position * scale - params::Vec3(0.0, 0.0, home_height);
-  q[3] = locked ? 0.0 : std::atan2(-r(1, 2), r(2, 2));
+  q[3] = cos_q5 < kLockedCosine ? 0.0 : std::atan2(-r(1, 2), r(2, 2));
   q[4] = std::atan2(r(0, 2), cos_q5);
-  q[5] = locked ? std::atan2(r(1, 0), r(1, 1)) : std::atan2(-r(0, 1), r(0, 0));
+  const params::Mat3 without_q4 = ref::rot_x(q[3]).transpose() * r;
+  q[5] = std::atan2(without_q4(1, 0), without_q4(1, 1));
   return q;
 }
 

@@ -52,7 +52,9 @@ TEST_CASE("project_pose inverts genhexkins_pose, gimbal lock of the fixed-axis a
   std::mt19937_64 generator(kSeed + 1);
   for (int sample = 0; sample < kSamples; ++sample) {
     Vec6 q = random_pose(generator);
-    if (sample % 10 == 0) q[4] = (sample % 20 == 0 ? 0.5 : -0.5) * std::numbers::pi;  // Ry(±90°): b = ±90°
+    // At the lock |q5| = 90° and 1e-9 rad from it, where q4 and q6 alone are ill-conditioned.
+    if (sample % 10 == 0) q[4] = (sample % 20 == 0 ? 0.5 : -0.5) * std::numbers::pi;
+    if (sample % 10 == 5) q[4] = (sample % 20 == 5 ? 1.0 : -1.0) * (0.5 * std::numbers::pi - 1e-9);
     const import::GenhexkinsPose pose = import::genhexkins_pose(q, kScale, kHome);
     const Vec6 back = import::project_pose(pose, kScale, kHome);
     CAPTURE(kSeed + 1, sample, q.transpose(), back.transpose());
@@ -60,5 +62,21 @@ TEST_CASE("project_pose inverts genhexkins_pose, gimbal lock of the fixed-axis a
     CHECK((ref::platform_rotation(back) - ref::platform_rotation(q)).cwiseAbs().maxCoeff() <= kRotationTolerance);
     CHECK((back.head<3>() - q.head<3>()).cwiseAbs().maxCoeff() <= 1e-15);
     if (std::abs(std::cos(q[4])) > 1e-3) CHECK((back.tail<3>() - q.tail<3>()).cwiseAbs().maxCoeff() <= 1e-12);
+  }
+}
+
+TEST_CASE("genhexkins_pose stays exact at and next to the lock of its own angles, b = ±90°", "[import]") {
+  std::mt19937_64 generator(kSeed + 2);
+  std::uniform_real_distribution<double> angle(-180.0, 180.0);
+  for (int sample = 0; sample < 200; ++sample) {
+    import::GenhexkinsPose locked;
+    const double b = (sample % 2 == 0 ? 1.0 : -1.0) * (sample % 4 < 2 ? 90.0 : 90.0 - 1e-7);  // at and next to it
+    locked.abc_degrees = flightsim::params::Vec3(angle(generator), b, angle(generator));
+    const Vec6 q = import::project_pose(locked, kScale, kHome);
+    const import::GenhexkinsPose pose = import::genhexkins_pose(q, kScale, kHome);
+    CAPTURE(kSeed + 2, sample, locked.abc_degrees.transpose(), pose.abc_degrees.transpose());
+    CHECK(std::abs(std::abs(pose.abc_degrees[1]) - 90.0) <= 1e-6);
+    CHECK((flightsim::test::genhexkins_rotation(pose.abc_degrees) - ref::platform_rotation(q)).cwiseAbs().maxCoeff() <=
+          kRotationTolerance);
   }
 }

@@ -124,12 +124,21 @@ flightsim_generate_solver(crosscheck_offset_solver CONFIG crosscheck/offset_para
                           NAMESPACE flightsim::gen_offset)
 flightsim_generate_solver(crosscheck_offset_solver_float CONFIG crosscheck/offset_params.json
                           NAME offset_solver_float NAMESPACE flightsim::gen_offset_float SCALAR float)
+# General mechanisms: one solver baked from each file of crosscheck/mechanisms/.
+set(general_mechanisms general_6_6 hexapod_6_3 two_axis_cabin one_ring kinematics_only)
+set(general_mechanism_solvers "")
+foreach(mechanism IN LISTS general_mechanisms)
+  flightsim_generate_solver(crosscheck_${mechanism}_solver CONFIG crosscheck/mechanisms/${mechanism}.json
+                            NAME ${mechanism}_solver NAMESPACE flightsim::gen_${mechanism})
+  list(APPEND general_mechanism_solvers crosscheck_${mechanism}_solver)
+endforeach()
 flightsim_add_catch_test(crosscheck_test
   SOURCES crosscheck/kinematics_test.cpp crosscheck/dynamics_test.cpp crosscheck/trajectory_test.cpp
-          crosscheck/forward_kinematics_test.cpp crosscheck/custom_solver_test.cpp
-  LIBRARIES flightsim_runtime crosscheck_offset_solver crosscheck_offset_solver_float)
+          crosscheck/forward_kinematics_test.cpp crosscheck/custom_solver_test.cpp crosscheck/general_mechanism_test.cpp
+  LIBRARIES flightsim_runtime crosscheck_offset_solver crosscheck_offset_solver_float ${general_mechanism_solvers})
 target_compile_definitions(crosscheck_test PRIVATE
-  FLIGHTSIM_CROSSCHECK_OFFSET_PARAMS="${CMAKE_CURRENT_SOURCE_DIR}/crosscheck/offset_params.json")
+  FLIGHTSIM_CROSSCHECK_OFFSET_PARAMS="${CMAKE_CURRENT_SOURCE_DIR}/crosscheck/offset_params.json"
+  FLIGHTSIM_MECHANISMS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/crosscheck/mechanisms")
 # Benchmark peers vs the reference. The peer targets are created later (benchmarks/peers, and only when
 # their CAS is installed), so the TARGET checks run at the end of the top-level directory.
 function(flightsim_add_peers_test)

@@ -2581,6 +2581,28 @@ inline T assembly_mode_ok(const Vec<T, 6>& pose) noexcept {
 }
 
 
+/// Gimbal singularity measure det W, W = [R_P u_1, R_1 u_2, R_2 u_3] (the rings' joint axes in B as
+/// columns, docs/model.md): 0 where the ring-rate map loses rank, |det W| <= 1 (unit axes). For the
+/// default axes x, y, z it equals cos q8.
+///
+/// Inputs:
+///   q [m, rad]: coordinates q1..q9 (pose, then outer, middle, inner ring angles)
+/// Returns:
+///   det [1]: det W
+/// Operations after CSE: 1 (add/sub 0, mul 0, div 0, sqrt 0, sin/cos 1, neg/copysign 0).
+template <typename T>
+inline T gimbal_determinant(const Vec<T, 9>& q) noexcept {
+  // Inputs (1)
+  const T q8 = q(7);
+  // Intermediates (1)
+  const T t0 = std::cos(q8);
+  // Outputs
+  T det;
+  det = t0;
+  return det;
+}
+
+
 /// Coupled Newton-Euler inverse dynamics (docs/model.md, Dynamics): leg forces from the 6x6 system of eq. 25 with the
 /// rings' reaction (branch-free Householder solve), and ring torques carrying the outboard rings.
 ///

@@ -3986,6 +3986,187 @@ inline T assembly_mode_ok(const Params<T>& params, const Vec<T, 6>& pose) noexce
 }
 
 
+/// Gimbal singularity measure det W, W = [R_P u_1, R_1 u_2, R_2 u_3] (the rings' joint axes in B as
+/// columns, docs/model.md): 0 where the ring-rate map loses rank, |det W| <= 1 (unit axes). For the
+/// default axes x, y, z it equals cos q8.
+///
+/// Inputs:
+///   params [SI]: all model parameters (see Params)
+///   q [m, rad]: coordinates q1..q9 (pose, then outer, middle, inner ring angles)
+/// Returns:
+///   det [1]: det W
+/// Operations after CSE: 149 (add/sub 61, mul 84, div 0, sqrt 0, sin/cos 4, neg/copysign 0).
+template <typename T>
+inline T gimbal_determinant(const Params<T>& params, const Vec<T, 9>& q) noexcept {
+  // Inputs (11)
+  const T outer_axis_0 = params.outer_axis(0);
+  const T outer_axis_1 = params.outer_axis(1);
+  const T outer_axis_2 = params.outer_axis(2);
+  const T middle_axis_0 = params.middle_axis(0);
+  const T middle_axis_1 = params.middle_axis(1);
+  const T middle_axis_2 = params.middle_axis(2);
+  const T inner_axis_0 = params.inner_axis(0);
+  const T inner_axis_1 = params.inner_axis(1);
+  const T inner_axis_2 = params.inner_axis(2);
+  const T q7 = q(6);
+  const T q8 = q(7);
+  // Intermediates (149)
+  const T t0 = outer_axis_0 * outer_axis_1;
+  const T t1 = std::cos(q7);
+  const T t2 = std::sin(q7);
+  const T t3 = T(1) - t1;
+  const T t4 = t0 * t3;
+  const T t5 = outer_axis_2 * t2;
+  const T t6 = t4 + t5;
+  const T t7 = std::cos(q8);
+  const T t8 = std::sin(q8);
+  const T t9 = T(1) - t7;
+  const T t10 = middle_axis_2 * middle_axis_2;
+  const T t11 = middle_axis_1 * middle_axis_1;
+  const T t12 = t10 + t11;
+  const T t13 = t9 * t12;
+  const T t14 = T(1) - t13;
+  const T t15 = t6 * t14;
+  const T t16 = middle_axis_0 * middle_axis_1;
+  const T t17 = t9 * t16;
+  const T t18 = t8 * middle_axis_2;
+  const T t19 = t17 + t18;
+  const T t20 = outer_axis_0 * outer_axis_0;
+  const T t21 = outer_axis_2 * outer_axis_2;
+  const T t22 = t20 + t21;
+  const T t23 = t22 * t3;
+  const T t24 = T(1) - t23;
+  const T t25 = t19 * t24;
+  const T t26 = t15 + t25;
+  const T t27 = outer_axis_2 * outer_axis_1;
+  const T t28 = t27 * t3;
+  const T t29 = outer_axis_0 * t2;
+  const T t30 = t28 - t29;
+  const T t31 = middle_axis_0 * middle_axis_2;
+  const T t32 = t9 * t31;
+  const T t33 = t8 * middle_axis_1;
+  const T t34 = t32 - t33;
+  const T t35 = t30 * t34;
+  const T t36 = t26 + t35;
+  const T t37 = t36 * inner_axis_0;
+  const T t38 = middle_axis_0 * middle_axis_0;
+  const T t39 = t10 + t38;
+  const T t40 = t9 * t39;
+  const T t41 = T(1) - t40;
+  const T t42 = t41 * t24;
+  const T t43 = t17 - t18;
+  const T t44 = t6 * t43;
+  const T t45 = t42 + t44;
+  const T t46 = middle_axis_1 * middle_axis_2;
+  const T t47 = t9 * t46;
+  const T t48 = t8 * middle_axis_0;
+  const T t49 = t47 + t48;
+  const T t50 = t30 * t49;
+  const T t51 = t45 + t50;
+  const T t52 = inner_axis_1 * t51;
+  const T t53 = t37 + t52;
+  const T t54 = t11 + t38;
+  const T t55 = t9 * t54;
+  const T t56 = T(1) - t55;
+  const T t57 = t56 * t30;
+  const T t58 = t32 + t33;
+  const T t59 = t6 * t58;
+  const T t60 = t47 - t48;
+  const T t61 = t60 * t24;
+  const T t62 = t59 + t61;
+  const T t63 = t57 + t62;
+  const T t64 = inner_axis_2 * t63;
+  const T t65 = t53 + t64;
+  const T t66 = outer_axis_0 * outer_axis_2;
+  const T t67 = t66 * t3;
+  const T t68 = outer_axis_1 * t2;
+  const T t69 = t67 + t68;
+  const T t70 = t69 * middle_axis_2;
+  const T t71 = t4 - t5;
+  const T t72 = middle_axis_1 * t71;
+  const T t73 = outer_axis_1 * outer_axis_1;
+  const T t74 = t73 + t21;
+  const T t75 = t74 * t3;
+  const T t76 = T(1) - t75;
+  const T t77 = t76 * middle_axis_0;
+  const T t78 = t72 + t77;
+  const T t79 = t70 + t78;
+  const T t80 = t65 * t79;
+  const T t81 = t60 * t71;
+  const T t82 = t76 * t58;
+  const T t83 = t81 + t82;
+  const T t84 = t69 * t56;
+  const T t85 = t83 + t84;
+  const T t86 = inner_axis_2 * t85;
+  const T t87 = t19 * t71;
+  const T t88 = t76 * t14;
+  const T t89 = t87 + t88;
+  const T t90 = t69 * t34;
+  const T t91 = t89 + t90;
+  const T t92 = inner_axis_0 * t91;
+  const T t93 = t43 * t76;
+  const T t94 = t41 * t71;
+  const T t95 = t93 + t94;
+  const T t96 = t69 * t49;
+  const T t97 = t95 + t96;
+  const T t98 = inner_axis_1 * t97;
+  const T t99 = t92 + t98;
+  const T t100 = t86 + t99;
+  const T t101 = t30 * middle_axis_2;
+  const T t102 = t6 * middle_axis_0;
+  const T t103 = middle_axis_1 * t24;
+  const T t104 = t102 + t103;
+  const T t105 = t101 + t104;
+  const T t106 = t100 * t105;
+  const T t107 = t80 - t106;
+  const T t108 = outer_axis_2 * t107;
+  const T t109 = t20 + t73;
+  const T t110 = t109 * t3;
+  const T t111 = T(1) - t110;
+  const T t112 = t111 * t56;
+  const T t113 = t67 - t68;
+  const T t114 = t113 * t58;
+  const T t115 = t28 + t29;
+  const T t116 = t115 * t60;
+  const T t117 = t114 + t116;
+  const T t118 = t112 + t117;
+  const T t119 = inner_axis_2 * t118;
+  const T t120 = t111 * t34;
+  const T t121 = t19 * t115;
+  const T t122 = t113 * t14;
+  const T t123 = t121 + t122;
+  const T t124 = t120 + t123;
+  const T t125 = t124 * inner_axis_0;
+  const T t126 = t111 * t49;
+  const T t127 = t41 * t115;
+  const T t128 = t113 * t43;
+  const T t129 = t127 + t128;
+  const T t130 = t126 + t129;
+  const T t131 = inner_axis_1 * t130;
+  const T t132 = t125 + t131;
+  const T t133 = t119 + t132;
+  const T t134 = t133 * t105;
+  const T t135 = t111 * middle_axis_2;
+  const T t136 = t115 * middle_axis_1;
+  const T t137 = t113 * middle_axis_0;
+  const T t138 = t136 + t137;
+  const T t139 = t135 + t138;
+  const T t140 = t65 * t139;
+  const T t141 = t134 - t140;
+  const T t142 = t141 * outer_axis_0;
+  const T t143 = t100 * t139;
+  const T t144 = t79 * t133;
+  const T t145 = t143 - t144;
+  const T t146 = t145 * outer_axis_1;
+  const T t147 = t142 + t146;
+  const T t148 = t108 + t147;
+  // Outputs
+  T det;
+  det = t148;
+  return det;
+}
+
+
 /// Coupled Newton-Euler inverse dynamics (docs/model.md, Dynamics): leg forces from the 6x6 system of eq. 25 with the
 /// rings' reaction (branch-free Householder solve), and ring torques carrying the outboard rings.
 ///

@@ -11,6 +11,7 @@
 #include "generator/model/kinematics.h"
 #include "generator/model/linear_solve_specs.h"
 #include "generator/sym/linear_solve.h"
+#include "generator/sym/simplify.h"
 #include "generator/sym/traversal.h"
 #include "generator/sym/substitute.h"
 
@@ -236,6 +237,24 @@ std::vector<FunctionSpec> dynamics_functions(sym::Graph& g, const ModelParameter
   };
 }
 
+/// det W, W = [R_P u_1, R_1 u_2, R_2 u_3]: the gimbal singularity measure of a three-ring turntable.
+/// det W = det(R_P [u_1, J_1 u_2, J_1 J_2 u_3]) with the joint rotations J_k, and det R_P = 1: so it is
+/// built in the platform frame from q7, q8 alone, then sin² + cos² = 1 is applied.
+FunctionSpec gimbal_determinant(sym::Graph& g, const ModelParameters& p, const Coordinates& c) {
+  Coordinates at_home_pose = c;
+  for (std::size_t i = 3; i < 6; ++i) at_home_pose.q[i] = sym::constant(g, 0.0);  // R_P = I
+  const BodyFrames frames = body_frames(p, at_home_pose);
+  const sym::Vector3 u1 = ring_axis_in_base(p, frames, 0), u2 = ring_axis_in_base(p, frames, 1),
+                     u3 = ring_axis_in_base(p, frames, 2);
+  const sym::Expr det = sym::simplify_trig(sym::Vector<1>(g, {sym::dot(u1, sym::cross(u2, u3))}))[0];
+  return {"gimbal_determinant",
+          "Gimbal singularity measure det W, W = [R_P u_1, R_1 u_2, R_2 u_3] (the rings' joint axes in B as\n"
+          "columns, docs/model.md): 0 where the ring-rate map loses rank, |det W| <= 1 (unit axes). For the\n"
+          "default axes x, y, z it equals cos q8.",
+          {input("q", as_vector<9>(g, c.q), coordinates_doc(3).c_str(), "m, rad")},
+          {scalar_output("det", det, "det W", "1")}};
+}
+
 /// Every solver function for `Rings` rings, built in `g` from parameters `p` (symbols or constants);
 /// the dynamics only when the parameters have a platform body.
 template <int Rings>
@@ -243,6 +262,7 @@ std::vector<FunctionSpec> solver_functions(sym::Graph& g, const ModelParameters&
   const Coordinates c = make_coordinates(g, Rings);
   std::vector<FunctionSpec> specs{solve_6x6_spec(g)};
   for (FunctionSpec& f : kinematics_functions(g, p, c)) specs.push_back(std::move(f));
+  if constexpr (Rings == 3) specs.push_back(gimbal_determinant(g, p, c));
   if (with_dynamics)
     for (FunctionSpec& f : dynamics_functions<Rings>(g, p, c)) specs.push_back(std::move(f));
   return specs;

@@ -18,6 +18,7 @@ template Vec<float, 6> leg_accelerations<float>(const Vec<float, 6>& pose, const
 template Vec<float, 6> forward_kinematics_step<float>(const Vec<float, 6>& legs, const Vec<float, 6>& pose) noexcept;
 template Vec<float, 6> forward_kinematics<float>(const Vec<float, 6>& legs, const Vec<float, 6>& guess) noexcept;
 template float assembly_mode_ok<float>(const Vec<float, 6>& pose) noexcept;
+template float gimbal_determinant<float>(const Vec<float, 9>& q) noexcept;
 template void inverse_dynamics<float>(const Vec<float, 9>& q, const Vec<float, 9>& qd, const Vec<float, 9>& qdd,
                                       Vec<float, 6>& F, Vec<float, 3>& M) noexcept;
 template Vec<float, 9> forward_dynamics<float>(const Vec<float, 9>& q, const Vec<float, 9>& qd,

@@ -27,6 +27,7 @@ extern template Vec<float, 6> forward_kinematics_step<float>(const Vec<float, 6>
                                                              const Vec<float, 6>& pose) noexcept;
 extern template Vec<float, 6> forward_kinematics<float>(const Vec<float, 6>& legs, const Vec<float, 6>& guess) noexcept;
 extern template float assembly_mode_ok<float>(const Vec<float, 6>& pose) noexcept;
+extern template float gimbal_determinant<float>(const Vec<float, 9>& q) noexcept;
 extern template void inverse_dynamics<float>(const Vec<float, 9>& q, const Vec<float, 9>& qd,
                                              const Vec<float, 9>& qdd, Vec<float, 6>& F, Vec<float, 3>& M) noexcept;
 extern template Vec<float, 9> forward_dynamics<float>(const Vec<float, 9>& q, const Vec<float, 9>& qd,
@@ -116,6 +117,7 @@ int run_probe() {
   V6 (*volatile forward_kinematics_step)(const V6&, const V6&) = &gen::forward_kinematics_step<float>;
   V6 (*volatile forward_kinematics)(const V6&, const V6&) = &gen::forward_kinematics<float>;
   float (*volatile assembly_mode_ok)(const V6&) = &gen::assembly_mode_ok<float>;
+  float (*volatile gimbal_determinant)(const V9&) = &gen::gimbal_determinant<float>;
   void (*volatile inverse_dynamics)(const V9&, const V9&, const V9&, V6&, V3&) = &gen::inverse_dynamics<float>;
   M9 (*volatile mass_matrix)(const V9&) = &gen::mass_matrix<float>;
   V9 (*volatile forward_dynamics)(const V9&, const V9&, const V6&, const V3&) = &gen::forward_dynamics<float>;
@@ -139,6 +141,8 @@ int run_probe() {
     print("forward_kinematics", k, forward_kinematics(legs, home));
     const float mode = assembly_mode_ok(pose);
     print("assembly_mode_ok", k, &mode, 1);
+    const float gimbal = gimbal_determinant(s.q);
+    print("gimbal_determinant", k, &gimbal, 1);
     V6 forces;
     V3 torques;
     inverse_dynamics(s.q, s.qd, s.qdd, forces, torques);

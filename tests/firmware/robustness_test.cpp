@@ -130,6 +130,10 @@ Vector assembly_mode_ok_of(const Vector& in) {
   return Vector::Constant(1, static_cast<double>(gen::assembly_mode_ok<T>(slice<6, T>(in, 0))));
 }
 template <typename T>
+Vector gimbal_determinant_of(const Vector& in) {
+  return Vector::Constant(1, static_cast<double>(gen::gimbal_determinant<T>(slice<9, T>(in, 0))));
+}
+template <typename T>
 Vector inverse_dynamics_of(const Vector& in) {
   gen::Vec<T, 6> forces;
   gen::Vec<T, 3> torques;
@@ -174,13 +178,14 @@ struct FunctionCase {
   Vector (*as_double)(const Vector&);
 };
 
-const std::array<FunctionCase, 11> kFunctions{{
+const std::array<FunctionCase, 12> kFunctions{{
     {"leg_lengths", pose_inputs, leg_lengths_of<float>, leg_lengths_of<double>},
     {"leg_jacobian", pose_inputs, leg_jacobian_of<float>, leg_jacobian_of<double>},
     {"leg_rates", pose_rate_inputs, leg_rates_of<float>, leg_rates_of<double>},
     {"leg_accelerations", pose_acceleration_inputs, leg_accelerations_of<float>, leg_accelerations_of<double>},
     {"forward_kinematics", leg_measurement_inputs, forward_kinematics_of<float>, forward_kinematics_of<double>},
     {"assembly_mode_ok", pose_inputs, assembly_mode_ok_of<float>, assembly_mode_ok_of<double>},
+    {"gimbal_determinant", position_inputs, gimbal_determinant_of<float>, gimbal_determinant_of<double>},
     {"inverse_dynamics", motion_inputs, inverse_dynamics_of<float>, inverse_dynamics_of<double>},
     {"forward_dynamics", effort_inputs, forward_dynamics_of<float>, forward_dynamics_of<double>},
     {"mass_matrix", position_inputs, mass_matrix_of<float>, mass_matrix_of<double>},

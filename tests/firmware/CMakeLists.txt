@@ -65,6 +65,31 @@ add_test(NAME firmware.cortex_m4f_float_solver
           -DFLASH_BUDGET=36864 -DSTACK_BUDGET=1024 -DLINK_LIBRARIES=m|c|gcc ${firmware_count_args}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_cortex_m4f.cmake)
 
+# Solvers users generate for their own machines: a plain 6-DOF hexapod and a one-ring machine, each
+# generated at build time from its parameter file and cross-built with the same flags and checks.
+set(firmware_user_machines hexapod:hexapod_6_3 one_ring:one_ring)
+set(firmware_user_targets "")
+foreach(entry IN LISTS firmware_user_machines)
+  string(REPLACE ":" ";" entry "${entry}")
+  list(GET entry 0 machine)
+  list(GET entry 1 config)
+  flightsim_generate_solver(firmware_${machine}_solver CONFIG ${PROJECT_SOURCE_DIR}/tests/crosscheck/mechanisms/${config}.json
+                            NAME ${machine}_solver NAMESPACE flightsim::gen_${machine})
+  list(APPEND firmware_user_targets firmware_${machine}_solver_generate)
+  set(user_dir ${CMAKE_CURRENT_BINARY_DIR}/firmware_${machine}_solver_generated)
+  add_test(NAME firmware.cortex_m4f_user_${machine}_solver
+    COMMAND ${CMAKE_COMMAND} ${firmware_common_args}
+            -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/user_${machine}_m4f.cpp
+            -DINCLUDES=${user_dir} -DHEADER=${user_dir}/${machine}_solver.hpp -DNAMESPACE=gen_${machine}
+            -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/user_${machine}
+            -DTABLE=${CMAKE_BINARY_DIR}/firmware-table-${machine}.md
+            -DFLASH_BUDGET=36864 -DSTACK_BUDGET=1024 -DLINK_LIBRARIES=m|c|gcc
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/check_cortex_m4f.cmake)
+  set_tests_properties(firmware.cortex_m4f_user_${machine}_solver PROPERTIES LABELS firmware TIMEOUT 300)
+endforeach()
+# The headers must exist when ctest runs the checks.
+add_custom_target(firmware_user_solvers ALL DEPENDS ${firmware_user_targets})
+
 # The checker's self-test: the canary's planted defects must each be reported.
 add_test(NAME firmware.check_reports_double_and_heap_use
   COMMAND ${CMAKE_COMMAND} ${firmware_common_args}

@@ -65,6 +65,9 @@ function(flightsim_bench_configure target cfg)
   endif()
 endfunction()
 
+flightsim_generate_solver(flightsim_bench_general_6_6_solver
+  CONFIG ${PROJECT_SOURCE_DIR}/tests/crosscheck/mechanisms/general_6_6.json
+  NAME general_6_6_solver NAMESPACE flightsim::gen_general_6_6)
 foreach(cfg IN LISTS FLIGHTSIM_BENCHMARK_CONFIGS)
   add_library(flightsim_bench_reference_${cfg} STATIC ${flightsim_bench_reference_sources})
   target_link_libraries(flightsim_bench_reference_${cfg} PUBLIC flightsim_params Eigen3::Eigen)
@@ -82,12 +85,19 @@ foreach(cfg IN LISTS FLIGHTSIM_BENCHMARK_CONFIGS)
     flightsim_bench_configure(${area}_benchmark_${cfg} ${cfg})
   endforeach()
 
+  # What generality costs: default machine vs a general 6-6 baked solver vs the runtime-parameter solver.
+  add_executable(general_mechanism_benchmark_${cfg} general_mechanism_benchmark.cpp)
+  target_link_libraries(general_mechanism_benchmark_${cfg}
+    PRIVATE flightsim_bench_general_6_6_solver flightsim_generated flightsim_params benchmark::benchmark)
+  target_include_directories(general_mechanism_benchmark_${cfg} PRIVATE ${PROJECT_SOURCE_DIR})
+  flightsim_bench_configure(general_mechanism_benchmark_${cfg} ${cfg})
+
   add_executable(benchmark_driver_${cfg} benchmark_driver.cpp)
   target_link_libraries(benchmark_driver_${cfg} PRIVATE flightsim_bench_kernels_${cfg})
   flightsim_bench_configure(benchmark_driver_${cfg} ${cfg})
 
   add_custom_target(benchmarks_${cfg} DEPENDS kinematics_benchmark_${cfg} dynamics_benchmark_${cfg}
-                                              benchmark_driver_${cfg})
+                                              benchmark_driver_${cfg} general_mechanism_benchmark_${cfg})
 endforeach()
 
 # Smoke runs only: every binary starts, runs each benchmark briefly and exits 0 (timings never asserted);
@@ -98,6 +108,8 @@ if(FLIGHTSIM_BUILD_TESTS)
       add_test(NAME benchmark.${area}_${cfg}.smoke
                COMMAND ${area}_benchmark_${cfg} --benchmark_min_time=0.001)
     endforeach()
+    add_test(NAME benchmark.general_mechanism_${cfg}.smoke
+             COMMAND general_mechanism_benchmark_${cfg} --benchmark_min_time=0.001)
     add_test(NAME benchmark.driver_${cfg}.variants_agree_with_reference
              COMMAND benchmark_driver_${cfg} --check)
     add_test(NAME benchmark.driver_${cfg}.measured_calls

@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include <limits>
 #include <string>
 
 #include "params/params.h"
@@ -14,7 +15,10 @@ namespace flightsim {
 Sample pose_sample(const Solver& solver, const params::Vec6& pose) {
   MotionState state;
   state.q.head<6>() = pose;
-  return evaluate_sample(solver, 0.0, state);
+  if (solver.params().platform) return evaluate_sample(solver, 0.0, state);
+  // A kinematics-only file has no masses, so no forces: the page shows the geometry alone.
+  const params::Efforts none{params::Vec6::Constant(std::numeric_limits<double>::quiet_NaN()), params::VecM::Zero(3)};
+  return make_sample(solver, 0.0, state, none);
 }
 
 void write_pose_page(const Solver& solver, const Sample& sample, const ViewPoseOptions& options) {

@@ -17,7 +17,7 @@ struct ViewPoseOptions {
 };
 
 /// The machine standing still at `pose` with its rings at 0: L from the solver's kinematics, F the
-/// static leg forces that hold it there (inverse dynamics at rest).
+/// static leg forces that hold it there (inverse dynamics at rest), NaN for a kinematics-only file.
 Sample pose_sample(const Solver& solver, const params::Vec6& pose);
 
 /// Writes the check page of `sample` to options.out_file, atomically, creating its folder when missing. Throws params::InputError when

@@ -105,6 +105,9 @@ if(FLIGHTSIM_VIEWER)
     ARGS view --pose 0,0,0.05,0,0,0.1745 --out ${view_out}/pose.html
     REMOVE ${view_out}/pose.html FILE ${view_out}/pose.html STDERR "wrote .*pose.html"
     FILE_REGEX "\"mode\":\"check\"")
+  flightsim_add_cli_test("view draws a kinematics-only file, without forces" EXIT 0 STDOUT_EMPTY
+    ARGS view --config ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/kinematics_only.json --out ${view_out}/kinematics.html
+    REMOVE ${view_out}/kinematics.html FILE ${view_out}/kinematics.html FILE_REGEX "\"mode\":\"check\"")
   flightsim_add_cli_test("view of a pose outside the leg limits exits 3 and still writes the page" EXIT 3
     STDOUT_EMPTY ARGS view --pose 0,0,0.4,0,0,0 --out ${view_out}/outside.html
     REMOVE ${view_out}/outside.html FILE ${view_out}/outside.html STDERR "view: numerical failure: pose outside the leg limits")

@@ -21,6 +21,7 @@ function range(values) {
       max = Math.max(max, v);
     }
   }
+  if (min > max) return { min: 0, max: 1, none: true };  // no numbers (a file without masses)
   if (!(max > min)) return { min: min - 1, max: max + 1 };  // a constant force: any span shows it
   return { min, max };
 }
@@ -35,8 +36,9 @@ export function legScales(data) {
       min: forces.min,
       max: forces.max,
       values: data.legForces,
-      colour: (v) => interpolate(VIRIDIS, (v - forces.min) / (forces.max - forces.min)),
-      stops: VIRIDIS,
+      colour: (v) => (Number.isFinite(v) ? interpolate(VIRIDIS, (v - forces.min) / (forces.max - forces.min)) : new Color('#b0b0b0')),
+      stops: forces.none ? ['#b0b0b0', '#b0b0b0'] : VIRIDIS,
+      none: forces.none,
       format: (v) => `${v.toFixed(0)} N`,
     },
   };
@@ -70,6 +72,11 @@ export function drawLegend(element, scale) {
     const tick = document.createElement('span');
     tick.textContent = scale.format(v);
     ticks.appendChild(tick);
+  }
+  if (scale.none) {
+    title.textContent = 'no leg forces: the parameter file has no masses (kinematics only)';
+    element.append(title);
+    return;
   }
   element.append(title, bar, ticks);
   if (scale.unit === 'm') {

@@ -76,7 +76,7 @@ function showFrame(frame) {
   const margins = data.strokeMargins ? data.strokeMargins(frame) : null;
   legCells.forEach(([L, F, margin], i) => {
     L.textContent = lengths[i].toFixed(4);
-    F.textContent = forces[i].toFixed(1);
+    F.textContent = Number.isFinite(forces[i]) ? forces[i].toFixed(1) : '–';
     margin.textContent = margins ? (1000 * margins[i]).toFixed(1) : '–';
   });
   plot.showCursor(t);

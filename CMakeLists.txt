@@ -46,14 +46,15 @@ if(FLIGHTSIM_SANITIZE)
 endif()
 
 # params/ first: the parameter library both the generator and the runtime link. runtime/ defines
-# nothing with FLIGHTSIM_GENERATOR_ONLY.
+# nothing with FLIGHTSIM_GENERATOR_ONLY; it comes after the generator, whose solvers for 0-2 rings
+# it generates at build time (flightsim_generate_solver needs the generator target).
 add_subdirectory(params)
 if(NOT FLIGHTSIM_GENERATOR_ONLY)
   add_subdirectory(viewer)
 endif()
-add_subdirectory(runtime)
 add_subdirectory(generator)
 add_subdirectory(generated)
+add_subdirectory(runtime)
 
 if(FLIGHTSIM_BUILD_TESTS)
   enable_testing()

@@ -7,6 +7,28 @@ if(FLIGHTSIM_GENERATOR_ONLY)
   return()
 endif()
 
+# --- The generated engine's solvers, one per ring count (generated_engine.cpp dispatches on it): the
+# committed generated/flightsim/solver.hpp for three rings, and for 0, 1 and 2 rings the runtime-
+# parameter solvers generated at build time from engine/variants/rings_N.json (the default machine
+# with that many rings; every value is a runtime input, so only the ring count matters). Each is
+# wrapped by its own translation unit from engine/variant.cpp.in.
+set(flightsim_variant_sources)
+foreach(rings 0 1 2 3)
+  if(rings EQUAL 3)
+    set(VARIANT_HEADER flightsim/solver.hpp)
+    set(VARIANT_NAMESPACE gen)
+  else()
+    set(VARIANT_HEADER solver_rings_${rings}.hpp)
+    set(VARIANT_NAMESPACE gen_rings_${rings})
+    flightsim_generate_solver(flightsim_solver_rings_${rings}
+      CONFIG ${CMAKE_CURRENT_SOURCE_DIR}/engine/variants/rings_${rings}.json
+      NAME solver_rings_${rings} NAMESPACE flightsim::gen_rings_${rings} PARAMETERIZED)
+  endif()
+  set(VARIANT_RINGS ${rings})
+  configure_file(engine/variant.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/engine_variants/variant_${rings}_rings.cpp @ONLY)
+  list(APPEND flightsim_variant_sources ${CMAKE_CURRENT_BINARY_DIR}/engine_variants/variant_${rings}_rings.cpp)
+endforeach()
+
 # --- flightsim_runtime: reference model, engine, motion sources, outputs, the simulate pipeline
 add_library(flightsim_runtime STATIC
   reference/fk_algorithms.cpp
@@ -19,6 +41,7 @@ add_library(flightsim_runtime STATIC
   # engine: the Solver facade over the generated or the reference engine, conditioning
   engine/conditioning.cpp
   engine/generated_engine.cpp
+  ${flightsim_variant_sources}
   engine/solver.cpp
   # motion: motion sources (scenarios, trajectory files, the closed-loop integrator) and sampling
   motion/closed_loop.cpp
@@ -49,7 +72,8 @@ add_library(flightsim_runtime STATIC
 add_library(flightsim::runtime ALIAS flightsim_runtime)
 target_link_libraries(flightsim_runtime
   PUBLIC flightsim_params Eigen3::Eigen flightsim_generated
-  PRIVATE fmt::fmt nlohmann_json::nlohmann_json flightsim_viewer_page)
+  PRIVATE fmt::fmt nlohmann_json::nlohmann_json flightsim_viewer_page
+          flightsim_solver_rings_0 flightsim_solver_rings_1 flightsim_solver_rings_2)
 flightsim_set_warnings(flightsim_runtime)
 
 # --- flightsim: the CLI (a library, so that its tests link what the executable runs)

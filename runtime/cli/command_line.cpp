@@ -89,21 +89,21 @@ CLI::App* define_fk(CLI::App& app, FkArgs& args) {
 CLI::App* define_id(CLI::App& app, IdArgs& args) {
   CLI::App* command = app.add_subcommand(
       "id", "Inverse dynamics: leg forces (N) and ring torques (N·m) for a motion state.");
-  command->add_option("--q", args.q, "Coordinates q1..q9 (m, m, m, then rad)")
+  command->add_option("--q", args.q, "Coordinates q1..q(6+n) for n rings (m, m, m, then rad)")
       ->type_name("q1,..,q9")
       ->required();
-  command->add_option("--qd", args.qd, "Rates q1'..q9' (m/s, then rad/s)")
-      ->type_name("9 numbers")
+  command->add_option("--qd", args.qd, "Rates q1'..q(6+n)' (m/s, then rad/s)")
+      ->type_name("6+n numbers")
       ->required();
-  command->add_option("--qdd", args.qdd, "Accelerations q1''..q9'' (m/s², then rad/s²)")
-      ->type_name("9 numbers")
+  command->add_option("--qdd", args.qdd, "Accelerations q1''..q(6+n)'' (m/s², then rad/s²)")
+      ->type_name("6+n numbers")
       ->required();
   add_common_options(*command, args.common);
   command->footer(
-      "Prints {\"F\": [F1, ..., F6], \"M\": [M1, M2, M3]}: F in N (> 0 pushes the platform\n"
-      "away from the base), M in N·m about the outer, middle and inner ring axes.\n"
-      "Near a leg singularity (leg Jacobian condition number > 1e3) or the gimbal singularity\n"
-      "(|cos q8| < 1e-3) the result gets a \"warnings\" array, also printed on stderr.\n"
+      "Prints {\"F\": [F1, ..., F6], \"M\": [M1, ..., Mn]}: F in N (> 0 pushes the platform\n"
+      "away from the base), M in N·m about each ring's joint axis, outermost first (\"M\": [] without\n"
+      "rings). Near a leg singularity (leg Jacobian condition number > 1e3) or, with three rings, the\n"
+      "gimbal singularity (|det W| < 1e-3, W the ring axes; |cos q8| for the default axes) the result gets a \"warnings\" array, also printed on stderr.\n"
       "Exit 3 if q1..q6 put a leg outside the leg limits, the leg Jacobian is numerically\n"
       "singular (condition number > 1/(6 eps)), or a result is not finite.\n"
       "Example (holding the home pose at rest):\n"
@@ -113,22 +113,22 @@ CLI::App* define_id(CLI::App& app, IdArgs& args) {
 
 CLI::App* define_fd(CLI::App& app, FdArgs& args) {
   CLI::App* command = app.add_subcommand(
-      "fd", "Forward dynamics: accelerations q1''..q9'' under given leg forces and ring torques.");
-  command->add_option("--q", args.q, "Coordinates q1..q9 (m, m, m, then rad)")
+      "fd", "Forward dynamics: accelerations q1''..q(6+n)'' under given leg forces and ring torques.");
+  command->add_option("--q", args.q, "Coordinates q1..q(6+n) for n rings (m, m, m, then rad)")
       ->type_name("q1,..,q9")
       ->required();
-  command->add_option("--qd", args.qd, "Rates q1'..q9' (m/s, then rad/s)")
-      ->type_name("9 numbers")
+  command->add_option("--qd", args.qd, "Rates q1'..q(6+n)' (m/s, then rad/s)")
+      ->type_name("6+n numbers")
       ->required();
   command->add_option("--F", args.forces, "Leg forces F1..F6, N (> 0 pushes the platform up)")
       ->type_name("F1,..,F6")
       ->required();
-  command->add_option("--M", args.torques, "Ring torques M1,M2,M3, N·m (outer, middle, inner)")
-      ->type_name("M1,M2,M3")
-      ->required();
+  command->add_option("--M", args.torques,
+                      "Ring torques M1..Mn, N·m, outermost ring first; required with rings, not allowed without")
+      ->type_name("M1,M2,M3");
   add_common_options(*command, args.common);
   command->footer(
-      "Prints {\"qdd\": [q1'', ..., q9'']} in m/s² and rad/s², with \"warnings\" near a\n"
+      "Prints {\"qdd\": [q1'', ..., q(6+n)'']} in m/s² and rad/s², with \"warnings\" near a\n"
       "singularity as for id (q'' stays well defined there: the mass matrix is positive definite).\n"
       "Exit 3 if q1..q6 put a leg outside the leg limits or a result is not finite.\n"
       "Example (the static leg forces of the default parameters at home):\n"

@@ -30,6 +30,34 @@ Solver make_solver(const CommonArgs& args) {
   return Solver(params, engine);
 }
 
+std::string params_label(const CommonArgs& args) { return args.config.empty() ? kDefaultsLabel : args.config; }
+
+std::string rings_text(std::size_t rings) { return fmt::format("{} ring{}", rings, rings == 1 ? "" : "s"); }
+
+// One value per coordinate q1..q(6+n) of the solver's machine.
+params::VecQ parse_coordinates(std::string_view text, std::string_view name, const Solver& solver,
+                               const CommonArgs& args) {
+  const params::Params& p = solver.params();
+  return parse_machine_vector(text, name, p.coordinate_count(),
+                              fmt::format("6 + {} of {}", rings_text(p.rings.size()), params_label(args)));
+}
+
+// fd's ring torques: one per ring, and no --M at all for a machine without rings.
+params::VecM parse_ring_torques(const std::string& text, const Solver& solver, const CommonArgs& args) {
+  const std::size_t rings = solver.params().rings.size();
+  if (rings == 0) {
+    if (!text.empty())
+      throw params::InputError(
+          fmt::format("--M: {} has no rings, so fd takes no ring torques; leave --M out", params_label(args)));
+    return params::VecM(0);
+  }
+  if (text.empty())
+    throw params::InputError(fmt::format("--M is required for the {} of {} (M1..M{}, N·m)", rings_text(rings),
+                                         params_label(args), rings));
+  return parse_machine_vector(text, "--M", static_cast<int>(rings),
+                              fmt::format("one per ring: {} of {}", rings_text(rings), params_label(args)));
+}
+
 int run_ik_command(const Arguments& all, std::ostream& out, std::ostream& err) {
   const IkArgs& args = all.ik;
   const params::Vec6 pose = parse_vector(args.pose, "--pose", 6);
@@ -51,19 +79,23 @@ int run_fk_command(const Arguments& all, std::ostream& out, std::ostream& err) {
 
 int run_id_command(const Arguments& all, std::ostream& out, std::ostream& err) {
   const IdArgs& args = all.id;
-  const params::Vec9 q = parse_vector(args.q, "--q", 9);
-  const params::Vec9 qd = parse_vector(args.qd, "--qd", 9);
-  const params::Vec9 qdd = parse_vector(args.qdd, "--qdd", 9);
-  return run_id(make_solver(args.common), q, qd, qdd, out, err);
+  const Solver solver = make_solver(args.common);
+  params::require_platform(solver.params(), "id");
+  const params::VecQ q = parse_coordinates(args.q, "--q", solver, args.common);
+  const params::VecQ qd = parse_coordinates(args.qd, "--qd", solver, args.common);
+  const params::VecQ qdd = parse_coordinates(args.qdd, "--qdd", solver, args.common);
+  return run_id(solver, q, qd, qdd, out, err);
 }
 
 int run_fd_command(const Arguments& all, std::ostream& out, std::ostream& err) {
   const FdArgs& args = all.fd;
-  const params::Vec9 q = parse_vector(args.q, "--q", 9);
-  const params::Vec9 qd = parse_vector(args.qd, "--qd", 9);
+  const Solver solver = make_solver(args.common);
+  params::require_platform(solver.params(), "fd");
+  const params::VecQ q = parse_coordinates(args.q, "--q", solver, args.common);
+  const params::VecQ qd = parse_coordinates(args.qd, "--qd", solver, args.common);
   const params::Vec6 forces = parse_vector(args.forces, "--F", 6);
-  const params::Vec3 torques = parse_vector(args.torques, "--M", 3);
-  return run_fd(make_solver(args.common), q, qd, forces, torques, out, err);
+  const params::VecM torques = parse_ring_torques(args.torques, solver, args.common);
+  return run_fd(solver, q, qd, forces, torques, out, err);
 }
 
 // The simulation reports an outcome; only here does it become an exit status. --duration and --rate are
@@ -81,9 +113,11 @@ int run_simulate_command(const Arguments& all, std::ostream& out, std::ostream& 
   options.rate = parse_number(args.rate, "--rate");
   options.out_dir = args.out_dir;
   options.plots = !args.no_plots;
-  options.params_label = args.common.config.empty() ? kDefaultsLabel : args.common.config;
-  options.closed_loop = closed_loop_options(args.forward);
-  const SimulationOutcome outcome = run_simulate(make_solver(args.common), options, out, err);
+  options.params_label = params_label(args.common);
+  const Solver solver = make_solver(args.common);
+  params::require_platform(solver.params(), "simulate");
+  options.closed_loop = closed_loop_options(args.forward, solver.params().coordinate_count());
+  const SimulationOutcome outcome = run_simulate(solver, options, out, err);
   if (outcome.completed()) return kExitOk;
   err << "flightsim simulate: " << outcome.message << '\n';
   return kExitNumericalFailure;
@@ -95,7 +129,7 @@ int run_view_command(const Arguments& all, std::ostream& /*out*/, std::ostream& 
   ViewPoseOptions options;
   options.pose = parse_vector(args.pose, "--pose", 6);
   options.out_file = args.out_file;
-  options.params_label = args.common.config.empty() ? kDefaultsLabel : args.common.config;
+  options.params_label = params_label(args.common);
   const Solver solver = make_solver(args.common);
   const Sample sample = pose_sample(solver, options.pose);
   if (!sample.L.allFinite()) {

@@ -51,7 +51,7 @@ int non_finite_failure(std::ostream& err, std::string_view command, std::string_
 }
 
 // id and fd take a full state; the machine cannot be in a pose its legs cannot reach.
-std::optional<std::string> pose_limit_violation(const Solver& solver, const params::Vec9& q) {
+std::optional<std::string> pose_limit_violation(const Solver& solver, const params::VecQ& q) {
   const params::Vec6 legs = solver.leg_lengths(q.head<6>());
   if (const auto bad = first_non_finite("L", legs)) {
     return fmt::format("non-finite leg length ({})", *bad);
@@ -136,7 +136,7 @@ int run_fk(const Solver& solver, const params::Vec6& legs, const params::Vec6& g
   return kExitOk;
 }
 
-int run_id(const Solver& solver, const params::Vec9& q, const params::Vec9& qd, const params::Vec9& qdd,
+int run_id(const Solver& solver, const params::VecQ& q, const params::VecQ& qd, const params::VecQ& qdd,
            std::ostream& out, std::ostream& err) {
   if (const auto violation = pose_limit_violation(solver, q)) {
     return numerical_failure(err, "id", *violation);
@@ -159,12 +159,12 @@ int run_id(const Solver& solver, const params::Vec9& q, const params::Vec9& qd, 
   return kExitOk;
 }
 
-int run_fd(const Solver& solver, const params::Vec9& q, const params::Vec9& qd, const params::Vec6& F,
-           const params::Vec3& M, std::ostream& out, std::ostream& err) {
+int run_fd(const Solver& solver, const params::VecQ& q, const params::VecQ& qd, const params::Vec6& F,
+           const params::VecM& M, std::ostream& out, std::ostream& err) {
   if (const auto violation = pose_limit_violation(solver, q)) {
     return numerical_failure(err, "fd", *violation);
   }
-  const params::Vec9 qdd = solver.forward_dynamics(q, qd, F, M);
+  const params::VecQ qdd = solver.forward_dynamics(q, qd, F, M);
   if (const auto bad = first_non_finite("qdd", qdd)) {
     return non_finite_failure(err, "fd", *bad);
   }

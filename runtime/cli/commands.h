@@ -30,17 +30,17 @@ int run_fk(const Solver& solver, const params::Vec6& legs, const params::Vec6& g
            std::ostream& err);
 
 /// id: leg forces F1..F6 (N, > 0 pushes the platform away from the base) and ring torques
-/// M1..M3 (N·m) for state q, q̇, q̈ (9 each; m, rad and their rates).
-/// Prints {"F": [6], "M": [3]}, plus "warnings": [...] (also on `err`) near a leg or gimbal
+/// M1..Mn (N·m) for state q, q̇, q̈ (6 + n each; m, rad and their rates).
+/// Prints {"F": [6], "M": [n]} ("M": [] without rings), plus "warnings": [...] (also on `err`) near a leg or gimbal
 /// singularity (runtime/engine/conditioning.h); returns kExitNumericalFailure if q1..q6 put a leg outside the leg
 /// limits, the leg Jacobian is numerically singular, or a result is non-finite.
-int run_id(const Solver& solver, const params::Vec9& q, const params::Vec9& qd, const params::Vec9& qdd,
+int run_id(const Solver& solver, const params::VecQ& q, const params::VecQ& qd, const params::VecQ& qdd,
            std::ostream& out, std::ostream& err);
 
-/// fd: generalised accelerations q̈ (9) for state q, q̇ under leg forces F (N) and ring torques
-/// M (N·m). Prints {"qdd": [9]} (with "warnings" as for id); returns kExitNumericalFailure if q1..q6
+/// fd: generalised accelerations q̈ (6 + n) for state q, q̇ under leg forces F (N) and ring torques
+/// M (N·m, n of them). Prints {"qdd": [6 + n]} (with "warnings" as for id); returns kExitNumericalFailure if q1..q6
 /// put a leg outside the leg limits or a result is non-finite.
-int run_fd(const Solver& solver, const params::Vec9& q, const params::Vec9& qd, const params::Vec6& F,
-           const params::Vec3& M, std::ostream& out, std::ostream& err);
+int run_fd(const Solver& solver, const params::VecQ& q, const params::VecQ& qd, const params::Vec6& F,
+           const params::VecM& M, std::ostream& out, std::ostream& err);
 
 }  // namespace flightsim::cli

@@ -64,7 +64,7 @@ void add_forward_options(CLI::App& simulate, ForwardArgs& args) {
   simulate.footer(simulate.get_footer() + kForwardFooter);
 }
 
-std::optional<ClosedLoopOptions> closed_loop_options(const ForwardArgs& args) {
+std::optional<ClosedLoopOptions> closed_loop_options(const ForwardArgs& args, int coordinates) {
   if (args.dynamics != "forward") {
     const std::array<std::pair<const char*, const std::string*>, 4> forward_only{
         {{"--substeps", &args.substeps}, {"--kp", &args.kp}, {"--kd", &args.kd}, {"--perturb", &args.perturb}}};
@@ -77,7 +77,7 @@ std::optional<ClosedLoopOptions> closed_loop_options(const ForwardArgs& args) {
   options.gains.kp = parse_gain(args.kp, "--kp", kDefaultKp);
   options.gains.kd = parse_gain(args.kd, "--kd", kDefaultKd);
   options.substeps = parse_substeps(args.substeps);
-  if (!args.perturb.empty()) options.perturbation = parse_vector(args.perturb, "--perturb", 9);
+  if (!args.perturb.empty()) options.perturbation = parse_machine_vector(args.perturb, "--perturb", coordinates, "one per coordinate q1..q" + std::to_string(coordinates));
   return options;
 }
 

@@ -31,6 +31,6 @@ void add_forward_options(CLI::App& simulate, ForwardArgs& args);
 /// the others. Throws params::InputError naming the option when a value is not a (finite) number,
 /// --substeps is not a whole number, or --perturb has not 9 elements. The values themselves (signs,
 /// ranges, stability at the sample rate) are checked once, by check_closed_loop_options.
-std::optional<ClosedLoopOptions> closed_loop_options(const ForwardArgs& args);
+std::optional<ClosedLoopOptions> closed_loop_options(const ForwardArgs& args, int coordinates);
 
 }  // namespace flightsim::cli

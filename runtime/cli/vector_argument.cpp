@@ -82,6 +82,16 @@ double parse_token(std::string_view raw, std::string_view argument_name, std::st
 
 }  // namespace
 
+Eigen::VectorXd parse_machine_vector(std::string_view text, std::string_view argument_name, int expected_count,
+                                     std::string_view reason) {
+  const auto count = static_cast<int>(split_on_commas(text).size());
+  if (count != expected_count)
+    throw params::InputError(
+        fmt::format("{}: expected {} value{} ({}), got {}", argument_name, expected_count,
+                    expected_count == 1 ? "" : "s", reason, count));
+  return parse_vector(text, argument_name, expected_count);
+}
+
 Eigen::VectorXd parse_vector(std::string_view text, std::string_view argument_name,
                              int expected_count) {
   const std::vector<std::string_view> tokens = split_on_commas(text);

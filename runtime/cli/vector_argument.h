@@ -20,6 +20,12 @@ namespace flightsim::cli {
 /// token (empty, not a number, out of the range of double, or not finite).
 Eigen::VectorXd parse_vector(std::string_view text, std::string_view argument_name, int expected_count);
 
+/// parse_vector for an argument whose size comes from the machine: a wrong count says where the
+/// expected count comes from, `reason` (e.g. "6 + 2 rings of rig.json"):
+/// "--q: expected 8 values (6 + 2 rings of rig.json), got 9".
+Eigen::VectorXd parse_machine_vector(std::string_view text, std::string_view argument_name, int expected_count,
+                                     std::string_view reason);
+
 /// Parses `text` as one finite number under the same rules as parse_vector.
 /// Throws params::InputError naming `argument_name` and the token on failure.
 double parse_number(std::string_view text, std::string_view argument_name);

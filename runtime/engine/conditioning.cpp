@@ -1,9 +1,8 @@
-// Singular-value conditioning of the leg Jacobian and the gimbal distance of q8.
+// Singular-value conditioning of the leg Jacobian and the gimbal determinant.
 #include "runtime/engine/conditioning.h"
 
 #include <cmath>
 #include <limits>
-#include <numbers>
 
 #include <Eigen/SVD>
 #include <fmt/format.h>
@@ -22,8 +21,8 @@ double leg_jacobian_condition(const Solver& solver, const params::Vec6& pose) {
   return condition_number(solver.leg_jacobian(pose));
 }
 
-StateConditioning conditioning_of(const Solver& solver, const params::Vec9& q) {
-  return {leg_jacobian_condition(solver, q.head<6>()), q(7)};
+StateConditioning conditioning_of(const Solver& solver, const params::VecQ& q) {
+  return {leg_jacobian_condition(solver, q.head<6>()), solver.gimbal_determinant(q)};
 }
 
 std::optional<std::string> singular_leg_jacobian(const StateConditioning& state) {
@@ -42,12 +41,11 @@ std::vector<std::string> singularity_warnings(const StateConditioning& state) {
                                    "leg forces are amplified and sensitive to errors in the pose",
                                    condition, kNearSingularCondition));
   }
-  const double cosine = std::abs(std::cos(state.q8));
-  if (cosine < kGimbalCosine) {
-    const double distance = std::abs(std::abs(std::remainder(state.q8, std::numbers::pi)) - std::numbers::pi / 2);
-    warnings.push_back(fmt::format("near the gimbal singularity: q8 is {:.3g} rad from ±pi/2 (|cos q8| = {:.3g} < {:.3g}); "
-                                   "outer and inner ring axes nearly align",
-                                   distance, cosine, kGimbalCosine));
+  const double determinant = std::abs(state.gimbal_determinant);
+  if (determinant < kGimbalDeterminant) {
+    warnings.push_back(fmt::format("near the gimbal singularity: |det W| = {:.3g} < {:.3g} (W: the three ring axes); "
+                                   "two ring axes nearly align",
+                                   determinant, kGimbalDeterminant));
   }
   return warnings;
 }

@@ -20,10 +20,11 @@ inline constexpr double kNearSingularCondition = 1e3;
 /// threshold n u of a 6x6 in double). Leg forces are then noise and are not printed.
 inline constexpr double kSingularCondition = 1.0 / (6.0 * 1.1102230246251565e-16);
 
-/// |cos q8| below which a state is reported as near the gimbal singularity (q8 = ±π/2, outer and
-/// inner ring axes aligned): the ring rates that produce a cabin angular velocity then scale like
-/// 1 / |cos q8|, i.e. the same 1e3 amplification as kNearSingularCondition.
-inline constexpr double kGimbalCosine = 1.0 / kNearSingularCondition;
+/// |det W| (W: the three unit ring axes in B as columns, Solver::gimbal_determinant) below which a
+/// state is reported as near the gimbal singularity (two ring axes aligned): the ring rates that
+/// produce a cabin angular velocity then scale like 1 / |det W|, the same 1e3 amplification as
+/// kNearSingularCondition. For the default axes det W = cos q8.
+inline constexpr double kGimbalDeterminant = 1.0 / kNearSingularCondition;
 
 /// sigma_max / sigma_min (infinite when sigma_min is 0 or an entry is not finite).
 double condition_number(const params::Mat6& matrix);
@@ -34,9 +35,10 @@ double leg_jacobian_condition(const Solver& solver, const params::Vec6& pose);
 /// What the checks below read of a state, computed once (one SVD of the leg Jacobian).
 struct StateConditioning {
   double leg_condition = 1.0;  ///< leg_jacobian_condition at q1..q6
-  double q8 = 0.0;             ///< middle ring angle, rad
+  double gimbal_determinant = 1.0;  ///< Solver::gimbal_determinant at q (1 with fewer than 3 rings)
 };
-StateConditioning conditioning_of(const Solver& solver, const params::Vec9& q);
+/// q of length 6 + n.
+StateConditioning conditioning_of(const Solver& solver, const params::VecQ& q);
 
 /// Warnings for a valid but ill-conditioned state: near a leg singularity (condition number in
 /// (kNearSingularCondition, kSingularCondition]) and near the gimbal singularity.

@@ -1,41 +1,62 @@
-// Adapter from params::Params / ref:: value types to the generated parameterized solver.
+// Dispatch of every generated-engine query to the variant compiled for the file's ring count.
 #include "runtime/engine/generated_engine.h"
 
-#include "flightsim/solver.hpp"
-#include "runtime/engine/generated_params.h"
+#include <array>
+
+#include <fmt/format.h>
+
+#include "runtime/engine/generated_variants.h"
 
 namespace flightsim::generated_engine {
 
-params::Vec6 leg_lengths(const params::Params& p, const params::Vec6& pose) { return gen::leg_lengths(to_generated<double>(p), pose); }
+namespace {
 
-params::Mat6 leg_jacobian(const params::Params& p, const params::Vec6& pose) { return gen::leg_jacobian(to_generated<double>(p), pose); }
+/// The variants by ring count (index n: n rings), built once.
+const std::array<Variant, params::kMaxRings + 1>& variants() {
+  static const std::array<Variant, params::kMaxRings + 1> table{variant_with_0_rings(), variant_with_1_rings(),
+                                                                variant_with_2_rings(), variant_with_3_rings()};
+  return table;
+}
+
+const Variant& variant_for(const params::Params& p) {
+  const std::size_t rings = p.rings.size();
+  // Valid parameters have at most kMaxRings rings; say so rather than answer with another model.
+  if (rings >= variants().size())
+    throw params::InputError(fmt::format("--engine generated: no generated solver for {} rings", rings));
+  return variants()[rings];
+}
+
+}  // namespace
+
+void require_variant(const params::Params& p) { variant_for(p); }
+
+params::Vec6 leg_lengths(const params::Params& p, const params::Vec6& pose) {
+  return variant_for(p).leg_lengths(p, pose);
+}
+
+params::Mat6 leg_jacobian(const params::Params& p, const params::Vec6& pose) {
+  return variant_for(p).leg_jacobian(p, pose);
+}
 
 params::Vec6 leg_rates(const params::Params& p, const params::Vec6& pose, const params::Vec6& pose_rate) {
-  return gen::leg_rates(to_generated<double>(p), pose, pose_rate);
+  return variant_for(p).leg_rates(p, pose, pose_rate);
 }
 
 params::Vec6 leg_accelerations(const params::Params& p, const params::Vec6& pose, const params::Vec6& pose_rate,
-                            const params::Vec6& pose_acc) {
-  return gen::leg_accelerations(to_generated<double>(p), pose, pose_rate, pose_acc);
+                               const params::Vec6& pose_acc) {
+  return variant_for(p).leg_accelerations(p, pose, pose_rate, pose_acc);
 }
 
-params::Efforts inverse_dynamics(const params::Params& p, const params::Vec9& q, const params::Vec9& qd, const params::Vec9& qdd) {
-  params::Efforts efforts;
-  params::Vec3 ring_torques;  // the generated solver writes a fixed-size M
-  gen::inverse_dynamics(to_generated<double>(p), q, qd, qdd, efforts.F, ring_torques);
-  efforts.M = ring_torques;
-  return efforts;
+params::Efforts inverse_dynamics(const params::Params& p, const params::VecQ& q, const params::VecQ& qd,
+                                 const params::VecQ& qdd) {
+  return variant_for(p).inverse_dynamics(p, q, qd, qdd);
 }
 
-params::Vec9 forward_dynamics(const params::Params& p, const params::Vec9& q, const params::Vec9& qd, const params::Vec6& F,
-                           const params::Vec3& M) {
-  return gen::forward_dynamics(to_generated<double>(p), q, qd, F, M);
+params::VecQ forward_dynamics(const params::Params& p, const params::VecQ& q, const params::VecQ& qd,
+                              const params::Vec6& F, const params::VecM& M) {
+  return variant_for(p).forward_dynamics(p, q, qd, F, M);
 }
 
-ref::LegModel leg_model(const params::Params& p) {
-  const gen::Params<double> params = to_generated<double>(p);
-  return {[params](const params::Vec6& pose) -> params::Vec6 { return gen::leg_lengths(params, pose); },
-          [params](const params::Vec6& pose) -> params::Mat6 { return gen::leg_jacobian(params, pose); }};
-}
+ref::LegModel leg_model(const params::Params& p) { return variant_for(p).leg_model(p); }
 
 }  // namespace flightsim::generated_engine

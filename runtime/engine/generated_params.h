@@ -30,17 +30,23 @@ void assign(Eigen::Matrix<T, R, C>& member, std::span<const double> values) {
 
 }  // namespace detail
 
-/// `p` as gen::Params<T> (values rounded to T), member by member through the generated field visitor.
-/// Fields of an absent optional section (no leg limits) keep the generated defaults, which no solver
-/// function reads.
-template <typename T>
-gen::Params<T> to_generated(const params::Params& p) {
-  gen::Params<T> g = gen::default_params<T>();
-  gen::for_each_field(g, [&p](std::string_view name, auto& member) {
+/// `defaults` (one generated solver's Params<T>) with every field of `p` written over it, member by
+/// member through that solver's field visitor (found by argument-dependent lookup, so this serves every
+/// generated variant). Fields of an absent optional section (no leg limits) keep the generated
+/// defaults, which no solver function reads. Precondition: `p` has the variant's ring count.
+template <typename GeneratedParams>
+GeneratedParams filled_from(const params::Params& p, GeneratedParams defaults) {
+  for_each_field(defaults, [&p](std::string_view name, auto& member) {
     const std::span<const double> values = params::values(p, name);
     if (!values.empty()) detail::assign(member, values);
   });
-  return g;
+  return defaults;
+}
+
+/// `p` as the committed three-ring solver's gen::Params<T> (values rounded to T).
+template <typename T>
+gen::Params<T> to_generated(const params::Params& p) {
+  return filled_from(p, gen::default_params<T>());
 }
 
 }  // namespace flightsim::generated_engine

@@ -8,7 +8,9 @@
 namespace flightsim {
 
 Solver::Solver(params::Params params, Engine engine)
-    : params_(std::move(params)), mechanism_(ref::mechanism_of(params_)), engine_(engine) {}
+    : params_(std::move(params)), mechanism_(ref::mechanism_of(params_)), engine_(engine) {
+  if (engine_ == Engine::Generated) generated_engine::require_variant(params_);
+}
 
 const params::Params& Solver::params() const { return params_; }
 
@@ -36,15 +38,20 @@ params::Vec6 Solver::leg_accelerations(const params::Vec6& pose, const params::V
                                       : ref::leg_accelerations(mechanism_, pose, pose_rate, pose_acc);
 }
 
-params::Efforts Solver::inverse_dynamics(const params::Vec9& q, const params::Vec9& qd, const params::Vec9& qdd) const {
+params::Efforts Solver::inverse_dynamics(const params::VecQ& q, const params::VecQ& qd, const params::VecQ& qdd) const {
   return engine_ == Engine::Generated ? generated_engine::inverse_dynamics(params_, q, qd, qdd)
                                       : ref::inverse_dynamics(mechanism_, q, qd, qdd);
 }
 
-params::Vec9 Solver::forward_dynamics(const params::Vec9& q, const params::Vec9& qd, const params::Vec6& F,
-                                      const params::Vec3& M) const {
+params::VecQ Solver::forward_dynamics(const params::VecQ& q, const params::VecQ& qd, const params::Vec6& F,
+                                      const params::VecM& M) const {
   if (engine_ == Engine::Generated) return generated_engine::forward_dynamics(params_, q, qd, F, M);
   return ref::forward_dynamics(mechanism_, q, qd, F, M);
+}
+
+double Solver::gimbal_determinant(const params::VecQ& q) const {
+  // The generated solvers have no gimbal function yet: both engines use the reference's.
+  return ref::gimbal_determinant(mechanism_, q);
 }
 
 ref::LegModel Solver::leg_model() const {

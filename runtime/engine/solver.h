@@ -14,7 +14,8 @@ enum class Engine { Generated, Reference };
 /// and preconditions are those of the same-named functions in runtime/reference/reference.h.
 class Solver {
  public:
-  /// `params` must be valid (from params::default_params() or params::parse_params()).
+  /// `params` must be valid (from params::default_params() or params::parse_params()). Throws
+  /// params::InputError when `engine` is Generated and no generated solver for its ring count is built in.
   Solver(params::Params params, Engine engine);
 
   const params::Params& params() const;
@@ -30,10 +31,12 @@ class Solver {
   params::Vec6 leg_rates(const params::Vec6& pose, const params::Vec6& pose_rate) const;
   /// L̈ (m/s²).
   params::Vec6 leg_accelerations(const params::Vec6& pose, const params::Vec6& pose_rate, const params::Vec6& pose_acc) const;
-  /// Leg forces (N) and ring torques (N·m) producing q̈ (coupled model).
-  params::Efforts inverse_dynamics(const params::Vec9& q, const params::Vec9& qd, const params::Vec9& qdd) const;
-  /// q̈ under leg forces F (N) and ring torques M (N·m).
-  params::Vec9 forward_dynamics(const params::Vec9& q, const params::Vec9& qd, const params::Vec6& F, const params::Vec3& M) const;
+  /// Leg forces (N) and ring torques (N·m) producing q̈ (coupled model); q, q̇, q̈ of length 6 + n, M of n.
+  params::Efforts inverse_dynamics(const params::VecQ& q, const params::VecQ& qd, const params::VecQ& qdd) const;
+  /// q̈ (6 + n) under leg forces F (N) and ring torques M (N·m, n of them).
+  params::VecQ forward_dynamics(const params::VecQ& q, const params::VecQ& qd, const params::Vec6& F, const params::VecM& M) const;
+  /// det of the ring-rate map (ref::gimbal_determinant): 0 at the gimbal singularity, 1 for n < 3.
+  double gimbal_determinant(const params::VecQ& q) const;
   /// Pose from six leg lengths by Newton–Raphson from `guess` (a result value, never throws).
   ref::FkResult forward_kinematics(const params::Vec6& legs, const params::Vec6& guess, int max_iterations = 50,
                                    double tolerance = 1e-12) const;

@@ -16,8 +16,8 @@ namespace {
 
 constexpr std::size_t kProgressStride = 256;  // samples between progress callbacks
 
-MechanismState make_state(const params::Vec9& q, const params::Vec9& qd) {
-  MechanismState x;
+MechanismState make_state(const params::VecQ& q, const params::VecQ& qd) {
+  MechanismState x(q.size() + qd.size());
   x << q, qd;
   return x;
 }
@@ -44,7 +44,7 @@ void check_gain(double value, const char* flag, const char* unit) {
 }
 
 // The simulated state's sample: q̈ is what the plant does under the applied efforts.
-Sample simulated_sample(const Solver& solver, double t, const params::Vec9& q, const params::Vec9& qd,
+Sample simulated_sample(const Solver& solver, double t, const params::VecQ& q, const params::VecQ& qd,
                         const params::Efforts& efforts) {
   return make_sample(solver, t, {q, qd, solver.forward_dynamics(q, qd, efforts.F, efforts.M)}, efforts);
 }
@@ -52,8 +52,8 @@ Sample simulated_sample(const Solver& solver, double t, const params::Vec9& q, c
 }  // namespace
 
 MechanismState state_rate(const Solver& solver, const EffortLaw& law, double t, const MechanismState& x) {
-  const params::Vec9 q = x.head<9>();
-  const params::Vec9 qd = x.tail<9>();
+  const params::VecQ q = x.head(x.size() / 2);
+  const params::VecQ qd = x.tail(x.size() / 2);
   const params::Efforts efforts = law(t, q, qd);
   return make_state(qd, solver.forward_dynamics(q, qd, efforts.F, efforts.M));
 }
@@ -66,13 +66,13 @@ MechanismState integrate_forward_dynamics(const Solver& solver, const EffortLaw&
   return x;
 }
 
-params::Vec9 commanded_acceleration(const MotionState& reference, const params::Vec9& q, const params::Vec9& qd,
+params::VecQ commanded_acceleration(const MotionState& reference, const params::VecQ& q, const params::VecQ& qd,
                                  const TrackingGains& gains) {
   return reference.qdd + gains.kd * (reference.qd - qd) + gains.kp * (reference.q - q);
 }
 
 EffortLaw tracking_law(const Solver& solver, const MotionFunction& reference, const TrackingGains& gains) {
-  return [&solver, &reference, gains](double t, const params::Vec9& q, const params::Vec9& qd) {
+  return [&solver, &reference, gains](double t, const params::VecQ& q, const params::VecQ& qd) {
     return solver.inverse_dynamics(q, qd, commanded_acceleration(reference(t), q, qd, gains));
   };
 }
@@ -88,10 +88,13 @@ double slowest_error_decay_rate(const TrackingGains& gains) {
   return std::min(-lambda[0].real(), -lambda[1].real());
 }
 
-void check_closed_loop_options(const ClosedLoopOptions& options, double rate) {
+void check_closed_loop_options(const ClosedLoopOptions& options, double rate, int coordinates) {
   check_gain(options.gains.kp, "--kp", "1/s²");
   check_gain(options.gains.kd, "--kd", "1/s");
-  for (int i = 0; i < 9; ++i)
+  if (options.perturbation.size() != 0 && options.perturbation.size() != coordinates)
+    throw params::InputError(fmt::format("--perturb: expected {} values (one per coordinate), got {}", coordinates,
+                                         options.perturbation.size()));
+  for (int i = 0; i < options.perturbation.size(); ++i)
     if (!std::isfinite(options.perturbation[i]))
       throw params::InputError(fmt::format("--perturb: element {} is not finite", i + 1));
   if (options.substeps < 1 || options.substeps > kMaxSubsteps)
@@ -118,15 +121,16 @@ Run simulate_closed_loop(const Solver& solver, const MotionFunction& reference, 
                          const ClosedLoopOptions& options, const ProgressFunction& progress) {
   const EffortLaw law = tracking_law(solver, reference, options.gains);
   const MotionState start = reference(grid.time(0));
-  MechanismState x = make_state(start.q + options.perturbation, start.qd);
+  const params::VecQ q0 = options.perturbation.size() == 0 ? start.q : params::VecQ(start.q + options.perturbation);
+  MechanismState x = make_state(q0, start.qd);
 
   Run run;
   run.samples.reserve(grid.count);
   run.tracking_errors.reserve(grid.count);
   for (std::size_t k = 0; k < grid.count; ++k) {
     const double t = grid.time(k);
-    const params::Vec9 q = x.head<9>();
-    const params::Vec9 qd = x.tail<9>();
+    const params::VecQ q = x.head(x.size() / 2);
+    const params::VecQ qd = x.tail(x.size() / 2);
     run.samples.push_back(simulated_sample(solver, t, q, qd, law(t, q, qd)));
     run.tracking_errors.push_back(reference(t).q - q);
     if (k + 1 < grid.count) {

@@ -23,8 +23,8 @@
 
 namespace flightsim {
 
-/// The mechanism's state x = (q, q̇): q1..q9 (m, rad) in rows 0..8, q̇ (m/s, rad/s) in rows 9..17.
-using MechanismState = Eigen::Matrix<double, 18, 1>;
+/// The mechanism's state x = (q, q̇) of length 2 (6 + n): q (m, rad) in rows 0..5+n, then q̇ (m/s, rad/s).
+using MechanismState = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, 18, 1>;
 
 /// Default gains: critically damped with ωn = 10 rad/s.
 inline constexpr double kDefaultKp = 100.0;  ///< 1/s²
@@ -44,11 +44,11 @@ struct TrackingGains {
 struct ClosedLoopOptions {
   TrackingGains gains;
   int substeps = kDefaultSubsteps;              ///< RK4 steps per sample interval, 1..kMaxSubsteps
-  params::Vec9 perturbation = params::Vec9::Zero();  ///< added to q_ref(0) (m, rad); q̇(0) = q̇_ref(0)
+  params::VecQ perturbation;  ///< empty (none), or 6 + n values added to q_ref(0) (m, rad); q̇(0) = q̇_ref(0)
 };
 
 /// Efforts (F in N, M in N·m) as a function of time (s) and state.
-using EffortLaw = std::function<params::Efforts(double t, const params::Vec9& q, const params::Vec9& qd)>;
+using EffortLaw = std::function<params::Efforts(double t, const params::VecQ& q, const params::VecQ& qd)>;
 
 /// ẋ = (q̇, q̈) with q̈ = solver.forward_dynamics(q, q̇, F, M) for (F, M) = law(t, q, q̇).
 MechanismState state_rate(const Solver& solver, const EffortLaw& law, double t, const MechanismState& x);
@@ -58,7 +58,7 @@ MechanismState integrate_forward_dynamics(const Solver& solver, const EffortLaw&
                                           const MechanismState& x0, double h, int steps);
 
 /// The tracking law's commanded acceleration q̈* = q̈_ref + Kd (q̇_ref − q̇) + Kp (q_ref − q).
-params::Vec9 commanded_acceleration(const MotionState& reference, const params::Vec9& q, const params::Vec9& qd,
+params::VecQ commanded_acceleration(const MotionState& reference, const params::VecQ& q, const params::VecQ& qd,
                                  const TrackingGains& gains);
 
 /// The computed-torque law: (F, M) = solver.inverse_dynamics(q, q̇, q̈*) with the reference at time t.
@@ -76,8 +76,9 @@ double slowest_error_decay_rate(const TrackingGains& gains);
 
 /// The one check of the closed-loop options (the CLI only parses them). Throws params::InputError naming
 /// --kp, --kd, --substeps or --perturb when a gain is negative or not finite, substeps is outside
-/// 1..kMaxSubsteps or below min_stable_substeps, or a perturbation is not finite.
-void check_closed_loop_options(const ClosedLoopOptions& options, double rate);
+/// 1..kMaxSubsteps or below min_stable_substeps, or a perturbation is not finite or has not
+/// `coordinates` (6 + n) values.
+void check_closed_loop_options(const ClosedLoopOptions& options, double rate, int coordinates);
 
 /// RK4 steps of a closed-loop run over `samples` (>= 1) grid times: (samples − 1) · substeps.
 std::size_t rk4_steps(const ClosedLoopOptions& options, std::size_t samples);

@@ -1,4 +1,4 @@
-// Motion - a prescribed motion: the nine coordinates and their derivatives as a function of time.
+// Motion - a prescribed motion: the 6 + n coordinates and their derivatives as a function of time.
 #pragma once
 
 #include <functional>
@@ -9,11 +9,16 @@
 namespace flightsim {
 
 /// The state and acceleration of the mechanism at one instant (MODEL.md: generalised coordinates).
-/// q: q1..q3 in m, q4..q9 in rad; qd in m/s, rad/s; qdd in m/s², rad/s².
+/// q: q1..q3 in m, q4..q(6+n) in rad; qd in m/s, rad/s; qdd in m/s², rad/s². All three of length 6 + n
+/// for a machine with n rings (empty when default-constructed).
 struct MotionState {
-  params::Vec9 q = params::Vec9::Zero();
-  params::Vec9 qd = params::Vec9::Zero();
-  params::Vec9 qdd = params::Vec9::Zero();
+  params::VecQ q, qd, qdd;
+  /// At rest at the origin of every one of `coordinates` coordinates.
+  static MotionState at_rest(int coordinates) {
+    return {params::VecQ::Zero(coordinates), params::VecQ::Zero(coordinates), params::VecQ::Zero(coordinates)};
+  }
+  /// The first `coordinates` coordinates of this state (the motion of a machine with fewer rings).
+  MotionState first(int coordinates) const { return {q.head(coordinates), qd.head(coordinates), qdd.head(coordinates)}; }
 };
 
 /// A motion: time t (s, t >= 0) to q(t), q̇(t), q̈(t). Built-in scenarios and trajectory files are such

@@ -11,8 +11,8 @@ namespace flightsim {
 /// the tracking error of each sample.
 struct Run {
   std::vector<Sample> samples;
-  /// Empty, or one per sample: e = q_ref − q (m for q1..q3, rad for q4..q9).
-  std::vector<params::Vec9> tracking_errors;
+  /// Empty, or one per sample: e = q_ref − q (m for q1..q3, rad for q4..q(6+n)).
+  std::vector<params::VecQ> tracking_errors;
   bool has_tracking() const { return !tracking_errors.empty(); }
 };
 

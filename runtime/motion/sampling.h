@@ -17,10 +17,10 @@ namespace flightsim {
 /// One row of DIR/trajectory.csv: the motion and what the solver computes from it.
 struct Sample {
   double t = 0.0;        ///< s
-  params::Vec9 q, qd, qdd;  ///< MODEL.md coordinates: m, rad and their rates
+  params::VecQ q, qd, qdd;  ///< MODEL.md coordinates (6 + n): m, rad and their rates
   params::Vec6 L, Ld;       ///< leg lengths (m) and rates (m/s)
   params::Vec6 F;           ///< leg forces, N (> 0 pushes the platform away from the base)
-  params::Vec3 M;           ///< ring torques M1..M3, N·m
+  params::VecM M;           ///< ring torques M1..Mn, N·m
 };
 
 /// Samples at t_k = k / rate for k = 0..count-1; the last one is the duration (up to rounding).

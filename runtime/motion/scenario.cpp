@@ -69,7 +69,7 @@ TrackPoint evaluate_track(const Track& track, double t) {
 }
 
 MotionState evaluate_tracks(const std::array<Track, 9>& tracks, double t) {
-  MotionState state;
+  MotionState state = MotionState::at_rest(9);
   for (int j = 0; j < 9; ++j) {
     const TrackPoint p = evaluate_track(tracks[static_cast<std::size_t>(j)], t);
     state.q[j] = p.value;
@@ -82,7 +82,7 @@ MotionState evaluate_tracks(const std::array<Track, 9>& tracks, double t) {
 }  // namespace
 
 MotionState paper_motion(double t) {
-  MotionState state;
+  MotionState state = MotionState::at_rest(9);
   for (int j = 0; j < 9; ++j) {
     const auto idx = static_cast<std::size_t>(j);
     const double a = kPaperAmplitude[idx];
@@ -114,6 +114,12 @@ Motion builtin_scenario(std::string_view name) {
   if (name == "paper") return paper_scenario();
   if (name == "spin") return spin_scenario();
   throw params::InputError("--scenario: unknown scenario '" + std::string(name) + "' (expected 'paper' or 'spin')");
+}
+
+Motion for_coordinates(Motion motion, int coordinates) {
+  if (coordinates == 9) return motion;
+  motion.evaluate = [whole = std::move(motion.evaluate), coordinates](double t) { return whole(t).first(coordinates); };
+  return motion;
 }
 
 }  // namespace flightsim

@@ -44,7 +44,12 @@ Motion paper_scenario();
 /// The spin scenario as a Motion (label "spin scenario", default 60 s, no maximum: it rests after 60 s).
 Motion spin_scenario();
 
-/// The built-in scenario called `name` ("paper" or "spin").
+/// A built-in scenario (nine coordinates) for a machine with `coordinates` = 6 + n of them: the pose
+/// and the first n ring motions, in order (MODEL.md "General mechanisms"); n = 0 drives the pose only.
+Motion for_coordinates(Motion motion, int coordinates);
+
+/// The built-in scenario called `name` ("paper" or "spin"), for the three-ring machine (for_coordinates
+/// restricts it).
 /// Throws params::InputError naming --scenario and the accepted names for anything else.
 Motion builtin_scenario(std::string_view name);
 

@@ -15,8 +15,17 @@
 namespace flightsim {
 namespace {
 
-constexpr std::string_view kHeader = "t,q1,q2,q3,q4,q5,q6,q7,q8,q9";
-constexpr std::array<std::string_view, 10> kColumnNames{"t", "q1", "q2", "q3", "q4", "q5", "q6", "q7", "q8", "q9"};
+/// The header's names: t, q1..q(coordinates), and the header line they make.
+struct Columns {
+  std::vector<std::string> names;
+  std::string header;
+  explicit Columns(int coordinates) : names{"t"}, header("t") {
+    for (int j = 1; j <= coordinates; ++j) {
+      names.push_back(fmt::format("q{}", j));
+      header += "," + names.back();
+    }
+  }
+};
 
 std::vector<std::string_view> split(std::string_view text, char separator) {
   std::vector<std::string_view> parts;
@@ -36,8 +45,8 @@ std::string_view trim(std::string_view s) {
 }
 
 [[noreturn]] void fail_at(std::string_view source, std::size_t line, std::size_t column, const std::string& why) {
-  throw params::InputError(
-      fmt::format("{}: line {}, column {} ({}): {}", source, line, column + 1, kColumnNames[column], why));
+  const std::string name = column == 0 ? "t" : fmt::format("q{}", column);
+  throw params::InputError(fmt::format("{}: line {}, column {} ({}): {}", source, line, column + 1, name, why));
 }
 
 double parse_field(std::string_view field, std::string_view source, std::size_t line, std::size_t column) {
@@ -51,7 +60,9 @@ double parse_field(std::string_view field, std::string_view source, std::size_t 
   return value;
 }
 
-void check_header(std::string_view line, std::string_view source) {
+void check_header(std::string_view line, std::string_view source, const Columns& columns) {
+  const auto& kColumnNames = columns.names;
+  const std::string& kHeader = columns.header;
   if (line == kHeader) return;
   const auto fields = split(line, ',');
   for (std::size_t c = 0; c < kColumnNames.size(); ++c) {
@@ -70,30 +81,33 @@ void check_header(std::string_view line, std::string_view source) {
 
 void parse_row(std::string_view line, std::size_t line_number, std::string_view source, TrajectoryTable& table) {
   const auto fields = split(line, ',');
-  if (fields.size() != kColumnNames.size())
-    throw params::InputError(fmt::format("{}: line {}, column {}: expected {} columns (t,q1..q9), got {}", source,
-                                      line_number, std::min(fields.size(), kColumnNames.size()) + 1,
-                                      kColumnNames.size(), fields.size()));
+  const std::size_t expected = table.q.size() + 1;
+  if (fields.size() != expected)
+    throw params::InputError(fmt::format("{}: line {}, column {}: expected {} columns (t,q1..q{}), got {}", source,
+                                      line_number, std::min(fields.size(), expected) + 1, expected,
+                                      table.q.size(), fields.size()));
   const double t = parse_field(fields[0], source, line_number, 0);
   if (!table.t.empty() && !(t > table.t.back()))
     fail_at(source, line_number, 0,
             fmt::format("time {} s is not greater than {} s on the previous row", t, table.t.back()));
   table.t.push_back(t);
-  for (std::size_t j = 0; j < 9; ++j) table.q[j].push_back(parse_field(fields[j + 1], source, line_number, j + 1));
+  for (std::size_t j = 0; j < table.q.size(); ++j) table.q[j].push_back(parse_field(fields[j + 1], source, line_number, j + 1));
 }
 
 }  // namespace
 
-TrajectoryTable parse_trajectory_csv(std::string_view text, std::string_view source) {
+TrajectoryTable parse_trajectory_csv(std::string_view text, std::string_view source, int coordinates) {
+  const Columns columns(coordinates);
   TrajectoryTable table;
   table.source = std::string(source);
+  table.q.resize(static_cast<std::size_t>(coordinates));
   auto lines = split(text, '\n');
   for (auto& line : lines)
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
   while (!lines.empty() && trim(lines.back()).empty()) lines.pop_back();  // trailing blank lines
   if (lines.empty())
-    throw params::InputError(fmt::format("{}: line 1: empty file; expected header '{}'", source, kHeader));
-  check_header(lines[0], source);
+    throw params::InputError(fmt::format("{}: line 1: empty file; expected header '{}'", source, columns.header));
+  check_header(lines[0], source, columns);
   for (std::size_t i = 1; i < lines.size(); ++i) {
     if (trim(lines[i]).empty())
       throw params::InputError(fmt::format("{}: line {}, column 1 (t): blank line inside the data", source, i + 1));
@@ -107,25 +121,25 @@ TrajectoryTable parse_trajectory_csv(std::string_view text, std::string_view sou
   return table;
 }
 
-TrajectoryTable read_trajectory_file(const std::string& path) {
+TrajectoryTable read_trajectory_file(const std::string& path, int coordinates) {
   std::ifstream file(path, std::ios::binary);
   if (!file) throw params::InputError(fmt::format("--trajectory: cannot read '{}'", path));
   std::ostringstream text;
   text << file.rdbuf();
   if (file.bad()) throw params::InputError(fmt::format("--trajectory: error while reading '{}'", path));
-  return parse_trajectory_csv(text.str(), path);
+  return parse_trajectory_csv(text.str(), path, coordinates);
 }
 
 Motion trajectory_motion(const TrajectoryTable& table) {
   std::vector<CubicSpline> splines;
-  splines.reserve(9);
+  splines.reserve(table.q.size());
   for (const auto& column : table.q) splines.emplace_back(table.t, column);
   const double start = table.t.front();
   const double span = table.t.back() - start;
   auto evaluate = [splines = std::move(splines), start, span](double tau) {
     const double t = start + std::clamp(tau, 0.0, span);
-    MotionState state;
-    for (int j = 0; j < 9; ++j) {
+    MotionState state = MotionState::at_rest(static_cast<int>(splines.size()));
+    for (int j = 0; j < state.q.size(); ++j) {
       const SplinePoint p = splines[static_cast<std::size_t>(j)].evaluate(t);
       state.q[j] = p.value;
       state.qd[j] = p.first;

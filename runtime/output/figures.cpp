@@ -101,23 +101,25 @@ std::string gnuplot_program() {
   return (configured != nullptr && *configured != '\0') ? std::string(configured) : std::string("gnuplot");
 }
 
-std::string leg_forces_script(const FigureLabels& labels) {
+std::string leg_forces_script(const FigureLabels& labels, const CsvLayout& csv) {
   return preamble("leg_forces", "leg forces F1-F6 over time (cf. paper Fig. 8)", 1280, 720) +
          fmt::format("set title {}\n", title("Leg forces", labels)) +
-         time_series("leg force F (N), > 0 pushes the platform away", kCsvColumnF, 6, "F") + "\n";
+         time_series("leg force F (N), > 0 pushes the platform away", csv.F, 6, "F") + "\n";
 }
 
-std::string ring_torques_script(const FigureLabels& labels) {
-  return preamble("ring_torques", "ring torques M1-M3 over time (cf. paper Fig. 9)", 1280, 720) +
-         fmt::format("set title {}\n", title("Ring torques (M1 outer, M2 middle, M3 inner)", labels)) +
-         time_series("ring torque M (N·m)", kCsvColumnM, 3, "M") + "\n";
+std::string ring_torques_script(const FigureLabels& labels, const CsvLayout& csv) {
+  const int rings = csv.coordinates - 6;
+  return preamble("ring_torques", fmt::format("ring torques M1-M{} over time (cf. paper Fig. 9)", rings), 1280, 720) +
+         fmt::format("set title {}\n", title("Ring torques (M1 outermost ring first)", labels)) +
+         time_series("ring torque M (N·m)", csv.M, rings, "M") + "\n";
 }
 
-std::string leg_lengths_script(const FigureLabels& labels, const std::optional<params::LegLimits>& limits) {
+std::string leg_lengths_script(const FigureLabels& labels, const std::optional<params::LegLimits>& limits,
+                               const CsvLayout& csv) {
   std::string script = preamble("leg_lengths", "leg lengths L1-L6 over time, with the limits", 1280, 720) +
                        fmt::format("set title {}\n", title("Leg lengths", labels)) +
                        "set offsets 0, 0, graph 0.05, graph 0.05\n" +
-                       time_series("leg length L (m)", kCsvColumnL, 6, "L");
+                       time_series("leg length L (m)", csv.L, 6, "L");
   if (limits)
     script += fmt::format(
         ", \\\n     {} with lines dt 2 lw 2 lc rgb 'black' title 'leg_min {} m', \\\n"
@@ -133,14 +135,13 @@ FigureResult make_figures(const params::Params& params, const Run& run, const st
   const std::vector<std::size_t> instants = mechanism_instants(samples.size());
   const MechanismData mechanism = mechanism_data(params, samples, instants);
   write_text(dir / "mechanism.dat", mechanism.text);
-  std::vector<std::pair<std::string, std::string>> scripts{
-      {"leg_forces", leg_forces_script(labels)},
-      {"ring_torques", ring_torques_script(labels)},
-      {"leg_lengths", leg_lengths_script(labels, params.limits)},
-      {"mechanism", mechanism_script(labels, samples, instants, mechanism.box)},
-  };
+  const CsvLayout csv = CsvLayout::of(static_cast<int>(params.rings.size()));
+  std::vector<std::pair<std::string, std::string>> scripts{{"leg_forces", leg_forces_script(labels, csv)}};
+  if (!params.rings.empty()) scripts.emplace_back("ring_torques", ring_torques_script(labels, csv));
+  scripts.emplace_back("leg_lengths", leg_lengths_script(labels, params.limits, csv));
+  scripts.emplace_back("mechanism", mechanism_script(labels, samples, instants, mechanism.box));
   if (run.has_tracking())
-    scripts.emplace_back("tracking_error", tracking_error_script(labels, samples.back().t, tracking_window));
+    scripts.emplace_back("tracking_error", tracking_error_script(labels, samples.back().t, tracking_window, csv));
   for (const auto& [name, text] : scripts) write_text(dir / (name + ".gp"), text);
 
   FigureResult result;

@@ -18,6 +18,7 @@
 #include "params/params.h"
 #include "runtime/motion/run.h"
 #include "runtime/motion/sampling.h"
+#include "runtime/output/trajectory_csv.h"
 
 namespace flightsim {
 
@@ -31,10 +32,13 @@ struct FigureLabels {
 std::string gnuplot_program();
 
 /// Script texts (exposed for tests; each begins with a comment saying how to re-run it).
-std::string leg_forces_script(const FigureLabels& labels);
-std::string ring_torques_script(const FigureLabels& labels);
+/// `csv`: the columns of the machine's trajectory.csv (CsvLayout::of its ring count).
+std::string leg_forces_script(const FigureLabels& labels, const CsvLayout& csv);
+/// Precondition: the machine has rings (make_figures draws no ring torques without them).
+std::string ring_torques_script(const FigureLabels& labels, const CsvLayout& csv);
 /// Draws leg_min and leg_max as dashed lines when `limits` is set.
-std::string leg_lengths_script(const FigureLabels& labels, const std::optional<params::LegLimits>& limits);
+std::string leg_lengths_script(const FigureLabels& labels, const std::optional<params::LegLimits>& limits,
+                               const CsvLayout& csv);
 
 /// Outcome of make_figures.
 struct FigureResult {

@@ -34,9 +34,9 @@ std::array<Range, 6> leg_ranges(std::span<const Sample> samples, params::Vec6 Sa
   return ranges;
 }
 
-std::array<Extreme, 3> ring_torque_extremes(std::span<const Sample> samples) {
-  std::array<Extreme, 3> extremes{};
-  for (int k = 0; k < 3; ++k) {
+std::vector<Extreme> ring_torque_extremes(std::span<const Sample> samples) {
+  std::vector<Extreme> extremes(static_cast<std::size_t>(samples.front().M.size()));
+  for (int k = 0; k < samples.front().M.size(); ++k) {
     auto& e = extremes[static_cast<std::size_t>(k)];
     e = {samples.front().M[k], samples.front().t};
     for (const Sample& s : samples)
@@ -45,11 +45,16 @@ std::array<Extreme, 3> ring_torque_extremes(std::span<const Sample> samples) {
   return extremes;
 }
 
-GimbalApproach gimbal_approach(std::span<const Sample> samples) {
-  GimbalApproach g{std::abs(std::cos(samples.front().q[7])), samples.front().t, samples.front().q[7]};
+std::optional<GimbalApproach> gimbal_approach(const params::Params& params, std::span<const Sample> samples) {
+  if (params.rings.size() != 3) return std::nullopt;
+  const ref::Mechanism mech = ref::mechanism_of(params);
+  const auto approach_at = [&mech](const Sample& s) {
+    return GimbalApproach{std::abs(ref::gimbal_determinant(mech, s.q)), s.t, s.q.tail<3>()};
+  };
+  GimbalApproach g = approach_at(samples.front());
   for (const Sample& s : samples) {
-    const double c = std::abs(std::cos(s.q[7]));  // MODEL.md: q8 = ±π/2 aligns the outer and inner axes
-    if (c < g.min_abs_cos_q8) g = {c, s.t, s.q[7]};
+    const GimbalApproach here = approach_at(s);
+    if (here.min_abs_determinant < g.min_abs_determinant) g = here;
   }
   return g;
 }
@@ -137,11 +142,12 @@ Report compute_report(const params::Params& params, std::span<const Sample> samp
   if (samples.empty()) return r;
   r.duration = samples.back().t;
   r.leg_forces = leg_ranges<LegForceRange>(samples, &Sample::F);
+  for (const params::RingParams& ring : params.rings) r.ring_names.push_back(ring.name);
   r.ring_torques = ring_torque_extremes(samples);
   r.leg_lengths = leg_ranges<LegLengthRange>(samples, &Sample::L);
   r.limits = params.limits;
   if (params.limits) r.violations = find_limit_violations(samples, *params.limits);
-  r.gimbal = gimbal_approach(samples);
+  r.gimbal = gimbal_approach(params, samples);
   r.conditioning = leg_conditioning(params, samples);
   r.coupling = coupling_effect(params, samples, progress);
   r.non_finite = non_finite_samples(samples);
@@ -165,12 +171,12 @@ void format_forces(fmt::memory_buffer& b, const Report& r) {
   fmt::format_to(out, "\nLargest leg force: {} N (leg {}, t = {} s). Smallest: {} N (leg {}, t = {} s).\n\n",
                  num(r.leg_forces[hi].max.value), hi + 1, secs(r.leg_forces[hi].max.t), num(r.leg_forces[lo].min.value),
                  lo + 1, secs(r.leg_forces[lo].min.t));
-  constexpr std::array<const char*, 3> kRing{"outer", "middle", "inner"};
+  if (r.ring_torques.empty()) return;
   fmt::format_to(out, "## Ring torques (N·m, about each ring's joint axis)\n\n");
   fmt::format_to(out, "| ring | largest abs M (N·m) | signed M (N·m) | at t (s) |\n|---|---|---|---|\n");
-  for (std::size_t k = 0; k < 3; ++k) {
+  for (std::size_t k = 0; k < r.ring_torques.size(); ++k) {
     const auto& m = r.ring_torques[k];
-    fmt::format_to(out, "| M{} ({}) | {} | {} | {} |\n", k + 1, kRing[k], num(std::abs(m.value)), num(m.value),
+    fmt::format_to(out, "| M{} ({}) | {} | {} | {} |\n", k + 1, r.ring_names[k], num(std::abs(m.value)), num(m.value),
                    secs(m.t));
   }
   fmt::format_to(out, "\n");
@@ -225,16 +231,24 @@ void format_lengths(fmt::memory_buffer& b, const Report& r) {
   format_violations(b, r);
 }
 
+void format_gimbal(fmt::memory_buffer& b, const GimbalApproach& g) {
+  auto out = std::back_inserter(b);
+  const params::Vec3 degrees = g.ring_angles * (180.0 / std::numbers::pi);
+  fmt::format_to(out, "## Gimbal singularity (two ring axes aligned: det W = 0)\n\n");
+  fmt::format_to(out,
+                 "W has the three ring axes as columns (|det W| = |cos q8| for the default axes). Closest approach: "
+                 "min |det W| = {} at t = {} s, where q7, q8, q9 = {}, {}, {} rad ({}°, {}°, {}°).\n\n",
+                 num(g.min_abs_determinant), secs(g.t), num(g.ring_angles[0]), num(g.ring_angles[1]),
+                 num(g.ring_angles[2]), num(degrees[0]), num(degrees[1]), num(degrees[2]));
+  if (g.min_abs_determinant < kGimbalDeterminant)
+    fmt::format_to(out, "**Near the gimbal singularity** (|det W| < {}): two ring axes nearly align there, and ring "
+                        "rates for a given cabin rotation grow like 1 / |det W|.\n\n",
+                   num(kGimbalDeterminant));
+}
+
 void format_gimbal_and_coupling(fmt::memory_buffer& b, const Report& r) {
   auto out = std::back_inserter(b);
-  const auto& g = r.gimbal;
-  fmt::format_to(out, "## Gimbal singularity (q8 = ±90°)\n\n");
-  fmt::format_to(out, "Closest approach: min |cos q8| = {} at t = {} s, where q8 = {} rad ({}°).\n\n",
-                 num(g.min_abs_cos_q8), secs(g.t), num(g.q8), num(g.q8 * 180.0 / std::numbers::pi));
-  if (g.min_abs_cos_q8 < kGimbalCosine)
-    fmt::format_to(out, "**Near the gimbal singularity** (|cos q8| < {}): the outer and inner ring axes nearly align "
-                        "there, and ring rates for a given cabin rotation grow like 1 / |cos q8|.\n\n",
-                   num(kGimbalCosine));
+  if (r.gimbal) format_gimbal(b, *r.gimbal);
   const auto& k = r.conditioning;
   fmt::format_to(out, "## Leg singularity\n\n");
   fmt::format_to(out, "Largest leg-Jacobian condition number: {} at t = {} s{}.\n\n", num(k.max_condition), secs(k.t),

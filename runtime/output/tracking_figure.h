@@ -15,6 +15,6 @@ namespace flightsim {
 inline constexpr double kErrorPlotFloor = 1e-16;
 
 /// The script text for a run of `duration` s: the top panel shows t = 0 .. min(duration, transient) s.
-std::string tracking_error_script(const FigureLabels& labels, double duration, double transient);
+std::string tracking_error_script(const FigureLabels& labels, double duration, double transient, const CsvLayout& csv);
 
 }  // namespace flightsim

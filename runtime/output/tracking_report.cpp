@@ -15,8 +15,8 @@ using report_numbers::num;
 using report_numbers::secs;
 
 // The negation catches NaN: a non-finite error never counts as settled.
-bool within_threshold(const params::Vec9& error) {
-  for (int i = 0; i < 9; ++i)
+bool within_threshold(const params::VecQ& error) {
+  for (int i = 0; i < error.size(); ++i)
     if (!(std::abs(error[i]) <= kSettledThreshold)) return false;
   return true;
 }
@@ -32,6 +32,13 @@ std::string unit_of(std::size_t i) {
   return i < 3 ? "m" : "rad";
 }
 
+// " ; M1, M2, M3" for three rings, nothing without rings.
+std::string ring_torque_terms(std::size_t rings) {
+  std::string terms = rings == 0 ? "" : " ; M1";
+  for (std::size_t k = 2; k <= rings; ++k) terms += fmt::format(", M{}", k);
+  return terms;
+}
+
 }  // namespace
 
 TrackingSummary summarize_tracking(const Run& run, const ClosedLoopOptions& options, double rate) {
@@ -40,7 +47,10 @@ TrackingSummary summarize_tracking(const Run& run, const ClosedLoopOptions& opti
   s.rate = rate;
   s.step = 1.0 / (rate * options.substeps);
   s.rk4_steps = rk4_steps(options, run.samples.size());
-  for (std::size_t i = 0; i < 9; ++i) {
+  const auto coordinates = static_cast<std::size_t>(run.tracking_errors.front().size());
+  if (s.options.perturbation.size() == 0) s.options.perturbation = params::VecQ::Zero(static_cast<int>(coordinates));
+  s.largest.resize(coordinates);
+  for (std::size_t i = 0; i < coordinates; ++i) {
     auto& largest = s.largest[i];
     largest = {std::abs(run.tracking_errors.front()[static_cast<int>(i)]), run.samples.front().t};
     for (std::size_t k = 0; k < run.tracking_errors.size(); ++k) {
@@ -59,16 +69,16 @@ std::string format_tracking_report(const TrackingSummary& s) {
   const TrackingGains& g = s.options.gains;
   fmt::format_to(out, "\n## Tracking (closed-loop forward dynamics)\n\n");
   fmt::format_to(out,
-                 "Plant: M(q) q̈ + h(q, q̇) = (J_Lᵀ F ; M1, M2, M3), integrated with fixed-step RK4 "
+                 "Plant: M(q) q̈ + h(q, q̇) = (J_Lᵀ F{}), integrated with fixed-step RK4 "
                  "(h = {} s, {} steps per sample, {} steps).\n"
                  "Controller (computed torque): q̈* = q̈_ref + Kd (q̇_ref − q̇) + Kp (q_ref − q), "
                  "(F, M) = inverse dynamics at (q, q̇, q̈*), with Kp = {} 1/s², Kd = {} 1/s; "
                  "the error e = q_ref − q then obeys ë + Kd ė + Kp e = 0.\n"
                  "Start: q(0) = q_ref(0) + ({}), q̇(0) = q̇_ref(0).\n\n",
-                 num(s.step), s.options.substeps, s.rk4_steps, num(g.kp), num(g.kd),
-                 fmt::join(s.options.perturbation.data(), s.options.perturbation.data() + 9, ", "));
+                 ring_torque_terms(s.largest.size() - 6), num(s.step), s.options.substeps, s.rk4_steps, num(g.kp), num(g.kd),
+                 fmt::join(s.options.perturbation.data(), s.options.perturbation.data() + s.options.perturbation.size(), ", "));
   fmt::format_to(out, "| coordinate | largest abs e | at t (s) | final abs e |\n|---|---|---|---|\n");
-  for (std::size_t i = 0; i < 9; ++i)
+  for (std::size_t i = 0; i < s.largest.size(); ++i)
     fmt::format_to(out, "| q{} | {} {} | {} | {} {} |\n", i + 1, num(s.largest[i].value), unit_of(i),
                    secs(s.largest[i].t), num(s.final_error[static_cast<int>(i)]), unit_of(i));
   if (s.settled_at)

@@ -26,8 +26,8 @@ struct TrackingSummary {
   double rate = 0.0;                 ///< Hz, the sample rate
   double step = 0.0;                 ///< s, the RK4 step 1 / (rate · substeps)
   std::size_t rk4_steps = 0;         ///< steps taken
-  std::array<Extreme, 9> largest{};  ///< largest |e_i| (m or rad) and its time; ties keep the earliest
-  params::Vec9 final_error = params::Vec9::Zero();  ///< |e_i| at the last sample
+  std::vector<Extreme> largest;       ///< per coordinate: largest |e_i| (m or rad) and its time; ties keep the earliest
+  params::VecQ final_error;           ///< |e_i| at the last sample
   /// s: the first sample time from which every |e_i| <= kSettledThreshold up to the end; nullopt when the
   /// last sample already exceeds it (or is not finite).
   std::optional<double> settled_at;

@@ -27,15 +27,15 @@ char* put(char* out, double value) {
   return std::to_chars(out, out + kMaxNumberChars, value).ptr;
 }
 
-template <int N>
-char* put(char* out, const Eigen::Matrix<double, N, 1>& values) {
-  for (int i = 0; i < N; ++i) out = put(out, values[i]);
+template <typename Vector>
+char* put(char* out, const Eigen::MatrixBase<Vector>& values) {
+  for (Eigen::Index i = 0; i < values.size(); ++i) out = put(out, values[i]);
   return out;
 }
 
 // One CSV line into `row` (kMaxRowChars), the tracking error `extra` (may be null) after the sample's
 // columns; returns one past its '\n'.
-char* format_row(char* row, const Sample& s, const params::Vec9* extra) {
+char* format_row(char* row, const Sample& s, const params::VecQ* extra) {
   char* out = std::to_chars(row, row + kMaxNumberChars, s.t).ptr;
   out = put(out, s.q);
   out = put(out, s.qd);
@@ -51,24 +51,26 @@ char* format_row(char* row, const Sample& s, const params::Vec9* extra) {
 
 }  // namespace
 
-std::string trajectory_csv_header(CsvColumns columns) {
+std::string trajectory_csv_header(CsvColumns columns, int rings) {
+  const int coordinates = 6 + rings;
   std::string header = "t";
-  append_group(header, "q", 9);
-  append_group(header, "qd", 9);
-  append_group(header, "qdd", 9);
+  append_group(header, "q", coordinates);
+  append_group(header, "qd", coordinates);
+  append_group(header, "qdd", coordinates);
   append_group(header, "L", 6);
   append_group(header, "Ld", 6);
   append_group(header, "F", 6);
-  append_group(header, "M", 3);
-  if (columns == CsvColumns::WithTrackingErrors) append_group(header, "e", 9);
+  append_group(header, "M", rings);
+  if (columns == CsvColumns::WithTrackingErrors) append_group(header, "e", coordinates);
   return header;
 }
 
 void write_trajectory_csv(std::ostream& out, std::span<const Sample> samples,
-                          std::span<const params::Vec9> tracking_errors, const ProgressFunction& progress) {
+                          std::span<const params::VecQ> tracking_errors, const ProgressFunction& progress) {
   const bool tracked = !tracking_errors.empty();
+  const int rings = samples.empty() ? 0 : static_cast<int>(samples.front().M.size());
   std::string buffer =
-      trajectory_csv_header(tracked ? CsvColumns::WithTrackingErrors : CsvColumns::Trajectory) + "\n";
+      trajectory_csv_header(tracked ? CsvColumns::WithTrackingErrors : CsvColumns::Trajectory, rings) + "\n";
   buffer.reserve(kFlushBytes + kMaxRowChars);
   std::array<char, kMaxRowChars> row{};
   for (std::size_t k = 0; k < samples.size(); ++k) {

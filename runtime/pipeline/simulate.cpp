@@ -126,9 +126,9 @@ void write_replay_page(const params::Params& params, const Run& run, const std::
 
 }  // namespace
 
-Motion resolve_motion(const SimulateOptions& options) {
-  if (options.trajectory_file) return trajectory_motion(read_trajectory_file(*options.trajectory_file));
-  return builtin_scenario(options.scenario);
+Motion resolve_motion(const SimulateOptions& options, int coordinates) {
+  if (options.trajectory_file) return trajectory_motion(read_trajectory_file(*options.trajectory_file, coordinates));
+  return for_coordinates(builtin_scenario(options.scenario), coordinates);
 }
 
 double resolve_duration(const SimulateOptions& options, const Motion& motion) {
@@ -142,9 +142,11 @@ double resolve_duration(const SimulateOptions& options, const Motion& motion) {
 
 SimulationOutcome run_simulate(const Solver& solver, const SimulateOptions& options, std::ostream& out,
                                std::ostream& err) {
-  const Motion motion = resolve_motion(options);
+  params::require_platform(solver.params(), "simulate");
+  const int coordinates = solver.params().coordinate_count();
+  const Motion motion = resolve_motion(options, coordinates);
   const SampleGrid grid = make_sample_grid(resolve_duration(options, motion), options.rate);
-  if (options.closed_loop) check_closed_loop_options(*options.closed_loop, grid.rate);
+  if (options.closed_loop) check_closed_loop_options(*options.closed_loop, grid.rate, coordinates);
   const std::filesystem::path dir(options.out_dir);
   ensure_output_directory(dir);
 

@@ -47,8 +47,10 @@ struct SimulationOutcome {
   bool completed() const { return status == SimulationStatus::Completed; }
 };
 
-/// The motion the options ask for. Throws params::InputError for an unknown scenario or a bad trajectory file.
-Motion resolve_motion(const SimulateOptions& options);
+/// The motion the options ask for, of `coordinates` (6 + n) coordinates: the scenarios drive the rings
+/// that exist (for_coordinates), a trajectory file must have that many q columns. Throws
+/// params::InputError for an unknown scenario or a bad trajectory file.
+Motion resolve_motion(const SimulateOptions& options, int coordinates);
 
 /// The duration to sample, s: options.duration or the motion's default. Throws params::InputError naming
 /// --duration when it exceeds the motion's maximum (a trajectory file's time span).

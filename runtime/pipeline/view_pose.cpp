@@ -13,7 +13,7 @@
 namespace flightsim {
 
 Sample pose_sample(const Solver& solver, const params::Vec6& pose) {
-  MotionState state;
+  MotionState state = MotionState::at_rest(solver.params().coordinate_count());
   state.q.head<6>() = pose;
   if (solver.params().platform) return evaluate_sample(solver, 0.0, state);
   // A kinematics-only file has no masses, so no forces: the page shows the geometry alone.

@@ -114,7 +114,7 @@ Outcome fuzz_vector(std::string_view data) {
 
 Outcome fuzz_trajectory(std::string_view data) {
   return guarded(kTrajectorySource, [&] {
-    const TrajectoryTable table = parse_trajectory_csv(data, kTrajectorySource);
+    const TrajectoryTable table = parse_trajectory_csv(data, kTrajectorySource, 9);
     check_table(table);
     const Motion motion = trajectory_motion(table);
     for (const double fraction : {0.0, 0.5, 1.0}) static_cast<void>(motion.evaluate(fraction * motion.default_duration));

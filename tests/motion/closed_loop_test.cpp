@@ -45,7 +45,7 @@ Run run_paper(double duration, const ClosedLoopOptions& options, Engine engine =
 
 double max_abs_error(const Run& run) {
   double worst = 0.0;
-  for (const params::Vec9& e : run.tracking_errors) worst = std::max(worst, e.cwiseAbs().maxCoeff());
+  for (const params::VecQ& e : run.tracking_errors) worst = std::max(worst, e.cwiseAbs().maxCoeff());
   return worst;
 }
 
@@ -115,17 +115,18 @@ TEST_CASE("The commanded acceleration is the feed-forward plus PD feedback", "[s
 TEST_CASE("Closed-loop options are checked and name the offending option", "[simulation][closed-loop]") {
   using Catch::Matchers::Contains;
   ClosedLoopOptions options;
-  CHECK_NOTHROW(check_closed_loop_options(options, kRate));
+  CHECK_NOTHROW(check_closed_loop_options(options, kRate, 9));
   options.gains.kp = -1.0;
-  CHECK_THAT(test::input_error_message([&] { check_closed_loop_options(options, kRate); }), Contains("--kp"));
+  CHECK_THAT(test::input_error_message([&] { check_closed_loop_options(options, kRate, 9); }), Contains("--kp"));
   options.gains = {100.0, std::nan("")};
-  CHECK_THAT(test::input_error_message([&] { check_closed_loop_options(options, kRate); }), Contains("--kd"));
+  CHECK_THAT(test::input_error_message([&] { check_closed_loop_options(options, kRate, 9); }), Contains("--kd"));
   options.gains = {};
   options.substeps = 0;
-  CHECK_THAT(test::input_error_message([&] { check_closed_loop_options(options, kRate); }), Contains("--substeps"));
+  CHECK_THAT(test::input_error_message([&] { check_closed_loop_options(options, kRate, 9); }), Contains("--substeps"));
   options.substeps = 1;
+  options.perturbation = params::VecQ::Zero(9);
   options.perturbation[4] = std::numeric_limits<double>::infinity();
-  CHECK_THAT(test::input_error_message([&] { check_closed_loop_options(options, kRate); }),
+  CHECK_THAT(test::input_error_message([&] { check_closed_loop_options(options, kRate, 9); }),
              Contains("--perturb: element 5"));
 }
 
@@ -139,7 +140,7 @@ TEST_CASE("Substeps too few for RK4's stability region are refused with the numb
   ClosedLoopOptions options;
   options.gains = stiff;
   options.substeps = 3;
-  CHECK_THAT(test::input_error_message([&] { check_closed_loop_options(options, kRate); }),
+  CHECK_THAT(test::input_error_message([&] { check_closed_loop_options(options, kRate, 9); }),
              Catch::Matchers::Contains("use --substeps 4 or more"));
 }
 

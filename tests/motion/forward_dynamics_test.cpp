@@ -45,7 +45,7 @@ MechanismState moving_start() {
   params::Vec9 q, qd;
   q << 0.01, -0.02, 0.03, 0.05, -0.04, 0.1, 0.3, -0.2, 0.5;
   qd << 0.02, -0.01, 0.015, 0.1, -0.05, 0.08, 1.5, -0.8, 2.0;
-  MechanismState x;
+  MechanismState x(18);
   x << q, qd;
   return x;
 }

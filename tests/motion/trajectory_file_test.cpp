@@ -49,7 +49,7 @@ const std::string kRow3 = "0.3,0,0,0,0,0,0,0,0,0";
 
 void check_rejected(const std::string& text, const std::string& line_and_column) {
   INFO(text);
-  CHECK_THAT(test::input_error_message([&] { parse_trajectory_csv(text, "motion.csv"); }),
+  CHECK_THAT(test::input_error_message([&] { parse_trajectory_csv(text, "motion.csv", 9); }),
              Catch::Matchers::StartsWith("motion.csv: " + line_and_column));
 }
 
@@ -60,7 +60,7 @@ TEST_CASE("A trajectory file of an analytic motion gives its derivatives within 
   const test::TempDir dir("trajectory-analytic");
   const double t0 = 1.5;  // simulation time starts at the first row
   const std::string path = dir.write("motion.csv", analytic_csv(t0, 251));
-  const Motion motion = trajectory_motion(read_trajectory_file(path));
+  const Motion motion = trajectory_motion(read_trajectory_file(path, 9));
   CHECK(motion.default_duration == Approx(250 * kRowStep));
   CHECK(motion.max_duration == motion.default_duration);
   CHECK_THAT(motion.label, Catch::Matchers::Contains("file time 1.5 s"));
@@ -86,7 +86,7 @@ TEST_CASE("A trajectory file accepts CRLF line ends, spaces around numbers and t
   const std::string text = kHeader +
                            "\r\n0, 1,0,0,0,0,0,0,0,0\r\n1,+2,0,0,0,0,0,0,0,0\r\n2,3,0,0,0,0,0,0,0,0\r\n"
                            "3,4e0,0,0,0,0,0,0,0,0\r\n\r\n\n";
-  const TrajectoryTable table = parse_trajectory_csv(text, "ok.csv");
+  const TrajectoryTable table = parse_trajectory_csv(text, "ok.csv", 9);
   CHECK(table.t == std::vector<double>{0, 1, 2, 3});
   CHECK(table.q[0] == std::vector<double>{1, 2, 3, 4});
   const MotionState s = trajectory_motion(table).evaluate(1.5);  // a straight line: exact
@@ -125,7 +125,7 @@ TEST_CASE("Bad trajectory files are rejected naming line and column", "[simulati
 }
 
 TEST_CASE("An unreadable trajectory file is an input error naming it", "[simulation][trajectory]") {
-  CHECK_THAT(test::input_error_message([&] { read_trajectory_file("/nonexistent/motion.csv"); }),
+  CHECK_THAT(test::input_error_message([&] { read_trajectory_file("/nonexistent/motion.csv", 9); }),
              Catch::Matchers::Contains("--trajectory") && Catch::Matchers::Contains("/nonexistent/motion.csv"));
 }
 

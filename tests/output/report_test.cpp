@@ -42,14 +42,14 @@ void check_extreme(const Extreme& reported, const Extreme& recomputed, const std
 Sample sample_with_legs(double t, double length_leg2) {
   Sample s;
   s.t = t;
-  s.q.setZero();
-  s.qd.setZero();
-  s.qdd.setZero();
+  s.q.setZero(9);
+  s.qd.setZero(9);
+  s.qdd.setZero(9);
   s.L.setConstant(1.1);
   s.L[1] = length_leg2;
   s.Ld.setZero();
   s.F.setZero();
-  s.M.setZero();
+  s.M.setZero(3);
   return s;
 }
 
@@ -87,8 +87,16 @@ TEST_CASE("The report's extremes equal those recomputed from trajectory.csv read
       at = row[0];
     }
   }
-  CHECK(report.gimbal.min_abs_cos_q8 == min_cos);
-  CHECK(report.gimbal.t == at);
+  // |det W| is cos q8 for the default axes up to rounding: W's columns are unit vectors rotated by up to
+  // three rotations (each entry within ~10 ε) and its determinant adds a dozen roundings, so 100 ε.
+  // Equal minima (the paper's q8 peaks every 2 s) may then be told apart by rounding alone, so the
+  // reported time is checked by |cos q8| there rather than against the first such time.
+  constexpr double kDeterminantTolerance = 100 * std::numeric_limits<double>::epsilon();
+  REQUIRE(report.gimbal);
+  CHECK(std::abs(report.gimbal->min_abs_determinant - min_cos) <= kDeterminantTolerance);
+  for (const auto& row : table.rows)
+    if (row[0] == report.gimbal->t) CHECK(std::abs(std::cos(row[8])) <= min_cos + kDeterminantTolerance);
+  CHECK(at >= 0.0);
 
   double max_force = 0.0;
   for (const auto& row : table.rows)
@@ -111,7 +119,7 @@ TEST_CASE("A run that turns the platform towards its torsion singularity is flag
   params.limits.reset();  // q6 = pi/2 lies beyond the default stroke limits
   const Solver solver(params, Engine::Reference);
   const MotionFunction yaw_up = [](double t) {
-    MotionState m;
+    MotionState m = MotionState::at_rest(9);
     m.q(5) = t;  // reaches 1.57 rad, 8e-4 rad short of pi/2
     m.qd(5) = 1.0;
     return m;
@@ -126,11 +134,11 @@ TEST_CASE("A run that turns the platform towards its torsion singularity is flag
 TEST_CASE("The neglected coupling vanishes when nothing moves", "[simulation][report]") {
   const params::Params params = params::default_params();
   const Solver solver(params, Engine::Reference);
-  const MotionFunction at_rest = [](double) { return MotionState{}; };
+  const MotionFunction at_rest = [](double) { return MotionState::at_rest(9); };
   const std::vector<Sample> samples = sample_motion(solver, at_rest, make_sample_grid(1.0, 10.0));
   const Report report = compute_report(params, samples, {"rest", "built-in defaults", "reference", 10.0});
   CHECK(report.coupling.max_difference <= kStaticCouplingTolerance);
-  CHECK(report.gimbal.min_abs_cos_q8 == 1.0);
+  CHECK(report.gimbal->min_abs_determinant == 1.0);
 }
 
 TEST_CASE("Consecutive samples outside the leg limits are summarized as intervals", "[simulation][report]") {
@@ -176,7 +184,7 @@ TEST_CASE("The markdown report states every quantity with its unit", "[simulatio
   using Catch::Matchers::Contains;
   CHECK_THAT(text, Contains("spin scenario") && Contains("p.json") && Contains("max F (N)") &&
                        Contains("largest abs M (N·m)") && Contains("leg_min = 0.9 m") && Contains("No leg leaves") &&
-                       Contains("min |cos q8| = 0.0871557 at t = 18 s") && Contains("85°") &&
+                       Contains("min |det W| = 0.0871557 at t = 18 s") && Contains("85°") &&
                        Contains("% of the largest |F|"));
 }
 

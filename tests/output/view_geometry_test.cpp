@@ -44,6 +44,7 @@ TEST_CASE("A mechanism with fewer rings has as many ring bodies per frame", "[vi
     shape.mechanism.rings.resize(rings);
     shape.bodies.resize(1 + rings);
     Sample sample;
+    sample.q.resize(9);
     sample.q << 0.01, 0.02, 0.03, 0.04, 0.05, 0.06, 0.7, 0.0, 0.0;  // q8, q9 belong to no ring here
     const MachineFrame frame = machine_frame(shape, sample);
     CHECK(frame.bodies.size() == 1 + rings);
@@ -67,9 +68,10 @@ TEST_CASE("Each body sits where the reference puts it: platform at p, rings at C
   params.center_offset = {0.02, -0.03, 0.25};  // C away from the platform centre
   const MachineShape shape = machine_shape(params);
   Sample sample;
+  sample.q.resize(9);
   sample.q << 0.03, -0.02, 0.04, 0.1, -0.05, 0.3, 0.7, -0.4, 2.5;
-  sample.qd.setConstant(5.0);  // rates must not move anything
-  sample.qdd.setConstant(-7.0);
+  sample.qd.setConstant(9, 5.0);  // rates must not move anything
+  sample.qdd.setConstant(9, -7.0);
   const MachineFrame frame = machine_frame(shape, sample);
   const ref::BodyMotion motion = ref::body_motion(ref::mechanism_of(params), sample.q, sample.qd, sample.qdd);
   const params::Vec3 p(sample.q[0], sample.q[1], params.h + sample.q[2]);

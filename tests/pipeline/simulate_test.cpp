@@ -109,7 +109,7 @@ TEST_CASE("A spin run turns the rings past 2 pi and reports the close gimbal app
   CHECK(max_q9 >= 2 * kPi);
   CHECK(min_cos > 0.0);
   CHECK(min_cos < 0.1);
-  CHECK_THAT(r.out, Catch::Matchers::Contains("min |cos q8| = 0.0871557 at t = 18 s"));
+  CHECK_THAT(r.out, Catch::Matchers::Contains("min |det W| = 0.0871557 at t = 18 s"));
 }
 
 TEST_CASE("Legs outside the limits give exit code 3 with the report still written", "[simulation][simulate]") {
@@ -262,6 +262,7 @@ TEST_CASE("A diverging closed loop ends as non-finite samples, the files still w
   const test::TempDir dir("closed-loop-diverged");
   SimulateOptions options = options_in(dir, 1.0, 100.0);
   options.closed_loop = ClosedLoopOptions{};
+  options.closed_loop->perturbation = params::VecQ::Zero(9);
   options.closed_loop->perturbation[2] = 1e200;  // the legs' lengths overflow: the state is not finite
   const RunResult r = run(options, params::default_params());
   CHECK(r.outcome.status == SimulationStatus::NonFiniteSamples);

@@ -7,7 +7,7 @@ flightsim_add_catch_test(cli_vector_argument_test
   LIBRARIES flightsim_cli fmt::fmt)
 # The whole CLI in process (run_cli), so that seeded random states and command lines run fast.
 flightsim_add_catch_test(cli_app_test
-  SOURCES app_test.cpp command_cases_test.cpp usage_hints_test.cpp
+  SOURCES app_test.cpp command_cases_test.cpp machines_test.cpp usage_hints_test.cpp
   LIBRARIES flightsim_cli fmt::fmt nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_app_test PRIVATE FLIGHTSIM_CLI_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/fixtures")
 flightsim_add_catch_test(cli_leg_limit_check_test

@@ -59,4 +59,8 @@ params::VecQ forward_dynamics(const params::Params& p, const params::VecQ& q, co
 
 ref::LegModel leg_model(const params::Params& p) { return variant_for(p).leg_model(p); }
 
+double gimbal_determinant(const params::Params& p, const params::VecQ& q) {
+  return variant_for(p).gimbal_determinant(p, q);
+}
+
 }  // namespace flightsim::generated_engine

@@ -24,5 +24,7 @@ params::VecQ forward_dynamics(const params::Params& p, const params::VecQ& q, co
                               const params::Vec6& F, const params::VecM& M);
 /// The generated L and dL/dq, for the forward-kinematics iterations of fk_algorithms.h.
 ref::LegModel leg_model(const params::Params& p);
+/// det W of the ring axes at q: the generated function for three rings, 1 for fewer.
+double gimbal_determinant(const params::Params& p, const params::VecQ& q);
 
 }  // namespace flightsim::generated_engine

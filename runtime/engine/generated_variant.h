@@ -24,6 +24,9 @@ struct Variant {
   params::VecQ (*forward_dynamics)(const params::Params&, const params::VecQ& q, const params::VecQ& qd,
                                    const params::Vec6& F, const params::VecM& M);
   ref::LegModel (*leg_model)(const params::Params&);
+  /// det W of the ring axes (the generated gimbal_determinant with three rings; 1 with fewer, which
+  /// have no gimbal singularity, as ref::gimbal_determinant).
+  double (*gimbal_determinant)(const params::Params&, const params::VecQ& q);
 };
 
 /// Defines struct `api`, the functions of the generated solver in namespace `ns` (with `n` rings) as
@@ -87,6 +90,15 @@ Variant make_variant() {
     const auto g = filled_from(p, Api::defaults());
     return {[g](const params::Vec6& pose) -> params::Vec6 { return Api::leg_lengths(g, pose); },
             [g](const params::Vec6& pose) -> params::Mat6 { return Api::leg_jacobian(g, pose); }};
+  };
+  v.gimbal_determinant = [](const params::Params& p, const params::VecQ& q) -> double {
+    if constexpr (n == 3) {
+      // Unqualified: found by argument-dependent lookup in the solver's namespace (only three-ring
+      // solvers have the function, and this branch is only instantiated for them).
+      return gimbal_determinant(filled_from(p, Api::defaults()), Q(q));
+    } else {
+      return 1.0;
+    }
   };
   return v;
 }

@@ -50,8 +50,8 @@ params::VecQ Solver::forward_dynamics(const params::VecQ& q, const params::VecQ&
 }
 
 double Solver::gimbal_determinant(const params::VecQ& q) const {
-  // The generated solvers have no gimbal function yet: both engines use the reference's.
-  return ref::gimbal_determinant(mechanism_, q);
+  return engine_ == Engine::Generated ? generated_engine::gimbal_determinant(params_, q)
+                                      : ref::gimbal_determinant(mechanism_, q);
 }
 
 ref::LegModel Solver::leg_model() const {

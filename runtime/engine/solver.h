@@ -35,7 +35,8 @@ class Solver {
   params::Efforts inverse_dynamics(const params::VecQ& q, const params::VecQ& qd, const params::VecQ& qdd) const;
   /// q̈ (6 + n) under leg forces F (N) and ring torques M (N·m, n of them).
   params::VecQ forward_dynamics(const params::VecQ& q, const params::VecQ& qd, const params::Vec6& F, const params::VecM& M) const;
-  /// det of the ring-rate map (ref::gimbal_determinant): 0 at the gimbal singularity, 1 for n < 3.
+  /// det W of the ring axes (as ref::gimbal_determinant) from this engine: 0 at the gimbal
+  /// singularity, cos q8 for the default axes, 1 for n < 3.
   double gimbal_determinant(const params::VecQ& q) const;
   /// Pose from six leg lengths by Newton–Raphson from `guess` (a result value, never throws).
   ref::FkResult forward_kinematics(const params::Vec6& legs, const params::Vec6& guess, int max_iterations = 50,

@@ -17,7 +17,7 @@ Sample pose_sample(const Solver& solver, const params::Vec6& pose) {
   state.q.head<6>() = pose;
   if (solver.params().platform) return evaluate_sample(solver, 0.0, state);
   // A kinematics-only file has no masses, so no forces: the page shows the geometry alone.
-  const params::Efforts none{params::Vec6::Constant(std::numeric_limits<double>::quiet_NaN()), params::VecM::Zero(3)};
+  const params::Efforts none{params::Vec6::Constant(std::numeric_limits<double>::quiet_NaN()), params::VecM::Zero(static_cast<int>(solver.params().rings.size()))};
   return make_sample(solver, 0.0, state, none);
 }
 

@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "runtime/cli/commands.h"
+#include "cli/cli_json.h"
 #include "cli/cli_run.h"
 #include "runtime/cli/exit_codes.h"
 #include "runtime/engine/solver.h"
@@ -48,27 +49,9 @@ constexpr int kFkMaxExpectedIterations = 10;
 
 CliRun run(const std::vector<std::string>& arguments) { return flightsim::test::run_flightsim(arguments); }
 
-std::string join(const Eigen::VectorXd& values) {
-  std::string text;
-  for (Eigen::Index i = 0; i < values.size(); ++i) {
-    text += fmt::format("{}{}", i == 0 ? "" : ",", values[i]);
-  }
-  return text;
-}
-
-Eigen::VectorXd to_vector(const nlohmann::json& array) {
-  const auto values = array.get<std::vector<double>>();
-  return Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
-}
-
-// Runs one command that must succeed and returns its parsed stdout.
-nlohmann::json check_success(const std::vector<std::string>& arguments) {
-  const CliRun result = run(arguments);
-  CAPTURE(arguments, result.out, result.err);
-  REQUIRE(result.exit_status == flightsim::cli::kExitOk);
-  REQUIRE(result.err.empty());
-  return nlohmann::json::parse(result.out);
-}
+using flightsim::test::check_success;
+using flightsim::test::join;
+using flightsim::test::to_vector;
 
 // A state inside the default leg limits: pose within a few cm / a few degrees of home.
 params::Vec9 random_state(std::mt19937_64& generator, double position_scale, double angle_scale) {

@@ -14,6 +14,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "cli/cli_json.h"
 #include "cli/cli_run.h"
 #include "runtime/cli/commands.h"
 #include "runtime/cli/exit_codes.h"
@@ -50,24 +51,9 @@ const std::vector<Machine>& machines() {
   return list;
 }
 
-std::string join(const Eigen::VectorXd& values) {
-  std::string text;
-  for (Eigen::Index i = 0; i < values.size(); ++i) text += fmt::format("{}{}", i == 0 ? "" : ",", values[i]);
-  return text;
-}
-
-Eigen::VectorXd to_vector(const nlohmann::json& array) {
-  const auto values = array.get<std::vector<double>>();
-  return Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
-}
-
-nlohmann::json check_success(const std::vector<std::string>& arguments) {
-  const CliRun result = run_flightsim(arguments);
-  CAPTURE(arguments, result.out, result.err);
-  REQUIRE(result.exit_status == flightsim::cli::kExitOk);
-  REQUIRE(result.err.empty());
-  return nlohmann::json::parse(result.out);
-}
+using flightsim::test::check_success;
+using flightsim::test::join;
+using flightsim::test::to_vector;
 
 void check_bad_input(const std::vector<std::string>& arguments, const std::string& message) {
   const CliRun result = run_flightsim(arguments);

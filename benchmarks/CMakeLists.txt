@@ -116,3 +116,9 @@ if(FLIGHTSIM_BUILD_TESTS)
              COMMAND benchmark_driver_${cfg} --kernel leg_lengths/generated --calls 10)
   endforeach()
 endif()
+
+# The CLI's engines per call on any parameter file (a chrono loop, run by hand: README "The generated
+# engine for any file"); built with the runtime's own flags, as the CLI is.
+add_executable(engine_per_call engine_per_call.cpp)
+target_link_libraries(engine_per_call PRIVATE flightsim_runtime)
+flightsim_set_warnings(engine_per_call)

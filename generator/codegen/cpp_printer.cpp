@@ -24,6 +24,34 @@ std::string power_product(const std::string& base, int n) {
 
 }  // namespace
 
+std::string type_text(const Shape& shape) {
+  switch (shape.kind) {
+    case Shape::Kind::Scalar: return "T";
+    case Shape::Kind::Matrix:
+      return shape.cols == 1 ? fmt::format("Vec<T, {}>", shape.rows)
+                             : fmt::format("Eigen::Matrix<T, {}, {}>", shape.rows, shape.cols);
+    case Shape::Kind::Struct: return shape.struct_name + "<T>";
+  }
+  FLIGHTSIM_CHECK(false, "type_text: unknown shape kind");
+  return {};
+}
+
+std::string element_text(const ElementRef& element) {
+  const Position& at = element.position;
+  switch (element.shape.kind) {
+    case Shape::Kind::Scalar: return element.argument;
+    case Shape::Kind::Matrix:
+      // A vector is indexed by its row alone.
+      return element.shape.cols == 1 ? fmt::format("{}({})", element.argument, at.row)
+                                     : fmt::format("{}({}, {})", element.argument, at.row, at.col);
+    case Shape::Kind::Struct:
+      return at.index ? fmt::format("{}.{}({})", element.argument, at.field, *at.index)
+                      : fmt::format("{}.{}", element.argument, at.field);
+  }
+  FLIGHTSIM_CHECK(false, "element_text: unknown shape kind");
+  return {};
+}
+
 std::string literal_text(double value) { return fmt::format(FMT_COMPILE("T({})"), value); }
 
 void append_operand(std::string& out, const Program& program, const Operand& operand) {

@@ -14,6 +14,12 @@ namespace flightsim::codegen {
 /// `T(0.5)`, `T(-2)`: a scalar literal of the generated code's scalar type.
 std::string literal_text(double value);
 
+/// The C++ type of an argument: `T`, `Vec<T, 6>`, `Eigen::Matrix<T, 6, 6>`, `Params<T>`.
+std::string type_text(const Shape& shape);
+
+/// The C++ lvalue of one element: `pose(0)`, `jacobian(2, 3)`, `params.h`, `params.base_hinges(4)`.
+std::string element_text(const ElementRef& element);
+
 /// The text of one operand (a temp `t12`, an input local `q4`, or a literal).
 std::string operand_text(const Program& program, const Operand& operand);
 

@@ -48,12 +48,12 @@ void append_call(std::string& out, const Program& program, std::size_t index) {
   auto line = std::back_inserter(out);
   fmt::format_to(line, "// Call {}: {}\n", index + 1, call.callee);
   for (const ArgumentLocal& local : call.locals) {
-    fmt::format_to(line, "{} {};\n", local.cpp_type, local.name);
-    for (const ArgumentFill& fill : local.fills) fmt::format_to(line, "{} = {};\n", fill.access, operand_text(program, fill.value));
+    fmt::format_to(line, "{} {};\n", type_text(local.shape), local.name);
+    for (const ArgumentFill& fill : local.fills) fmt::format_to(line, "{} = {};\n", element_text(fill.element), operand_text(program, fill.value));
   }
-  fmt::format_to(line, "const {} {} = {}({});\n", call.result_type, call.result_name, call.callee, join(call.arguments, ", "));
+  fmt::format_to(line, "const {} {} = {}({});\n", type_text(call.result_shape), call.result_name, call.callee, join(call.arguments, ", "));
   for (const CallResultSlot& slot : program.call_results)
-    if (slot.call == index) fmt::format_to(line, "const T {} = {};\n", slot.local_name, slot.access);
+    if (slot.call == index) fmt::format_to(line, "const T {} = {};\n", slot.local_name, element_text(slot.element));
 }
 
 std::string body_text(const FunctionSpec& spec, const Program& program) {
@@ -62,7 +62,7 @@ std::string body_text(const FunctionSpec& spec, const Program& program) {
   auto line = std::back_inserter(out);
   for (const std::string& unused : program.unused_arguments) fmt::format_to(line, "static_cast<void>({});\n", unused);
   fmt::format_to(line, "// Inputs ({})\n", program.inputs.size());
-  for (const InputSlot& in : program.inputs) fmt::format_to(line, "const T {} = {};\n", in.local_name, in.access);
+  for (const InputSlot& in : program.inputs) fmt::format_to(line, "const T {} = {};\n", in.local_name, element_text(in.element));
   fmt::format_to(line, "// Intermediates ({})\n", program.instructions.size());
   std::size_t next_call = 0;
   const auto calls_before = [&](std::size_t position) {
@@ -80,9 +80,9 @@ std::string body_text(const FunctionSpec& spec, const Program& program) {
   calls_before(program.instructions.size());
   out += "// Outputs\n";
   const bool by_value = spec.outputs.size() == 1;
-  if (by_value) fmt::format_to(line, "{} {};\n", spec.outputs[0].cpp_type, spec.outputs[0].name);
+  if (by_value) fmt::format_to(line, "{} {};\n", type_text(spec.outputs[0].shape), spec.outputs[0].name);
   for (const OutputSlot& o : program.outputs)
-    fmt::format_to(line, "{} = {};\n", o.access, operand_text(program, o.value));
+    fmt::format_to(line, "{} = {};\n", element_text(o.element), operand_text(program, o.value));
   if (by_value) fmt::format_to(line, "return {};\n", spec.outputs[0].name);
   out.pop_back();  // the template supplies the final newline
   return out;
@@ -90,9 +90,9 @@ std::string body_text(const FunctionSpec& spec, const Program& program) {
 
 std::string parameter_list(const FunctionSpec& spec) {
   std::vector<std::string> params;
-  for (const Argument& in : spec.inputs) params.push_back(fmt::format("const {}& {}", in.cpp_type, in.name));
+  for (const Argument& in : spec.inputs) params.push_back(fmt::format("const {}& {}", type_text(in.shape), in.name));
   if (spec.outputs.size() > 1)
-    for (const Argument& out : spec.outputs) params.push_back(fmt::format("{}& {}", out.cpp_type, out.name));
+    for (const Argument& out : spec.outputs) params.push_back(fmt::format("{}& {}", type_text(out.shape), out.name));
   return join(params, ", ");
 }
 
@@ -101,7 +101,7 @@ std::string render_function(const FileSpec& file, const FunctionSpec& spec, cons
   const TemplateValues values{
       {"doc", doc_comment(spec, program)},
       {"prefix", file.scalar.empty() ? "template <typename T>\ninline" : "inline"},
-      {"return_type", spec.outputs.size() == 1 ? spec.outputs[0].cpp_type : "void"},
+      {"return_type", spec.outputs.size() == 1 ? type_text(spec.outputs[0].shape) : "void"},
       {"name", spec.name},
       {"parameters", parameter_list(spec)},
       {"body", body_text(spec, program)},
@@ -113,9 +113,7 @@ std::string render_struct(const StructSpec& spec, const Templates& templates) {
   std::vector<std::string> fields, defaults, visits;
   for (const StructField& f : spec.fields) {
     visits.push_back(fmt::format("visit(\"{0}\", p.{0});", f.name));
-    const std::string type = f.rows * f.cols == 1 ? "T"
-                             : f.cols == 1      ? fmt::format("Vec<T, {}>", f.rows)
-                                                : fmt::format("Eigen::Matrix<T, {}, {}>", f.rows, f.cols);
+    const std::string type = type_text(f.rows * f.cols == 1 ? Shape{} : Shape{Shape::Kind::Matrix, f.rows, f.cols, {}});
     fields.push_back(fmt::format("{} {};  ///< {}", type, f.name, f.doc));
     std::vector<std::string> literals;  // Eigen's comma initializer reads row by row
     for (int r = 0; r < f.rows; ++r)

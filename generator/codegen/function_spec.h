@@ -2,6 +2,7 @@
 // elements are nodes of one graph.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -9,15 +10,34 @@
 
 namespace flightsim::codegen {
 
+/// What kind of value an argument is; the printer alone decides how each kind is spelled.
+struct Shape {
+  enum class Kind { Scalar, Matrix, Struct };
+  Kind kind = Kind::Scalar;
+  int rows = 1, cols = 1;   ///< Matrix only; cols == 1 is a column vector
+  std::string struct_name;  ///< Struct only, e.g. Params (a template on the scalar type)
+};
+
+/// The shape of an argument of struct type `name`.
+Shape struct_shape(std::string name);
+
+/// Where one element sits inside its argument: (row, col) of a matrix, or a field of a struct and,
+/// for a vector or matrix field, the index into its values. A scalar uses neither.
+struct Position {
+  int row = 0, col = 0;
+  std::string field;
+  std::optional<int> index;  ///< absent for a scalar field
+};
+
 /// One parameter of a generated function. Each element is a graph node (a symbol for inputs, any
-/// expression for outputs) and the C++ expression that reads or writes it (`pose(0)`, `params.h`).
+/// expression for outputs) at a position inside the argument's shape.
 struct Argument {
   std::string name;                          ///< C++ parameter name
-  std::string cpp_type;                      ///< e.g. "Vec<T, 6>" or "Params<T>"
+  Shape shape;
   std::string doc;                           ///< one line for the doc comment
   std::string units;                         ///< SI units, e.g. "m, rad"
   std::vector<sym::ExprId> elements;
-  std::vector<std::string> element_access;   ///< per element: C++ lvalue/rvalue text
+  std::vector<Position> positions;           ///< one per element
   std::vector<std::string> element_names;    ///< inputs only: local variable names (q1, n1, ...)
 };
 
@@ -41,9 +61,12 @@ struct FunctionSpec {
   std::vector<Call> calls = {};              ///< in execution order; later calls may read earlier results
 };
 
-/// Input or output argument for a column vector (rows x 1) or a matrix, accessed as `name(i)` or
-/// `name(i, j)`. Element k of a matrix is row k / cols, column k % cols (row-major `elements`).
+/// Input or output argument for a column vector (rows x 1) or a matrix. Element k of a matrix is
+/// row k / cols, column k % cols (row-major `elements`).
 Argument eigen_argument(std::string name, int rows, int cols, std::vector<sym::ExprId> elements, std::string doc,
                         std::string units, std::vector<std::string> element_names = {});
+
+/// A single scalar value.
+Argument scalar_argument(std::string name, sym::ExprId element, std::string doc, std::string units);
 
 }  // namespace flightsim::codegen

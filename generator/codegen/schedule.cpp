@@ -135,6 +135,10 @@ LabelledRoots segment_roots(const FunctionSpec& spec, std::size_t i) {
   return values;
 }
 
+ElementRef element_of(const Argument& argument, std::size_t k) {
+  return {argument.name, argument.shape, argument.positions[k]};
+}
+
 }  // namespace
 
 int multiplications_for_power(int exponent) {
@@ -145,13 +149,13 @@ int multiplications_for_power(int exponent) {
 Program build_program(const sym::Graph& graph, const FunctionSpec& spec, const CalleeStats& callees) {
   Program program;
   program.function_name = spec.name;
-  std::map<ExprId, std::pair<std::string, std::string>> input_of;  // symbol -> (local, access)
+  std::map<ExprId, std::pair<std::string, ElementRef>> input_of;  // symbol -> (local, element)
   for (const Argument& in : spec.inputs) {
     for (std::size_t k = 0; k < in.elements.size(); ++k) {
       if (graph.node(in.elements[k]).op != Op::Symbol) {
         throw Error(fmt::format("function {}: input {}[{}] is not a symbol", spec.name, in.name, k));
       }
-      input_of.emplace(in.elements[k], std::pair{in.element_names[k], in.element_access[k]});
+      input_of.emplace(in.elements[k], std::pair{in.element_names[k], element_of(in, k)});
     }
   }
   std::map<ExprId, std::pair<std::size_t, std::size_t>> result_of;  // symbol -> (call, element)
@@ -221,7 +225,7 @@ Program build_program(const sym::Graph& graph, const FunctionSpec& spec, const C
     for (std::size_t k = 0; k < result.elements.size(); ++k) {
       if (!used[result.elements[k].value]) continue;
       set_operand(result.elements[k], {Operand::Kind::CallResult, static_cast<int>(program.call_results.size()), 0.0});
-      program.call_results.push_back({result.element_names[k], result.element_access[k], c});
+      program.call_results.push_back({result.element_names[k], element_of(result, k), c});
     }
   }
 
@@ -247,13 +251,13 @@ Program build_program(const sym::Graph& graph, const FunctionSpec& spec, const C
     if (callee == callees.end()) {
       throw Error(fmt::format("function {}: calls {}, which is not generated before it", spec.name, call.callee));
     }
-    CallStatement statement{program.instructions.size(), call.callee, {}, {}, call.result.cpp_type, call.result.name};
+    CallStatement statement{program.instructions.size(), call.callee, {}, {}, call.result.shape, call.result.name};
     for (const Argument& argument : call.arguments) {
       std::string text = passed_by_name(spec, s, argument);
       if (text.empty()) {
-        ArgumentLocal local{argument.cpp_type, argument.name, {}};
+        ArgumentLocal local{argument.shape, argument.name, {}};
         for (std::size_t k = 0; k < argument.elements.size(); ++k)
-          local.fills.push_back({argument.element_access[k], operand_of[argument.elements[k].value]});
+          local.fills.push_back({element_of(argument, k), operand_of[argument.elements[k].value]});
         statement.locals.push_back(std::move(local));
         text = argument.name;
       }
@@ -265,7 +269,7 @@ Program build_program(const sym::Graph& graph, const FunctionSpec& spec, const C
   check_names(spec, program);
   for (const Argument& out : spec.outputs)
     for (std::size_t k = 0; k < out.elements.size(); ++k)
-      program.outputs.push_back({out.element_access[k], operand_of[out.elements[k].value]});
+      program.outputs.push_back({element_of(out, k), operand_of[out.elements[k].value]});
   return program;
 }
 

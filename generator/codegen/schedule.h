@@ -42,27 +42,35 @@ struct Instruction {
   int exponent = 0;     ///< IntPow only
 };
 
+/// One element of a named argument of the function or of a call, which the printer spells
+/// (`pose(0)`, `jacobian(2, 3)`, `params.h`).
+struct ElementRef {
+  std::string argument;
+  Shape shape;
+  Position position;
+};
+
 struct InputSlot {
   std::string local_name;  ///< e.g. q1
-  std::string access;      ///< e.g. pose(0)
+  ElementRef element;      ///< e.g. pose(0)
 };
 
 /// An element of a call's result that the caller reads, unpacked right after the call.
 struct CallResultSlot {
   std::string local_name;  ///< e.g. x1
-  std::string access;      ///< e.g. step(0)
+  ElementRef element;      ///< e.g. step(0)
   std::size_t call = 0;    ///< index in Program::calls
 };
 
-/// One element of a call argument that is built in a local before the call: `access = value;`.
+/// One element of a call argument that is built in a local before the call: `element = value;`.
 struct ArgumentFill {
-  std::string access;      ///< e.g. jacobian(2, 3)
+  ElementRef element;      ///< e.g. jacobian(2, 3)
   Operand value;
 };
 
 /// A call argument built in a local (it is not already an input or an earlier result).
 struct ArgumentLocal {
-  std::string cpp_type;
+  Shape shape;
   std::string name;
   std::vector<ArgumentFill> fills;
 };
@@ -72,13 +80,13 @@ struct CallStatement {
   std::size_t position = 0;
   std::string callee;
   std::vector<ArgumentLocal> locals;         ///< built first
-  std::vector<std::string> arguments;        ///< C++ argument expressions, in the callee's order
-  std::string result_type;
+  std::vector<std::string> arguments;        ///< names of the arguments passed, in the callee's order
+  Shape result_shape;
   std::string result_name;
 };
 
 struct OutputSlot {
-  std::string access;      ///< e.g. result(3) or F(2)
+  ElementRef element;      ///< e.g. result(3) or F(2)
   Operand value;
 };
 

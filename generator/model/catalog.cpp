@@ -21,6 +21,7 @@ namespace {
 using codegen::Argument;
 using codegen::FunctionSpec;
 using codegen::eigen_argument;
+using codegen::scalar_argument;
 
 template <int R, int C>
 std::vector<sym::ExprId> ids_of(const sym::Matrix<R, C>& m) {
@@ -47,10 +48,7 @@ Argument output(const char* name, const sym::Matrix<R, C>& values, const char* d
 
 /// A single value returned as T (not Vec<T, 1>).
 Argument scalar_output(const char* name, const sym::Expr& value, const char* doc, const char* units) {
-  Argument arg = eigen_argument(name, 1, 1, {value.id()}, doc, units);
-  arg.cpp_type = "T";
-  arg.element_access = {name};
-  return arg;
+  return scalar_argument(name, value.id(), doc, units);
 }
 
 /// Symbols name_1..name_N.

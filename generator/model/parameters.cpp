@@ -65,7 +65,7 @@ std::vector<double> field_values(const params::Params& p, const params::Field& f
 
 SymbolicParameters symbolic_parameters(sym::Graph& graph, std::size_t ring_count) {
   FieldExprs fields;
-  codegen::Argument argument{"params", "Params<T>", "all model parameters (see Params)", "SI", {}, {}, {}};
+  codegen::Argument argument{"params", codegen::struct_shape("Params"), "all model parameters (see Params)", "SI", {}, {}, {}};
   for (const params::Field* field : params::solver_fields(ring_count)) {
     std::vector<Expr>& elements = fields[field->name];
     for (int k = 0; k < field->size; ++k) {
@@ -73,8 +73,7 @@ SymbolicParameters symbolic_parameters(sym::Graph& graph, std::size_t ring_count
       elements.push_back(sym::symbol(graph, name));
       argument.elements.push_back(elements.back().id());
       argument.element_names.push_back(name);
-      argument.element_access.push_back(field->size == 1 ? fmt::format("params.{}", field->name)
-                                                         : fmt::format("params.{}({})", field->name, k));
+      argument.positions.push_back({0, 0, std::string(field->name), field->size == 1 ? std::nullopt : std::optional(k)});
     }
   }
   return {assemble(graph, fields, ring_count), argument};

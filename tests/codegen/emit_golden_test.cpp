@@ -83,11 +83,11 @@ std::string fixed_scalar_with_struct() {
   const Expr twice0 = sym::symbol(g, "twice0"), twice1 = sym::symbol(g, "twice1");
   codegen::Argument params;
   params.name = "params";
-  params.cpp_type = "Gains<T>";
+  params.shape = codegen::struct_shape("Gains");
   params.doc = "gain and offsets";
   params.units = "-, m";
   params.elements = ids_of({gain, off0, off1});
-  params.element_access = {"params.gain", "params.offsets(0)", "params.offsets(1)"};
+  params.positions = {{0, 0, "gain", {}}, {0, 0, "offsets", 0}, {0, 0, "offsets", 1}};
   params.element_names = {"gain", "offsets_0", "offsets_1"};
   const std::vector<codegen::FunctionSpec> specs{
       {"apply_gain",

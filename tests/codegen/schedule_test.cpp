@@ -47,7 +47,7 @@ std::string listing(const Program& p) {
   std::string text;
   for (const Instruction& ins : p.instructions)
     text += "\n  t" + std::to_string(ins.temp) + " = " + codegen::expression_text(p, ins);
-  for (const codegen::OutputSlot& out : p.outputs) text += "\n  " + out.access + " = " + codegen::operand_text(p, out.value);
+  for (const codegen::OutputSlot& out : p.outputs) text += "\n  " + codegen::element_text(out.element) + " = " + codegen::operand_text(p, out.value);
   return text;
 }
 
@@ -94,7 +94,7 @@ bool same_program(const Program& a, const Program& b) {
   for (std::size_t i = 0; i < a.instructions.size(); ++i)
     if (key_of(a.instructions[i]) != key_of(b.instructions[i])) return false;
   for (std::size_t i = 0; i < a.outputs.size(); ++i)
-    if (a.outputs[i].access != b.outputs[i].access || key_of(a.outputs[i].value) != key_of(b.outputs[i].value)) return false;
+    if (codegen::element_text(a.outputs[i].element) != codegen::element_text(b.outputs[i].element) || key_of(a.outputs[i].value) != key_of(b.outputs[i].value)) return false;
   return listing(a) == listing(b);
 }
 

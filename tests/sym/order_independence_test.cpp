@@ -80,7 +80,7 @@ std::string scheduled_text(const Graph& g, const Function& f) {
   std::string text;
   for (const codegen::Instruction& ins : p.instructions)
     text += "t" + std::to_string(ins.temp) + " = " + codegen::expression_text(p, ins) + "\n";
-  for (const codegen::OutputSlot& out : p.outputs) text += out.access + " = " + codegen::operand_text(p, out.value) + "\n";
+  for (const codegen::OutputSlot& out : p.outputs) text += codegen::element_text(out.element) + " = " + codegen::operand_text(p, out.value) + "\n";
   return text;
 }
 

@@ -139,17 +139,11 @@ ElementRef element_of(const Argument& argument, std::size_t k) {
   return {argument.name, argument.shape, argument.positions[k]};
 }
 
-}  // namespace
+using InputIndex = std::map<ExprId, std::pair<std::string, ElementRef>>;         // symbol -> (local, element)
+using ResultIndex = std::map<ExprId, std::pair<std::size_t, std::size_t>>;  // symbol -> (call, element)
 
-int multiplications_for_power(int exponent) {
-  const auto n = static_cast<unsigned>(exponent);
-  return (std::bit_width(n) - 1) + (std::popcount(n) - 1);  // squarings + extra multiplications
-}
-
-Program build_program(const sym::Graph& graph, const FunctionSpec& spec, const CalleeStats& callees) {
-  Program program;
-  program.function_name = spec.name;
-  std::map<ExprId, std::pair<std::string, ElementRef>> input_of;  // symbol -> (local, element)
+InputIndex index_inputs(const sym::Graph& graph, const FunctionSpec& spec) {
+  InputIndex input_of;
   for (const Argument& in : spec.inputs) {
     for (std::size_t k = 0; k < in.elements.size(); ++k) {
       if (graph.node(in.elements[k]).op != Op::Symbol) {
@@ -158,7 +152,11 @@ Program build_program(const sym::Graph& graph, const FunctionSpec& spec, const C
       input_of.emplace(in.elements[k], std::pair{in.element_names[k], element_of(in, k)});
     }
   }
-  std::map<ExprId, std::pair<std::size_t, std::size_t>> result_of;  // symbol -> (call, element)
+  return input_of;
+}
+
+ResultIndex index_call_results(const sym::Graph& graph, const FunctionSpec& spec, const InputIndex& input_of) {
+  ResultIndex result_of;
   for (std::size_t c = 0; c < spec.calls.size(); ++c) {
     const Argument& result = spec.calls[c].result;
     for (std::size_t k = 0; k < result.elements.size(); ++k) {
@@ -170,14 +168,22 @@ Program build_program(const sym::Graph& graph, const FunctionSpec& spec, const C
       result_of.emplace(element, std::pair{c, k});
     }
   }
+  return result_of;
+}
 
-  // Each node belongs to the first segment that reaches it; a segment may read inputs and the results
-  // of the calls before it.
-  const std::size_t segments = spec.calls.size() + 1;
-  std::vector<std::vector<ExprId>> segment_nodes(segments);
+/// The nodes of each segment (calls + 1 of them) and the symbols that instructions or outputs read.
+struct Segments {
+  std::vector<std::vector<ExprId>> nodes;
+  std::vector<bool> used;
+};
+
+/// Each node belongs to the first segment that reaches it; a segment may read inputs and the results
+/// of the calls before it.
+Segments cut_into_segments(const sym::Graph& graph, const FunctionSpec& spec, const InputIndex& input_of,
+                           const ResultIndex& result_of) {
+  Segments segments{std::vector<std::vector<ExprId>>(spec.calls.size() + 1), std::vector<bool>(graph.size(), false)};
   std::vector<bool> claimed(graph.size(), false);
-  std::vector<bool> used(graph.size(), false);  // symbols read by instructions or outputs
-  for (std::size_t s = 0; s < segments; ++s) {
+  for (std::size_t s = 0; s < segments.nodes.size(); ++s) {
     const LabelledRoots values = segment_roots(spec, s);
     // Last root first: on the Cortex-M4F build (tests/firmware) fewer values stay live, e.g. 30.7 KiB
     // of flash for all solvers instead of 32.6 KiB first root first (mass_matrix 3.7 instead of 4.6).
@@ -185,7 +191,7 @@ Program build_program(const sym::Graph& graph, const FunctionSpec& spec, const C
     for (const ExprId id : sym::reachable_nodes(graph, last_root_first)) {
       if (claimed[id.value]) continue;
       claimed[id.value] = true;
-      segment_nodes[s].push_back(id);
+      segments.nodes[s].push_back(id);
       if (graph.node(id).op != Op::Symbol) continue;
       const auto result = result_of.find(id);
       if (!input_of.contains(id) && (result == result_of.end() || result->second.first >= s)) {
@@ -193,16 +199,31 @@ Program build_program(const sym::Graph& graph, const FunctionSpec& spec, const C
                                 root_needing(graph, values, id), graph.symbol_name(id),
                                 result == result_of.end() ? "" : " before the call that returns it"));
       }
-      used[id.value] = true;
+      segments.used[id.value] = true;
     }
   }
+  return segments;
+}
 
-  std::vector<Operand> operand_of(graph.size());
-  std::vector<bool> has_operand(graph.size(), false);
-  const auto set_operand = [&](ExprId id, Operand operand) {
-    operand_of[id.value] = operand;
-    has_operand[id.value] = true;
-  };
+/// The operand that reads each node once it is computed (or unpacked, or a literal).
+class Operands {
+ public:
+  explicit Operands(std::size_t nodes) : of_(nodes), known_(nodes, false) {}
+  void set(ExprId id, Operand operand) {
+    of_[id.value] = operand;
+    known_[id.value] = true;
+  }
+  bool known(ExprId id) const { return known_[id.value]; }
+  const Operand& operator[](ExprId id) const { return of_[id.value]; }
+
+ private:
+  std::vector<Operand> of_;
+  std::vector<bool> known_;
+};
+
+/// Input slots for the input elements the body reads, and the arguments it never reads.
+void unpack_inputs(const FunctionSpec& spec, const InputIndex& input_of, const std::vector<bool>& used,
+                   Operands& operands, Program& program) {
   const auto passed_to_a_call = [&spec](const Argument& in) {
     for (std::size_t c = 0; c < spec.calls.size(); ++c)
       for (const Argument& argument : spec.calls[c].arguments)
@@ -214,62 +235,94 @@ Program build_program(const sym::Graph& graph, const FunctionSpec& spec, const C
     for (const ExprId element : in.elements) {
       if (!used[element.value]) continue;
       any = true;
-      if (has_operand[element.value]) continue;  // an input listed twice
-      set_operand(element, {Operand::Kind::Input, static_cast<int>(program.inputs.size()), 0.0});
-      program.inputs.push_back({input_of[element].first, input_of[element].second});
+      if (operands.known(element)) continue;  // an input listed twice
+      operands.set(element, {Operand::Kind::Input, static_cast<int>(program.inputs.size()), 0.0});
+      const auto& [local, at] = input_of.at(element);
+      program.inputs.push_back({local, at});
     }
     if (!any) program.unused_arguments.push_back(in.name);
   }
+}
+
+/// Call-result slots for the result elements the body reads.
+void unpack_call_results(const FunctionSpec& spec, const std::vector<bool>& used, Operands& operands, Program& program) {
   for (std::size_t c = 0; c < spec.calls.size(); ++c) {
     const Argument& result = spec.calls[c].result;
     for (std::size_t k = 0; k < result.elements.size(); ++k) {
       if (!used[result.elements[k].value]) continue;
-      set_operand(result.elements[k], {Operand::Kind::CallResult, static_cast<int>(program.call_results.size()), 0.0});
+      operands.set(result.elements[k], {Operand::Kind::CallResult, static_cast<int>(program.call_results.size()), 0.0});
       program.call_results.push_back({result.element_names[k], element_of(result, k), c});
     }
   }
+}
 
-  for (std::size_t s = 0; s < segments; ++s) {
-    for (const ExprId id : segment_nodes[s])
-      if (graph.node(id).op == Op::Constant) set_operand(id, {Operand::Kind::Literal, 0, graph.node(id).payload});
-    for (const ExprId id : emission_order(graph, segment_nodes[s])) {
-      const sym::Node& n = graph.node(id);
-      if (n.op == Op::Constant || n.op == Op::Symbol) continue;
-      Instruction instruction;
-      instruction.temp = static_cast<int>(program.instructions.size());
-      instruction.op = n.op;
-      instruction.a = operand_of[n.a.value];
-      if (sym::traits(n.op).arity == 2) instruction.b = operand_of[n.b.value];
-      if (n.op == Op::IntPow) instruction.exponent = static_cast<int>(n.payload);
-      set_operand(id, {Operand::Kind::Temp, instruction.temp, 0.0});
-      program.instructions.push_back(instruction);
-      count(program.stats, n);
+/// Literals for the constants of one segment, then one numbered temporary per computed node.
+void compute_segment(const sym::Graph& graph, const std::vector<ExprId>& nodes, Operands& operands, Program& program) {
+  for (const ExprId id : nodes)
+    if (graph.node(id).op == Op::Constant) operands.set(id, {Operand::Kind::Literal, 0, graph.node(id).payload});
+  for (const ExprId id : emission_order(graph, nodes)) {
+    const sym::Node& n = graph.node(id);
+    if (n.op == Op::Constant || n.op == Op::Symbol) continue;
+    Instruction instruction;
+    instruction.temp = static_cast<int>(program.instructions.size());
+    instruction.op = n.op;
+    instruction.a = operands[n.a];
+    if (sym::traits(n.op).arity == 2) instruction.b = operands[n.b];
+    if (n.op == Op::IntPow) instruction.exponent = static_cast<int>(n.payload);
+    operands.set(id, {Operand::Kind::Temp, instruction.temp, 0.0});
+    program.instructions.push_back(instruction);
+    count(program.stats, n);
+  }
+}
+
+/// Call `c` after the instructions so far: arguments passed by name or built in locals.
+void place_call(const FunctionSpec& spec, std::size_t c, const CalleeStats& callees, const Operands& operands,
+                Program& program) {
+  const Call& call = spec.calls[c];
+  const auto callee = callees.find(call.callee);
+  if (callee == callees.end()) {
+    throw Error(fmt::format("function {}: calls {}, which is not generated before it", spec.name, call.callee));
+  }
+  CallStatement statement{program.instructions.size(), call.callee, {}, {}, call.result.shape, call.result.name};
+  for (const Argument& argument : call.arguments) {
+    std::string name = passed_by_name(spec, c, argument);
+    if (name.empty()) {
+      ArgumentLocal local{argument.shape, argument.name, {}};
+      for (std::size_t k = 0; k < argument.elements.size(); ++k)
+        local.fills.push_back({element_of(argument, k), operands[argument.elements[k]]});
+      statement.locals.push_back(std::move(local));
+      name = argument.name;
     }
-    if (s == spec.calls.size()) break;
-    const Call& call = spec.calls[s];
-    const auto callee = callees.find(call.callee);
-    if (callee == callees.end()) {
-      throw Error(fmt::format("function {}: calls {}, which is not generated before it", spec.name, call.callee));
-    }
-    CallStatement statement{program.instructions.size(), call.callee, {}, {}, call.result.shape, call.result.name};
-    for (const Argument& argument : call.arguments) {
-      std::string text = passed_by_name(spec, s, argument);
-      if (text.empty()) {
-        ArgumentLocal local{argument.shape, argument.name, {}};
-        for (std::size_t k = 0; k < argument.elements.size(); ++k)
-          local.fills.push_back({element_of(argument, k), operand_of[argument.elements[k].value]});
-        statement.locals.push_back(std::move(local));
-        text = argument.name;
-      }
-      statement.arguments.push_back(std::move(text));
-    }
-    program.calls.push_back(std::move(statement));
-    program.stats += callee->second;
+    statement.arguments.push_back(std::move(name));
+  }
+  program.calls.push_back(std::move(statement));
+  program.stats += callee->second;
+}
+
+}  // namespace
+
+int multiplications_for_power(int exponent) {
+  const auto n = static_cast<unsigned>(exponent);
+  return (std::bit_width(n) - 1) + (std::popcount(n) - 1);  // squarings + extra multiplications
+}
+
+Program build_program(const sym::Graph& graph, const FunctionSpec& spec, const CalleeStats& callees) {
+  Program program;
+  program.function_name = spec.name;
+  const InputIndex input_of = index_inputs(graph, spec);
+  const ResultIndex result_of = index_call_results(graph, spec, input_of);
+  const Segments segments = cut_into_segments(graph, spec, input_of, result_of);
+  Operands operands(graph.size());
+  unpack_inputs(spec, input_of, segments.used, operands, program);
+  unpack_call_results(spec, segments.used, operands, program);
+  for (std::size_t s = 0; s < segments.nodes.size(); ++s) {
+    compute_segment(graph, segments.nodes[s], operands, program);
+    if (s < spec.calls.size()) place_call(spec, s, callees, operands, program);
   }
   check_names(spec, program);
   for (const Argument& out : spec.outputs)
     for (std::size_t k = 0; k < out.elements.size(); ++k)
-      program.outputs.push_back({element_of(out, k), operand_of[out.elements[k].value]});
+      program.outputs.push_back({element_of(out, k), operands[out.elements[k]]});
   return program;
 }
 

@@ -31,7 +31,13 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "usage: engine_per_call FILE.json [calls]\n");
     return 2;
   }
-  const flightsim::params::Params p = flightsim::params::load_params_file(argv[1]);
+  flightsim::params::Params p;
+  try {
+    p = flightsim::params::load_params_file(argv[1]);
+  } catch (const flightsim::params::InputError& error) {
+    std::fprintf(stderr, "engine_per_call: %s\n", error.what());
+    return 2;
+  }
   const long calls = argc > 2 ? std::atol(argv[2]) : 200000;
   const int n = p.coordinate_count();
   for (const auto engine : {flightsim::Engine::Generated, flightsim::Engine::Reference}) {

@@ -388,7 +388,8 @@ std::string to_json_text(const Params& params) {
                         {"base_hinges", point_list(params.base_hinges)},
                         {"platform_hinges", point_list(params.platform_hinges)}};
   }
-  root["gravity"] = params.gravity;
+  // A kinematics-only file needs no g0 (it may still state one).
+  if (params.platform || params.gravity != 0.0) root["gravity"] = params.gravity;
   if (params.platform) {
     const PlatformParams& body = *params.platform;
     root["platform"] = {{"mass", body.mass}, {"inertia", vector(body.inertia)}};

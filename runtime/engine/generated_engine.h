@@ -1,7 +1,9 @@
 // The generated parameterized solvers behind the Solver facade: one compiled variant per ring count,
-// chosen by the file's number of rings. Kept out of solver.h so that only the variants' translation
-// units compile the large generated headers.
+// chosen by the file's number of rings and bound to its parameters once. Kept out of solver.h's
+// includes of generated code, so that only the variants' translation units compile the large headers.
 #pragma once
+
+#include <functional>
 
 #include "params/params.h"
 #include "runtime/reference/fk_algorithms.h"
@@ -9,22 +11,26 @@
 
 namespace flightsim::generated_engine {
 
-/// Throws params::InputError when no generated solver for p's ring count is compiled in (never
-/// answers through the reference instead). Sizes as ref::: q of 6 + n, M of n.
-void require_variant(const params::Params& p);
+/// The functions of one generated solver with its Params<T> filled from one parameter set (sizes as
+/// ref::: q of 6 + n, M of n).
+struct BoundFunctions {
+  std::function<params::Vec6(const params::Vec6& pose)> leg_lengths;
+  std::function<params::Mat6(const params::Vec6& pose)> leg_jacobian;
+  std::function<params::Vec6(const params::Vec6& pose, const params::Vec6& pose_rate)> leg_rates;
+  std::function<params::Vec6(const params::Vec6& pose, const params::Vec6& pose_rate, const params::Vec6& pose_acc)>
+      leg_accelerations;
+  std::function<params::Efforts(const params::VecQ& q, const params::VecQ& qd, const params::VecQ& qdd)>
+      inverse_dynamics;
+  std::function<params::VecQ(const params::VecQ& q, const params::VecQ& qd, const params::Vec6& F,
+                             const params::VecM& M)>
+      forward_dynamics;
+  /// det W of the ring axes at q: the generated function for three rings, 1 for fewer.
+  std::function<double(const params::VecQ& q)> gimbal_determinant;
+};
 
-params::Vec6 leg_lengths(const params::Params& p, const params::Vec6& pose);
-params::Mat6 leg_jacobian(const params::Params& p, const params::Vec6& pose);
-params::Vec6 leg_rates(const params::Params& p, const params::Vec6& pose, const params::Vec6& pose_rate);
-params::Vec6 leg_accelerations(const params::Params& p, const params::Vec6& pose, const params::Vec6& pose_rate,
-                               const params::Vec6& pose_acc);
-params::Efforts inverse_dynamics(const params::Params& p, const params::VecQ& q, const params::VecQ& qd,
-                                 const params::VecQ& qdd);
-params::VecQ forward_dynamics(const params::Params& p, const params::VecQ& q, const params::VecQ& qd,
-                              const params::Vec6& F, const params::VecM& M);
-/// The generated L and dL/dq, for the forward-kinematics iterations of fk_algorithms.h.
-ref::LegModel leg_model(const params::Params& p);
-/// det W of the ring axes at q: the generated function for three rings, 1 for fewer.
-double gimbal_determinant(const params::Params& p, const params::VecQ& q);
+/// The generated solver for p's ring count with p's values converted to its Params<T>. Throws
+/// params::InputError when no generated solver for that ring count is compiled in (it never answers
+/// through the reference instead).
+BoundFunctions bind(const params::Params& p);
 
 }  // namespace flightsim::generated_engine

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "params/params.h"
+#include "runtime/engine/generated_engine.h"
 #include "runtime/reference/fk_algorithms.h"
 #include "runtime/reference/reference.h"
 
@@ -52,6 +53,7 @@ class Solver {
   params::Params params_;
   ref::Mechanism mechanism_;
   Engine engine_;
+  generated_engine::BoundFunctions generated_;  ///< bound once (empty functions for the reference engine)
 };
 
 }  // namespace flightsim

@@ -118,6 +118,7 @@ flightsim_add_catch_test(reference_test
 # runtime/engine: the Solver facade and the singularity measures
 flightsim_add_catch_test(engine_test
   SOURCES engine/solver_test.cpp engine/conditioning_test.cpp engine/machine_forward_kinematics_test.cpp
+          engine/general_engine_test.cpp
   LIBRARIES flightsim_runtime)
 # Generated vs reference vs physics; two solvers generated at build time from a committed parameter file.
 flightsim_generate_solver(crosscheck_offset_solver CONFIG crosscheck/offset_params.json NAME offset_solver

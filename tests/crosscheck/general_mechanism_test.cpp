@@ -19,6 +19,7 @@
 #include "runtime/reference/reference.h"
 #include "support/compare.h"
 #include "support/generated_params.h"
+#include "support/mechanism_params.h"
 #include "two_axis_cabin_solver.hpp"
 
 namespace {
@@ -48,29 +49,6 @@ double condition(const Eigen::MatrixXd& a) {
 /// The leg wrench matrix (columns s_i ; r_i × s_i) at the pose, whose condition bounds the leg-force error.
 double wrench_condition(const ref::Mechanism& mech, const params::Vec6& pose) {
   return condition(ref::leg_line_matrix(mech, pose));
-}
-
-/// A parameter set holding exactly `mech` (so that the generated Params<T> can be filled from it).
-params::Params params_of(const ref::Mechanism& mech) {
-  params::Params p;
-  const auto point = [](const params::Vec3& v) { return params::Point3{v.x(), v.y(), v.z()}; };
-  const auto entries = [](const params::Mat3& j) {
-    return params::InertiaEntries{j(0, 0), j(1, 1), j(2, 2), j(0, 1), j(0, 2), j(1, 2)};
-  };
-  for (std::size_t i = 0; i < 6; ++i) {
-    p.base_hinges[i] = point(mech.base_hinges[i]);
-    p.platform_hinges[i] = point(mech.platform_hinges[i]);
-  }
-  p.h = mech.h;
-  p.gravity = mech.gravity;
-  p.platform = params::PlatformParams{mech.platform->mass, entries(mech.platform->inertia), point(mech.platform->com_offset)};
-  p.center_offset = point(mech.center_offset);
-  for (std::size_t k = 0; k < mech.rings.size(); ++k) {
-    const ref::Ring& ring = mech.rings[k];
-    p.rings.push_back({"ring " + std::to_string(k + 1), point(ring.axis), ring.body.mass, entries(ring.body.inertia),
-                       point(ring.body.com_offset)});
-  }
-  return p;
 }
 
 /// Every function of a solver with `Rings` rings (and dynamics unless kinematics-only) against the
@@ -201,7 +179,7 @@ TEST_CASE("The runtime-parameter solver equals the reference on random general m
        {HingeLayout::SixSix, HingeLayout::ThreeThree, HingeLayout::SixThree, HingeLayout::ThreeSix}) {
     for (int m = 0; m < 5; ++m) {
       const ref::Mechanism mech = random.mechanism(layout, 3);
-      const Parameterized solver{test_support::to_generated<double>(params_of(mech))};
+      const Parameterized solver{test_support::to_generated<double>(test_support::params_of(mech))};
       for (int n = 0; n < 20; ++n) {
         const GeneralState s = random.state(mech);
         INFO(ref::testing::layout_name(layout) << " mechanism " << m << ", state " << n << ": q = " << s.q.transpose());

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <vector>
@@ -111,7 +112,9 @@ class Reader {
     numbers(value, key, out);
     const double norm = std::sqrt(out[0] * out[0] + out[1] * out[1] + out[2] * out[2]);
     if (!(norm > 0.0) || !std::isfinite(norm)) fail(key, "the axis must be a non-zero vector of finite length");
-    for (double& x : out) x /= norm;
+    // A vector normalised once (e.g. written by to_json_text) is kept as it is, so the round trip is exact.
+    if (std::abs(norm - 1.0) > 4.0 * std::numeric_limits<double>::epsilon())
+      for (double& x : out) x /= norm;
   }
 
   static std::string shape_of(const Json& value) {

@@ -115,7 +115,8 @@ TEST_CASE("to_json_text round-trips every value exactly", "[params]") {
     p.platform_hinges[4] = {-0.2, -0.5 + 1e-17, -0.01};
     p.platform->com_offset = {0.01, 0.0, -0.2};
     p.rings.resize(1);
-    p.rings[0].axis = {0.6, 0.0, 0.8};
+    const double norm = std::sqrt(0.3 * 0.3 + 0.7 * 0.7 + 1.1 * 1.1);
+    p.rings[0].axis = {0.3 / norm, -0.7 / norm, 1.1 / norm};  // normalised, as the reader stores it
     p.rings[0].com_offset = {0.0, 0.3, 0.0};
   }
   SECTION("kinematics only, no turntable") {

@@ -19,7 +19,7 @@ build=${FIRMWARE_BUILD_DIR:-build-fw}
 # The committed generated/ is what ships (install(DIRECTORY generated/flightsim)), so check exactly it;
 # generated.up_to_date in the main suite keeps it equal to the generator's output.
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DFLIGHTSIM_BUILD_BENCHMARKS=OFF -DFLIGHTSIM_REGENERATE=OFF >/dev/null
-targets=(robustness_test)
+targets=(robustness_test firmware_user_solvers)
 if command -v qemu-system-arm >/dev/null && command -v python3 >/dev/null; then
   targets+=(m4_probe_host)
 else

@@ -238,6 +238,7 @@ TEST_CASE("The closed-loop source goes through the same CSV writer, report and o
   const test::TempDir dir("closed-loop-pipeline");
   SimulateOptions options = options_in(dir, 2.0, 100.0);
   options.closed_loop = ClosedLoopOptions{};
+  options.closed_loop->perturbation.resize(9);  // 6 + 3 rings of the default machine
   options.closed_loop->perturbation << 0.01, -0.005, 0.004, 0.02, -0.01, 0.015, 0.05, -0.04, 0.03;
   const RunResult r = run(options, params::default_params());
   CHECK(r.outcome.completed());

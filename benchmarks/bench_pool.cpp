@@ -45,8 +45,8 @@ Pool make_pool(const params::Params& params, std::size_t size, std::uint64_t see
   reserve_all(pool.f, size);
   for (std::size_t k = 0; k < size; ++k) {
     params::Vec9 q, qd, qdd;
-    q << kMaxTranslationXY * unit(rng), kMaxTranslationXY * unit(rng), kMaxHeave * unit(rng),
-        kMaxTilt * unit(rng), kMaxTilt * unit(rng), kMaxTilt * unit(rng), angle(rng), angle(rng), angle(rng);
+    q << kMaxTranslationXY * unit(rng), kMaxTranslationXY * unit(rng), kMaxHeave * unit(rng), kMaxTilt * unit(rng),
+        kMaxTilt * unit(rng), kMaxTilt * unit(rng), angle(rng), angle(rng), angle(rng);
     for (int i = 0; i < 9; ++i) qd(i) = rate(rng);
     for (int i = 0; i < 9; ++i) qdd(i) = rate(rng);
     const params::Vec6 pose = q.head<6>();

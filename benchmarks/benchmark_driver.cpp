@@ -59,8 +59,7 @@ std::vector<std::vector<double>> results(const Sink& s, const std::string& funct
 }
 
 /// max over blocks of max|x - r| / max|r| (absolute for forward kinematics, whose poses can be ~0).
-double distance(const std::vector<std::vector<double>>& x, const std::vector<std::vector<double>>& r,
-                bool absolute) {
+double distance(const std::vector<std::vector<double>>& x, const std::vector<std::vector<double>>& r, bool absolute) {
   double worst = 0;
   for (std::size_t b = 0; b < r.size(); ++b) {
     double scale = absolute ? 1.0 : std::numeric_limits<double>::min();
@@ -104,8 +103,8 @@ bool check_kernel(const Pool& pool, const Kernel& kernel, const Kernel& referenc
   }
   const bool ok = worst <= tolerance;
   if (&kernel != &reference) {
-    std::printf("check %s max_error=%.3e tolerance=%.3e worst_state=%zu %s\n", kernel.name().c_str(), worst,
-                tolerance, worst_state, ok ? "ok" : "MISMATCH");
+    std::printf("check %s max_error=%.3e tolerance=%.3e worst_state=%zu %s\n", kernel.name().c_str(), worst, tolerance,
+                worst_state, ok ? "ok" : "MISMATCH");
   }
   if (fk && &kernel == &reference) {  // only the reference iterates to convergence
     std::printf("fk %s max_leg_residual=%.3e mean_iterations=%.2f\n", kernel.name().c_str(), worst_residual,

@@ -26,14 +26,14 @@ int benchmark_main(int argc, char** argv, std::vector<Kernel> (*table)(const Poo
   const std::vector<Kernel> kernels = table(pool);
   const std::size_t pool_size = pool.d.pose.size();
   for (const Kernel& kernel : kernels) {
-    benchmark::RegisterBenchmark(kernel.name().c_str(),
-                                 [&kernel, pool_size](benchmark::State& state) { run_kernel(state, kernel, pool_size); });
+    benchmark::RegisterBenchmark(
+        kernel.name().c_str(), [&kernel, pool_size](benchmark::State& state) { run_kernel(state, kernel, pool_size); });
   }
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::AddCustomContext("flightsim_flags", FLIGHTSIM_BENCH_FLAGS);
-  benchmark::AddCustomContext("flightsim_pool", std::to_string(pool_size) + " states, seed " +
-                                                    std::to_string(kPoolSeed));
+  benchmark::AddCustomContext("flightsim_pool",
+                              std::to_string(pool_size) + " states, seed " + std::to_string(kPoolSeed));
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   return 0;

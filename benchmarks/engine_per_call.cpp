@@ -47,11 +47,14 @@ int main(int argc, char** argv) {
       flightsim::params::Vec6 pose = flightsim::params::Vec6::Constant(1e-3 * static_cast<double>(k % 7));
       return solver.leg_lengths(pose)[0];
     });
-    const double dynamics = p.platform ? nanoseconds_per_call(calls, [&solver, n](long k) {
-      const flightsim::params::VecQ q = flightsim::params::VecQ::Constant(n, 1e-3 * static_cast<double>(k % 7));
-      return solver.inverse_dynamics(q, q, q).F[0];
-    })
-                                       : 0.0;
+    const double dynamics =
+        p.platform ? nanoseconds_per_call(calls,
+                                          [&solver, n](long k) {
+                                            const flightsim::params::VecQ q =
+                                                flightsim::params::VecQ::Constant(n, 1e-3 * static_cast<double>(k % 7));
+                                            return solver.inverse_dynamics(q, q, q).F[0];
+                                          })
+                   : 0.0;
     std::printf("%s: leg_lengths %.0f ns/call, inverse_dynamics %.0f ns/call (%d coordinates)\n", name, legs, dynamics,
                 n);
   }

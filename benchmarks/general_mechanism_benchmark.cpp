@@ -2,10 +2,10 @@
 // for a general 6-6 machine with tilted ring axes and off-centre masses baked from its parameter file
 // (gen_general_6_6, tests/crosscheck/mechanisms/general_6_6.json) and for the runtime-parameter solver
 // (gen, hinge points, axes and offsets as inputs) with the default parameters, side by side in one run.
-#include <benchmark/benchmark.h>
-
 #include <array>
 #include <random>
+
+#include <benchmark/benchmark.h>
 
 #include "flightsim/default_solver.hpp"
 #include "flightsim/solver.hpp"
@@ -26,7 +26,9 @@ struct States {
   std::array<Vec9, 256> q, qd, qdd;
   States() {
     std::mt19937_64 engine(20261217);
-    const auto uniform = [&engine](double bound) { return std::uniform_real_distribution<double>(-bound, bound)(engine); };
+    const auto uniform = [&engine](double bound) {
+      return std::uniform_real_distribution<double>(-bound, bound)(engine);
+    };
     const double box[9] = {0.1, 0.1, 0.08, 0.25, 0.25, 0.25, 3.14159, 3.14159, 3.14159};
     for (std::size_t k = 0; k < q.size(); ++k) {
       for (int j = 0; j < 9; ++j) {
@@ -65,7 +67,8 @@ void leg_lengths_general(benchmark::State& state) {
 }
 void leg_lengths_parameterized(benchmark::State& state) {
   const gen::Params<double> p = generated_engine::to_generated<double>(params::default_params());
-  run(state, [&p](const States& s, std::size_t k) { benchmark::DoNotOptimize(gen::leg_lengths(p, Vec6(s.q[k].head<6>()))); });
+  run(state,
+      [&p](const States& s, std::size_t k) { benchmark::DoNotOptimize(gen::leg_lengths(p, Vec6(s.q[k].head<6>()))); });
 }
 void inverse_dynamics_default(benchmark::State& state) {
   Vec6 F;

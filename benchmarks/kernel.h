@@ -87,14 +87,14 @@ Eigen::Matrix<T, 9, 9>& m9_of(Sink& sink) {
 }
 
 /// Variant names, as they appear in benchmark names `<function>/<variant>` and in RESULTS.md.
-inline constexpr const char* kGenerated = "generated";              ///< gen_default, double
-inline constexpr const char* kGeneratedFloat = "generated_float";   ///< gen_default, float
-inline constexpr const char* kGeneratedParam = "generated_param";   ///< gen with a runtime Params<double>
-inline constexpr const char* kReference = "reference";              ///< hand-written flightsim::ref
-inline constexpr const char* kSympy = "sympy";                      ///< flightsim::peers::sympy
-inline constexpr const char* kGinac = "ginac";                      ///< flightsim::peers::ginac
-inline constexpr const char* kHand = "hand";                        ///< flightsim::peers::hand, double
-inline constexpr const char* kHandFloat = "hand_float";             ///< flightsim::peers::hand, float
+inline constexpr const char* kGenerated = "generated";             ///< gen_default, double
+inline constexpr const char* kGeneratedFloat = "generated_float";  ///< gen_default, float
+inline constexpr const char* kGeneratedParam = "generated_param";  ///< gen with a runtime Params<double>
+inline constexpr const char* kReference = "reference";             ///< hand-written flightsim::ref
+inline constexpr const char* kSympy = "sympy";                     ///< flightsim::peers::sympy
+inline constexpr const char* kGinac = "ginac";                     ///< flightsim::peers::ginac
+inline constexpr const char* kHand = "hand";                       ///< flightsim::peers::hand, double
+inline constexpr const char* kHandFloat = "hand_float";            ///< flightsim::peers::hand, float
 
 /// True for the single-precision variants (their names end in "_float"; they fill the sink's float slots).
 inline bool is_single_precision(const std::string& variant) {

@@ -1,9 +1,9 @@
 // Benchmarks - dynamics kernels of the generated solvers: gen_default in double and float, and the
 // parameterized gen with a runtime Params<double>.
-#include "runtime/engine/generated_params.h"
 #include "benchmarks/kernel.h"
 #include "flightsim/default_solver.hpp"
 #include "flightsim/solver.hpp"
+#include "runtime/engine/generated_params.h"
 
 namespace flightsim::bench {
 namespace {
@@ -30,8 +30,8 @@ void add_parameterized_solver(std::vector<Kernel>& out, const Pool& pool) {
   out.push_back({"forward_dynamics", kGeneratedParam, [&s, p](std::size_t k, Sink& sink) {
                    sink.v9 = gen::forward_dynamics(p, s.q[k], s.qd[k], s.forces[k], s.torques[k]);
                  }});
-  out.push_back({"mass_matrix", kGeneratedParam,
-                 [&s, p](std::size_t k, Sink& sink) { sink.m9 = gen::mass_matrix(p, s.q[k]); }});
+  out.push_back(
+      {"mass_matrix", kGeneratedParam, [&s, p](std::size_t k, Sink& sink) { sink.m9 = gen::mass_matrix(p, s.q[k]); }});
 }
 
 }  // namespace

@@ -16,8 +16,8 @@ std::vector<Kernel> dynamics_reference_kernels(const Pool& pool) {
   out.push_back({"forward_dynamics", kReference, [&s, mech](std::size_t k, Sink& sink) {
                    sink.v9 = ref::forward_dynamics(mech, s.q[k], s.qd[k], s.forces[k], s.torques[k]);
                  }});
-  out.push_back({"mass_matrix", kReference,
-                 [&s, mech](std::size_t k, Sink& sink) { sink.m9 = ref::mass_matrix(mech, s.q[k]); }});
+  out.push_back(
+      {"mass_matrix", kReference, [&s, mech](std::size_t k, Sink& sink) { sink.m9 = ref::mass_matrix(mech, s.q[k]); }});
   return out;
 }
 

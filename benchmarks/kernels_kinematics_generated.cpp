@@ -1,9 +1,9 @@
 // Benchmarks - kinematics kernels of the generated solvers: gen_default in double and float, and the
 // parameterized gen with a runtime Params<double>.
-#include "runtime/engine/generated_params.h"
 #include "benchmarks/kernel.h"
 #include "flightsim/default_solver.hpp"
 #include "flightsim/solver.hpp"
+#include "runtime/engine/generated_params.h"
 
 namespace flightsim::bench {
 namespace {

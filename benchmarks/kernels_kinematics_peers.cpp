@@ -22,7 +22,8 @@ template <typename T, auto LegLengths, auto LegJacobian, auto LegRates, auto For
 void add_peer(std::vector<Kernel>& out, const Pool& pool, const char* variant) {
   const States<T>& s = states_of<T>(pool);
   out.push_back({"leg_lengths", variant, [&s](std::size_t k, Sink& sink) { v6_of<T>(sink) = LegLengths(s.pose[k]); }});
-  out.push_back({"leg_jacobian", variant, [&s](std::size_t k, Sink& sink) { m6_of<T>(sink) = LegJacobian(s.pose[k]); }});
+  out.push_back(
+      {"leg_jacobian", variant, [&s](std::size_t k, Sink& sink) { m6_of<T>(sink) = LegJacobian(s.pose[k]); }});
   out.push_back({"leg_rates", variant,
                  [&s](std::size_t k, Sink& sink) { v6_of<T>(sink) = LegRates(s.pose[k], s.pose_rate[k]); }});
   out.push_back({"forward_kinematics", variant, [&s](std::size_t k, Sink& sink) {

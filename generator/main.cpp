@@ -25,14 +25,14 @@ using flightsim::model::CatalogOutput;
 constexpr int kInternalErrorExit = 3;
 
 struct Options {
-  std::string out_dir, check_dir, templates_dir = flightsim::generator::default_templates_dir(), config, name = "solver",
-              namespace_name = "flightsim::gen_custom", scalar = "template";
+  std::string out_dir, check_dir, templates_dir = flightsim::generator::default_templates_dir(), config,
+                                  name = "solver", namespace_name = "flightsim::gen_custom", scalar = "template";
   bool report = false, prune = false, parameterized = false;
 };
 
 void print_report(const CatalogOutput& output) {
-  fmt::print("{:<45} {:<24} {:>7} {:>7} {:>7} {:>5} {:>5} {:>7} {:>7}\n", "file", "function", "add/sub", "mul",
-             "div", "sqrt", "trig", "other", "total");
+  fmt::print("{:<45} {:<24} {:>7} {:>7} {:>7} {:>5} {:>5} {:>7} {:>7}\n", "file", "function", "add/sub", "mul", "div",
+             "sqrt", "trig", "other", "total");
   for (const auto& r : output.report) {
     fmt::print("{:<45} {:<24} {:>7} {:>7} {:>7} {:>5} {:>5} {:>7} {:>7}\n", r.file, r.function, r.stats.adds,
                r.stats.muls, r.stats.divs, r.stats.sqrts, r.stats.trig, r.stats.other, r.stats.total());
@@ -41,7 +41,8 @@ void print_report(const CatalogOutput& output) {
 
 bool is_identifier(const std::string& s) {
   if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
-  return std::all_of(s.begin(), s.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
+  return std::all_of(s.begin(), s.end(),
+                     [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
 }
 
 /// --namespace becomes C++ and --name a file name: reject what would not compile or would leave --out.
@@ -57,7 +58,8 @@ void check_names(const Options& o) {
     start = sep + 2;
   }
   if (!is_identifier(o.name)) {
-    throw flightsim::codegen::Error("--name '" + o.name + "': expected a C identifier-like file name without folders or .hpp");
+    throw flightsim::codegen::Error("--name '" + o.name +
+                                    "': expected a C identifier-like file name without folders or .hpp");
   }
 }
 
@@ -89,7 +91,8 @@ int run(const Options& o) {
   if (!o.check_dir.empty()) {
     const std::string problems = flightsim::codegen::check_up_to_date(o.check_dir, output.files);
     if (!problems.empty()) {
-      std::cerr << "flightsim-codegen: " << o.check_dir << " is not up to date:\n" << problems
+      std::cerr << "flightsim-codegen: " << o.check_dir << " is not up to date:\n"
+                << problems
                 << (o.config.empty() ? "Run `cmake --build build --target update-generated` to rewrite it.\n"
                                      : "Run the same command with --out instead of --check to rewrite it.\n");
       return 1;
@@ -101,17 +104,20 @@ int run(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"flightsim-codegen: generates branch-free C++ solvers (Eigen only) for the 9-DOF flight simulator.\n"
-               "Without --config it produces exactly the headers committed under generated/."};
+  CLI::App app{
+      "flightsim-codegen: generates branch-free C++ solvers (Eigen only) for the 9-DOF flight simulator.\n"
+      "Without --config it produces exactly the headers committed under generated/."};
   Options o;
   app.add_option("--out", o.out_dir, "Write the generated headers under DIR (only changed files are touched)");
-  app.add_option("--check", o.check_dir, "Compare with the headers under DIR; exit 1 and show the first "
-                                         "differing line if any is missing, extra or stale");
+  app.add_option("--check", o.check_dir,
+                 "Compare with the headers under DIR; exit 1 and show the first "
+                 "differing line if any is missing, extra or stale");
   app.add_flag("--report", o.report, "Print the operation counts per function (after CSE)");
   app.add_flag("--prune", o.prune, "With --out: delete *.hpp files in the output folders that are no longer produced");
   app.add_option("--templates", o.templates_dir,
                  "Folder with header.h.tmpl, function.h.tmpl, struct.h.tmpl (default: "
-                 "../share/flightsim/templates next to this program, here " + o.templates_dir + ")")
+                 "../share/flightsim/templates next to this program, here " +
+                     o.templates_dir + ")")
       ->check(CLI::ExistingDirectory);
   app.add_option("--config", o.config, "Parameter file (JSON; keys in docs/parameters.md): generate one solver for it")
       ->check(CLI::ExistingFile);

@@ -38,18 +38,45 @@ std::span<double> ring(Params& p, Member RingParams::*member) {
 }
 
 /// The four rows of ring K ("outer", "middle", "inner" by position).
-#define FLIGHTSIM_RING_ROWS(K, NAME, KEY, LABEL)                                                                    \
-  Field{NAME "_axis", KEY ".axis", 3, Shape::Array, Rule::Axis, true, "",                                          \
-        LABEL " axis in its carrier's frame (unit vector)", true, K,                                               \
-        [](Params& p) { return ring<K>(p, &RingParams::axis); }},                                                  \
-      Field{NAME "_mass", KEY ".mass", 1, Shape::Number, Rule::Positive, false, "kg", LABEL " mass (kg)", true, K, \
-            [](Params& p) { return ring<K>(p, &RingParams::mass); }},                                              \
-      Field{NAME "_inertia", KEY ".inertia", 6, Shape::Array, Rule::Inertia, false, "kg·m²",                       \
-            LABEL " inertia, [Ixx, Iyy, Izz, Ixy, Ixz, Iyz] about its mass centre (kg m^2)", true, K,              \
-            [](Params& p) { return ring<K>(p, &RingParams::inertia); }},                                           \
-      Field{NAME "_com_offset", KEY ".com_offset", 3, Shape::Array, Rule::Finite, true, "m",                       \
-            LABEL " mass centre in its own frame, origin C (m)", true, K,                                          \
-            [](Params& p) { return ring<K>(p, &RingParams::com_offset); }}
+#define FLIGHTSIM_RING_ROWS(K, NAME, KEY, LABEL)                                             \
+  Field{NAME "_axis",                                                                        \
+        KEY ".axis",                                                                         \
+        3,                                                                                   \
+        Shape::Array,                                                                        \
+        Rule::Axis,                                                                          \
+        true,                                                                                \
+        "",                                                                                  \
+        LABEL " axis in its carrier's frame (unit vector)",                                  \
+        true,                                                                                \
+        K,                                                                                   \
+        [](Params& p) { return ring<K>(p, &RingParams::axis); }},                            \
+      Field{NAME "_mass",                                                                    \
+            KEY ".mass",                                                                     \
+            1,                                                                               \
+            Shape::Number,                                                                   \
+            Rule::Positive,                                                                  \
+            false,                                                                           \
+            "kg",                                                                            \
+            LABEL " mass (kg)",                                                              \
+            true,                                                                            \
+            K,                                                                               \
+            [](Params& p) { return ring<K>(p, &RingParams::mass); }},                        \
+      Field{NAME "_inertia",                                                                 \
+            KEY ".inertia",                                                                  \
+            6,                                                                               \
+            Shape::Array,                                                                    \
+            Rule::Inertia,                                                                   \
+            false,                                                                           \
+            "kg·m²",                                                                         \
+            LABEL " inertia, [Ixx, Iyy, Izz, Ixy, Ixz, Iyz] about its mass centre (kg m^2)", \
+            true,                                                                            \
+            K,                                                                               \
+            [](Params& p) { return ring<K>(p, &RingParams::inertia); }},                     \
+      Field {                                                                                \
+    NAME "_com_offset", KEY ".com_offset", 3, Shape::Array, Rule::Finite, true, "m",         \
+        LABEL " mass centre in its own frame, origin C (m)", true, K,                        \
+        [](Params& p) { return ring<K>(p, &RingParams::com_offset); }                        \
+  }
 
 const std::array<Field, 26> kFields = {{
     {"n1", "geometry.n1", 1, Shape::Number, Rule::Positive, false, "m", "platform hexagon long side (m)", false, -1,
@@ -60,8 +87,8 @@ const std::array<Field, 26> kFields = {{
      [](Params& p) { return in(p.hexagon, &Hexagon::n2); }},
     {"m2", "geometry.m2", 1, Shape::Number, Rule::Positive, false, "m", "base hexagon short side (m)", false, -1,
      [](Params& p) { return in(p.hexagon, &Hexagon::m2); }},
-    {"h", "geometry.h", 1, Shape::Number, Rule::Positive, false, "m", "home height of the platform centre A above B (m)",
-     true, -1, [](Params& p) { return one(p.h); }},
+    {"h", "geometry.h", 1, Shape::Number, Rule::Positive, false, "m",
+     "home height of the platform centre A above B (m)", true, -1, [](Params& p) { return one(p.h); }},
     {"base_hinges", "geometry.base_hinges", 18, Shape::PointList, Rule::Finite, false, "m",
      "base hinge points b_1..b_6 in B, x, y, z each (m)", true, -1, [](Params& p) { return points(p.base_hinges); }},
     {"platform_hinges", "geometry.platform_hinges", 18, Shape::PointList, Rule::Finite, false, "m",

@@ -7,8 +7,8 @@
 
 #include <cstddef>
 #include <span>
-#include <vector>
 #include <string_view>
+#include <vector>
 
 #include "params/params.h"
 
@@ -31,9 +31,9 @@ enum class Shape {
 };
 
 struct Field {
-  std::string_view name;   ///< flat name: generated Params<T> member and generator symbol, e.g. outer_mass
-  std::string_view key;    ///< dotted path in the parameter file, e.g. turntable.rings[0].mass
-  int size;                ///< number of values (1 for a number)
+  std::string_view name;  ///< flat name: generated Params<T> member and generator symbol, e.g. outer_mass
+  std::string_view key;   ///< dotted path in the parameter file, e.g. turntable.rings[0].mass
+  int size;               ///< number of values (1 for a number)
   Shape shape;
   Rule rule;
   bool optional;           ///< may be absent from its section: Params keeps its initial value

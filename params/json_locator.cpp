@@ -1,8 +1,9 @@
 // SAX walk that tracks the key path and stops at the first parse error (see json_locator.h).
 #include "params/json_locator.h"
 
-#include <nlohmann/json.hpp>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 namespace flightsim::params {
 namespace {

@@ -6,9 +6,10 @@
 #include <fstream>
 #include <initializer_list>
 #include <limits>
-#include <nlohmann/json.hpp>
 #include <sstream>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "params/fields.h"
 #include "params/hexagon.h"
@@ -85,7 +86,8 @@ class Reader {
       if (!value.is_array() || value.size() != count) {
         fail(key, "expected an array of " + std::to_string(count) + " points [x, y, z], got " + shape_of(value));
       }
-      for (std::size_t i = 0; i < count; ++i) numbers(value[i], key + "[" + std::to_string(i) + "]", out.subspan(3 * i, 3));
+      for (std::size_t i = 0; i < count; ++i)
+        numbers(value[i], key + "[" + std::to_string(i) + "]", out.subspan(3 * i, 3));
     }
     if (field.rule == Rule::Inertia) {
       const std::string problem = inertia_problem({out[0], out[1], out[2], out[3], out[4], out[5]});
@@ -105,7 +107,8 @@ class Reader {
   void axis(const Json& value, const std::string& key, std::span<double> out) const {
     if (value.is_string()) {
       const std::string name = value.get<std::string>();
-      if (name != "x" && name != "y" && name != "z") fail(key, "expected \"x\", \"y\", \"z\" or [x, y, z], got \"" + name + "\"");
+      if (name != "x" && name != "y" && name != "z")
+        fail(key, "expected \"x\", \"y\", \"z\" or [x, y, z], got \"" + name + "\"");
       for (std::size_t i = 0; i < 3; ++i) out[i] = name[0] - 'x' == static_cast<int>(i) ? 1.0 : 0.0;
       return;
     }
@@ -190,8 +193,9 @@ void read_geometry(const Reader& r, const Json& root, Params& p) {
   const bool hexagon = g.contains("n1") || g.contains("m1") || g.contains("n2") || g.contains("m2");
   const bool points = g.contains("base_hinges") || g.contains("platform_hinges");
   if (hexagon && points) {
-    r.fail("geometry", "give either the hexagons (n1, m1, n2, m2) or the hinge points (base_hinges, "
-                       "platform_hinges), not both");
+    r.fail("geometry",
+           "give either the hexagons (n1, m1, n2, m2) or the hinge points (base_hinges, "
+           "platform_hinges), not both");
   }
   if (points) {
     read_fields(r, g, "geometry", p, {"base_hinges", "platform_hinges", "h"});
@@ -242,7 +246,8 @@ void read_turntable(const Reader& r, const Json& root, Params& p) {
     const std::string got = rings.is_array() ? std::to_string(rings.size()) + " rings" : Reader::type_name(rings);
     r.fail("turntable.rings", "expected an array of 0 to 3 rings (outermost first), got " + got);
   }
-  for (std::size_t k = 0; k < rings.size(); ++k) read_ring(r, rings[k], "turntable.rings[" + std::to_string(k) + "]", k, p);
+  for (std::size_t k = 0; k < rings.size(); ++k)
+    read_ring(r, rings[k], "turntable.rings[" + std::to_string(k) + "]", k, p);
 }
 
 void read_limits(const Reader& r, const Json& root, Params& p) {
@@ -342,7 +347,8 @@ Params with_hexagon(Params params, const Hexagon& sides) {
 
 const PlatformParams& require_platform(const Params& params, std::string_view what) {
   if (!params.platform) {
-    throw InputError(std::string(what) + " needs the platform's mass and inertia: the parameter file has no "
+    throw InputError(std::string(what) +
+                     " needs the platform's mass and inertia: the parameter file has no "
                      "\"platform\" key (it describes kinematics only)");
   }
   return *params.platform;

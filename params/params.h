@@ -66,15 +66,15 @@ struct LegLimits {
 /// positive lengths and masses, g0 >= 0, physical inertias, unit ring axes, 0..3 rings, and a leg
 /// Jacobian that is regular at home.
 struct Params {
-  std::optional<Hexagon> hexagon;         ///< set when the file describes the hinges as hexagons
-  std::array<Point3, 6> base_hinges{};    ///< b_i in B (m), leg i at index i−1; always set
-  std::array<Point3, 6> platform_hinges{};///< a_i in the platform frame (m, origin A); always set
-  double h = 0;                           ///< m: home height of A above B
-  double gravity = 0;                     ///< m/s² (g0; gravity is (0, 0, −g0) in B)
-  std::optional<PlatformParams> platform; ///< absent: a kinematics-only file (no dynamics)
-  Point3 center_offset{};                 ///< m, platform frame (d): turntable centre C = p + R_P d
-  std::vector<RingParams> rings;          ///< 0..3 rings, outermost first
-  std::optional<LegLimits> limits;        ///< absent: no stroke limits
+  std::optional<Hexagon> hexagon;           ///< set when the file describes the hinges as hexagons
+  std::array<Point3, 6> base_hinges{};      ///< b_i in B (m), leg i at index i−1; always set
+  std::array<Point3, 6> platform_hinges{};  ///< a_i in the platform frame (m, origin A); always set
+  double h = 0;                             ///< m: home height of A above B
+  double gravity = 0;                       ///< m/s² (g0; gravity is (0, 0, −g0) in B)
+  std::optional<PlatformParams> platform;   ///< absent: a kinematics-only file (no dynamics)
+  Point3 center_offset{};                   ///< m, platform frame (d): turntable centre C = p + R_P d
+  std::vector<RingParams> rings;            ///< 0..3 rings, outermost first
+  std::optional<LegLimits> limits;          ///< absent: no stroke limits
   bool operator==(const Params&) const = default;
 
   /// Number of generalised coordinates, 6 + number of rings.

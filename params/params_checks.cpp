@@ -1,11 +1,11 @@
 // Physical validity checks of parameter values (inertia tensors, hinge geometry).
 #include "params/params_checks.h"
 
-#include <Eigen/Dense>
 #include <algorithm>
 #include <charconv>
 #include <cmath>
 
+#include <Eigen/Dense>
 
 namespace flightsim::params {
 
@@ -43,8 +43,8 @@ std::string inertia_problem(const InertiaEntries& inertia) {
   for (int a = 0; a < 3; ++a) {
     const double others = moments[(a + 1) % 3] + moments[(a + 2) % 3];
     if (moments[a] > others + slack) {
-      return "violates the triangle inequality (" + moments_text(moments) + ": " + format_number(moments[a]) +
-             " > " + format_number(others) + ")";
+      return "violates the triangle inequality (" + moments_text(moments) + ": " + format_number(moments[a]) + " > " +
+             format_number(others) + ")";
     }
   }
   return {};
@@ -76,8 +76,10 @@ std::string home_singularity_problem(const std::array<Point3, 6>& base, const st
     if (combination[i] < 0.05 * combination.maxCoeff()) continue;
     legs += (legs.empty() ? "" : ", ") + std::to_string(i + 1);
   }
-  return "the home pose is singular: the wrenches of legs " + legs + " are linearly dependent (leg-wrench "
-         "singular-value ratio " + format_number(ratio) + " < " + format_number(kDegenerateGeometryRatio) + ")";
+  return "the home pose is singular: the wrenches of legs " + legs +
+         " are linearly dependent (leg-wrench "
+         "singular-value ratio " +
+         format_number(ratio) + " < " + format_number(kDegenerateGeometryRatio) + ")";
 }
 
 }  // namespace flightsim::params

@@ -25,7 +25,8 @@ inline constexpr double kTriangleTolerance = 1e-12;
 /// (s_i ; a_i × s_i / ℓ), ℓ the mean |a_i| (MODEL.md "Workspace"), span less than six dimensions
 /// numerically: σ_min/σ_max < kDegenerateGeometryRatio. The reason names the singular-value ratio and
 /// the legs of the dependent combination (the singular vector of σ_min). Preconditions: finite inputs.
-std::string home_singularity_problem(const std::array<Point3, 6>& base, const std::array<Point3, 6>& platform, double h);
+std::string home_singularity_problem(const std::array<Point3, 6>& base, const std::array<Point3, 6>& platform,
+                                     double h);
 
 /// Singular-value ratio below which the home pose counts as singular: about √eps, i.e. half of the
 /// double precision digits of every leg force would already be lost to conditioning.

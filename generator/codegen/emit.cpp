@@ -49,9 +49,11 @@ void append_call(std::string& out, const Program& program, std::size_t index) {
   fmt::format_to(line, "// Call {}: {}\n", index + 1, call.callee);
   for (const ArgumentLocal& local : call.locals) {
     fmt::format_to(line, "{} {};\n", type_text(local.shape), local.name);
-    for (const ArgumentFill& fill : local.fills) fmt::format_to(line, "{} = {};\n", element_text(fill.element), operand_text(program, fill.value));
+    for (const ArgumentFill& fill : local.fills)
+      fmt::format_to(line, "{} = {};\n", element_text(fill.element), operand_text(program, fill.value));
   }
-  fmt::format_to(line, "const {} {} = {}({});\n", type_text(call.result_shape), call.result_name, call.callee, join(call.arguments, ", "));
+  fmt::format_to(line, "const {} {} = {}({});\n", type_text(call.result_shape), call.result_name, call.callee,
+                 join(call.arguments, ", "));
   for (const CallResultSlot& slot : program.call_results)
     if (slot.call == index) fmt::format_to(line, "const T {} = {};\n", slot.local_name, element_text(slot.element));
 }
@@ -62,7 +64,8 @@ std::string body_text(const FunctionSpec& spec, const Program& program) {
   auto line = std::back_inserter(out);
   for (const std::string& unused : program.unused_arguments) fmt::format_to(line, "static_cast<void>({});\n", unused);
   fmt::format_to(line, "// Inputs ({})\n", program.inputs.size());
-  for (const InputSlot& in : program.inputs) fmt::format_to(line, "const T {} = {};\n", in.local_name, element_text(in.element));
+  for (const InputSlot& in : program.inputs)
+    fmt::format_to(line, "const T {} = {};\n", in.local_name, element_text(in.element));
   fmt::format_to(line, "// Intermediates ({})\n", program.instructions.size());
   std::size_t next_call = 0;
   const auto calls_before = [&](std::size_t position) {
@@ -117,7 +120,8 @@ std::string render_struct(const StructSpec& spec, const Templates& templates) {
     fields.push_back(fmt::format("{} {};  ///< {}", type, f.name, f.doc));
     std::vector<std::string> literals;  // Eigen's comma initializer reads row by row
     for (int r = 0; r < f.rows; ++r)
-      for (int c = 0; c < f.cols; ++c) literals.push_back(literal_text(f.defaults[static_cast<std::size_t>(r + f.rows * c)]));
+      for (int c = 0; c < f.cols; ++c)
+        literals.push_back(literal_text(f.defaults[static_cast<std::size_t>(r + f.rows * c)]));
     defaults.push_back(f.defaults.size() == 1 ? fmt::format("p.{} = {};", f.name, literals[0])
                                               : fmt::format("p.{} << {};", f.name, join(literals, ", ")));
   }
@@ -158,7 +162,8 @@ GeneratedFile emit_header(const FileSpec& file, const std::vector<FunctionSpec>&
                           const std::vector<Program>& programs, const Templates& templates) {
   FLIGHTSIM_CHECK(specs.size() == programs.size(), "emit_header: one program per spec");
   std::vector<std::string> functions, structs;
-  for (std::size_t i = 0; i < specs.size(); ++i) functions.push_back(render_function(file, specs[i], programs[i], templates));
+  for (std::size_t i = 0; i < specs.size(); ++i)
+    functions.push_back(render_function(file, specs[i], programs[i], templates));
   for (const StructSpec& s : file.structs) structs.push_back(render_struct(s, templates));
   const TemplateValues values{
       {"description", file.description},

@@ -14,35 +14,35 @@ namespace flightsim::codegen {
 
 /// One field of the emitted parameter struct.
 struct StructField {
-  std::string name;           ///< e.g. h
-  int rows = 1, cols = 1;     ///< 1 x 1: a scalar; N x 1: a vector; else a matrix
-  std::string doc;            ///< one line incl. units
+  std::string name;              ///< e.g. h
+  int rows = 1, cols = 1;        ///< 1 x 1: a scalar; N x 1: a vector; else a matrix
+  std::string doc;               ///< one line incl. units
   std::vector<double> defaults;  ///< rows * cols values, column-major (element (r, c) at r + rows * c)
 };
 
 /// A plain aggregate struct templated on T, plus a function returning its default values.
 struct StructSpec {
-  std::string name;               ///< e.g. Params
+  std::string name;  ///< e.g. Params
   std::string doc;
   std::string defaults_function;  ///< e.g. default_params
   std::vector<StructField> fields;
 };
 
 struct FileSpec {
-  std::string relative_path;      ///< e.g. flightsim/solver.hpp
-  std::string namespace_name;     ///< e.g. flightsim::gen
-  std::string description;        ///< first line of the preamble
-  std::string source;             ///< what it was generated from (no absolute paths)
-  std::string scalar;             ///< "" = functions templated on T; "float"/"double" = fixed scalar
+  std::string relative_path;   ///< e.g. flightsim/solver.hpp
+  std::string namespace_name;  ///< e.g. flightsim::gen
+  std::string description;     ///< first line of the preamble
+  std::string source;          ///< what it was generated from (no absolute paths)
+  std::string scalar;          ///< "" = functions templated on T; "float"/"double" = fixed scalar
   std::vector<StructSpec> structs;
-  std::string regenerate;         ///< how to regenerate this header: comment text after "Do not edit."
+  std::string regenerate;  ///< how to regenerate this header: comment text after "Do not edit."
 };
 
 /// The texts of the templates in templates/ (see load_templates in output.h).
 struct Templates {
-  std::string header;             ///< header.h.tmpl
-  std::string function;           ///< function.h.tmpl
-  std::string params_struct;      ///< struct.h.tmpl
+  std::string header;         ///< header.h.tmpl
+  std::string function;       ///< function.h.tmpl
+  std::string params_struct;  ///< struct.h.tmpl
 };
 
 struct GeneratedFile {

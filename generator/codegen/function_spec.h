@@ -32,13 +32,13 @@ struct Position {
 /// One parameter of a generated function. Each element is a graph node (a symbol for inputs, any
 /// expression for outputs) at a position inside the argument's shape.
 struct Argument {
-  std::string name;                          ///< C++ parameter name
+  std::string name;  ///< C++ parameter name
   Shape shape;
-  std::string doc;                           ///< one line for the doc comment
-  std::string units;                         ///< SI units, e.g. "m, rad"
+  std::string doc;    ///< one line for the doc comment
+  std::string units;  ///< SI units, e.g. "m, rad"
   std::vector<sym::ExprId> elements;
-  std::vector<Position> positions;           ///< one per element
-  std::vector<std::string> element_names;    ///< inputs only: local variable names (q1, n1, ...)
+  std::vector<Position> positions;         ///< one per element
+  std::vector<std::string> element_names;  ///< inputs only: local variable names (q1, n1, ...)
 };
 
 /// A call of another function generated earlier into the same file, instead of inlining its body:
@@ -50,15 +50,15 @@ struct Argument {
 struct Call {
   std::string callee;
   std::vector<Argument> arguments;
-  Argument result;                           ///< name = the local holding the returned value
+  Argument result;  ///< name = the local holding the returned value
 };
 
 struct FunctionSpec {
-  std::string name;                          ///< snake_case C++ name
-  std::string doc;                           ///< paragraph for the doc comment (may be multi-line)
+  std::string name;  ///< snake_case C++ name
+  std::string doc;   ///< paragraph for the doc comment (may be multi-line)
   std::vector<Argument> inputs;
-  std::vector<Argument> outputs;             ///< one output is returned by value, several are out-params
-  std::vector<Call> calls = {};              ///< in execution order; later calls may read earlier results
+  std::vector<Argument> outputs;  ///< one output is returned by value, several are out-params
+  std::vector<Call> calls = {};   ///< in execution order; later calls may read earlier results
 };
 
 /// Input or output argument for a column vector (rows x 1) or a matrix. Element k of a matrix is

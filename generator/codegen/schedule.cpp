@@ -94,10 +94,13 @@ void check_names(const FunctionSpec& spec, const Program& program) {
   std::map<std::string, std::string> declared;  // name -> what declares it
   const auto declare = [&spec, &declared](const std::string& name, const std::string& what) {
     if (name == "T" || is_temp_name(name)) {
-      throw Error(fmt::format("function {}: {} '{}' clashes with a name the generated code reserves", spec.name, what, name));
+      throw Error(
+          fmt::format("function {}: {} '{}' clashes with a name the generated code reserves", spec.name, what, name));
     }
     const auto [it, inserted] = declared.emplace(name, what);
-    if (!inserted) throw Error(fmt::format("function {}: {} '{}' clashes with {} of the same name", spec.name, what, name, it->second));
+    if (!inserted)
+      throw Error(
+          fmt::format("function {}: {} '{}' clashes with {} of the same name", spec.name, what, name, it->second));
   };
   for (const Argument& a : spec.inputs) declare(a.name, "input argument");
   for (const Argument& a : spec.outputs) declare(a.name, "output argument");
@@ -139,7 +142,7 @@ ElementRef element_of(const Argument& argument, std::size_t k) {
   return {argument.name, argument.shape, argument.positions[k]};
 }
 
-using InputIndex = std::map<ExprId, std::pair<std::string, ElementRef>>;         // symbol -> (local, element)
+using InputIndex = std::map<ExprId, std::pair<std::string, ElementRef>>;    // symbol -> (local, element)
 using ResultIndex = std::map<ExprId, std::pair<std::size_t, std::size_t>>;  // symbol -> (call, element)
 
 InputIndex index_inputs(const sym::Graph& graph, const FunctionSpec& spec) {
@@ -245,7 +248,8 @@ void unpack_inputs(const FunctionSpec& spec, const InputIndex& input_of, const s
 }
 
 /// Call-result slots for the result elements the body reads.
-void unpack_call_results(const FunctionSpec& spec, const std::vector<bool>& used, Operands& operands, Program& program) {
+void unpack_call_results(const FunctionSpec& spec, const std::vector<bool>& used, Operands& operands,
+                         Program& program) {
   for (std::size_t c = 0; c < spec.calls.size(); ++c) {
     const Argument& result = spec.calls[c].result;
     for (std::size_t k = 0; k < result.elements.size(); ++k) {

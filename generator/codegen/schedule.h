@@ -30,7 +30,7 @@ namespace flightsim::codegen {
 struct Operand {
   enum class Kind { Temp, Input, Literal, CallResult };
   Kind kind = Kind::Literal;
-  int index = 0;        ///< temp number, input slot or call-result slot
+  int index = 0;  ///< temp number, input slot or call-result slot
   double literal = 0.0;
 };
 
@@ -39,7 +39,7 @@ struct Instruction {
   sym::Op op = sym::Op::Add;
   Operand a;
   Operand b;
-  int exponent = 0;     ///< IntPow only
+  int exponent = 0;  ///< IntPow only
 };
 
 /// One element of a named argument of the function or of a call, which the printer spells
@@ -64,7 +64,7 @@ struct CallResultSlot {
 
 /// One element of a call argument that is built in a local before the call: `element = value;`.
 struct ArgumentFill {
-  ElementRef element;      ///< e.g. jacobian(2, 3)
+  ElementRef element;  ///< e.g. jacobian(2, 3)
   Operand value;
 };
 
@@ -79,25 +79,25 @@ struct ArgumentLocal {
 struct CallStatement {
   std::size_t position = 0;
   std::string callee;
-  std::vector<ArgumentLocal> locals;         ///< built first
-  std::vector<std::string> arguments;        ///< names of the arguments passed, in the callee's order
+  std::vector<ArgumentLocal> locals;   ///< built first
+  std::vector<std::string> arguments;  ///< names of the arguments passed, in the callee's order
   Shape result_shape;
   std::string result_name;
 };
 
 struct OutputSlot {
-  ElementRef element;      ///< e.g. result(3) or F(2)
+  ElementRef element;  ///< e.g. result(3) or F(2)
   Operand value;
 };
 
 /// Arithmetic cost after CSE. An integer power x^n counts as the multiplications of square-and-multiply.
 struct OpStats {
-  int adds = 0;        ///< additions and subtractions
+  int adds = 0;  ///< additions and subtractions
   int muls = 0;
   int divs = 0;
   int sqrts = 0;
-  int trig = 0;        ///< sin and cos calls
-  int other = 0;       ///< negations and copysign
+  int trig = 0;   ///< sin and cos calls
+  int other = 0;  ///< negations and copysign
   int total() const { return adds + muls + divs + sqrts + trig + other; }
   OpStats& operator+=(const OpStats& o) {
     adds += o.adds, muls += o.muls, divs += o.divs, sqrts += o.sqrts, trig += o.trig, other += o.other;
@@ -107,13 +107,13 @@ struct OpStats {
 
 struct Program {
   std::string function_name;
-  std::vector<InputSlot> inputs;     ///< only the inputs the outputs depend on, in declaration order
+  std::vector<InputSlot> inputs;  ///< only the inputs the outputs depend on, in declaration order
   std::vector<std::string> unused_arguments;
   std::vector<Instruction> instructions;
-  std::vector<CallStatement> calls;        ///< ascending position
+  std::vector<CallStatement> calls;  ///< ascending position
   std::vector<CallResultSlot> call_results;
   std::vector<OutputSlot> outputs;
-  OpStats stats;                           ///< including every callee's count, once per call
+  OpStats stats;  ///< including every callee's count, once per call
 };
 
 /// Operation counts of the functions a program may call, by name.

@@ -12,15 +12,15 @@
 #include "generator/model/linear_solve_specs.h"
 #include "generator/sym/linear_solve.h"
 #include "generator/sym/simplify.h"
-#include "generator/sym/traversal.h"
 #include "generator/sym/substitute.h"
+#include "generator/sym/traversal.h"
 
 namespace flightsim::model {
 namespace {
 
 using codegen::Argument;
-using codegen::FunctionSpec;
 using codegen::eigen_argument;
+using codegen::FunctionSpec;
 using codegen::scalar_argument;
 
 template <int R, int C>
@@ -151,19 +151,28 @@ std::vector<FunctionSpec> kinematics_functions(sym::Graph& g, const ModelParamet
   const sym::Vector<6> rates = sym::time_derivative(legs_at_q.length, c.rates);
   const sym::Vector<6> accelerations = sym::time_derivative(rates, c.rates);
   const sym::Vector<6> measured = symbol_vector<6>(g, "L"), guess = symbol_vector<6>(g, "guess");
-  const Argument pose_in = input("pose", pose, "platform pose q1..q6 (position of A in B, then X-Y-Z angles)", "m, rad");
+  const Argument pose_in =
+      input("pose", pose, "platform pose q1..q6 (position of A in B, then X-Y-Z angles)", "m, rad");
   const Argument rate_in = input("pose_rate", pose_rate, "pose rates qd1..qd6", "m/s, rad/s");
   const Argument acc_in = input("pose_acc", pose_acc, "pose accelerations qdd1..qdd6", "m/s^2, rad/s^2");
   const Argument legs_in = input("legs", measured, "measured leg lengths L1..L6", "m");
   return {
-      {"leg_lengths", "Leg lengths L_i = |p + R_P a_i - b_i| (docs/model.md, Kinematics).", {pose_in},
+      {"leg_lengths",
+       "Leg lengths L_i = |p + R_P a_i - b_i| (docs/model.md, Kinematics).",
+       {pose_in},
        {output("lengths", legs_at_q.length, "leg lengths L1..L6", "m")}},
-      {"leg_jacobian", "Leg Jacobian dL/d(q1..q6), derived symbolically.", {pose_in},
+      {"leg_jacobian",
+       "Leg Jacobian dL/d(q1..q6), derived symbolically.",
+       {pose_in},
        {output("jacobian", jacobian, "row i: gradient of L_i", "m/m, m/rad")}},
-      {"leg_rates", "Leg rates dL/dt, the time derivative of leg_lengths.", {pose_in, rate_in},
+      {"leg_rates",
+       "Leg rates dL/dt, the time derivative of leg_lengths.",
+       {pose_in, rate_in},
        {output("rates", rates, "leg rates Ld1..Ld6", "m/s")}},
-      {"leg_accelerations", "Leg accelerations d2L/dt2, the second time derivative of leg_lengths.",
-       {pose_in, rate_in, acc_in}, {output("accelerations", accelerations, "Ldd1..Ldd6", "m/s^2")}},
+      {"leg_accelerations",
+       "Leg accelerations d2L/dt2, the second time derivative of leg_lengths.",
+       {pose_in, rate_in, acc_in},
+       {output("accelerations", accelerations, "Ldd1..Ldd6", "m/s^2")}},
       forward_kinematics_step(g, pose, measured, legs_in, pose_in),
       forward_kinematics(g, legs_in, input("guess", guess, "starting pose", "m, rad")),
       {"assembly_mode_ok",
@@ -187,7 +196,8 @@ std::vector<FunctionSpec> dynamics_functions(sym::Graph& g, const ModelParameter
   const BodyMotion motion = body_motion(p, c);
   const LegForceSystem system = leg_force_system(p, legs_at_q, motion);
   const Argument forces = call_result<6>(g, "leg_forces", "force");
-  const codegen::Call solve_forces{"solve_6x6", {output("A", system.matrix, "", ""), output("b", system.rhs, "", "")}, forces};
+  const codegen::Call solve_forces{
+      "solve_6x6", {output("A", system.matrix, "", ""), output("b", system.rhs, "", "")}, forces};
   const sym::Vector<N> q_force = as_vector<N>(g, generalized_forces(p, c, motion));
   const sym::Matrix<N, N> mass = sym::jacobian(q_force, qdd);
   sym::Substitution at_rest_acc;
@@ -215,22 +225,34 @@ std::vector<FunctionSpec> dynamics_functions(sym::Graph& g, const ModelParameter
   if constexpr (Rings > 0) {
     const sym::Vector<Rings> torques = as_vector<Rings>(g, ring_torques(p, motion));
     id_outputs.push_back(output("M", torques, fmt::format("ring torques M1..M{}", Rings).c_str(), "N m"));
-    fd_inputs.push_back(input("M", as_vector<Rings>(g, ring_torque_in), fmt::format("ring motor torques M1..M{}", Rings).c_str(), "N m"));
+    fd_inputs.push_back(input("M", as_vector<Rings>(g, ring_torque_in),
+                              fmt::format("ring motor torques M1..M{}", Rings).c_str(), "N m"));
   }
   return {
       {"inverse_dynamics",
-       "Coupled Newton-Euler inverse dynamics (docs/model.md, Dynamics): leg forces from the 6x6 system of eq. 25 with the\n"
+       "Coupled Newton-Euler inverse dynamics (docs/model.md, Dynamics): leg forces from the 6x6 system of eq. 25 with "
+       "the\n"
        "rings' reaction (branch-free Householder solve), and ring torques carrying the outboard rings.",
-       {q_in, qd_in, qdd_in}, std::move(id_outputs), {solve_forces}},
-      {"mass_matrix", "Mass matrix M(q) = dQ/dqdd of the generalised forces (symmetric positive definite).", {q_in},
+       {q_in, qd_in, qdd_in},
+       std::move(id_outputs),
+       {solve_forces}},
+      {"mass_matrix",
+       "Mass matrix M(q) = dQ/dqdd of the generalised forces (symmetric positive definite).",
+       {q_in},
        {output("mass", mass, fmt::format("{0}x{0} mass matrix in q coordinates", N).c_str(), "kg, kg m, kg m^2")}},
       {"forward_dynamics",
        fmt::format("Accelerations qdd from M(q) qdd + h(q, qd) = (J_L^T F{}) (docs/model.md, Dynamics),\n"
-                   "solved by a branch-free LDL^T factorisation of the mass matrix.", torque_list(Rings)),
-       std::move(fd_inputs), {output("qdd", accelerations, fmt::format("accelerations qdd1..qdd{}", N).c_str(), "m/s^2, rad/s^2")}},
-      {"bias_forces", "Velocity and gravity terms h(q, qd) = Q(q, qd, 0).", {q_in, qd_in},
+                   "solved by a branch-free LDL^T factorisation of the mass matrix.",
+                   torque_list(Rings)),
+       std::move(fd_inputs),
+       {output("qdd", accelerations, fmt::format("accelerations qdd1..qdd{}", N).c_str(), "m/s^2, rad/s^2")}},
+      {"bias_forces",
+       "Velocity and gravity terms h(q, qd) = Q(q, qd, 0).",
+       {q_in, qd_in},
        {output("bias", bias, fmt::format("h1..h{}", N).c_str(), "N, N m")}},
-      {"energy", "Total energy E (kinetic + potential, docs/model.md power balance).", {q_in, qd_in},
+      {"energy",
+       "Total energy E (kinetic + potential, docs/model.md power balance).",
+       {q_in, qd_in},
        {output("energy", e, "E", "J")}},
   };
 }
@@ -284,7 +306,8 @@ FunctionSpec leg_force_system_spec(sym::Graph& g, const ModelParameters& p) {
   const Coordinates c = make_coordinates(g, Rings);
   const BodyMotion motion = body_motion(p, c);
   const LegForceSystem system = leg_force_system(p, legs(g, p, c), motion);
-  FunctionSpec spec{"inverse_dynamics_system", "",
+  FunctionSpec spec{"inverse_dynamics_system",
+                    "",
                     {input("q", as_vector<N>(g, c.q), "", ""), input("qd", as_vector<N>(g, c.qd), "", ""),
                      input("qdd", as_vector<N>(g, c.qdd), "", "")},
                     {output("A", system.matrix, "", ""), output("b", system.rhs, "", "")}};
@@ -302,7 +325,8 @@ void add_parameter_input(const sym::Graph& g, std::vector<FunctionSpec>& specs, 
     std::vector<sym::ExprId> roots;
     for (const Argument& out : spec.outputs) roots.insert(roots.end(), out.elements.begin(), out.elements.end());
     for (const codegen::Call& call : spec.calls)
-      for (const Argument& argument : call.arguments) roots.insert(roots.end(), argument.elements.begin(), argument.elements.end());
+      for (const Argument& argument : call.arguments)
+        roots.insert(roots.end(), argument.elements.begin(), argument.elements.end());
     bool reads = false;
     for (const sym::ExprId id : sym::reachable_nodes(g, roots)) reads = reads || is_parameter[id.value];
     for (codegen::Call& call : spec.calls) {
@@ -320,7 +344,8 @@ CatalogOutput emit_file(sym::Graph& g, const codegen::FileSpec& file, std::vecto
                         const codegen::Templates& templates) {
   CatalogOutput out;
   const std::vector<codegen::Program> programs = codegen::build_programs(g, specs);
-  for (std::size_t i = 0; i < specs.size(); ++i) out.report.push_back({file.relative_path, specs[i].name, programs[i].stats});
+  for (std::size_t i = 0; i < specs.size(); ++i)
+    out.report.push_back({file.relative_path, specs[i].name, programs[i].stats});
   out.files.push_back(codegen::emit_header(file, specs, programs, templates));
   return out;
 }
@@ -339,7 +364,8 @@ CatalogOutput generate_solver(const SolverOptions& options, const codegen::Templ
     const SymbolicParameters symbolic = symbolic_parameters(g, rings);
     specs = solver_functions(g, symbolic.values, true);
     add_parameter_input(g, specs, symbolic.argument);
-    file.description = fmt::format("{}-DOF flight simulator solver; every parameter is a runtime input (Params<T>).", dof);
+    file.description =
+        fmt::format("{}-DOF flight simulator solver; every parameter is a runtime input (Params<T>).", dof);
     file.structs.push_back(params_struct(options.params));
     return emit_file(g, file, std::move(specs), templates);
   }
@@ -371,9 +397,13 @@ const char* const kRegenerateCommitted =
 CatalogOutput generate_linear_solve(const codegen::Templates& templates) {
   sym::Graph g;
   std::vector<FunctionSpec> specs{solve_6x6_spec(g), solve_spd_9x9_spec(g)};
-  const codegen::FileSpec file{"flightsim/linear_solve.hpp", "flightsim::gen_linear",
+  const codegen::FileSpec file{"flightsim/linear_solve.hpp",
+                               "flightsim::gen_linear",
                                "Branch-free solves of small dense linear systems (as used by the solvers).",
-                               "generator/sym/linear_solve.cpp", "", {}, kRegenerateCommitted};
+                               "generator/sym/linear_solve.cpp",
+                               "",
+                               {},
+                               kRegenerateCommitted};
   return emit_file(g, file, std::move(specs), templates);
 }
 

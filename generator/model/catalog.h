@@ -22,7 +22,7 @@ struct SolverOptions {
   std::string namespace_name;  ///< e.g. flightsim::gen
   std::string scalar;          ///< "" (templated on T), "float" or "double"
   bool parameterized = false;  ///< true: parameters are a Params<T> input; false: `params` baked in
-  params::Params params;          ///< baked values, or the defaults of Params<T>
+  params::Params params;       ///< baked values, or the defaults of Params<T>
   std::string source;          ///< provenance line for the preamble (no absolute paths)
   std::string regenerate;      ///< how to regenerate the header (comment text; no absolute paths)
 };

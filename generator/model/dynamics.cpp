@@ -44,11 +44,12 @@ BodyMotion body_motion(const ModelParameters& p, const Coordinates& c) {
   BodyFrames frames = body_frames(p, c);
   const sym::Vector3 position = platform_position(p, c);
   const sym::Vector3 center = turntable_center(p, c, frames);
-  const sym::Vector3 center_arm = frames.platform.rotation * p.center_offset;  // R_P d
-  const sym::Vector3 platform_arm = frames.platform.rotation * p.platform.com_offset;  // R_P c_0
+  const sym::Vector3 center_arm = frames.platform.rotation * p.center_offset;                    // R_P d
+  const sym::Vector3 platform_arm = frames.platform.rotation * p.platform.com_offset;            // R_P c_0
   const sym::Vector3 epsilon = sym::time_derivative(frames.platform.angular_velocity, c.rates);  // ε_P = dω_P/dt
-  BodyMotion m{frames, moving_point(c, p.platform.mass, position + platform_arm, platform_arm), {},
-               momentum_rate(frames.platform, epsilon, p.platform.inertia), {}, {}};
+  BodyMotion m{frames, moving_point(c, p.platform.mass, position + platform_arm, platform_arm),
+               {},     momentum_rate(frames.platform, epsilon, p.platform.inertia),
+               {},     {}};
   for (std::size_t k = 0; k < p.rings.size(); ++k) {
     const Frame& frame = frames.rings[k];
     const BodyParameters& body = p.rings[k].body;
@@ -146,8 +147,8 @@ sym::Expr energy(const ModelParameters& p, const BodyMotion& m) {
     return 0.5 * sym::dot(omega_b, inertia * omega_b);
   };
   const PointMass& platform = m.platform_mass;
-  sym::Expr e = 0.5 * platform.mass * sym::squared_norm(platform.velocity) +
-                rotational(m.frames.platform, p.platform.inertia);
+  sym::Expr e =
+      0.5 * platform.mass * sym::squared_norm(platform.velocity) + rotational(m.frames.platform, p.platform.inertia);
   sym::Expr weight = platform.mass * platform.position[2];
   for (const PointMass& point : m.ring_masses) {
     e = e + 0.5 * point.mass * sym::squared_norm(point.velocity);

@@ -31,8 +31,8 @@ BodyMotion body_motion(const ModelParameters& p, const Coordinates& c);
 
 /// The 6x6 leg-force system A F = b (paper eq. 25, with the rings' reaction and every offset).
 struct LegForceSystem {
-  sym::Matrix<6, 6> matrix;   ///< column i: (s_i ; R_P a_i x s_i)
-  sym::Vector<6> rhs;         ///< (force ; moment about A) the legs must supply
+  sym::Matrix<6, 6> matrix;  ///< column i: (s_i ; R_P a_i x s_i)
+  sym::Vector<6> rhs;        ///< (force ; moment about A) the legs must supply
 };
 LegForceSystem leg_force_system(const ModelParameters& p, const Legs& legs, const BodyMotion& motion);
 

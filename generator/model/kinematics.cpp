@@ -30,8 +30,7 @@ std::optional<sym::Matrix3> elementary_rotation(const sym::Vector3& axis, const 
 Frame ring_frame(const Frame& carrier, const sym::Vector3& axis, const sym::Expr& angle, const sym::Expr& rate,
                  const sym::RateMap& rates) {
   if (const auto joint = elementary_rotation(axis, angle)) return compose(carrier, *joint, rates);
-  return {carrier.rotation * sym::rot_axis(axis, angle),
-          carrier.angular_velocity + rate * (carrier.rotation * axis)};
+  return {carrier.rotation * sym::rot_axis(axis, angle), carrier.angular_velocity + rate * (carrier.rotation * axis)};
 }
 
 }  // namespace
@@ -85,9 +84,9 @@ Legs legs(sym::Graph& g, const ModelParameters& p, const Coordinates& c) {
     // MODEL.md: l_i = p + R_P a_i - b_i, summed as (p - b_i) + R_P a_i: hinges with a common base
     // coordinate then share p - b_i (the hexagons are mirror-symmetric).
     const sym::Vector3 leg = (position - hinges.base[i]) + out.arm[i];
-    const sym::Expr length = sym::norm(leg);                          // eq. 8: L_i = |l_i|
+    const sym::Expr length = sym::norm(leg);  // eq. 8: L_i = |l_i|
     out.length.set(static_cast<int>(i), length);
-    out.unit[i] = (1.0 / length) * leg;                                // eq. 20: s_i = l_i / L_i
+    out.unit[i] = (1.0 / length) * leg;  // eq. 20: s_i = l_i / L_i
   }
   return out;
 }

@@ -56,9 +56,10 @@ std::vector<sym::ExprId> fresh_symbols(sym::Graph& g, const std::string& name, i
 
 codegen::FunctionSpec solve_6x6_spec(sym::Graph& g) {
   const SymbolicSystem system = symbolic_system(g, 6);
-  return solve_spec(g, system, 6, sym::detail::householder_solve(g, 6, system.a, system.b), "solve_6x6",
-                    "x with A x = b for a general nonsingular 6x6 A: Householder QR, unrolled; the reflector signs are\n"
-                    "chosen with copysign, so there is no pivoting branch. Singular A gives non-finite x.");
+  return solve_spec(
+      g, system, 6, sym::detail::householder_solve(g, 6, system.a, system.b), "solve_6x6",
+      "x with A x = b for a general nonsingular 6x6 A: Householder QR, unrolled; the reflector signs are\n"
+      "chosen with copysign, so there is no pivoting branch. Singular A gives non-finite x.");
 }
 
 codegen::FunctionSpec solve_spd_9x9_spec(sym::Graph& g) {

@@ -39,12 +39,17 @@ ModelParameters assemble(sym::Graph& g, const FieldExprs& f, std::size_t ring_co
     for (std::size_t i = 0; i < 6; ++i) out[i] = vector_at(g, values(name), 3 * i);
     return out;
   };
-  ModelParameters p{points("base_hinges"), points("platform_hinges"), scalar("h"), scalar("gravity"),
+  ModelParameters p{points("base_hinges"),
+                    points("platform_hinges"),
+                    scalar("h"),
+                    scalar("gravity"),
                     {scalar("platform_mass"), tensor("platform_inertia"), vector("platform_com_offset")},
-                    vector("center_offset"), {}};
+                    vector("center_offset"),
+                    {}};
   for (std::size_t k = 0; k < ring_count; ++k) {
     const auto name = [k](std::string_view what) { return fmt::format("{}_{}", kRingFieldPrefix[k], what); };
-    p.rings.push_back({vector(name("axis")), {scalar(name("mass")), tensor(name("inertia")), vector(name("com_offset"))}});
+    p.rings.push_back(
+        {vector(name("axis")), {scalar(name("mass")), tensor(name("inertia")), vector(name("com_offset"))}});
   }
   return p;
 }
@@ -65,7 +70,8 @@ std::vector<double> field_values(const params::Params& p, const params::Field& f
 
 SymbolicParameters symbolic_parameters(sym::Graph& graph, std::size_t ring_count) {
   FieldExprs fields;
-  codegen::Argument argument{"params", codegen::struct_shape("Params"), "all model parameters (see Params)", "SI", {}, {}, {}};
+  codegen::Argument argument{
+      "params", codegen::struct_shape("Params"), "all model parameters (see Params)", "SI", {}, {}, {}};
   for (const params::Field* field : params::solver_fields(ring_count)) {
     std::vector<Expr>& elements = fields[field->name];
     for (int k = 0; k < field->size; ++k) {
@@ -73,7 +79,8 @@ SymbolicParameters symbolic_parameters(sym::Graph& graph, std::size_t ring_count
       elements.push_back(sym::symbol(graph, name));
       argument.elements.push_back(elements.back().id());
       argument.element_names.push_back(name);
-      argument.positions.push_back({0, 0, std::string(field->name), field->size == 1 ? std::nullopt : std::optional(k)});
+      argument.positions.push_back(
+          {0, 0, std::string(field->name), field->size == 1 ? std::nullopt : std::optional(k)});
     }
   }
   return {assemble(graph, fields, ring_count), argument};
@@ -89,7 +96,8 @@ ModelParameters constant_parameters(sym::Graph& graph, const params::Params& par
 }
 
 codegen::StructSpec params_struct(const params::Params& defaults) {
-  codegen::StructSpec spec{"Params", "Every value of a parameter file (docs/parameters.md), SI units.", "default_params", {}};
+  codegen::StructSpec spec{
+      "Params", "Every value of a parameter file (docs/parameters.md), SI units.", "default_params", {}};
   for (const params::Field* f : params::solver_fields(defaults.rings.size())) {
     // A point list is a 3 x N matrix, one point per column (the values' order is then column-major).
     const bool points = f->shape == params::Shape::PointList;

@@ -24,7 +24,7 @@ class InternalError : public std::logic_error {
 }  // namespace flightsim::sym
 
 /// Checks an internal invariant in every build type (assert vanishes in Release, our build type).
-#define FLIGHTSIM_CHECK(condition, message)                                              \
-  do {                                                                                   \
+#define FLIGHTSIM_CHECK(condition, message)                                                    \
+  do {                                                                                         \
     if (!(condition)) ::flightsim::sym::fail_check(#condition, (message), __FILE__, __LINE__); \
   } while (false)

@@ -15,20 +15,20 @@ ExprId tangent_rule(Graph& g, ExprId id, ExprId da, ExprId db) {
     case Op::Sub: return g.make(Op::Sub, da, db);  // (a+da) - (b+db) = a-b + (da-db)
     case Op::Mul:                                  // (a+da)(b+db) ≈ ab + (da b + a db)
       return g.make(Op::Add, g.make(Op::Mul, da, n.b), g.make(Op::Mul, n.a, db));
-    case Op::Div:                                  // (a+da)/(b+db) ≈ a/b + (da - (a/b) db) (1/b)
+    case Op::Div:  // (a+da)/(b+db) ≈ a/b + (da - (a/b) db) (1/b)
       // 1/b is one node shared by every direction of a Jacobian: one division instead of one per column.
       return g.make(Op::Mul, g.make(Op::Sub, da, g.make(Op::Mul, id, db)), g.make(Op::Div, g.constant(1.0), n.b));
-    case Op::Neg: return g.make(Op::Neg, da);      // -(a+da) = -a - da
-    case Op::IntPow: {                             // (a+da)^n ≈ a^n + n (a^(n-1) da)
+    case Op::Neg: return g.make(Op::Neg, da);  // -(a+da) = -a - da
+    case Op::IntPow: {                         // (a+da)^n ≈ a^n + n (a^(n-1) da)
       // The constant stays outermost, so sums of such terms factor (n x + n y = n (x + y)).
       const int exponent = static_cast<int>(n.payload);
       return g.make(Op::Mul, g.constant(exponent), g.make(Op::Mul, g.int_pow(n.a, exponent - 1), da));
     }
-    case Op::Sqrt:                                 // sqrt(a+da) ≈ sqrt(a) + da (0.5 / sqrt(a))
+    case Op::Sqrt:  // sqrt(a+da) ≈ sqrt(a) + da (0.5 / sqrt(a))
       return g.make(Op::Mul, da, g.make(Op::Div, g.constant(0.5), id));
-    case Op::Sin: return g.make(Op::Mul, g.make(Op::Cos, n.a), da);                     // sin(a+da) ≈ sin a + cos a da
-    case Op::Cos: return g.make(Op::Neg, g.make(Op::Mul, g.make(Op::Sin, n.a), da));    // cos(a+da) ≈ cos a - sin a da
-    case Op::CopySign: {                           // copysign(a+da, b) ≈ copysign(a, b) + sgn(a) sgn(b) da
+    case Op::Sin: return g.make(Op::Mul, g.make(Op::Cos, n.a), da);                   // sin(a+da) ≈ sin a + cos a da
+    case Op::Cos: return g.make(Op::Neg, g.make(Op::Mul, g.make(Op::Sin, n.a), da));  // cos(a+da) ≈ cos a - sin a da
+    case Op::CopySign: {  // copysign(a+da, b) ≈ copysign(a, b) + sgn(a) sgn(b) da
       const ExprId one = g.constant(1.0);
       const ExprId signs = g.make(Op::Mul, g.make(Op::CopySign, one, n.a), g.make(Op::CopySign, one, n.b));
       return g.make(Op::Mul, signs, da);

@@ -91,9 +91,7 @@ double Graph::constant_value(ExprId id) const {
   return node(id).payload;
 }
 
-bool Graph::is_constant_value(ExprId id, double value) const {
-  return is_constant(id) && node(id).payload == value;
-}
+bool Graph::is_constant_value(ExprId id, double value) const { return is_constant(id) && node(id).payload == value; }
 
 const std::string& Graph::symbol_name(ExprId id) const {
   FLIGHTSIM_CHECK(node(id).op == Op::Symbol, "symbol_name of a non-symbol node");
@@ -189,14 +187,16 @@ std::optional<ExprId> Graph::common_constant_factor(ExprId a, ExprId b) const {
 }
 
 ExprId Graph::rewrite_add(ExprId a, ExprId b) {
-  if (is_constant_value(a, 0.0)) return b;                          // 0 + x = x
-  if (is_constant_value(b, 0.0)) return a;                          // x + 0 = x
-  if (node(b).op == Op::Neg) return make(Op::Sub, a, node(b).a);    // x + (-y) = x - y
-  if (node(a).op == Op::Neg) return make(Op::Sub, b, node(a).a);    // (-x) + y = y - x
-  if (is_constant(a) && constant_value(a) < 0.0) return make(Op::Sub, b, constant(-constant_value(a)));  // (-c) + x = x - c
-  if (is_constant(b) && constant_value(b) < 0.0) return make(Op::Sub, a, constant(-constant_value(b)));  // x + (-c) = x - c
-  if (a == b) return make(Op::Mul, constant(2.0), a);               // x + x = 2x
-  if (const auto c = common_constant_factor(a, b)) {                // c x + c y = c (x + y)
+  if (is_constant_value(a, 0.0)) return b;                        // 0 + x = x
+  if (is_constant_value(b, 0.0)) return a;                        // x + 0 = x
+  if (node(b).op == Op::Neg) return make(Op::Sub, a, node(b).a);  // x + (-y) = x - y
+  if (node(a).op == Op::Neg) return make(Op::Sub, b, node(a).a);  // (-x) + y = y - x
+  if (is_constant(a) && constant_value(a) < 0.0)
+    return make(Op::Sub, b, constant(-constant_value(a)));  // (-c) + x = x - c
+  if (is_constant(b) && constant_value(b) < 0.0)
+    return make(Op::Sub, a, constant(-constant_value(b)));  // x + (-c) = x - c
+  if (a == b) return make(Op::Mul, constant(2.0), a);       // x + x = 2x
+  if (const auto c = common_constant_factor(a, b)) {        // c x + c y = c (x + y)
     return make(Op::Mul, *c, make(Op::Add, node(a).b, node(b).b));
   }
   canonical_order(a, b);
@@ -204,17 +204,17 @@ ExprId Graph::rewrite_add(ExprId a, ExprId b) {
 }
 
 ExprId Graph::rewrite_sub(ExprId a, ExprId b) {
-  if (is_constant_value(b, 0.0)) return a;                          // x - 0 = x
-  if (is_constant(b) && constant_value(b) < 0.0) {                  // x - (-c) = x + c
+  if (is_constant_value(b, 0.0)) return a;          // x - 0 = x
+  if (is_constant(b) && constant_value(b) < 0.0) {  // x - (-c) = x + c
     return make(Op::Add, a, constant(-constant_value(b)));
   }
-  if (is_constant_value(a, 0.0)) return make(Op::Neg, b);           // 0 - x = -x
-  if (a == b) return constant(0.0);                                 // x - x = 0
-  if (node(b).op == Op::Neg) return make(Op::Add, a, node(b).a);    // x - (-y) = x + y
-  if (node(a).op == Op::Neg) {                                      // (-x) - y = -(x + y)
+  if (is_constant_value(a, 0.0)) return make(Op::Neg, b);         // 0 - x = -x
+  if (a == b) return constant(0.0);                               // x - x = 0
+  if (node(b).op == Op::Neg) return make(Op::Add, a, node(b).a);  // x - (-y) = x + y
+  if (node(a).op == Op::Neg) {                                    // (-x) - y = -(x + y)
     return make(Op::Neg, make(Op::Add, node(a).a, b));
   }
-  if (const auto c = common_constant_factor(a, b)) {                // c x - c y = c (x - y)
+  if (const auto c = common_constant_factor(a, b)) {  // c x - c y = c (x - y)
     return make(Op::Mul, *c, make(Op::Sub, node(a).b, node(b).b));
   }
   return intern(Node{Op::Sub, a, b, 0.0});
@@ -222,26 +222,26 @@ ExprId Graph::rewrite_sub(ExprId a, ExprId b) {
 
 ExprId Graph::rewrite_mul(ExprId a, ExprId b) {
   if (is_constant_value(a, 0.0) || is_constant_value(b, 0.0)) return constant(0.0);  // x * 0 = 0
-  if (is_constant_value(a, 1.0)) return b;                                          // 1 * x = x
-  if (is_constant_value(b, 1.0)) return a;                                          // x * 1 = x
-  if (is_constant_value(a, -1.0)) return make(Op::Neg, b);                          // -1 * x = -x
-  if (is_constant_value(b, -1.0)) return make(Op::Neg, a);                          // x * -1 = -x
-  if (node(a).op == Op::Neg) return make(Op::Neg, make(Op::Mul, node(a).a, b));     // (-x) y = -(x y)
-  if (node(b).op == Op::Neg) return make(Op::Neg, make(Op::Mul, a, node(b).a));     // x (-y) = -(x y)
-  if (a == b) return int_pow(a, 2);                                                 // x x = x^2
+  if (is_constant_value(a, 1.0)) return b;                                           // 1 * x = x
+  if (is_constant_value(b, 1.0)) return a;                                           // x * 1 = x
+  if (is_constant_value(a, -1.0)) return make(Op::Neg, b);                           // -1 * x = -x
+  if (is_constant_value(b, -1.0)) return make(Op::Neg, a);                           // x * -1 = -x
+  if (node(a).op == Op::Neg) return make(Op::Neg, make(Op::Mul, node(a).a, b));      // (-x) y = -(x y)
+  if (node(b).op == Op::Neg) return make(Op::Neg, make(Op::Mul, a, node(b).a));      // x (-y) = -(x y)
+  if (a == b) return int_pow(a, 2);                                                  // x x = x^2
   const auto base_and_exponent = [this](ExprId x) {
     return node(x).op == Op::IntPow ? std::pair{node(x).a, static_cast<int>(node(x).payload)} : std::pair{x, 1};
   };
   const auto [base_a, exp_a] = base_and_exponent(a);
   const auto [base_b, exp_b] = base_and_exponent(b);
-  if (base_a == base_b) return int_pow(base_a, exp_a + exp_b);                      // x^m x^n = x^(m+n)
+  if (base_a == base_b) return int_pow(base_a, exp_a + exp_b);  // x^m x^n = x^(m+n)
   if (is_constant(b)) std::swap(a, b);
-  if (is_constant(a) && constant_value(a) < 0.0) {                                  // (-c) x = -(c x): c x and
-    return make(Op::Neg, make(Op::Mul, constant(-constant_value(a)), b));          // (-c) x share one product
+  if (is_constant(a) && constant_value(a) < 0.0) {                         // (-c) x = -(c x): c x and
+    return make(Op::Neg, make(Op::Mul, constant(-constant_value(a)), b));  // (-c) x share one product
   }
   // Operand ids are copied out before any make(): make may grow nodes_ and invalidate node() references,
   // and nested make() calls are sequenced explicitly so that node creation order is the same everywhere.
-  if (is_constant(a) && node(b).op == Op::Mul && is_constant(node(b).a)) {         // c1 (c2 x) = (c1 c2) x
+  if (is_constant(a) && node(b).op == Op::Mul && is_constant(node(b).a)) {  // c1 (c2 x) = (c1 c2) x
     const ExprId c2 = node(b).a, x = node(b).b;
     const ExprId c = make(Op::Mul, a, c2);
     return make(Op::Mul, c, x);
@@ -251,12 +251,12 @@ ExprId Graph::rewrite_mul(ExprId a, ExprId b) {
     if (node(a).op == Op::Mul && is_constant(node(a).a)) {
       const ExprId c1 = node(a).a, x = node(a).b;
       const ExprId c2 = node(b).a, y = node(b).b;
-      if (node(b).op == Op::Mul && is_constant(c2)) {                              // (c1 x)(c2 y) = (c1 c2)(x y)
+      if (node(b).op == Op::Mul && is_constant(c2)) {  // (c1 x)(c2 y) = (c1 c2)(x y)
         const ExprId c = make(Op::Mul, c1, c2);
         const ExprId xy = make(Op::Mul, x, y);
         return make(Op::Mul, c, xy);
       }
-      if (node(b).op == Op::Div && is_constant(c2)) {                              // (c1 x)(c2 / y) = x ((c1 c2) / y)
+      if (node(b).op == Op::Div && is_constant(c2)) {  // (c1 x)(c2 / y) = x ((c1 c2) / y)
         const ExprId c = make(Op::Mul, c1, c2);
         return make(Op::Mul, x, make(Op::Div, c, y));
       }
@@ -267,48 +267,48 @@ ExprId Graph::rewrite_mul(ExprId a, ExprId b) {
 }
 
 ExprId Graph::rewrite_div(ExprId a, ExprId b) {
-  if (is_constant_value(b, 1.0)) return a;                                          // x / 1 = x
-  if (is_constant_value(b, -1.0)) return make(Op::Neg, a);                          // x / -1 = -x
-  if (is_constant_value(a, 0.0)) return constant(0.0);                              // 0 / x = 0
-  if (a == b) return constant(1.0);                                                 // x / x = 1
-  if (is_constant(b)) {                                                             // x / 2^k = 2^-k x (exact)
+  if (is_constant_value(b, 1.0)) return a;                  // x / 1 = x
+  if (is_constant_value(b, -1.0)) return make(Op::Neg, a);  // x / -1 = -x
+  if (is_constant_value(a, 0.0)) return constant(0.0);      // 0 / x = 0
+  if (a == b) return constant(1.0);                         // x / x = 1
+  if (is_constant(b)) {                                     // x / 2^k = 2^-k x (exact)
     int exponent = 0;
     const double reciprocal = 1.0 / constant_value(b);
     if (std::abs(std::frexp(constant_value(b), &exponent)) == 0.5 && std::isfinite(reciprocal)) {
       return make(Op::Mul, constant(reciprocal), a);
     }
   }
-  if (node(a).op == Op::Neg) return make(Op::Neg, make(Op::Div, node(a).a, b));     // (-x)/y = -(x/y)
-  if (node(b).op == Op::Neg) return make(Op::Neg, make(Op::Div, a, node(b).a));     // x/(-y) = -(x/y)
+  if (node(a).op == Op::Neg) return make(Op::Neg, make(Op::Div, node(a).a, b));  // (-x)/y = -(x/y)
+  if (node(b).op == Op::Neg) return make(Op::Neg, make(Op::Div, a, node(b).a));  // x/(-y) = -(x/y)
   return intern(Node{Op::Div, a, b, 0.0});
 }
 
 ExprId Graph::rewrite_neg(ExprId a) {
-  if (node(a).op == Op::Neg) return node(a).a;                                      // -(-x) = x
-  if (node(a).op == Op::Sub) return make(Op::Sub, node(a).b, node(a).a);            // -(x - y) = y - x
+  if (node(a).op == Op::Neg) return node(a).a;                            // -(-x) = x
+  if (node(a).op == Op::Sub) return make(Op::Sub, node(a).b, node(a).a);  // -(x - y) = y - x
   return intern(Node{Op::Neg, a, {}, 0.0});
 }
 
 ExprId Graph::rewrite_unary_function(Op op, ExprId a) {
   if (node(a).op == Op::Neg) {
-    if (op == Op::Sin) return make(Op::Neg, make(Op::Sin, node(a).a));             // sin(-x) = -sin x
-    if (op == Op::Cos) return make(Op::Cos, node(a).a);                             // cos(-x) = cos x
+    if (op == Op::Sin) return make(Op::Neg, make(Op::Sin, node(a).a));  // sin(-x) = -sin x
+    if (op == Op::Cos) return make(Op::Cos, node(a).a);                 // cos(-x) = cos x
   }
   return intern(Node{op, a, {}, 0.0});
 }
 
 ExprId Graph::int_pow(ExprId a, int exponent) {
   FLIGHTSIM_CHECK(a.value < nodes_.size(), "int_pow: operand id does not belong to this graph");
-  if (exponent == 0) return constant(1.0);                                          // x^0 = 1
-  if (exponent == 1) return a;                                                      // x^1 = x
+  if (exponent == 0) return constant(1.0);  // x^0 = 1
+  if (exponent == 1) return a;              // x^1 = x
   if (is_constant(a)) {
     if (exponent < 0 && constant_value(a) == 0.0) throw Error("division by a constant zero (negative power of 0)");
     return constant(evaluate_op(Op::IntPow, constant_value(a), exponent));
   }
-  if (node(a).op == Op::IntPow) {                                                   // (x^m)^n = x^(mn)
+  if (node(a).op == Op::IntPow) {  // (x^m)^n = x^(mn)
     return int_pow(node(a).a, static_cast<int>(node(a).payload) * exponent);
   }
-  if (node(a).op == Op::Neg) {                                                      // (-x)^n = ±x^n
+  if (node(a).op == Op::Neg) {  // (-x)^n = ±x^n
     const ExprId power = int_pow(node(a).a, exponent);
     return exponent % 2 == 0 ? power : make(Op::Neg, power);
   }
@@ -316,8 +316,8 @@ ExprId Graph::int_pow(ExprId a, int exponent) {
 }
 
 void fail_check(const char* condition, const std::string& message, const char* file, int line) {
-  throw InternalError(std::string("flightsim-codegen bug: ") + message + " (" + condition + " failed at " + file +
-                      ":" + std::to_string(line) + ")");
+  throw InternalError(std::string("flightsim-codegen bug: ") + message + " (" + condition + " failed at " + file + ":" +
+                      std::to_string(line) + ")");
 }
 
 }  // namespace flightsim::sym

@@ -31,7 +31,7 @@ std::vector<ExprId> householder_solve(Graph& graph, int n, std::vector<ExprId> a
     const ExprId alpha = graph.make(Op::Neg, graph.make(Op::CopySign, graph.make(Op::Sqrt, norm_sq), at(k, k)));
     const ExprId v0 = op.sub(at(k, k), alpha);
     const ExprId beta = op.mul(alpha, graph.make(Op::Neg, v0));  // v^T v / 2 = alpha (alpha - x0) >= 0
-    const ExprId inv_beta = op.div(graph.constant(1.0), beta);     // one division per reflector
+    const ExprId inv_beta = op.div(graph.constant(1.0), beta);   // one division per reflector
     const auto reflect = [&](auto&& element) {
       ExprId dot = op.mul(v0, element(k));
       for (int i = k + 1; i < n; ++i) dot = op.add(dot, op.mul(at(i, k), element(i)));

@@ -65,7 +65,7 @@ class Matrix {
     return v;
   }
   /// All elements, row-major.
-  const std::array<ExprId, static_cast<std::size_t>(R * C)>& ids() const { return ids_; }
+  const std::array<ExprId, static_cast<std::size_t>(R* C)>& ids() const { return ids_; }
 
  private:
   static std::size_t index(int row, int col) {
@@ -73,7 +73,7 @@ class Matrix {
     return static_cast<std::size_t>(row * C + col);
   }
   Graph* graph_;
-  std::array<ExprId, static_cast<std::size_t>(R * C)> ids_{};
+  std::array<ExprId, static_cast<std::size_t>(R* C)> ids_{};
 };
 
 template <int N>

@@ -21,7 +21,7 @@ enum class Op : std::uint8_t {
   Mul,
   Div,
   Neg,
-  IntPow,    // a^n, n (a non-zero integer other than 1) in the payload
+  IntPow,  // a^n, n (a non-zero integer other than 1) in the payload
   Sqrt,
   Sin,
   Cos,

@@ -146,7 +146,7 @@ Polynomial apply_pythagoras(Graph& graph, Polynomial p) {
         const double coefficient = c;
         const Monomial original = m;
         p.erase(original);
-        add_term(p, rest, coefficient);                                          // c rest * 1
+        add_term(p, rest, coefficient);                                         // c rest * 1
         add_term(p, multiply(graph, rest, Monomial{{sine, 2}}), -coefficient);  // - c rest sin^2
         changed = true;
         break;

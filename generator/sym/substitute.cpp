@@ -17,9 +17,7 @@ std::vector<ExprId> substitute(Graph& graph, std::span<const ExprId> roots, cons
         rebuilt[id.value] = found == replacements.end() ? id : found->second;
         break;
       }
-      case Op::IntPow:
-        rebuilt[id.value] = graph.int_pow(rebuilt[node.a.value], static_cast<int>(node.payload));
-        break;
+      case Op::IntPow: rebuilt[id.value] = graph.int_pow(rebuilt[node.a.value], static_cast<int>(node.payload)); break;
       case Op::Add:
       case Op::Sub:
       case Op::Mul:

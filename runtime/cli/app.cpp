@@ -10,11 +10,11 @@
 
 #include <CLI/CLI.hpp>
 
+#include "params/params.h"
 #include "runtime/cli/command_line.h"
 #include "runtime/cli/command_table.h"
 #include "runtime/cli/exit_codes.h"
 #include "runtime/cli/usage_hints.h"
-#include "params/params.h"
 
 namespace flightsim::cli {
 namespace {

@@ -30,18 +30,18 @@ Results near a singularity (id, fd) carry a "warnings" array and a warning on st
 Run 'flightsim COMMAND --help' for a command's options and an example.)";
 
 // CLI11 would accept "--config ''" and the empty name would then mean "defaults": refuse it.
-std::string require_non_empty(const std::string& value) {
-  return value.empty() ? "must not be empty" : "";
-}
+std::string require_non_empty(const std::string& value) { return value.empty() ? "must not be empty" : ""; }
 
 void add_common_options(CLI::App& command, CommonArgs& args) {
-  command.add_option("--config", args.config,
-                     "Parameter file (JSON, keys in docs/parameters.md); default: built-in defaults")
+  command
+      .add_option("--config", args.config,
+                  "Parameter file (JSON, keys in docs/parameters.md); default: built-in defaults")
       ->type_name("FILE")
       ->check(require_non_empty, "", "NonEmpty");
-  command.add_option("--engine", args.engine,
-                     "Solver: 'generated' (symbolically generated code) or 'reference' "
-                     "(hand-written numeric model)")
+  command
+      .add_option("--engine", args.engine,
+                  "Solver: 'generated' (symbolically generated code) or 'reference' "
+                  "(hand-written numeric model)")
       ->check(CLI::IsMember({"generated", "reference"}))
       ->type_name("ENGINE")
       ->capture_default_str();
@@ -50,8 +50,8 @@ void add_common_options(CLI::App& command, CommonArgs& args) {
 }  // namespace
 
 CLI::App* define_ik(CLI::App& app, IkArgs& args) {
-  CLI::App* command = app.add_subcommand(
-      "ik", "Inverse kinematics: the six leg lengths L1..L6 (m) of a platform pose.");
+  CLI::App* command =
+      app.add_subcommand("ik", "Inverse kinematics: the six leg lengths L1..L6 (m) of a platform pose.");
   command->add_option("--pose", args.pose, "Platform pose q1,q2,q3 (m), q4,q5,q6 (rad)")
       ->type_name("q1,..,q6")
       ->required();
@@ -64,37 +64,32 @@ CLI::App* define_ik(CLI::App& app, IkArgs& args) {
 }
 
 CLI::App* define_fk(CLI::App& app, FkArgs& args) {
-  CLI::App* command = app.add_subcommand(
-      "fk", "Forward kinematics: the machine's platform pose from six leg lengths.");
-  command->add_option("--legs", args.legs, "Leg lengths L1..L6, m (each > 0)")
-      ->type_name("L1,..,L6")
-      ->required();
+  CLI::App* command = app.add_subcommand("fk", "Forward kinematics: the machine's platform pose from six leg lengths.");
+  command->add_option("--legs", args.legs, "Leg lengths L1..L6, m (each > 0)")->type_name("L1,..,L6")->required();
   command->add_option("--guess", args.guess, "Starting pose q1,q2,q3 (m), q4,q5,q6 (rad)")
       ->type_name("q1,..,q6")
       ->capture_default_str();
   add_common_options(*command, args.common);
-  command->footer(fmt::format(
-      "Prints {{\"pose\": [q1, ..., q6], \"iterations\": n, \"residual\": r}}: pose in m and rad,\n"
-      "r = largest leg-length error in m; angles in (-pi, pi], |q5| <= pi/2. Newton steps follow\n"
-      "the straight path of leg lengths from those of the guess (default: home) to --legs.\n"
-      "Exit 3 if the legs lie outside the leg limits, the leg Jacobian is singular, the path\n"
-      "does not reach {} m within {} steps, or the pose reached is not in the machine's own\n"
-      "assembly mode (\"converged to another assembly mode (...)\", e.g. below the base plane).\n"
-      "Example (the home pose of the default parameters):\n"
-      "  flightsim fk --legs 1.1427,1.1427,1.1427,1.1427,1.1427,1.1427",
-      kFkTolerance, kFkMaxIterations));
+  command->footer(
+      fmt::format("Prints {{\"pose\": [q1, ..., q6], \"iterations\": n, \"residual\": r}}: pose in m and rad,\n"
+                  "r = largest leg-length error in m; angles in (-pi, pi], |q5| <= pi/2. Newton steps follow\n"
+                  "the straight path of leg lengths from those of the guess (default: home) to --legs.\n"
+                  "Exit 3 if the legs lie outside the leg limits, the leg Jacobian is singular, the path\n"
+                  "does not reach {} m within {} steps, or the pose reached is not in the machine's own\n"
+                  "assembly mode (\"converged to another assembly mode (...)\", e.g. below the base plane).\n"
+                  "Example (the home pose of the default parameters):\n"
+                  "  flightsim fk --legs 1.1427,1.1427,1.1427,1.1427,1.1427,1.1427",
+                  kFkTolerance, kFkMaxIterations));
   return command;
 }
 
 CLI::App* define_id(CLI::App& app, IdArgs& args) {
-  CLI::App* command = app.add_subcommand(
-      "id", "Inverse dynamics: leg forces (N) and ring torques (N·m) for a motion state.");
+  CLI::App* command =
+      app.add_subcommand("id", "Inverse dynamics: leg forces (N) and ring torques (N·m) for a motion state.");
   command->add_option("--q", args.q, "Coordinates q1..q(6+n) for n rings (m, m, m, then rad)")
       ->type_name("q1,..,q9")
       ->required();
-  command->add_option("--qd", args.qd, "Rates q1'..q(6+n)' (m/s, then rad/s)")
-      ->type_name("6+n numbers")
-      ->required();
+  command->add_option("--qd", args.qd, "Rates q1'..q(6+n)' (m/s, then rad/s)")->type_name("6+n numbers")->required();
   command->add_option("--qdd", args.qdd, "Accelerations q1''..q(6+n)'' (m/s², then rad/s²)")
       ->type_name("6+n numbers")
       ->required();
@@ -103,7 +98,8 @@ CLI::App* define_id(CLI::App& app, IdArgs& args) {
       "Prints {\"F\": [F1, ..., F6], \"M\": [M1, ..., Mn]}: F in N (> 0 pushes the platform\n"
       "away from the base), M in N·m about each ring's joint axis, outermost first (\"M\": [] without\n"
       "rings). Near a leg singularity (leg Jacobian condition number > 1e3) or, with three rings, the\n"
-      "gimbal singularity (|det W| < 1e-3, W the ring axes; |cos q8| for the default axes) the result gets a \"warnings\" array, also printed on stderr.\n"
+      "gimbal singularity (|det W| < 1e-3, W the ring axes; |cos q8| for the default axes) the result gets a "
+      "\"warnings\" array, also printed on stderr.\n"
       "Exit 3 if q1..q6 put a leg outside the leg limits, the leg Jacobian is numerically\n"
       "singular (condition number > 1/(6 eps)), or a result is not finite.\n"
       "Example (holding the home pose at rest):\n"
@@ -117,14 +113,13 @@ CLI::App* define_fd(CLI::App& app, FdArgs& args) {
   command->add_option("--q", args.q, "Coordinates q1..q(6+n) for n rings (m, m, m, then rad)")
       ->type_name("q1,..,q9")
       ->required();
-  command->add_option("--qd", args.qd, "Rates q1'..q(6+n)' (m/s, then rad/s)")
-      ->type_name("6+n numbers")
-      ->required();
+  command->add_option("--qd", args.qd, "Rates q1'..q(6+n)' (m/s, then rad/s)")->type_name("6+n numbers")->required();
   command->add_option("--F", args.forces, "Leg forces F1..F6, N (> 0 pushes the platform up)")
       ->type_name("F1,..,F6")
       ->required();
-  command->add_option("--M", args.torques,
-                      "Ring torques M1..Mn, N·m, outermost ring first; required with rings, not allowed without")
+  command
+      ->add_option("--M", args.torques,
+                   "Ring torques M1..Mn, N·m, outermost ring first; required with rings, not allowed without")
       ->type_name("M1,M2,M3");
   add_common_options(*command, args.common);
   command->footer(
@@ -138,24 +133,25 @@ CLI::App* define_fd(CLI::App& app, FdArgs& args) {
 }
 
 CLI::App* define_simulate(CLI::App& app, SimulateArgs& args) {
-  CLI::App* command = app.add_subcommand(
-      "simulate", "Run a motion through inverse dynamics; write the trajectory CSV and plots.");
-  CLI::Option* scenario =
-      command->add_option("--scenario", args.scenario,
-                          "Built-in motion: 'paper' (the paper's, 50 s) or 'spin' (360-degree ring "
-                          "turns, 60 s)")
-          ->check(CLI::IsMember({"paper", "spin"}))
-          ->type_name("NAME")
-          ->capture_default_str();
-  CLI::Option* trajectory = command->add_option(
-      "--trajectory", args.trajectory,
-      "Motion from a CSV file instead: header t,q1,...,q9 (s, m, rad), at least 4 rows, "
-      "interpolated by cubic splines");
+  CLI::App* command =
+      app.add_subcommand("simulate", "Run a motion through inverse dynamics; write the trajectory CSV and plots.");
+  CLI::Option* scenario = command
+                              ->add_option("--scenario", args.scenario,
+                                           "Built-in motion: 'paper' (the paper's, 50 s) or 'spin' (360-degree ring "
+                                           "turns, 60 s)")
+                              ->check(CLI::IsMember({"paper", "spin"}))
+                              ->type_name("NAME")
+                              ->capture_default_str();
+  CLI::Option* trajectory =
+      command->add_option("--trajectory", args.trajectory,
+                          "Motion from a CSV file instead: header t,q1,...,q9 (s, m, rad), at least 4 rows, "
+                          "interpolated by cubic splines");
   trajectory->type_name("FILE")->check(require_non_empty, "", "NonEmpty");
   scenario->excludes(trajectory);
-  command->add_option("--duration", args.duration,
-                      "Simulated time, s (> 0); default: the motion's own (paper 50, spin 60, a "
-                      "file's time span)")
+  command
+      ->add_option("--duration", args.duration,
+                   "Simulated time, s (> 0); default: the motion's own (paper 50, spin 60, a "
+                   "file's time span)")
       ->type_name("S");
   command->add_option("--rate", args.rate, "Sample rate, Hz (> 0; duration * rate a whole number)")
       ->type_name("HZ")
@@ -179,8 +175,8 @@ CLI::App* define_simulate(CLI::App& app, SimulateArgs& args) {
 }
 
 CLI::App* define_view(CLI::App& app, ViewArgs& args) {
-  CLI::App* command = app.add_subcommand(
-      "view", "Write a 3-D page of the machine at one pose, to check a parameter file.");
+  CLI::App* command =
+      app.add_subcommand("view", "Write a 3-D page of the machine at one pose, to check a parameter file.");
   command->add_option("--pose", args.pose, "Platform pose q1..q6 (m, m, m, rad, rad, rad); rings at 0")
       ->type_name("q1,..,q6")
       ->capture_default_str();

@@ -55,7 +55,7 @@ struct SimulateArgs {
   CommonArgs common;
   std::string scenario = "paper";
   std::string trajectory;
-  std::string duration;  ///< s
+  std::string duration;      ///< s
   std::string rate = "100";  ///< Hz
   std::string out_dir = "out";
   bool no_plots = false;

@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "params/params.h"
 #include "runtime/cli/commands.h"
 #include "runtime/cli/exit_codes.h"
 #include "runtime/cli/forward_options.h"
@@ -14,7 +15,6 @@
 #include "runtime/cli/leg_limit_check.h"
 #include "runtime/cli/vector_argument.h"
 #include "runtime/engine/solver.h"
-#include "params/params.h"
 #include "runtime/pipeline/simulate.h"
 #include "runtime/pipeline/view_pose.h"
 
@@ -24,8 +24,7 @@ namespace {
 constexpr const char* kDefaultsLabel = "built-in defaults";
 
 Solver make_solver(const CommonArgs& args) {
-  const params::Params params =
-      args.config.empty() ? params::default_params() : params::load_params_file(args.config);
+  const params::Params params = args.config.empty() ? params::default_params() : params::load_params_file(args.config);
   const Engine engine = args.engine == "reference" ? Engine::Reference : Engine::Generated;
   return Solver(params, engine);
 }
@@ -52,8 +51,8 @@ params::VecM parse_ring_torques(const std::string& text, const Solver& solver, c
     return params::VecM(0);
   }
   if (text.empty())
-    throw params::InputError(fmt::format("--M is required for the {} of {} (M1..M{}, N·m)", rings_text(rings),
-                                         params_label(args), rings));
+    throw params::InputError(
+        fmt::format("--M is required for the {} of {} (M1..M{}, N·m)", rings_text(rings), params_label(args), rings));
   return parse_machine_vector(text, "--M", static_cast<int>(rings),
                               fmt::format("one per ring: {} of {}", rings_text(rings), params_label(args)));
 }

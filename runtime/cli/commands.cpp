@@ -31,8 +31,7 @@ Json to_array(const Eigen::MatrixBase<Derived>& values) {
 
 // Names the first non-finite element, e.g. "F3 = nan", so no NaN is ever printed as a result.
 template <typename Derived>
-std::optional<std::string> first_non_finite(std::string_view name,
-                                            const Eigen::MatrixBase<Derived>& values) {
+std::optional<std::string> first_non_finite(std::string_view name, const Eigen::MatrixBase<Derived>& values) {
   for (Eigen::Index i = 0; i < values.size(); ++i) {
     if (!std::isfinite(values[i])) {
       return fmt::format("{}{} = {}", name, i + 1, values[i]);
@@ -98,8 +97,8 @@ int run_fk(const Solver& solver, const params::Vec6& legs, const params::Vec6& g
   if (const auto violation = describe_leg_limit_violations(legs, solver.params().limits)) {
     return numerical_failure(err, "fk", "leg lengths outside the leg limits: " + *violation);
   }
-  const ref::MachineFkResult machine = solver.machine_forward_kinematics(
-      legs, guess, {.tolerance = kFkTolerance, .max_iterations = kFkMaxIterations});
+  const ref::MachineFkResult machine =
+      solver.machine_forward_kinematics(legs, guess, {.tolerance = kFkTolerance, .max_iterations = kFkMaxIterations});
   const ref::FkResult& result = machine.fk;
   if (result.singular) {
     return numerical_failure(err, "fk",
@@ -108,8 +107,7 @@ int run_fk(const Solver& solver, const params::Vec6& legs, const params::Vec6& g
   }
   if (!std::isfinite(result.residual)) {
     return numerical_failure(err, "fk",
-                             fmt::format("diverged: non-finite residual after {}",
-                                         iterations_text(result.iterations)));
+                             fmt::format("diverged: non-finite residual after {}", iterations_text(result.iterations)));
   }
   if (!result.converged) {
     // A guess outside the machine's mode explains the failure: no path of its legs leads back into it.
@@ -130,9 +128,7 @@ int run_fk(const Solver& solver, const params::Vec6& legs, const params::Vec6& g
                                          "that pose, start from a guess in its own mode (the default is home)",
                                          ref::assembly_mode_violations(machine.margins)));
   }
-  print(out, Json{{"pose", to_array(result.pose)},
-                  {"iterations", result.iterations},
-                  {"residual", result.residual}});
+  print(out, Json{{"pose", to_array(result.pose)}, {"iterations", result.iterations}, {"residual", result.residual}});
   return kExitOk;
 }
 

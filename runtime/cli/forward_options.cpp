@@ -1,16 +1,16 @@
 // flightsim simulate --dynamics forward: option definitions, help text and value parsing.
 #include "runtime/cli/forward_options.h"
 
-#include <CLI/CLI.hpp>
-#include <fmt/format.h>
-
 #include <array>
 #include <cmath>
 #include <limits>
 #include <utility>
 
-#include "runtime/cli/vector_argument.h"
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
 #include "params/params.h"
+#include "runtime/cli/vector_argument.h"
 
 namespace flightsim::cli {
 namespace {
@@ -49,17 +49,18 @@ void add_forward_options(CLI::App& simulate, ForwardArgs& args) {
       ->check(CLI::IsMember({"inverse", "forward"}))
       ->type_name("MODE")
       ->capture_default_str();
-  simulate.add_option("--substeps", args.substeps,
-                      fmt::format("Forward only: RK4 steps per sample interval (default {})", kDefaultSubsteps))
+  simulate
+      .add_option("--substeps", args.substeps,
+                  fmt::format("Forward only: RK4 steps per sample interval (default {})", kDefaultSubsteps))
       ->type_name("N");
-  simulate.add_option("--kp", args.kp,
-                      fmt::format("Forward only: position gain Kp, 1/s² (>= 0; default {})", kDefaultKp))
+  simulate
+      .add_option("--kp", args.kp, fmt::format("Forward only: position gain Kp, 1/s² (>= 0; default {})", kDefaultKp))
       ->type_name("KP");
-  simulate.add_option("--kd", args.kd,
-                      fmt::format("Forward only: rate gain Kd, 1/s (>= 0; default {})", kDefaultKd))
+  simulate.add_option("--kd", args.kd, fmt::format("Forward only: rate gain Kd, 1/s (>= 0; default {})", kDefaultKd))
       ->type_name("KD");
-  simulate.add_option("--perturb", args.perturb,
-                      "Forward only: offsets added to the initial q1..q9 (m, rad; default zeros)")
+  simulate
+      .add_option("--perturb", args.perturb,
+                  "Forward only: offsets added to the initial q1..q9 (m, rad; default zeros)")
       ->type_name("q1,..,q9");
   simulate.footer(simulate.get_footer() + kForwardFooter);
 }
@@ -69,15 +70,16 @@ std::optional<ClosedLoopOptions> closed_loop_options(const ForwardArgs& args, in
     const std::array<std::pair<const char*, const std::string*>, 4> forward_only{
         {{"--substeps", &args.substeps}, {"--kp", &args.kp}, {"--kd", &args.kd}, {"--perturb", &args.perturb}}};
     for (const auto& [flag, value] : forward_only)
-      if (!value->empty())
-        throw params::InputError(fmt::format("{}: applies only to --dynamics forward", flag));
+      if (!value->empty()) throw params::InputError(fmt::format("{}: applies only to --dynamics forward", flag));
     return std::nullopt;
   }
   ClosedLoopOptions options;
   options.gains.kp = parse_gain(args.kp, "--kp", kDefaultKp);
   options.gains.kd = parse_gain(args.kd, "--kd", kDefaultKd);
   options.substeps = parse_substeps(args.substeps);
-  if (!args.perturb.empty()) options.perturbation = parse_machine_vector(args.perturb, "--perturb", coordinates, "one per coordinate q1..q" + std::to_string(coordinates));
+  if (!args.perturb.empty())
+    options.perturbation = parse_machine_vector(args.perturb, "--perturb", coordinates,
+                                                "one per coordinate q1..q" + std::to_string(coordinates));
   return options;
 }
 

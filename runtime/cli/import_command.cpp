@@ -14,19 +14,21 @@
 namespace flightsim::cli {
 
 CLI::App* define_import(CLI::App& app, ImportArgs& args) {
-  CLI::App* command = app.add_subcommand(
-      "import", "Write a kinematics-only parameter file from a LinuxCNC genhexkins HAL file.");
+  CLI::App* command =
+      app.add_subcommand("import", "Write a kinematics-only parameter file from a LinuxCNC genhexkins HAL file.");
   command->add_option("FORMAT", args.format, "The description's format; only 'genhexkins' (LinuxCNC) so far")
       ->check(CLI::IsMember({"genhexkins"}))
       ->required();
-  command->add_option("FILE", args.hal_file,
-                      "HAL file with the setp lines of genhexkins.base.N.x/y/z and genhexkins.platform.N.x/y/z")
+  command
+      ->add_option("FILE", args.hal_file,
+                   "HAL file with the setp lines of genhexkins.base.N.x/y/z and genhexkins.platform.N.x/y/z")
       ->required();
   command->add_option("--scale", args.scale, "Metres per unit of the HAL file (0.001 for mm, 0.0254 for inches)")
       ->type_name("S")
       ->required();
-  command->add_option("--home-height", args.home_height,
-                         "Home height, m: platform origin above base origin at home (genhexkins z = H/S)")
+  command
+      ->add_option("--home-height", args.home_height,
+                   "Home height, m: platform origin above base origin at home (genhexkins z = H/S)")
       ->type_name("H")
       ->required();
   command->add_option("--out", args.out_file, "Parameter file to write (atomically); default: stdout")
@@ -53,8 +55,8 @@ int run_import(const ImportArgs& args, std::ostream& out, std::ostream& err) {
   const params::Params machine = import::genhexkins_machine(joints, scale, home_height);
   const std::string text = params::to_json_text(machine);
   // The parser's checks (regular leg Jacobian at home, ...) are the contract of a parameter file.
-  params::parse_params(text, fmt::format("{} imported from {}", args.out_file.empty() ? "the parameter file" : args.out_file,
-                                         args.hal_file));
+  params::parse_params(text, fmt::format("{} imported from {}",
+                                         args.out_file.empty() ? "the parameter file" : args.out_file, args.hal_file));
   if (args.out_file.empty()) {
     out << text;
     return kExitOk;

@@ -5,8 +5,8 @@
 
 namespace flightsim::cli {
 
-std::optional<std::string> describe_leg_limit_violations(
-    const params::Vec6& legs, const std::optional<params::LegLimits>& limits) {
+std::optional<std::string> describe_leg_limit_violations(const params::Vec6& legs,
+                                                         const std::optional<params::LegLimits>& limits) {
   if (!limits) {
     return std::nullopt;
   }

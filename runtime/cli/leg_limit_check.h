@@ -14,7 +14,7 @@ namespace flightsim::cli {
 /// Returns std::nullopt when `limits` is empty or all legs are inside; otherwise one message
 /// naming each violating leg (1-based), its length and the limit it crosses, e.g.
 /// "leg 2 length 1.52 m > leg_max 1.4 m".
-std::optional<std::string> describe_leg_limit_violations(
-    const params::Vec6& legs, const std::optional<params::LegLimits>& limits);
+std::optional<std::string> describe_leg_limit_violations(const params::Vec6& legs,
+                                                         const std::optional<params::LegLimits>& limits);
 
 }  // namespace flightsim::cli

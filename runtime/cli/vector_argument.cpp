@@ -66,16 +66,15 @@ double parse_token(std::string_view raw, std::string_view argument_name, std::st
   const auto [end, error] = std::from_chars(digits.data(), digits_end, value);
   // On out_of_range `end` still marks the matched literal, so "1e400x" is "not a number".
   if (end != digits_end || (error != std::errc{} && error != std::errc::result_out_of_range)) {
-    throw params::InputError(
-        fmt::format("{}: {} {} is not a number", argument_name, where, quoted(token)));
+    throw params::InputError(fmt::format("{}: {} {} is not a number", argument_name, where, quoted(token)));
   }
   if (error == std::errc::result_out_of_range) {
-    throw params::InputError(fmt::format("{}: {} {} is out of the range of a double", argument_name,
-                                      where, quoted(token)));
+    throw params::InputError(
+        fmt::format("{}: {} {} is out of the range of a double", argument_name, where, quoted(token)));
   }
   if (!std::isfinite(value)) {
-    throw params::InputError(fmt::format("{}: {} {} is not finite (inf and nan are not allowed)",
-                                      argument_name, where, quoted(token)));
+    throw params::InputError(
+        fmt::format("{}: {} {} is not finite (inf and nan are not allowed)", argument_name, where, quoted(token)));
   }
   return value;
 }
@@ -86,21 +85,19 @@ Eigen::VectorXd parse_machine_vector(std::string_view text, std::string_view arg
                                      std::string_view reason) {
   const auto count = static_cast<int>(split_on_commas(text).size());
   if (count != expected_count)
-    throw params::InputError(
-        fmt::format("{}: expected {} value{} ({}), got {}", argument_name, expected_count,
-                    expected_count == 1 ? "" : "s", reason, count));
+    throw params::InputError(fmt::format("{}: expected {} value{} ({}), got {}", argument_name, expected_count,
+                                         expected_count == 1 ? "" : "s", reason, count));
   return parse_vector(text, argument_name, expected_count);
 }
 
-Eigen::VectorXd parse_vector(std::string_view text, std::string_view argument_name,
-                             int expected_count) {
+Eigen::VectorXd parse_vector(std::string_view text, std::string_view argument_name, int expected_count) {
   const std::vector<std::string_view> tokens = split_on_commas(text);
   const auto count = static_cast<int>(tokens.size());
   if (count != expected_count) {
     const bool has_empty = count > 0 && trim_blanks(tokens.back()).empty();
-    throw params::InputError(fmt::format(
-        "{}: expected {} comma-separated number{}, got {}{}", argument_name, expected_count,
-        expected_count == 1 ? "" : "s", count, has_empty ? " (the last one is empty)" : ""));
+    throw params::InputError(fmt::format("{}: expected {} comma-separated number{}, got {}{}", argument_name,
+                                         expected_count, expected_count == 1 ? "" : "s", count,
+                                         has_empty ? " (the last one is empty)" : ""));
   }
   Eigen::VectorXd values(expected_count);
   for (int i = 0; i < count; ++i) {
@@ -112,8 +109,7 @@ Eigen::VectorXd parse_vector(std::string_view text, std::string_view argument_na
 
 double parse_number(std::string_view text, std::string_view argument_name) {
   if (text.find(',') != std::string_view::npos) {
-    throw params::InputError(
-        fmt::format("{}: expected one number, got {}", argument_name, quoted(text)));
+    throw params::InputError(fmt::format("{}: expected one number, got {}", argument_name, quoted(text)));
   }
   return parse_token(text, argument_name, "value");
 }
@@ -121,8 +117,7 @@ double parse_number(std::string_view text, std::string_view argument_name) {
 double parse_positive_number(std::string_view text, std::string_view argument_name) {
   const double value = parse_number(text, argument_name);
   if (!(value > 0.0)) {
-    throw params::InputError(
-        fmt::format("{}: must be positive, got {}", argument_name, trim_blanks(text)));
+    throw params::InputError(fmt::format("{}: must be positive, got {}", argument_name, trim_blanks(text)));
   }
   return value;
 }

@@ -28,24 +28,27 @@ StateConditioning conditioning_of(const Solver& solver, const params::VecQ& q) {
 std::optional<std::string> singular_leg_jacobian(const StateConditioning& state) {
   const double condition = state.leg_condition;
   if (condition <= kSingularCondition) return std::nullopt;
-  return fmt::format("singular leg Jacobian (condition number {:.3g} > {:.3g}): the pose is a singularity "
-                     "of the platform, where leg forces are not determined",
-                     condition, kSingularCondition);
+  return fmt::format(
+      "singular leg Jacobian (condition number {:.3g} > {:.3g}): the pose is a singularity "
+      "of the platform, where leg forces are not determined",
+      condition, kSingularCondition);
 }
 
 std::vector<std::string> singularity_warnings(const StateConditioning& state) {
   std::vector<std::string> warnings;
   const double condition = state.leg_condition;
   if (condition > kNearSingularCondition) {
-    warnings.push_back(fmt::format("near a leg singularity: leg Jacobian condition number {:.3g} > {:.3g}; "
-                                   "leg forces are amplified and sensitive to errors in the pose",
-                                   condition, kNearSingularCondition));
+    warnings.push_back(
+        fmt::format("near a leg singularity: leg Jacobian condition number {:.3g} > {:.3g}; "
+                    "leg forces are amplified and sensitive to errors in the pose",
+                    condition, kNearSingularCondition));
   }
   const double determinant = std::abs(state.gimbal_determinant);
   if (determinant < kGimbalDeterminant) {
-    warnings.push_back(fmt::format("near the gimbal singularity: |det W| = {:.3g} < {:.3g} (W: the three ring axes); "
-                                   "two ring axes nearly align",
-                                   determinant, kGimbalDeterminant));
+    warnings.push_back(
+        fmt::format("near the gimbal singularity: |det W| = {:.3g} < {:.3g} (W: the three ring axes); "
+                    "two ring axes nearly align",
+                    determinant, kGimbalDeterminant));
   }
   return warnings;
 }

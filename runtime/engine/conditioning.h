@@ -34,7 +34,7 @@ double leg_jacobian_condition(const Solver& solver, const params::Vec6& pose);
 
 /// What the checks below read of a state, computed once (one SVD of the leg Jacobian).
 struct StateConditioning {
-  double leg_condition = 1.0;  ///< leg_jacobian_condition at q1..q6
+  double leg_condition = 1.0;       ///< leg_jacobian_condition at q1..q6
   double gimbal_determinant = 1.0;  ///< Solver::gimbal_determinant at q (1 with fewer than 3 rings)
 };
 /// q of length 6 + n.

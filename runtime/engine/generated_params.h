@@ -24,7 +24,8 @@ void assign(T& member, std::span<const double> values) {
 /// the columns).
 template <typename T, int R, int C>
 void assign(Eigen::Matrix<T, R, C>& member, std::span<const double> values) {
-  if (values.size() != static_cast<std::size_t>(R * C)) throw std::logic_error("to_generated: member and field sizes differ");
+  if (values.size() != static_cast<std::size_t>(R * C))
+    throw std::logic_error("to_generated: member and field sizes differ");
   for (int i = 0; i < R * C; ++i) member(i % R, i / R) = static_cast<T>(values[static_cast<std::size_t>(i)]);
 }
 

@@ -22,16 +22,34 @@ struct Variant {
 
 /// Defines struct `api`, the functions of the generated solver in namespace `ns` (with `n` rings) as
 /// static members, for make_variant<api>(). A macro because a namespace cannot be a template argument.
-#define FLIGHTSIM_GENERATED_API(api, ns, n)                                                   \
-  struct api {                                                                                \
-    static constexpr int kRings = n;                                                          \
-    static auto defaults() { return ns::default_params<double>(); }                           \
-    template <typename... A> static auto leg_lengths(A&&... a) { return ns::leg_lengths(std::forward<A>(a)...); } \
-    template <typename... A> static auto leg_jacobian(A&&... a) { return ns::leg_jacobian(std::forward<A>(a)...); } \
-    template <typename... A> static auto leg_rates(A&&... a) { return ns::leg_rates(std::forward<A>(a)...); } \
-    template <typename... A> static auto leg_accelerations(A&&... a) { return ns::leg_accelerations(std::forward<A>(a)...); } \
-    template <typename... A> static auto inverse_dynamics(A&&... a) { return ns::inverse_dynamics(std::forward<A>(a)...); } \
-    template <typename... A> static auto forward_dynamics(A&&... a) { return ns::forward_dynamics(std::forward<A>(a)...); } \
+#define FLIGHTSIM_GENERATED_API(api, ns, n)                         \
+  struct api {                                                      \
+    static constexpr int kRings = n;                                \
+    static auto defaults() { return ns::default_params<double>(); } \
+    template <typename... A>                                        \
+    static auto leg_lengths(A&&... a) {                             \
+      return ns::leg_lengths(std::forward<A>(a)...);                \
+    }                                                               \
+    template <typename... A>                                        \
+    static auto leg_jacobian(A&&... a) {                            \
+      return ns::leg_jacobian(std::forward<A>(a)...);               \
+    }                                                               \
+    template <typename... A>                                        \
+    static auto leg_rates(A&&... a) {                               \
+      return ns::leg_rates(std::forward<A>(a)...);                  \
+    }                                                               \
+    template <typename... A>                                        \
+    static auto leg_accelerations(A&&... a) {                       \
+      return ns::leg_accelerations(std::forward<A>(a)...);          \
+    }                                                               \
+    template <typename... A>                                        \
+    static auto inverse_dynamics(A&&... a) {                        \
+      return ns::inverse_dynamics(std::forward<A>(a)...);           \
+    }                                                               \
+    template <typename... A>                                        \
+    static auto forward_dynamics(A&&... a) {                        \
+      return ns::forward_dynamics(std::forward<A>(a)...);           \
+    }                                                               \
   }
 
 template <typename Api>

@@ -3,7 +3,6 @@
 
 #include <utility>
 
-
 namespace flightsim {
 
 Solver::Solver(params::Params params, Engine engine)
@@ -22,8 +21,7 @@ params::Vec6 Solver::leg_lengths(const params::Vec6& pose) const {
 }
 
 params::Mat6 Solver::leg_jacobian(const params::Vec6& pose) const {
-  return engine_ == Engine::Generated ? generated_.leg_jacobian(pose)
-                                      : ref::leg_jacobian(mechanism_, pose);
+  return engine_ == Engine::Generated ? generated_.leg_jacobian(pose) : ref::leg_jacobian(mechanism_, pose);
 }
 
 params::Vec6 Solver::leg_rates(const params::Vec6& pose, const params::Vec6& pose_rate) const {
@@ -49,12 +47,12 @@ params::VecQ Solver::forward_dynamics(const params::VecQ& q, const params::VecQ&
 }
 
 double Solver::gimbal_determinant(const params::VecQ& q) const {
-  return engine_ == Engine::Generated ? generated_.gimbal_determinant(q)
-                                      : ref::gimbal_determinant(mechanism_, q);
+  return engine_ == Engine::Generated ? generated_.gimbal_determinant(q) : ref::gimbal_determinant(mechanism_, q);
 }
 
 ref::LegModel Solver::leg_model() const {
-  return engine_ == Engine::Generated ? ref::LegModel{generated_.leg_lengths, generated_.leg_jacobian} : ref::reference_leg_model(mechanism_);
+  return engine_ == Engine::Generated ? ref::LegModel{generated_.leg_lengths, generated_.leg_jacobian}
+                                      : ref::reference_leg_model(mechanism_);
 }
 
 ref::FkResult Solver::forward_kinematics(const params::Vec6& legs, const params::Vec6& guess, int max_iterations,

@@ -31,11 +31,13 @@ class Solver {
   /// L̇ (m/s).
   params::Vec6 leg_rates(const params::Vec6& pose, const params::Vec6& pose_rate) const;
   /// L̈ (m/s²).
-  params::Vec6 leg_accelerations(const params::Vec6& pose, const params::Vec6& pose_rate, const params::Vec6& pose_acc) const;
+  params::Vec6 leg_accelerations(const params::Vec6& pose, const params::Vec6& pose_rate,
+                                 const params::Vec6& pose_acc) const;
   /// Leg forces (N) and ring torques (N·m) producing q̈ (coupled model); q, q̇, q̈ of length 6 + n, M of n.
   params::Efforts inverse_dynamics(const params::VecQ& q, const params::VecQ& qd, const params::VecQ& qdd) const;
   /// q̈ (6 + n) under leg forces F (N) and ring torques M (N·m, n of them).
-  params::VecQ forward_dynamics(const params::VecQ& q, const params::VecQ& qd, const params::Vec6& F, const params::VecM& M) const;
+  params::VecQ forward_dynamics(const params::VecQ& q, const params::VecQ& qd, const params::Vec6& F,
+                                const params::VecM& M) const;
   /// det W of the ring axes (as ref::gimbal_determinant) from this engine: 0 at the gimbal
   /// singularity, cos q8 for the default axes, 1 for n < 3.
   double gimbal_determinant(const params::VecQ& q) const;

@@ -63,8 +63,10 @@ std::optional<Coordinate> coordinate_of(std::string_view pin, const std::string&
     const std::string_view tail = rest.substr(stem.size() + 1);  // "N.c"
     if (tail.size() != 3 || tail[0] < '0' || tail[0] > '5' || tail[1] != '.' ||
         kAxes.find(tail[2]) == std::string_view::npos) {
-      throw params::InputError(fmt::format("{}: {}: not a genhexkins joint coordinate (expected {}{}.N.x, .y or "
-                                           ".z with N = 0..5)", where, pin, kPrefix, stem));
+      throw params::InputError(
+          fmt::format("{}: {}: not a genhexkins joint coordinate (expected {}{}.N.x, .y or "
+                      ".z with N = 0..5)",
+                      where, pin, kPrefix, stem));
     }
     return Coordinate{body, tail[0] - '0', static_cast<int>(kAxes.find(tail[2]))};
   }
@@ -73,8 +75,8 @@ std::optional<Coordinate> coordinate_of(std::string_view pin, const std::string&
 
 double value_of(const Assignment& assignment, const std::string& where) {
   if (assignment.values.size() != 1) {
-    throw params::InputError(fmt::format("{}: {}: expected one value, got {}", where, assignment.pin,
-                                         assignment.values.size()));
+    throw params::InputError(
+        fmt::format("{}: {}: expected one value, got {}", where, assignment.pin, assignment.values.size()));
   }
   const std::string_view text = assignment.values[0];
   // from_chars rejects a leading '+', which HAL accepts; "+-1" stays an error.
@@ -86,8 +88,7 @@ double value_of(const Assignment& assignment, const std::string& where) {
   if (!sign_ok || error != std::errc{} || end != digits.data() + digits.size() || !std::isfinite(value)) {
     const std::string hint =
         text.starts_with('[') ? " (INI substitutions are not expanded here: write the number itself)" : "";
-    throw params::InputError(
-        fmt::format("{}: {}: '{}' is not a finite number{}", where, assignment.pin, text, hint));
+    throw params::InputError(fmt::format("{}: {}: '{}' is not a finite number{}", where, assignment.pin, text, hint));
   }
   return value;
 }
@@ -101,7 +102,8 @@ GenhexkinsJoints read_genhexkins_hal(std::string_view text, std::string_view sou
   std::size_t start = 0;
   while (start <= text.size()) {
     const std::size_t newline = text.find('\n', start);
-    std::string_view line = text.substr(start, newline == std::string_view::npos ? std::string_view::npos : newline - start);
+    std::string_view line =
+        text.substr(start, newline == std::string_view::npos ? std::string_view::npos : newline - start);
     start = newline == std::string_view::npos ? text.size() + 1 : newline + 1;
     ++line_number;
     line = line.substr(0, line.find('#'));
@@ -113,7 +115,8 @@ GenhexkinsJoints read_genhexkins_hal(std::string_view text, std::string_view sou
     const double value = value_of(*assignment, where);
     int& first_line = line_of[static_cast<std::size_t>(coordinate->slot())];
     if (first_line != 0) {
-      throw params::InputError(fmt::format("{}: {} is set twice (first on line {})", where, assignment->pin, first_line));
+      throw params::InputError(
+          fmt::format("{}: {} is set twice (first on line {})", where, assignment->pin, first_line));
     }
     first_line = line_number;
     auto& points = coordinate->body == 0 ? joints.base : joints.platform;
@@ -127,8 +130,10 @@ GenhexkinsJoints read_genhexkins_hal(std::string_view text, std::string_view sou
         if (line_of[static_cast<std::size_t>(c.slot())] == 0) missing.push_back(pin_name(c));
       }
   if (missing.size() == line_of.size()) {
-    throw params::InputError(fmt::format("{}: no setp line of any {}base.N.x/y/z or {}platform.N.x/y/z pin "
-                                         "(not a genhexkins HAL file?)", source, kPrefix, kPrefix));
+    throw params::InputError(
+        fmt::format("{}: no setp line of any {}base.N.x/y/z or {}platform.N.x/y/z pin "
+                    "(not a genhexkins HAL file?)",
+                    source, kPrefix, kPrefix));
   }
   if (!missing.empty()) {
     throw params::InputError(fmt::format("{}: missing {} (all 36 joint coordinates must be set)", source,

@@ -1,12 +1,12 @@
 // IO - atomic output files and the output directory.
 #include "runtime/io/output_file.h"
 
+#include <fstream>
+#include <system_error>
+
 #include <fmt/format.h>
 #include <fmt/std.h>
 #include <unistd.h>
-
-#include <fstream>
-#include <system_error>
 
 #include "params/params.h"
 

@@ -1,12 +1,12 @@
 // IO - fork/exec with output capture; exec failures reported through a close-on-exec pipe.
 #include "runtime/io/run_program.h"
 
+#include <cerrno>
+#include <cstring>
+
 #include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
-
-#include <cerrno>
-#include <cstring>
 
 namespace flightsim {
 namespace {

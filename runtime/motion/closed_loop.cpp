@@ -1,12 +1,12 @@
 // Motion - RK4 integration of the forward dynamics and the computed-torque tracking loop.
 #include "runtime/motion/closed_loop.h"
 
-#include <fmt/format.h>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <complex>
+
+#include <fmt/format.h>
 
 #include "params/params.h"
 #include "runtime/motion/rk4.h"
@@ -38,9 +38,9 @@ bool stable(const TrackingGains& gains, double h) {
 
 void check_gain(double value, const char* flag, const char* unit) {
   if (!std::isfinite(value) || value < 0.0)
-    throw params::InputError(fmt::format(
-        "{}: must be a finite number >= 0 ({}), got {}; a negative gain makes the tracking error grow", flag, unit,
-        value));
+    throw params::InputError(
+        fmt::format("{}: must be a finite number >= 0 ({}), got {}; a negative gain makes the tracking error grow",
+                    flag, unit, value));
 }
 
 // The simulated state's sample: q̈ is what the plant does under the applied efforts.
@@ -67,7 +67,7 @@ MechanismState integrate_forward_dynamics(const Solver& solver, const EffortLaw&
 }
 
 params::VecQ commanded_acceleration(const MotionState& reference, const params::VecQ& q, const params::VecQ& qd,
-                                 const TrackingGains& gains) {
+                                    const TrackingGains& gains) {
   return reference.qdd + gains.kd * (reference.qd - qd) + gains.kp * (reference.q - q);
 }
 

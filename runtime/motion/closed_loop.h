@@ -16,10 +16,10 @@
 #include <functional>
 #include <vector>
 
+#include "runtime/engine/solver.h"
 #include "runtime/motion/motion.h"
 #include "runtime/motion/run.h"
 #include "runtime/motion/sampling.h"
-#include "runtime/engine/solver.h"
 
 namespace flightsim {
 
@@ -43,8 +43,8 @@ struct TrackingGains {
 /// Everything `--dynamics forward` adds to the options of `simulate`.
 struct ClosedLoopOptions {
   TrackingGains gains;
-  int substeps = kDefaultSubsteps;              ///< RK4 steps per sample interval, 1..kMaxSubsteps
-  params::VecQ perturbation;  ///< empty (none), or 6 + n values added to q_ref(0) (m, rad); q̇(0) = q̇_ref(0)
+  int substeps = kDefaultSubsteps;  ///< RK4 steps per sample interval, 1..kMaxSubsteps
+  params::VecQ perturbation;        ///< empty (none), or 6 + n values added to q_ref(0) (m, rad); q̇(0) = q̇_ref(0)
 };
 
 /// Efforts (F in N, M in N·m) as a function of time (s) and state.
@@ -59,7 +59,7 @@ MechanismState integrate_forward_dynamics(const Solver& solver, const EffortLaw&
 
 /// The tracking law's commanded acceleration q̈* = q̈_ref + Kd (q̇_ref − q̇) + Kp (q_ref − q).
 params::VecQ commanded_acceleration(const MotionState& reference, const params::VecQ& q, const params::VecQ& qd,
-                                 const TrackingGains& gains);
+                                    const TrackingGains& gains);
 
 /// The computed-torque law: (F, M) = solver.inverse_dynamics(q, q̇, q̈*) with the reference at time t.
 /// The returned law refers to `solver` and `reference`, which must outlive it.
@@ -90,6 +90,6 @@ std::size_t rk4_steps(const ClosedLoopOptions& options, std::size_t samples);
 /// becomes non-finite stays so; those samples are non-finite (the report counts them).
 /// `progress` (may be empty) is called now and then with (samples done, samples in total).
 Run simulate_closed_loop(const Solver& solver, const MotionFunction& reference, const SampleGrid& grid,
-                                   const ClosedLoopOptions& options, const ProgressFunction& progress = {});
+                         const ClosedLoopOptions& options, const ProgressFunction& progress = {});
 
 }  // namespace flightsim

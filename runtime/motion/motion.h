@@ -18,7 +18,9 @@ struct MotionState {
     return {params::VecQ::Zero(coordinates), params::VecQ::Zero(coordinates), params::VecQ::Zero(coordinates)};
   }
   /// The first `coordinates` coordinates of this state (the motion of a machine with fewer rings).
-  MotionState first(int coordinates) const { return {q.head(coordinates), qd.head(coordinates), qdd.head(coordinates)}; }
+  MotionState first(int coordinates) const {
+    return {q.head(coordinates), qd.head(coordinates), qdd.head(coordinates)};
+  }
 };
 
 /// A motion: time t (s, t >= 0) to q(t), q̇(t), q̈(t). Built-in scenarios and trajectory files are such

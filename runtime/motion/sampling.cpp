@@ -1,9 +1,9 @@
 // Motion - sampling grid validation, the sample of a state, the inverse-dynamics sampling loop.
 #include "runtime/motion/sampling.h"
 
-#include <fmt/format.h>
-
 #include <cmath>
+
+#include <fmt/format.h>
 
 #include "params/params.h"
 
@@ -27,7 +27,7 @@ SampleGrid make_sample_grid(double duration, double rate) {
         duration, rate, intervals, std::max(1.0, rounded) / rate));
   if (rounded + 1.0 > static_cast<double>(kMaxSamples))
     throw params::InputError(fmt::format("--duration/--rate: {} s at {} Hz gives {} samples; at most {} are allowed",
-                                      duration, rate, rounded + 1.0, kMaxSamples));
+                                         duration, rate, rounded + 1.0, kMaxSamples));
   return {rate, static_cast<std::size_t>(rounded) + 1};
 }
 

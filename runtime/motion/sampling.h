@@ -9,14 +9,14 @@
 #include <functional>
 #include <vector>
 
-#include "runtime/motion/motion.h"
 #include "runtime/engine/solver.h"
+#include "runtime/motion/motion.h"
 
 namespace flightsim {
 
 /// One row of DIR/trajectory.csv: the motion and what the solver computes from it.
 struct Sample {
-  double t = 0.0;        ///< s
+  double t = 0.0;           ///< s
   params::VecQ q, qd, qdd;  ///< MODEL.md coordinates (6 + n): m, rad and their rates
   params::Vec6 L, Ld;       ///< leg lengths (m) and rates (m/s)
   params::Vec6 F;           ///< leg forces, N (> 0 pushes the platform away from the base)

@@ -96,9 +96,7 @@ MotionState paper_motion(double t) {
   return state;
 }
 
-MotionState spin_motion(double t) {
-  return evaluate_tracks(spin_tracks(), t);
-}
+MotionState spin_motion(double t) { return evaluate_tracks(spin_tracks(), t); }
 
 Motion paper_scenario() {
   return {"paper scenario", kPaperDuration, std::numeric_limits<double>::infinity(), paper_motion};

@@ -1,13 +1,13 @@
 // Motion - reading, validating and interpolating user trajectory CSV files.
 #include "runtime/motion/trajectory_file.h"
 
-#include <fmt/format.h>
-
 #include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <fstream>
 #include <sstream>
+
+#include <fmt/format.h>
 
 #include "params/params.h"
 #include "runtime/motion/cubic_spline.h"
@@ -76,7 +76,7 @@ void check_header(std::string_view line, std::string_view source, const Columns&
                       source, c + 1, fields[c], kColumnNames[c], kHeader));
   }
   throw params::InputError(fmt::format("{}: line 1, column {}: header has extra columns; expected exactly '{}'", source,
-                                    kColumnNames.size() + 1, kHeader));
+                                       kColumnNames.size() + 1, kHeader));
 }
 
 void parse_row(std::string_view line, std::size_t line_number, std::string_view source, TrajectoryTable& table) {
@@ -84,14 +84,15 @@ void parse_row(std::string_view line, std::size_t line_number, std::string_view 
   const std::size_t expected = table.q.size() + 1;
   if (fields.size() != expected)
     throw params::InputError(fmt::format("{}: line {}, column {}: expected {} columns (t,q1..q{}), got {}", source,
-                                      line_number, std::min(fields.size(), expected) + 1, expected,
-                                      table.q.size(), fields.size()));
+                                         line_number, std::min(fields.size(), expected) + 1, expected, table.q.size(),
+                                         fields.size()));
   const double t = parse_field(fields[0], source, line_number, 0);
   if (!table.t.empty() && !(t > table.t.back()))
     fail_at(source, line_number, 0,
             fmt::format("time {} s is not greater than {} s on the previous row", t, table.t.back()));
   table.t.push_back(t);
-  for (std::size_t j = 0; j < table.q.size(); ++j) table.q[j].push_back(parse_field(fields[j + 1], source, line_number, j + 1));
+  for (std::size_t j = 0; j < table.q.size(); ++j)
+    table.q[j].push_back(parse_field(fields[j + 1], source, line_number, j + 1));
 }
 
 }  // namespace

@@ -20,9 +20,9 @@ namespace flightsim {
 
 /// The rows of a trajectory file as read (validated, not yet interpolated).
 struct TrajectoryTable {
-  std::string source;                    ///< file name, for messages and labels
-  std::vector<double> t;                 ///< s, strictly increasing, size >= 4
-  std::vector<std::vector<double>> q;    ///< q[j][row]: coordinate j+1 at t[row], 6 + n columns
+  std::string source;                  ///< file name, for messages and labels
+  std::vector<double> t;               ///< s, strictly increasing, size >= 4
+  std::vector<std::vector<double>> q;  ///< q[j][row]: coordinate j+1 at t[row], 6 + n columns
 };
 
 /// Minimum number of data rows: a not-a-knot spline needs four knots.

@@ -1,15 +1,15 @@
 // Output - gnuplot scripts for the figures and running them.
 #include "runtime/output/figures.h"
 
-#include <fmt/format.h>
-
 #include <cstdlib>
 #include <iterator>
 
-#include "runtime/output/mechanism_view.h"
-#include "runtime/output/tracking_figure.h"
+#include <fmt/format.h>
+
 #include "runtime/io/output_file.h"
 #include "runtime/io/run_program.h"
+#include "runtime/output/mechanism_view.h"
+#include "runtime/output/tracking_figure.h"
 #include "runtime/output/trajectory_csv.h"
 
 namespace flightsim {
@@ -118,8 +118,7 @@ std::string leg_lengths_script(const FigureLabels& labels, const std::optional<p
                                const CsvLayout& csv) {
   std::string script = preamble("leg_lengths", "leg lengths L1-L6 over time, with the limits", 1280, 720) +
                        fmt::format("set title {}\n", title("Leg lengths", labels)) +
-                       "set offsets 0, 0, graph 0.05, graph 0.05\n" +
-                       time_series("leg length L (m)", csv.L, 6, "L");
+                       "set offsets 0, 0, graph 0.05, graph 0.05\n" + time_series("leg length L (m)", csv.L, 6, "L");
   if (limits)
     script += fmt::format(
         ", \\\n     {} with lines dt 2 lw 2 lc rgb 'black' title 'leg_min {} m', \\\n"

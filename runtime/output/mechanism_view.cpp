@@ -1,13 +1,13 @@
 // Output - 3-D line data of the mechanism for gnuplot.
 #include "runtime/output/mechanism_view.h"
 
-#include <fmt/format.h>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <iterator>
 #include <numbers>
+
+#include <fmt/format.h>
 
 #include "runtime/output/ring_drawing.h"
 #include "runtime/reference/reference.h"

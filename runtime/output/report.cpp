@@ -1,11 +1,11 @@
 // Output - computing the run's report from samples and rendering it as markdown.
 #include "runtime/output/report.h"
 
-#include <fmt/format.h>
-
 #include <cmath>
 #include <iterator>
 #include <numbers>
+
+#include <fmt/format.h>
 
 #include "runtime/engine/conditioning.h"
 #include "runtime/output/report_numbers.h"
@@ -241,8 +241,9 @@ void format_gimbal(fmt::memory_buffer& b, const GimbalApproach& g) {
                  num(g.min_abs_determinant), secs(g.t), num(g.ring_angles[0]), num(g.ring_angles[1]),
                  num(g.ring_angles[2]), num(degrees[0]), num(degrees[1]), num(degrees[2]));
   if (g.min_abs_determinant < kGimbalDeterminant)
-    fmt::format_to(out, "**Near the gimbal singularity** (|det W| < {}): two ring axes nearly align there, and ring "
-                        "rates for a given cabin rotation grow like 1 / |det W|.\n\n",
+    fmt::format_to(out,
+                   "**Near the gimbal singularity** (|det W| < {}): two ring axes nearly align there, and ring "
+                   "rates for a given cabin rotation grow like 1 / |det W|.\n\n",
                    num(kGimbalDeterminant));
 }
 
@@ -254,7 +255,8 @@ void format_gimbal_and_coupling(fmt::memory_buffer& b, const Report& r) {
   fmt::format_to(out, "Largest leg-Jacobian condition number: {} at t = {} s{}.\n\n", num(k.max_condition), secs(k.t),
                  k.max_condition > kNearSingularCondition
                      ? fmt::format(" — **near a leg singularity** (> {}): leg forces around that time are amplified "
-                                   "and sensitive to errors in the pose", num(kNearSingularCondition))
+                                   "and sensitive to errors in the pose",
+                                   num(kNearSingularCondition))
                      : fmt::format(" (well conditioned: warnings start above {})", num(kNearSingularCondition)));
   const auto& c = r.coupling;
   fmt::format_to(out, "## Coupling the paper neglects\n\n");

@@ -45,8 +45,8 @@ struct LimitViolation {
 /// Closest approach of a three-ring machine to the gimbal singularity: |det W| → 0, W the ring axes in
 /// B as columns (ref::gimbal_determinant; |cos q8| for the default axes).
 struct GimbalApproach {
-  double min_abs_determinant = 0.0;  ///< min over samples of |det W|, 0 at the singularity
-  double t = 0.0;                    ///< s
+  double min_abs_determinant = 0.0;                 ///< min over samples of |det W|, 0 at the singularity
+  double t = 0.0;                                   ///< s
   params::Vec3 ring_angles = params::Vec3::Zero();  ///< rad: q7, q8, q9 at that sample
 };
 
@@ -85,15 +85,15 @@ struct Report {
   std::size_t sample_count = 0;
   double duration = 0.0;  ///< s, time of the last sample
   std::array<LegForceRange, 6> leg_forces{};
-  std::vector<std::string> ring_names;   ///< the parameters' names of rings 1..n, outermost first
-  std::vector<Extreme> ring_torques;      ///< per ring, N·m: the signed torque of largest |M_k| and its time
+  std::vector<std::string> ring_names;  ///< the parameters' names of rings 1..n, outermost first
+  std::vector<Extreme> ring_torques;    ///< per ring, N·m: the signed torque of largest |M_k| and its time
   std::array<LegLengthRange, 6> leg_lengths{};
-  std::optional<params::LegLimits> limits;    ///< from the parameters
-  std::vector<LimitViolation> violations;  ///< ordered by leg, then time
-  std::optional<GimbalApproach> gimbal;  ///< only for three rings (fewer have no gimbal singularity)
+  std::optional<params::LegLimits> limits;  ///< from the parameters
+  std::vector<LimitViolation> violations;   ///< ordered by leg, then time
+  std::optional<GimbalApproach> gimbal;     ///< only for three rings (fewer have no gimbal singularity)
   LegConditioning conditioning;
   CouplingEffect coupling;
-  NonFiniteSamples non_finite;  ///< extremes skip nothing: with count > 0 they may be NaN
+  NonFiniteSamples non_finite;              ///< extremes skip nothing: with count > 0 they may be NaN
   std::optional<TrackingSummary> tracking;  ///< set for a run with tracking errors: the last section
 };
 

@@ -1,9 +1,9 @@
 // Output - the gnuplot script of the tracking-error figure.
 #include "runtime/output/tracking_figure.h"
 
-#include <fmt/format.h>
-
 #include <algorithm>
+
+#include <fmt/format.h>
 
 #include "runtime/output/trajectory_csv.h"
 

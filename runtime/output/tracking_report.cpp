@@ -1,10 +1,10 @@
 // Output - computing and rendering the tracking section of a closed-loop run's report.
 #include "runtime/output/tracking_report.h"
 
-#include <fmt/format.h>
-
 #include <cmath>
 #include <iterator>
+
+#include <fmt/format.h>
 
 #include "runtime/output/report_numbers.h"
 
@@ -28,9 +28,7 @@ std::optional<double> settling_time(const Run& run) {
   return run.samples[k].t;
 }
 
-std::string unit_of(std::size_t i) {
-  return i < 3 ? "m" : "rad";
-}
+std::string unit_of(std::size_t i) { return i < 3 ? "m" : "rad"; }
 
 // " ; M1, M2, M3" for three rings, nothing without rings.
 std::string ring_torque_terms(std::size_t rings) {
@@ -68,15 +66,16 @@ std::string format_tracking_report(const TrackingSummary& s) {
   auto out = std::back_inserter(b);
   const TrackingGains& g = s.options.gains;
   fmt::format_to(out, "\n## Tracking (closed-loop forward dynamics)\n\n");
-  fmt::format_to(out,
-                 "Plant: M(q) q̈ + h(q, q̇) = (J_Lᵀ F{}), integrated with fixed-step RK4 "
-                 "(h = {} s, {} steps per sample, {} steps).\n"
-                 "Controller (computed torque): q̈* = q̈_ref + Kd (q̇_ref − q̇) + Kp (q_ref − q), "
-                 "(F, M) = inverse dynamics at (q, q̇, q̈*), with Kp = {} 1/s², Kd = {} 1/s; "
-                 "the error e = q_ref − q then obeys ë + Kd ė + Kp e = 0.\n"
-                 "Start: q(0) = q_ref(0) + ({}), q̇(0) = q̇_ref(0).\n\n",
-                 ring_torque_terms(s.largest.size() - 6), num(s.step), s.options.substeps, s.rk4_steps, num(g.kp), num(g.kd),
-                 fmt::join(s.options.perturbation.data(), s.options.perturbation.data() + s.options.perturbation.size(), ", "));
+  fmt::format_to(
+      out,
+      "Plant: M(q) q̈ + h(q, q̇) = (J_Lᵀ F{}), integrated with fixed-step RK4 "
+      "(h = {} s, {} steps per sample, {} steps).\n"
+      "Controller (computed torque): q̈* = q̈_ref + Kd (q̇_ref − q̇) + Kp (q_ref − q), "
+      "(F, M) = inverse dynamics at (q, q̇, q̈*), with Kp = {} 1/s², Kd = {} 1/s; "
+      "the error e = q_ref − q then obeys ë + Kd ė + Kp e = 0.\n"
+      "Start: q(0) = q_ref(0) + ({}), q̇(0) = q̇_ref(0).\n\n",
+      ring_torque_terms(s.largest.size() - 6), num(s.step), s.options.substeps, s.rk4_steps, num(g.kp), num(g.kd),
+      fmt::join(s.options.perturbation.data(), s.options.perturbation.data() + s.options.perturbation.size(), ", "));
   fmt::format_to(out, "| coordinate | largest abs e | at t (s) | final abs e |\n|---|---|---|---|\n");
   for (std::size_t i = 0; i < s.largest.size(); ++i)
     fmt::format_to(out, "| q{} | {} {} | {} | {} {} |\n", i + 1, num(s.largest[i].value), unit_of(i),

@@ -23,11 +23,11 @@ inline constexpr double kSettledThreshold = 1e-6;
 /// Everything the tracking section states, as values.
 struct TrackingSummary {
   ClosedLoopOptions options;
-  double rate = 0.0;                 ///< Hz, the sample rate
-  double step = 0.0;                 ///< s, the RK4 step 1 / (rate · substeps)
-  std::size_t rk4_steps = 0;         ///< steps taken
-  std::vector<Extreme> largest;       ///< per coordinate: largest |e_i| (m or rad) and its time; ties keep the earliest
-  params::VecQ final_error;           ///< |e_i| at the last sample
+  double rate = 0.0;             ///< Hz, the sample rate
+  double step = 0.0;             ///< s, the RK4 step 1 / (rate · substeps)
+  std::size_t rk4_steps = 0;     ///< steps taken
+  std::vector<Extreme> largest;  ///< per coordinate: largest |e_i| (m or rad) and its time; ties keep the earliest
+  params::VecQ final_error;      ///< |e_i| at the last sample
   /// s: the first sample time from which every |e_i| <= kSettledThreshold up to the end; nullopt when the
   /// last sample already exceeds it (or is not finite).
   std::optional<double> settled_at;

@@ -1,10 +1,10 @@
 // Output - writing a run as trajectory.csv.
 #include "runtime/output/trajectory_csv.h"
 
-#include <fmt/format.h>
-
 #include <array>
 #include <charconv>
+
+#include <fmt/format.h>
 
 #include "runtime/io/output_file.h"
 

@@ -21,8 +21,17 @@ struct CsvLayout {
   int tracking_columns;  ///< per row with them
   static constexpr CsvLayout of(int rings) {
     const int n = 6 + rings;
-    return {n, 2, 2 + n, 2 + 2 * n, 2 + 3 * n, 8 + 3 * n, 14 + 3 * n, 20 + 3 * n, 20 + 3 * n + rings,
-            19 + 3 * n + rings, 19 + 4 * n + rings};
+    return {n,
+            2,
+            2 + n,
+            2 + 2 * n,
+            2 + 3 * n,
+            8 + 3 * n,
+            14 + 3 * n,
+            20 + 3 * n,
+            20 + 3 * n + rings,
+            19 + 3 * n + rings,
+            19 + 4 * n + rings};
   }
 };
 
@@ -41,10 +50,10 @@ enum class CsvColumns { Trajectory, WithTrackingErrors };
 /// then ",e1,...,e(6+n)" when asked for.
 std::string trajectory_csv_header(CsvColumns columns = CsvColumns::Trajectory, int rings = 3);
 
-/// Writes the header (for the samples' ring count) and one line per sample, with the tracking-error columns when `tracking_errors` is
-/// not empty (then tracking_errors.size() == samples.size(), e = q_ref − q in m and rad). Numbers are
-/// printed in the shortest form that round-trips (std::to_chars), so reading them back gives the same
-/// doubles. `progress` (may be empty) is called now and then with (rows written, rows in total).
+/// Writes the header (for the samples' ring count) and one line per sample, with the tracking-error columns when
+/// `tracking_errors` is not empty (then tracking_errors.size() == samples.size(), e = q_ref − q in m and rad). Numbers
+/// are printed in the shortest form that round-trips (std::to_chars), so reading them back gives the same doubles.
+/// `progress` (may be empty) is called now and then with (rows written, rows in total).
 void write_trajectory_csv(std::ostream& out, std::span<const Sample> samples,
                           std::span<const params::VecQ> tracking_errors = {}, const ProgressFunction& progress = {});
 

@@ -7,10 +7,11 @@
 // bodies.
 #pragma once
 
-#include <Eigen/Geometry>
 #include <array>
 #include <string>
 #include <vector>
+
+#include <Eigen/Geometry>
 
 #include "params/params.h"
 #include "params/value_types.h"
@@ -23,7 +24,7 @@ namespace flightsim {
 struct BodyShape {
   enum class Kind { Platform, Ring };
   Kind kind = Kind::Platform;
-  std::string name;          ///< "platform", "outer ring", ...
+  std::string name;  ///< "platform", "outer ring", ...
   /// Ring: drawn radius (m) and, in its own frame, the unit axis it turns about and the unit vector
   /// that spans its circle's plane with it (ring_drawing.h). Unused for the platform.
   double radius = 0.0;

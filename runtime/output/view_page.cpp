@@ -1,12 +1,12 @@
 // Output - the 3-D page's data and the page itself.
 #include "runtime/output/view_page.h"
 
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "runtime/io/output_file.h"
 #include "runtime/output/float_pack.h"

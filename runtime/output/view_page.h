@@ -11,9 +11,9 @@
 // "frames": {"count", "t", "body_position", "body_quaternion", "platform_hinges", "L", "F",
 // "stroke_margin"}, "worst": {"force", "stroke_margin"}}. Frame i is sample min(i·stride,
 // sample_count−1), so the last sample is always a frame. Per-frame arrays are float32 base64
-// (float_pack.h), frame-major: t [1], body_position [bodies × 3], body_quaternion [bodies × 4, (x, y, z, w), body to B],
-// platform_hinges [6 × 3] (m, B), L, F (N), stroke_margin [6] (m, min(L − leg_min, leg_max − L); only
-// with limits). "worst" is taken over every sample, not only the frames: {"value", "leg", "t"}.
+// (float_pack.h), frame-major: t [1], body_position [bodies × 3], body_quaternion [bodies × 4, (x, y, z, w), body to
+// B], platform_hinges [6 × 3] (m, B), L, F (N), stroke_margin [6] (m, min(L − leg_min, leg_max − L); only with limits).
+// "worst" is taken over every sample, not only the frames: {"value", "leg", "t"}.
 #pragma once
 
 #include <cstddef>

@@ -1,14 +1,15 @@
 // Pipeline - the simulate run: options → motion source → Run → files, report and outcome.
 #include "runtime/pipeline/simulate.h"
 
-#include <fmt/format.h>
-#include <unistd.h>
-
 #include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
 
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include "params/params.h"
 #include "runtime/io/output_file.h"
 #include "runtime/motion/run.h"
 #include "runtime/motion/sampling.h"
@@ -18,7 +19,6 @@
 #include "runtime/output/report.h"
 #include "runtime/output/trajectory_csv.h"
 #include "runtime/output/view_page.h"
-#include "params/params.h"
 
 namespace flightsim {
 namespace {
@@ -32,9 +32,7 @@ constexpr double kDurationTolerance = 1e-12;  // relative: a duration typed as t
 constexpr double kTransientDecayTimes = 10.0;
 constexpr int kStagesPerStep = 4;  // RK4 calls the dynamics four times per step
 
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
+double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 // Progress on an interactive stderr only: logs and pipes must not fill with carriage returns.
 class ProgressMeter {
@@ -63,9 +61,7 @@ class ProgressMeter {
   bool shown_ = false;
 };
 
-std::string engine_label(Engine engine) {
-  return engine == Engine::Generated ? "generated" : "reference";
-}
+std::string engine_label(Engine engine) { return engine == Engine::Generated ? "generated" : "reference"; }
 
 // The motion source: the motion sampled through inverse dynamics, or tracked by the closed loop.
 Run run_source(const Solver& solver, const Motion& motion, const SampleGrid& grid, const SimulateOptions& options,
@@ -83,8 +79,8 @@ std::string source_work(const SimulateOptions& options, const SampleGrid& grid, 
   if (!options.closed_loop) return "";
   const std::size_t steps = (grid.count - 1) * static_cast<std::size_t>(options.closed_loop->substeps);
   const std::size_t calls = kStagesPerStep * steps + grid.count;
-  return fmt::format(" ({} RK4 steps, {} forward + {} inverse dynamics calls, {:.2f} us per step)", steps, calls,
-                     calls, steps > 0 ? 1e6 * seconds / static_cast<double>(steps) : 0.0);
+  return fmt::format(" ({} RK4 steps, {} forward + {} inverse dynamics calls, {:.2f} us per step)", steps, calls, calls,
+                     steps > 0 ? 1e6 * seconds / static_cast<double>(steps) : 0.0);
 }
 
 // Top panel span of tracking_error.png, s.
@@ -136,7 +132,7 @@ double resolve_duration(const SimulateOptions& options, const Motion& motion) {
   const double duration = *options.duration;
   if (duration > motion.max_duration * (1.0 + kDurationTolerance))
     throw params::InputError(fmt::format("--duration: {} s is longer than the {} ({} s); give at most {} s", duration,
-                                      motion.label, motion.max_duration, motion.max_duration));
+                                         motion.label, motion.max_duration, motion.max_duration));
   return duration;
 }
 
@@ -168,10 +164,9 @@ SimulationOutcome run_simulate(const Solver& solver, const SimulateOptions& opti
   const std::string text = format_report(report);
   write_file_atomically(dir / "report.md", [&text](std::ostream& file) { file << text; });
   out << text << std::flush;
-  err << fmt::format(
-      "flightsim simulate: {} samples{}: sampling {:.3f} s, CSV {:.3f} s, report {:.3f} s; wrote {}\n",
-      run.samples.size(), source_work(options, grid, sampling_time), sampling_time, csv_time,
-      seconds_since(start) - sampling_time - csv_time, (dir / "trajectory.csv").string());
+  err << fmt::format("flightsim simulate: {} samples{}: sampling {:.3f} s, CSV {:.3f} s, report {:.3f} s; wrote {}\n",
+                     run.samples.size(), source_work(options, grid, sampling_time), sampling_time, csv_time,
+                     seconds_since(start) - sampling_time - csv_time, (dir / "trajectory.csv").string());
 
   if (options.plots) {
     make_figures(solver.params(), run, dir, {label, options.params_label}, tracking_window(options, grid),

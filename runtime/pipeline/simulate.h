@@ -22,12 +22,12 @@ namespace flightsim {
 
 /// The options of `flightsim simulate` (INTERFACE.md).
 struct SimulateOptions {
-  std::string scenario = "paper";                  ///< "paper" | "spin" (ignored when trajectory_file is set)
-  std::optional<std::string> trajectory_file;      ///< --trajectory FILE (trajectory_file.h format)
-  std::optional<double> duration;                  ///< s; default: the motion's own (paper 50 s, spin 60 s, file span)
-  double rate = 100.0;                             ///< Hz; duration·rate must be a whole number
-  std::string out_dir = "out";                     ///< created when missing
-  bool plots = true;                               ///< false: --no-plots (no gnuplot run, no .gp/.dat files, no view.html)
+  std::string scenario = "paper";              ///< "paper" | "spin" (ignored when trajectory_file is set)
+  std::optional<std::string> trajectory_file;  ///< --trajectory FILE (trajectory_file.h format)
+  std::optional<double> duration;              ///< s; default: the motion's own (paper 50 s, spin 60 s, file span)
+  double rate = 100.0;                         ///< Hz; duration·rate must be a whole number
+  std::string out_dir = "out";                 ///< created when missing
+  bool plots = true;                           ///< false: --no-plots (no gnuplot run, no .gp/.dat files, no view.html)
   std::string params_label = "built-in defaults";  ///< names the parameters in titles and the report
   /// --dynamics forward: track the motion with the closed loop instead of sampling it (nullopt: inverse).
   std::optional<ClosedLoopOptions> closed_loop;
@@ -57,11 +57,10 @@ Motion resolve_motion(const SimulateOptions& options, int coordinates);
 double resolve_duration(const SimulateOptions& options, const Motion& motion);
 
 /// Runs the whole pipeline: writes DIR/trajectory.csv and DIR/report.md (atomically), the figures
-/// and the 3-D page DIR/view.html (output/view_page.h) unless options.plots is false, prints the report (markdown) on `out` and timing and messages on `err`.
-/// A missing or failing gnuplot only produces a message. Progress appears on stderr only when `err`
-/// is std::cerr, stderr is a terminal and the run has taken more than 2 s.
-/// Throws params::InputError on bad options or input (check_closed_loop_options included), before any file
-/// is written.
+/// and the 3-D page DIR/view.html (output/view_page.h) unless options.plots is false, prints the report (markdown) on
+/// `out` and timing and messages on `err`. A missing or failing gnuplot only produces a message. Progress appears on
+/// stderr only when `err` is std::cerr, stderr is a terminal and the run has taken more than 2 s. Throws
+/// params::InputError on bad options or input (check_closed_loop_options included), before any file is written.
 SimulationOutcome run_simulate(const Solver& solver, const SimulateOptions& options, std::ostream& out,
                                std::ostream& err);
 

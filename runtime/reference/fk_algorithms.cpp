@@ -1,10 +1,11 @@
 // Newton–Raphson and leg-length continuation for forward kinematics (see fk_algorithms.h).
 #include "runtime/reference/fk_algorithms.h"
 
-#include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
 #include <limits>
+
+#include <Eigen/SVD>
 
 namespace flightsim::ref {
 namespace {

@@ -23,10 +23,10 @@ FkResult newton_forward_kinematics(const LegModel& model, const Vec6& legs, cons
 
 /// Limits of the continuation. The defaults are what `flightsim fk` uses (README "fk").
 struct ContinuationLimits {
-  double tolerance = 1e-12;       ///< final max_i |L_i − legs_i| (m)
-  int max_iterations = 500;       ///< Newton steps in all, failed attempts included
-  int corrector_iterations = 8;   ///< Newton steps allowed for one stretch of the path
-  double contraction = 0.5;       ///< each corrector step must at least halve the residual
+  double tolerance = 1e-12;           ///< final max_i |L_i − legs_i| (m)
+  int max_iterations = 500;           ///< Newton steps in all, failed attempts included
+  int corrector_iterations = 8;       ///< Newton steps allowed for one stretch of the path
+  double contraction = 0.5;           ///< each corrector step must at least halve the residual
   double min_fraction = 1.0 / 65536;  ///< shortest stretch of the path, as a fraction of all of it
 };
 

@@ -26,7 +26,8 @@ Mechanism mechanism_of(const params::Params& params) {
   }
   mech.center_offset = vec(params.center_offset);
   for (const params::RingParams& ring : params.rings) {
-    mech.rings.push_back(Ring{vec(ring.axis), MassProperties{ring.mass, inertia_tensor(ring.inertia), vec(ring.com_offset)}});
+    mech.rings.push_back(
+        Ring{vec(ring.axis), MassProperties{ring.mass, inertia_tensor(ring.inertia), vec(ring.com_offset)}});
   }
   return mech;
 }

@@ -15,10 +15,11 @@
 // "platform" when the file has none).
 #pragma once
 
-#include <Eigen/Dense>
 #include <array>
 #include <string>
 #include <vector>
+
+#include <Eigen/Dense>
 
 #include "params/params.h"
 #include "params/value_types.h"
@@ -27,11 +28,11 @@
 namespace flightsim::ref {
 
 // The reference computes on the shared parameter and value types.
-using params::Params;
 using params::Efforts;
 using params::Mat6;
 using params::Mat9;
 using params::MatQ;
+using params::Params;
 using params::Vec6;
 using params::Vec9;
 using params::VecM;
@@ -66,8 +67,8 @@ Vec6 leg_accelerations(const Mechanism& mech, const Vec6& pose, const Vec6& pose
 
 /// Motion of one body, everything in B.
 struct BodyState {
-  Mat3 rotation;                 ///< body frame to B
-  Vec3 omega, alpha;             ///< angular velocity (rad/s) and acceleration (rad/s²)
+  Mat3 rotation;                             ///< body frame to B
+  Vec3 omega, alpha;                         ///< angular velocity (rad/s) and acceleration (rad/s²)
   Vec3 com, com_velocity, com_acceleration;  ///< mass centre r_k (m), ṙ_k, r̈_k
 };
 
@@ -147,11 +148,11 @@ Vec6 canonical_pose(const Vec6& pose);
 
 /// Outcome of forward_kinematics (a result value: non-convergence is not an error).
 struct FkResult {
-  Vec6 pose;                ///< last iterate (the solution when converged)
-  int iterations = 0;       ///< Newton steps taken
-  double residual = 0;      ///< max_i |L_i(pose) − legs_i| (m)
-  bool converged = false;   ///< residual <= tolerance
-  bool singular = false;    ///< stopped because ∂L/∂q was numerically singular (kFkSingularRatio)
+  Vec6 pose;               ///< last iterate (the solution when converged)
+  int iterations = 0;      ///< Newton steps taken
+  double residual = 0;     ///< max_i |L_i(pose) − legs_i| (m)
+  bool converged = false;  ///< residual <= tolerance
+  bool singular = false;   ///< stopped because ∂L/∂q was numerically singular (kFkSingularRatio)
 };
 
 /// ∂L/∂q counts as numerically singular when σ_min <= kFkSingularRatio · σ_max: the usual numerical
@@ -161,7 +162,7 @@ inline constexpr double kFkSingularRatio = 6 * 2.220446049250313e-16;
 /// Newton–Raphson on L(q) − legs with the analytic Jacobian, from `guess`; residual = max |L_i(pose) − legs_i| (m).
 /// Stops when converged, when the Jacobian is singular, when the residual is not finite, or after
 /// max_iterations steps.
-FkResult forward_kinematics(const Mechanism& mech, const Vec6& legs, const Vec6& guess,
-                            int max_iterations = 50, double tolerance = 1e-12);
+FkResult forward_kinematics(const Mechanism& mech, const Vec6& legs, const Vec6& guess, int max_iterations = 50,
+                            double tolerance = 1e-12);
 
 }  // namespace flightsim::ref

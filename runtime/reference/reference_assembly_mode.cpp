@@ -60,10 +60,12 @@ AssemblyModeMargins assembly_mode_margins(const Mechanism& mech, const Vec6& pos
 std::string assembly_mode_violations(const AssemblyModeMargins& margins) {
   std::vector<std::string> failed;
   if (!(margins.leg_lines > 0)) {
-    failed.push_back("leg-line determinant of the other sign than at home (margin " + margin_text(margins.leg_lines) + ")");
+    failed.push_back("leg-line determinant of the other sign than at home (margin " + margin_text(margins.leg_lines) +
+                     ")");
   }
   if (!(margins.base_clearance > 0)) {
-    failed.push_back("a platform hinge below the base plane (clearance margin " + margin_text(margins.base_clearance) + ")");
+    failed.push_back("a platform hinge below the base plane (clearance margin " + margin_text(margins.base_clearance) +
+                     ")");
   }
   if (!(margins.facing > 0)) {
     failed.push_back("platform turned over (facing margin " + margin_text(margins.facing) + ")");

@@ -12,8 +12,9 @@ namespace {
 
 const MassProperties& platform_of(const Mechanism& mech) {
   if (!mech.platform) {
-    throw params::InputError("the dynamics need the platform's mass and inertia: the parameter file has no "
-                             "\"platform\" key (it describes kinematics only)");
+    throw params::InputError(
+        "the dynamics need the platform's mass and inertia: the parameter file has no "
+        "\"platform\" key (it describes kinematics only)");
   }
   return *mech.platform;
 }
@@ -45,9 +46,9 @@ std::vector<InertialLoad> inertial_loads(const Mechanism& mech, const BodyMotion
 /// A twist (v_A, ω_P) moves every body rigidly about A (∂ṙ_k/∂ω_P = [·] × (r_k − p)), ring rate q̇_{6+k}
 /// turns bodies k..n about the axis e_k through C; so the sums are resultants and moments of the loads.
 struct GeneralizedLoads {
-  Vec3 force;     ///< Σ f_k: pairs with v_A = (q̇1, q̇2, q̇3)
-  Vec3 moment;    ///< Σ (r_k − p) × f_k + Ḣ_k about A: pairs with ω_P
-  VecM ring;      ///< e_k · Σ_{j>=k} (r_j − c) × f_j + Ḣ_j: pairs with q̇_{6+k}
+  Vec3 force;   ///< Σ f_k: pairs with v_A = (q̇1, q̇2, q̇3)
+  Vec3 moment;  ///< Σ (r_k − p) × f_k + Ḣ_k about A: pairs with ω_P
+  VecM ring;    ///< e_k · Σ_{j>=k} (r_j − c) × f_j + Ḣ_j: pairs with q̇_{6+k}
 };
 
 GeneralizedLoads generalized_loads(const Mechanism& mech, const VecQ& q, const VecQ& qd, const VecQ& qdd,

@@ -14,9 +14,9 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "runtime/cli/commands.h"
 #include "cli/cli_json.h"
 #include "cli/cli_run.h"
+#include "runtime/cli/commands.h"
 #include "runtime/cli/exit_codes.h"
 #include "runtime/engine/solver.h"
 
@@ -110,9 +110,8 @@ TEST_CASE("fd of id's printed efforts returns the accelerations id was given", "
     const params::Vec9 qdd = random_state(generator, 1.0, 2.0);
     CAPTURE(kStateSeed + 2, sample, q, qd, qdd.transpose());
     const nlohmann::json efforts = check_success({"id", "--q", q, "--qd", qd, "--qdd", join(qdd)});
-    const nlohmann::json result =
-        check_success({"fd", "--q", q, "--qd", qd, "--F", join(to_vector(efforts.at("F"))), "--M",
-                       join(to_vector(efforts.at("M")))});
+    const nlohmann::json result = check_success(
+        {"fd", "--q", q, "--qd", qd, "--F", join(to_vector(efforts.at("F"))), "--M", join(to_vector(efforts.at("M")))});
     const Eigen::VectorXd recovered = to_vector(result.at("qdd"));
     CAPTURE(recovered.transpose());
     CHECK((recovered - qdd).cwiseAbs().maxCoeff() <= kRoundTripTolerance * (1.0 + qdd.cwiseAbs().maxCoeff()));
@@ -147,10 +146,9 @@ TEST_CASE("help exits 0 and prints to stdout; errors exit 2 and print to stderr 
 
 TEST_CASE("an empty file or directory name is rejected rather than read as the default", "[cli]") {
   // run_cli_case.cmake cannot pass an empty argument (CMake drops empty list elements), so here.
-  const std::vector<std::vector<std::string>> command_lines{
-      {"ik", "--pose", "0,0,0,0,0,0", "--config", ""},
-      {"simulate", "--out", "", "--no-plots"},
-      {"simulate", "--trajectory", "", "--no-plots"}};
+  const std::vector<std::vector<std::string>> command_lines{{"ik", "--pose", "0,0,0,0,0,0", "--config", ""},
+                                                            {"simulate", "--out", "", "--no-plots"},
+                                                            {"simulate", "--trajectory", "", "--no-plots"}};
   for (const auto& arguments : command_lines) {
     const CliRun result = run(arguments);
     CAPTURE(arguments, result.out, result.err);
@@ -164,16 +162,30 @@ TEST_CASE("no random command line ends in an internal error or prints a non-fini
   // Command lines are built as a command plus each of its options with probability 0.8, every
   // value drawn from a list that hits each parser path (good and bad vectors of each length,
   // values that overflow the model, junk), plus now and then a stray word.
-  const std::vector<std::vector<std::string>> options{
-      {"ik", "--pose"}, {"fk", "--legs", "--guess"}, {"id", "--q", "--qd", "--qdd"},
-      {"fd", "--q", "--qd", "--F", "--M"}};
-  const std::vector<std::string> values{
-      "0,0,0,0,0,0", "1.1,1.1,1.1,1.1,1.1,1.1", "5,5,5,5,5,5", "0,0,0.3,0,0,0",
-      "1e308,1e308,1e308,1e308,1e308,1e308", "0.5,5,0.5,5,0.5,5", "0,0,0,0,0,0,0,0,0",
-      "1e200,0,0,0,0,0,0,0,0", "0.01,-0.02,0.03,0.1,-0.1,0.2,1,2,3", "0,0,0", "1,-2,3", "nan,0,0",
-      "1,2", "", ",", "-", "x", "0,0,0,0,0,inf"};
-  const std::vector<std::string> strays{"--engine", "reference", "--config", "/nonexistent.json",
-                                        "--help", "--bogus", "ik", "--", "simulate"};
+  const std::vector<std::vector<std::string>> options{{"ik", "--pose"},
+                                                      {"fk", "--legs", "--guess"},
+                                                      {"id", "--q", "--qd", "--qdd"},
+                                                      {"fd", "--q", "--qd", "--F", "--M"}};
+  const std::vector<std::string> values{"0,0,0,0,0,0",
+                                        "1.1,1.1,1.1,1.1,1.1,1.1",
+                                        "5,5,5,5,5,5",
+                                        "0,0,0.3,0,0,0",
+                                        "1e308,1e308,1e308,1e308,1e308,1e308",
+                                        "0.5,5,0.5,5,0.5,5",
+                                        "0,0,0,0,0,0,0,0,0",
+                                        "1e200,0,0,0,0,0,0,0,0",
+                                        "0.01,-0.02,0.03,0.1,-0.1,0.2,1,2,3",
+                                        "0,0,0",
+                                        "1,-2,3",
+                                        "nan,0,0",
+                                        "1,2",
+                                        "",
+                                        ",",
+                                        "-",
+                                        "x",
+                                        "0,0,0,0,0,inf"};
+  const std::vector<std::string> strays{"--engine", "reference", "--config", "/nonexistent.json", "--help",
+                                        "--bogus",  "ik",        "--",       "simulate"};
   std::mt19937_64 generator(kFuzzSeed);
   std::bernoulli_distribution include_option(0.8);
   std::bernoulli_distribution add_stray(0.1);

@@ -2,8 +2,6 @@
 // the exit status (INTERFACE.md: 0 ok, 2 bad input, 3 numerical failure), the JSON on stdout and the
 // message on stderr. tests/cli/CMakeLists.txt keeps a few of them as runs of the built executable, to
 // prove that the binary wires run_cli to the process (exit status, stdout, stderr).
-#include "runtime/cli/app.h"
-
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -17,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/cli_run.h"
+#include "runtime/cli/app.h"
 #include "runtime/cli/exit_codes.h"
 #include "support/temp_dir.h"
 
@@ -118,13 +117,14 @@ TEST_CASE("fk of ik's printed home legs and fd of id's printed static forces ret
     const CliRun fk = run({"fk", "--legs", printed(legs["L"]), "--engine", second});
     CAPTURE(fk.out, fk.err);
     REQUIRE(fk.exit_status == cli::kExitOk);
-    CHECK(matches(fk.out, R"(^\{"pose":\[)" + repeated(kNumber, 6) + R"(\],"iterations":[0-3],"residual":)" +
-                              kNumber + R"(\}\n$)"));
+    CHECK(matches(fk.out, R"(^\{"pose":\[)" + repeated(kNumber, 6) + R"(\],"iterations":[0-3],"residual":)" + kNumber +
+                              R"(\}\n$)"));
     const nlohmann::json pose = nlohmann::json::parse(fk.out);
     check_tiny(pose["pose"], kPoseTiny);
     check_tiny(pose["residual"], kPoseTiny);
 
-    const nlohmann::json efforts = json_of({"id", "--q", kZeros9, "--qd", kZeros9, "--qdd", kZeros9, "--engine", first});
+    const nlohmann::json efforts =
+        json_of({"id", "--q", kZeros9, "--qd", kZeros9, "--qdd", kZeros9, "--engine", first});
     const CliRun fd = run({"fd", "--q", kZeros9, "--qd", kZeros9, "--F", printed(efforts["F"]), "--M",
                            printed(efforts["M"]), "--engine", second});
     CAPTURE(fd.out, fd.err);
@@ -144,7 +144,8 @@ TEST_CASE("ik takes a config file and a negative first element; fk starts from -
 }
 
 TEST_CASE("Help lists the commands, units and exit statuses, and every command shows an example", "[cli]") {
-  check_case({"--help"}, cli::kExitOk, R"(ik[\s\S]*fk[\s\S]*id[\s\S]*fd[\s\S]*simulate[\s\S]*rad[\s\S]*N·m[\s\S]*Exit status)");
+  check_case({"--help"}, cli::kExitOk,
+             R"(ik[\s\S]*fk[\s\S]*id[\s\S]*fd[\s\S]*simulate[\s\S]*rad[\s\S]*N·m[\s\S]*Exit status)");
   for (const std::string command : {"ik", "fk", "id", "fd", "simulate"}) {
     CAPTURE(command);
     check_case({command, "--help"}, cli::kExitOk,
@@ -165,9 +166,11 @@ TEST_CASE("Bad usage and bad input exit 2 naming the argument, with nothing on s
   check_failure({"frobnicate"}, bad, "unknown command 'frobnicate'");
   check_failure({}, bad, "a command is required");
   check_failure({"ik", "--pose", kZeros6, "--engine", "fast"}, bad, "--engine");
-  check_failure({"ik", "--config", kFixtures + "/not_json.json", "--pose", kZeros6}, bad, R"(not_json\.json: not JSON)");
-  check_failure({"id", "--config", kFixtures + "/missing_gravity.json", "--q", kZeros9, "--qd", kZeros9, "--qdd", kZeros9},
-                bad, R"(missing_gravity\.json: gravity: missing key)");
+  check_failure({"ik", "--config", kFixtures + "/not_json.json", "--pose", kZeros6}, bad,
+                R"(not_json\.json: not JSON)");
+  check_failure(
+      {"id", "--config", kFixtures + "/missing_gravity.json", "--q", kZeros9, "--qd", kZeros9, "--qdd", kZeros9}, bad,
+      R"(missing_gravity\.json: gravity: missing key)");
   check_failure({"ik", "--config", kFixtures + "/does_not_exist.json", "--pose", kZeros6}, bad,
                 R"(does_not_exist\.json: cannot open)");
   check_failure({"ik", "--config", kFixtures, "--pose", kZeros6}, bad, "fixtures: ");
@@ -189,7 +192,8 @@ TEST_CASE("Numerical failures exit 3 with the reason on stderr and nothing on st
                 R"(id: numerical failure: pose outside the leg limits: leg 1 length 1\.14[0-9]* m > leg_max 1\.1 m)");
   check_failure({"fd", "--config", narrow, "--q", kZeros9, "--qd", kZeros9, "--F", kZeros6, "--M", "0,0,0"}, failed,
                 "fd: numerical failure: pose outside the leg limits");
-  check_failure({"ik", "--pose", "1e200,0,0,0,0,0"}, failed, R"(ik: numerical failure: non-finite result \(L1 = inf\))");
+  check_failure({"ik", "--pose", "1e200,0,0,0,0,0"}, failed,
+                R"(ik: numerical failure: non-finite result \(L1 = inf\))");
   check_failure({"fd", "--q", kZeros9, "--qd", kZeros9, "--F", repeated("1e308", 6), "--M", "0,0,0"}, failed,
                 R"(fd: numerical failure: non-finite result \(qdd[1-9] = )");
   check_failure({"fk", "--config", no_limits, "--legs", "1e300,1,1,1,1,1"}, failed,
@@ -205,15 +209,17 @@ TEST_CASE("fk answers only in the machine's assembly mode, on both engines", "[c
     check_failure({"fk", "--legs", legs, "--guess", "0,0,-2,0,0,0", "--engine", engine}, failed,
                   R"(fk: numerical failure: converged to another assembly mode \(.*below the base plane)");
     // A guess on the far side of a singularity: its leg path cannot lead into the machine's mode.
-    check_failure({"fk", "--legs", legs, "--guess", "0.5,0.5,0.5,1,1,1", "--engine", engine}, failed,
-                  R"(fk: numerical failure: not converged.*the guess itself is in another assembly mode \(leg-line determinant)");
+    check_failure(
+        {"fk", "--legs", legs, "--guess", "0.5,0.5,0.5,1,1,1", "--engine", engine}, failed,
+        R"(fk: numerical failure: not converged.*the guess itself is in another assembly mode \(leg-line determinant)");
     // A far guess inside the mode finds the pose, angles wrapped.
     const std::string pose = "0.05,-0.04,0.03,0.1,-0.08,0.12";
     const nlohmann::json measured = json_of({"ik", "--pose", pose});
     const nlohmann::json found =
         json_of({"fk", "--legs", printed(measured["L"]), "--guess", "-0.2,0.2,-0.2,-0.4,0.4,-0.4", "--engine", engine});
     const std::vector<double> expected{0.05, -0.04, 0.03, 0.1, -0.08, 0.12};
-    for (std::size_t j = 0; j < expected.size(); ++j) CHECK(std::abs(found["pose"][j].get<double>() - expected[j]) < kPoseTiny);
+    for (std::size_t j = 0; j < expected.size(); ++j)
+      CHECK(std::abs(found["pose"][j].get<double>() - expected[j]) < kPoseTiny);
   }
 }
 
@@ -221,9 +227,9 @@ TEST_CASE("At and near singularities id refuses or flags, fd flags, and both say
   const std::string no_limits = kFixtures + "/no_limits.json";
   // The torsion singularity q6 = pi/2 of the default machine lies outside its stroke limits, so it is
   // reached with a file that has none.
-  check_failure({"id", "--config", no_limits, "--q", "0,0,0,0,0,1.5707963267948966,0,0,0", "--qd", kZeros9, "--qdd",
-                 kZeros9},
-                cli::kExitNumericalFailure, R"(id: numerical failure: singular leg Jacobian \(condition number)");
+  check_failure(
+      {"id", "--config", no_limits, "--q", "0,0,0,0,0,1.5707963267948966,0,0,0", "--qd", kZeros9, "--qdd", kZeros9},
+      cli::kExitNumericalFailure, R"(id: numerical failure: singular leg Jacobian \(condition number)");
   check_case({"id", "--config", no_limits, "--q", "0,0,0,0,0,1.5706,0,0,0", "--qd", kZeros9, "--qdd", kZeros9},
              cli::kExitOk, R"("F":.*"warnings":."near a leg singularity)", "id: warning: near a leg singularity");
   check_case({"fd", "--q", "0,0,0,0,0,0,0,1.5707963267948966,0", "--qd", kZeros9, "--F", repeated("466.93", 6), "--M",
@@ -235,9 +241,11 @@ TEST_CASE("At and near singularities id refuses or flags, fd flags, and both say
 TEST_CASE("simulate rejects bad options with exit 2 before writing anything", "[cli]") {
   const int bad = cli::kExitBadInput;
   const std::string out = "cli-command-cases-never-written";
-  check_failure({"simulate", "--duration", "-5", "--no-plots", "--out", out}, bad, "--duration: must be a positive finite number of seconds, got -5");
+  check_failure({"simulate", "--duration", "-5", "--no-plots", "--out", out}, bad,
+                "--duration: must be a positive finite number of seconds, got -5");
   check_failure({"simulate", "--rate", "inf", "--no-plots", "--out", out}, bad, "--rate: value 'inf' is not finite");
-  check_failure({"simulate", "--rate", "0", "--no-plots", "--out", out}, bad, "--rate: must be a positive finite number of Hz, got 0");
+  check_failure({"simulate", "--rate", "0", "--no-plots", "--out", out}, bad,
+                "--rate: must be a positive finite number of Hz, got 0");
   check_failure({"simulate", "--scenario", "spin", "--trajectory", kFixtures + "/no_limits.json", "--out", out}, bad,
                 "excludes");
   check_failure({"simulate", "--scenario", "loop", "--out", out}, bad, "--scenario");

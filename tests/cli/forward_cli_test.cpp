@@ -1,8 +1,8 @@
 // Tests - `flightsim simulate --dynamics forward` end to end: the built CLI run as a program.
-#include <catch2/catch.hpp>
-
 #include <string>
 #include <vector>
+
+#include <catch2/catch.hpp>
 
 #include "runtime/io/run_program.h"
 #include "runtime/output/trajectory_csv.h"
@@ -55,8 +55,8 @@ TEST_CASE("simulate --help states the tracking law", "[simulation][closed-loop][
 
 TEST_CASE("Bad forward-dynamics options exit 2 naming the option", "[simulation][closed-loop][cli]") {
   const test::TempDir dir("forward-cli-bad");
-  const std::vector<std::string> forward{"simulate", "--dynamics", "forward", "--duration", "1", "--no-plots",
-                                         "--out", "out"};
+  const std::vector<std::string> forward{"simulate", "--dynamics", "forward", "--duration",
+                                         "1",        "--no-plots", "--out",   "out"};
   auto with = [&forward](std::vector<std::string> extra) {
     std::vector<std::string> arguments = forward;
     arguments.insert(arguments.end(), extra.begin(), extra.end());

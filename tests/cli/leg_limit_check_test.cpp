@@ -39,8 +39,7 @@ TEST_CASE("no limits in the parameters means no violation however long a leg", "
 TEST_CASE("every leg outside the limits is named with its length and the limit", "[cli]") {
   check_violations((Vec6() << 1.0, 1.5, 1.0, 0.5, 1.0, 1.0).finished(),
                    {"leg 2 length 1.5 m > leg_max 1.4 m", "leg 4 length 0.5 m < leg_min 0.9 m"});
-  const auto message =
-      describe_leg_limit_violations((Vec6() << 1.0, 1.5, 1.0, 0.5, 1.0, 1.0).finished(), kLimits);
+  const auto message = describe_leg_limit_violations((Vec6() << 1.0, 1.5, 1.0, 0.5, 1.0, 1.0).finished(), kLimits);
   REQUIRE(message.has_value());
   CHECK(message->find("leg 1 ") == std::string::npos);
 }

@@ -67,7 +67,8 @@ void check_bad_input(const std::vector<std::string>& arguments, const std::strin
 Eigen::VectorXd random_state(std::mt19937_64& generator, int rings, double pose_scale, double ring_scale) {
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   Eigen::VectorXd q(6 + rings);
-  for (int i = 0; i < q.size(); ++i) q[i] = unit(generator) * (i < 3 ? pose_scale : i < 6 ? 2 * pose_scale : ring_scale);
+  for (int i = 0; i < q.size(); ++i)
+    q[i] = unit(generator) * (i < 3 ? pose_scale : i < 6 ? 2 * pose_scale : ring_scale);
   return q;
 }
 
@@ -123,7 +124,8 @@ TEST_CASE("id on a plain hexapod prints an empty M", "[cli][general]") {
   const Machine& hexapod = machines().front();
   const std::string zeros = join(Eigen::VectorXd::Zero(6));
   for (const char* engine : {"generated", "reference"}) {
-    const CliRun result = run_flightsim(with_engine({"id", "--q", zeros, "--qd", zeros, "--qdd", zeros}, hexapod, engine));
+    const CliRun result =
+        run_flightsim(with_engine({"id", "--q", zeros, "--qd", zeros, "--qdd", zeros}, hexapod, engine));
     CAPTURE(engine, result.err);
     REQUIRE(result.exit_status == flightsim::cli::kExitOk);
     CHECK(result.out.find("\"M\":[]") != std::string::npos);
@@ -165,9 +167,10 @@ TEST_CASE("A wrong number of values names the argument and this machine's count"
                   "--M: " + hexapod.file + " has no rings");
   check_bad_input({"id", "--config", hexapod.file, "--q", nine, "--qd", six, "--qdd", six},
                   fmt::format("--q: expected 6 values (6 + 0 rings of {}), got 9", hexapod.file));
-  check_bad_input({"simulate", "--config", hexapod.file, "--dynamics", "forward", "--perturb", nine, "--no-plots",
-                   "--duration", "0.02", "--out", (std::filesystem::temp_directory_path() / "flightsim_perturb").string()},
-                  "--perturb: expected 6 values");
+  check_bad_input(
+      {"simulate", "--config", hexapod.file, "--dynamics", "forward", "--perturb", nine, "--no-plots", "--duration",
+       "0.02", "--out", (std::filesystem::temp_directory_path() / "flightsim_perturb").string()},
+      "--perturb: expected 6 values");
 }
 
 TEST_CASE("A kinematics-only file serves ik and fk; id, fd and simulate exit 2 naming platform", "[cli][general]") {
@@ -189,9 +192,9 @@ TEST_CASE("simulate writes q1..q(6+n), M1..Mn and a report with only the rings t
       CAPTURE(machine.file, engine);
       const std::filesystem::path dir = root / fmt::format("rings_{}_{}", machine.rings, engine);
       std::filesystem::remove_all(dir);
-      const CliRun result = run_flightsim({"simulate", "--config", machine.file, "--engine", engine, "--scenario",
-                                           "spin", "--duration", "0.2", "--rate", "50", "--no-plots", "--out",
-                                           dir.string()});
+      const CliRun result =
+          run_flightsim({"simulate", "--config", machine.file, "--engine", engine, "--scenario", "spin", "--duration",
+                         "0.2", "--rate", "50", "--no-plots", "--out", dir.string()});
       CAPTURE(result.err);
       REQUIRE(result.exit_status == flightsim::cli::kExitOk);
       std::ifstream csv(dir / "trajectory.csv");

@@ -1,13 +1,12 @@
 // What id and fd print at and near a singularity (runtime/cli/commands.h over runtime/engine/conditioning.h):
 // the singular pose refused, a near-singular one flagged while its result is still printed.
-#include "runtime/cli/commands.h"
-
 #include <sstream>
 #include <string>
 
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
+#include "runtime/cli/commands.h"
 #include "runtime/cli/exit_codes.h"
 #include "runtime/engine/solver.h"
 #include "support/singular_states.h"
@@ -88,7 +87,8 @@ TEST_CASE("id and fd flag the gimbal singularity but still print the (well-defin
   const Solver solver(params::default_params(), Engine::Generated);
   for (const double q8 : {kQuarterTurn, -kQuarterTurn, 3 * kQuarterTurn - 1e-5}) {
     CAPTURE(q8);
-    for (const Printed& printed : {id_at(solver, state(params::Vec6::Zero(), q8)), fd_at(solver, state(params::Vec6::Zero(), q8))}) {
+    for (const Printed& printed :
+         {id_at(solver, state(params::Vec6::Zero(), q8)), fd_at(solver, state(params::Vec6::Zero(), q8))}) {
       CAPTURE(printed.out, printed.err);
       REQUIRE(printed.status == cli::kExitOk);
       const auto json = nlohmann::json::parse(printed.out);

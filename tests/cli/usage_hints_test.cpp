@@ -68,8 +68,7 @@ TEST_CASE("a vector split at its spaces is shown written as one argument", "[cli
   CHECK_FALSE(split_vector_message(assigned));
 }
 
-TEST_CASE("the CLI answers the three usage mistakes with exit 2 and a message that says what to do",
-          "[cli][usage]") {
+TEST_CASE("the CLI answers the three usage mistakes with exit 2 and a message that says what to do", "[cli][usage]") {
   const Result ikk = run({"flightsim", "ikk", "--pose", "0,0,0,0,0,0"});
   CHECK(ikk.status == flightsim::cli::kExitBadInput);
   CHECK(ikk.out.empty());

@@ -27,8 +27,7 @@ constexpr std::uint64_t kGarbageSeed = 7;
 constexpr int kGarbageSamples = 20000;
 
 // Parsing must reject `text` with an InputError whose message contains every fragment.
-void check_rejected(std::string_view text, int expected_count,
-                    std::initializer_list<std::string_view> fragments) {
+void check_rejected(std::string_view text, int expected_count, std::initializer_list<std::string_view> fragments) {
   CAPTURE(text, expected_count);
   std::string message;
   try {
@@ -116,8 +115,7 @@ TEST_CASE("single numbers parse strictly and positivity is enforced where asked"
   CHECK(parse_positive_number("100", "--rate") == 100.0);
   CHECK_THROWS_WITH(parse_number("1,2", "--x"), Catch::Contains("--x") && Catch::Contains("one number"));
   CHECK_THROWS_WITH(parse_number("abc", "--x"), Catch::Contains("'abc' is not a number"));
-  CHECK_THROWS_WITH(parse_positive_number("-5", "--duration"),
-                    Catch::Contains("--duration: must be positive, got -5"));
+  CHECK_THROWS_WITH(parse_positive_number("-5", "--duration"), Catch::Contains("--duration: must be positive, got -5"));
   CHECK_THROWS_WITH(parse_positive_number("0", "--rate"), Catch::Contains("must be positive"));
   CHECK_THROWS_WITH(parse_positive_number("-0", "--rate"), Catch::Contains("must be positive"));
   CHECK_THROWS_WITH(parse_positive_number("inf", "--rate"), Catch::Contains("not finite"));

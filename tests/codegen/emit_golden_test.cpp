@@ -1,13 +1,13 @@
 // codegen::emit_header on tiny hand-built specs, rendered with the real templates/ and compared byte
 // for byte with the approved files in tests/codegen/golden/. `FLIGHTSIM_UPDATE_GOLDEN=1` (or the
 // `update-golden` target) rewrites the approved files instead; review the diff before committing.
-#include <catch2/catch.hpp>
-
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include <catch2/catch.hpp>
 
 #include "generator/codegen/emit.h"
 #include "generator/codegen/output.h"
@@ -49,7 +49,8 @@ std::string templated_functions() {
   const Expr theta = sym::symbol(g, "theta"), x = sym::symbol(g, "x"), y = sym::symbol(g, "y");
   const Expr c = sym::cos(theta), s = sym::sin(theta);
   const Expr u = sym::symbol(g, "u"), v = sym::symbol(g, "v"), w = sym::symbol(g, "w");
-  const Expr mixed = sym::copysign(u, v) / (w * w + 0.1) - sym::pow(u, -3) * 2.5 + sym::sqrt(v * v + 1.0) - sym::pow(w, 5);
+  const Expr mixed =
+      sym::copysign(u, v) / (w * w + 0.1) - sym::pow(u, -3) * 2.5 + sym::sqrt(v * v + 1.0) - sym::pow(w, 5);
   const Expr a0 = sym::symbol(g, "a0"), a1 = sym::symbol(g, "a1"), ignored = sym::symbol(g, "ignored");
   const std::vector<codegen::FunctionSpec> specs{
       {"rotate_2d",
@@ -67,9 +68,13 @@ std::string templated_functions() {
         codegen::eigen_argument("outer", 2, 2, ids_of({a0, a0 * a1, a1 * a0, sym::constant(g, 0.1)}),
                                 "a0, a0 a1; a1 a0, 0.1", "-")}},
   };
-  const codegen::FileSpec file{"templated_functions.h", "flightsim::golden::templated",
-                               "Golden emitter output: templated functions.", "tests/codegen/emit_golden_test.cpp", "",
-                               {}, kRegenerateGolden};
+  const codegen::FileSpec file{"templated_functions.h",
+                               "flightsim::golden::templated",
+                               "Golden emitter output: templated functions.",
+                               "tests/codegen/emit_golden_test.cpp",
+                               "",
+                               {},
+                               kRegenerateGolden};
   return emit(g, file, specs);
 }
 
@@ -99,15 +104,22 @@ std::string fixed_scalar_with_struct() {
        {params, vector_input("x", {x0, x1}, "input", "m")},
        {codegen::eigen_argument("z", 2, 1, ids_of({twice0 + once0, twice1 + once1}), "output", "m")},
        {{"apply_gain", {params, vector_input("x", {x0, x1}, "", "")}, vector_input("once", {once0, once1}, "", "")},
-        {"apply_gain", {params, codegen::eigen_argument("scaled", 2, 1, ids_of({once0 * 2.0, x1}), "", "")},
+        {"apply_gain",
+         {params, codegen::eigen_argument("scaled", 2, 1, ids_of({once0 * 2.0, x1}), "", "")},
          vector_input("twice", {twice0, twice1}, "", "")}}},
   };
-  const codegen::StructSpec gains{"Gains",
-                                  "A gain and two offsets.",
-                                  "default_gains",
-                                  {{"gain", 1, 1, "multiplier (-)", {1.5}}, {"offsets", 2, 1, "added (m)", {0.25, -1e-7}}}};
-  const codegen::FileSpec file{"fixed_scalar_with_struct.h", "golden_fixed", "Golden emitter output: float, with a struct.",
-                               "tests/codegen/emit_golden_test.cpp", "float", {gains}, kRegenerateGolden};
+  const codegen::StructSpec gains{
+      "Gains",
+      "A gain and two offsets.",
+      "default_gains",
+      {{"gain", 1, 1, "multiplier (-)", {1.5}}, {"offsets", 2, 1, "added (m)", {0.25, -1e-7}}}};
+  const codegen::FileSpec file{"fixed_scalar_with_struct.h",
+                               "golden_fixed",
+                               "Golden emitter output: float, with a struct.",
+                               "tests/codegen/emit_golden_test.cpp",
+                               "float",
+                               {gains},
+                               kRegenerateGolden};
   return emit(g, file, specs);
 }
 

@@ -1,12 +1,11 @@
 // The approved golden headers are real C++: they compile with the project's warnings and compute what
 // their specs in emit_golden_test.cpp say.
-#include <catch2/catch.hpp>
-
 #include <cmath>
 #include <numbers>
 #include <string>
 
 #include <Eigen/Core>
+#include <catch2/catch.hpp>
 
 #include "codegen/golden/fixed_scalar_with_struct.h"
 #include "codegen/golden/templated_functions.h"
@@ -33,7 +32,8 @@ TEST_CASE("The golden rotate_2d and mixed_ops compute their specs", "[golden]") 
   check_close("rotate (1, 2) by pi/2, x", rotated[0], -2.0, kTolerance);
   check_close("rotate (1, 2) by pi/2, y", rotated[1], 1.0, kTolerance);
   const double u = -0.75, v = 1.5, w = 0.5;
-  const double expected = std::copysign(u, v) / (w * w + 0.1) - 2.5 / (u * u * u) + std::sqrt(v * v + 1.0) - std::pow(w, 5);
+  const double expected =
+      std::copysign(u, v) / (w * w + 0.1) - 2.5 / (u * u * u) + std::sqrt(v * v + 1.0) - std::pow(w, 5);
   check_close("mixed_ops(-0.75, 1.5, 0.5)", golden::mixed_ops(Eigen::Vector3d(u, v, w))[0], expected, kTolerance);
 }
 

@@ -1,17 +1,18 @@
 // codegen::build_program: topological SSA order, each reachable non-leaf once, dead code dropped,
 // sin/cos pairs adjacent, deterministic temp numbering, op counts after CSE, and the error for an
 // output that needs a symbol which is not an input.
-#include <catch2/catch.hpp>
+#include "generator/codegen/schedule.h"
 
 #include <set>
 #include <string>
 #include <tuple>
 #include <vector>
 
+#include <catch2/catch.hpp>
+
 #include "generator/codegen/cpp_printer.h"
 #include "generator/codegen/error.h"
 #include "generator/codegen/function_spec.h"
-#include "generator/codegen/schedule.h"
 #include "generator/sym/expr.h"
 #include "generator/sym/traversal.h"
 
@@ -34,7 +35,8 @@ std::vector<ExprId> ids_of(const std::vector<Expr>& exprs) {
 }
 
 /// A function `name(in) -> out` with the given input symbols and output expressions.
-codegen::FunctionSpec spec_of(const std::string& name, const std::vector<Expr>& inputs, const std::vector<Expr>& outputs) {
+codegen::FunctionSpec spec_of(const std::string& name, const std::vector<Expr>& inputs,
+                              const std::vector<Expr>& outputs) {
   std::vector<std::string> names;
   for (const Expr& e : inputs) names.push_back(e.graph().symbol_name(e.id()));
   return {name,
@@ -47,7 +49,8 @@ std::string listing(const Program& p) {
   std::string text;
   for (const Instruction& ins : p.instructions)
     text += "\n  t" + std::to_string(ins.temp) + " = " + codegen::expression_text(p, ins);
-  for (const codegen::OutputSlot& out : p.outputs) text += "\n  " + codegen::element_text(out.element) + " = " + codegen::operand_text(p, out.value);
+  for (const codegen::OutputSlot& out : p.outputs)
+    text += "\n  " + codegen::element_text(out.element) + " = " + codegen::operand_text(p, out.value);
   return text;
 }
 
@@ -72,14 +75,15 @@ bool temps_defined_before_use(const Program& p) {
       if (o.kind == Operand::Kind::Temp && o.index >= ins.temp) return false;
   }
   for (const codegen::OutputSlot& out : p.outputs)
-    if (out.value.kind == Operand::Kind::Temp && out.value.index >= static_cast<int>(p.instructions.size())) return false;
+    if (out.value.kind == Operand::Kind::Temp && out.value.index >= static_cast<int>(p.instructions.size()))
+      return false;
   return true;
 }
 
 auto key_of(const Operand& o) { return std::tuple(static_cast<int>(o.kind), o.index, o.literal); }
 auto key_of(const Instruction& ins) {
-  return std::tuple(static_cast<int>(ins.op), key_of(ins.a), sym::traits(ins.op).arity == 2 ? key_of(ins.b) : key_of(Operand{}),
-                    ins.exponent);
+  return std::tuple(static_cast<int>(ins.op), key_of(ins.a),
+                    sym::traits(ins.op).arity == 2 ? key_of(ins.b) : key_of(Operand{}), ins.exponent);
 }
 
 bool no_duplicate_instructions(const Program& p) {
@@ -94,7 +98,9 @@ bool same_program(const Program& a, const Program& b) {
   for (std::size_t i = 0; i < a.instructions.size(); ++i)
     if (key_of(a.instructions[i]) != key_of(b.instructions[i])) return false;
   for (std::size_t i = 0; i < a.outputs.size(); ++i)
-    if (codegen::element_text(a.outputs[i].element) != codegen::element_text(b.outputs[i].element) || key_of(a.outputs[i].value) != key_of(b.outputs[i].value)) return false;
+    if (codegen::element_text(a.outputs[i].element) != codegen::element_text(b.outputs[i].element) ||
+        key_of(a.outputs[i].value) != key_of(b.outputs[i].value))
+      return false;
   return listing(a) == listing(b);
 }
 
@@ -123,7 +129,8 @@ TEST_CASE("Instructions are in topological order and each reachable non-leaf app
   check_program("temps are numbered by position and defined before use", p, temps_defined_before_use(p));
   check_program("no node is scheduled twice", p, no_duplicate_instructions(p));
   INFO("reachable non-leaves " << reachable_non_leaves(e.g, outputs) << ", instructions " << p.instructions.size());
-  check_program("one instruction per reachable non-leaf", p, p.instructions.size() == reachable_non_leaves(e.g, outputs));
+  check_program("one instruction per reachable non-leaf", p,
+                p.instructions.size() == reachable_non_leaves(e.g, outputs));
   CHECK(p.outputs.size() == outputs.size());
   CHECK(p.inputs.size() == 3);
 }
@@ -166,7 +173,8 @@ TEST_CASE("sin and cos of one argument are scheduled next to each other", "[sche
 TEST_CASE("Temp numbering is deterministic: two builds give the same program", "[schedule]") {
   Example first, second;
   const Program p1 = codegen::build_program(first.g, spec_of("example", {first.a, first.b, first.c}, first.outputs()));
-  const Program again = codegen::build_program(first.g, spec_of("example", {first.a, first.b, first.c}, first.outputs()));
+  const Program again =
+      codegen::build_program(first.g, spec_of("example", {first.a, first.b, first.c}, first.outputs()));
   // The second graph first builds unrelated nodes: temps are per function, not global.
   Expr noise = second.c;
   for (int k = 0; k < 50; ++k) noise = sym::sin(noise) + second.b;
@@ -232,6 +240,6 @@ TEST_CASE("An output that needs a symbol that is not an input is rejected naming
   const Expr x = sym::symbol(g, "x"), gain = sym::symbol(g, "gain");
   const codegen::FunctionSpec spec = spec_of("scaled", {x}, {x * 2.0, sym::sin(x) * gain});
   CHECK_THROWS_AS(codegen::build_program(g, spec), codegen::Error);
-  CHECK_THROWS_WITH(codegen::build_program(g, spec), Catch::Contains("scaled") && Catch::Contains("out[1]") &&
-                                                          Catch::Contains("'gain'"));
+  CHECK_THROWS_WITH(codegen::build_program(g, spec),
+                    Catch::Contains("scaled") && Catch::Contains("out[1]") && Catch::Contains("'gain'"));
 }

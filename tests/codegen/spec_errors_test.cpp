@@ -1,15 +1,15 @@
 // Generator input errors: a spec whose graph divides by a constant zero fails at construction
 // (sym::Error), and a spec whose outputs need anything but its declared inputs fails in the scheduler
 // (codegen::Error naming the function and the output element).
-#include <catch2/catch.hpp>
-
 #include <string>
 #include <vector>
 
+#include <catch2/catch.hpp>
+
 #include "generator/codegen/emit.h"
 #include "generator/codegen/error.h"
-#include "generator/codegen/output.h"
 #include "generator/codegen/function_spec.h"
+#include "generator/codegen/output.h"
 #include "generator/codegen/schedule.h"
 #include "generator/sym/check.h"
 #include "generator/sym/matrix.h"
@@ -85,10 +85,11 @@ TEST_CASE("An output using a symbol that no argument declares is rejected naming
           "[schedule]") {
   Graph g;
   const Expr q = sym::symbol(g, "q"), undeclared = sym::symbol(g, "wind_speed");
-  const codegen::FunctionSpec spec{"drag",
-                                   "uses a symbol it does not declare",
-                                   {input_of("pose", {q})},
-                                   {output_of("F", {q * 2.0, q + 1.0}), output_of("M", {q, sym::sin(q), q * undeclared})}};
+  const codegen::FunctionSpec spec{
+      "drag",
+      "uses a symbol it does not declare",
+      {input_of("pose", {q})},
+      {output_of("F", {q * 2.0, q + 1.0}), output_of("M", {q, sym::sin(q), q * undeclared})}};
   check_rejected(g, spec, {"drag", "M[2]", "'wind_speed'"});
 }
 
@@ -97,19 +98,19 @@ TEST_CASE("An output needing another function's input is rejected naming functio
   // available to the other.
   Graph g;
   const Expr x = sym::symbol(g, "x"), gain = sym::symbol(g, "gain");
-  const codegen::FunctionSpec with_gain{"scaled", "declares gain", {input_of("in", {x}), input_of("k", {gain})},
-                                        {output_of("y", {x * gain})}};
+  const codegen::FunctionSpec with_gain{
+      "scaled", "declares gain", {input_of("in", {x}), input_of("k", {gain})}, {output_of("y", {x * gain})}};
   CHECK_NOTHROW(codegen::build_program(g, with_gain));
-  const codegen::FunctionSpec without{"unscaled", "forgot gain", {input_of("in", {x})},
-                                      {output_of("y", {x + 1.0, x * gain})}};
+  const codegen::FunctionSpec without{
+      "unscaled", "forgot gain", {input_of("in", {x})}, {output_of("y", {x + 1.0, x * gain})}};
   check_rejected(g, without, {"unscaled", "y[1]", "'gain'"});
 }
 
-TEST_CASE("An input element that is an expression, not a symbol, is rejected naming function and input",
-          "[schedule]") {
+TEST_CASE("An input element that is an expression, not a symbol, is rejected naming function and input", "[schedule]") {
   Graph g;
   const Expr x = sym::symbol(g, "x");
-  const codegen::FunctionSpec spec{"bad_input", "input is x + 1", {input_of("in", {x, x + 1.0})}, {output_of("y", {x * 3.0})}};
+  const codegen::FunctionSpec spec{
+      "bad_input", "input is x + 1", {input_of("in", {x, x + 1.0})}, {output_of("y", {x * 3.0})}};
   check_rejected(g, spec, {"bad_input", "in[1]", "not a symbol"});
 }
 
@@ -130,7 +131,8 @@ TEST_CASE("Names that would clash in the emitted C++ are rejected instead of emi
   const auto with_names = [&](const char* function, const char* input_arg, std::vector<std::string> locals,
                               const char* output_arg) {
     codegen::FunctionSpec spec{function, "name clash", {}, {output_of(output_arg, {sym::sin(theta) * x})}};
-    spec.inputs.push_back(codegen::eigen_argument(input_arg, 2, 1, {theta.id(), x.id()}, "input", "-", std::move(locals)));
+    spec.inputs.push_back(
+        codegen::eigen_argument(input_arg, 2, 1, {theta.id(), x.id()}, "input", "-", std::move(locals)));
     return spec;
   };
   struct Clash {
@@ -155,20 +157,20 @@ TEST_CASE("Names that would clash in the emitted C++ are rejected instead of emi
   CHECK(emit_error(g, with_names("no_clash", "in", {"theta", "x"}, "y")).empty());
 }
 
-TEST_CASE("Calls are checked: known callee, results used only after their call, fresh result symbols",
-          "[schedule]") {
+TEST_CASE("Calls are checked: known callee, results used only after their call, fresh result symbols", "[schedule]") {
   Graph g;
   const Expr x = sym::symbol(g, "x"), r1 = sym::symbol(g, "r1"), r2 = sym::symbol(g, "r2");
   const codegen::CalleeStats callees{{"square", codegen::OpStats{0, 1, 0, 0, 0, 0}}};
   const auto caller = [&](const char* name, std::vector<codegen::Call> calls, std::vector<Expr> outputs) {
-    return codegen::FunctionSpec{name, "calls square", {input_of("in", {x})}, {output_of("y", outputs)}, std::move(calls)};
+    return codegen::FunctionSpec{
+        name, "calls square", {input_of("in", {x})}, {output_of("y", outputs)}, std::move(calls)};
   };
   const auto rejected = [&](const codegen::FunctionSpec& spec, const std::vector<std::string>& fragments) {
     check_rejected(g, spec, fragments, callees);
   };
   const codegen::Call square_x{"square", {input_of("in", {x})}, input_of("r", {r1})};
-  const codegen::FunctionSpec fine = caller("fine", {square_x, {"square", {output_of("arg", {r1 + 1.0})}, input_of("s", {r2})}},
-                                            {r1 * r2});
+  const codegen::FunctionSpec fine =
+      caller("fine", {square_x, {"square", {output_of("arg", {r1 + 1.0})}, input_of("s", {r2})}}, {r1 * r2});
   const codegen::Program program = codegen::build_program(g, fine, callees);
   CHECK(program.calls.size() == 2);
   CHECK(program.calls[0].arguments == std::vector<std::string>{"in"});   // an input, passed by name
@@ -178,8 +180,9 @@ TEST_CASE("Calls are checked: known callee, results used only after their call, 
 
   rejected(caller("unknown_callee", {{"cube", {input_of("in", {x})}, input_of("r", {r1})}}, {r1}),
            {"unknown_callee", "calls cube", "not generated before it"});
-  rejected(caller("result_too_early", {{"square", {output_of("arg", {r2 * 2.0})}, input_of("r", {r1})},
-                                       {"square", {input_of("in", {x})}, input_of("s", {r2})}},
+  rejected(caller("result_too_early",
+                  {{"square", {output_of("arg", {r2 * 2.0})}, input_of("r", {r1})},
+                   {"square", {input_of("in", {x})}, input_of("s", {r2})}},
                   {r1}),
            {"result_too_early", "argument arg[0] of call 1 (square)", "'r2'", "before the call that returns it"});
   rejected(caller("result_is_input", {{"square", {input_of("in", {x})}, input_of("r", {x})}}, {x}),

@@ -1,13 +1,14 @@
 // codegen::render: {{key}} substitution, {{! comments }}, indentation of multi-line values, the strict
 // errors, and that each real template in templates/ uses exactly the keys its header comment lists.
-#include <catch2/catch.hpp>
+#include "generator/codegen/template.h"
 
 #include <fstream>
 #include <sstream>
 #include <string>
 
+#include <catch2/catch.hpp>
+
 #include "generator/codegen/error.h"
-#include "generator/codegen/template.h"
 
 namespace {
 

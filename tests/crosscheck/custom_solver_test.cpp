@@ -1,9 +1,9 @@
 // Solvers generated at build time by flightsim_generate_solver() from tests/crosscheck/offset_params.json
 // (centre offset, off-diagonal inertias, other geometry), checked against ref:: with the same file.
-#include <catch2/catch.hpp>
-
 #include <cstdint>
 #include <string>
+
+#include <catch2/catch.hpp>
 
 #include "offset_solver.hpp"
 #include "offset_solver_float.hpp"
@@ -40,8 +40,7 @@ params::Params offset_params() { return params::load_params_file(FLIGHTSIM_CROSS
 
 }  // namespace
 
-TEST_CASE("The offset parameter file differs from the defaults in every respect the brief asks for",
-          "[crosscheck]") {
+TEST_CASE("The offset parameter file differs from the defaults in every respect the brief asks for", "[crosscheck]") {
   const params::Params p = offset_params();
   const params::Params d = params::default_params();
   CHECK(p.center_offset != d.center_offset);
@@ -74,11 +73,15 @@ TEST_CASE("A solver generated at build time from a parameter file equals the ref
     const State s = random.state();
     const params::Vec6 pose = s.q.head<6>(), rate = s.qd.head<6>(), acc = s.qdd.head<6>();
     INFO("seed " << random.seed() << ", state " << n << ":\n" << test_support::describe(s));
-    check(lengths, relative_error(gen_offset::leg_lengths(pose), ref::leg_lengths(ref::mechanism_of(p), pose)), kDoubleTolerance);
-    check(jacobian, relative_error(gen_offset::leg_jacobian(pose), ref::leg_jacobian(ref::mechanism_of(p), pose)), kDoubleTolerance);
-    check(rates, relative_error(gen_offset::leg_rates(pose, rate), ref::leg_rates(ref::mechanism_of(p), pose, rate)), kDoubleTolerance);
+    check(lengths, relative_error(gen_offset::leg_lengths(pose), ref::leg_lengths(ref::mechanism_of(p), pose)),
+          kDoubleTolerance);
+    check(jacobian, relative_error(gen_offset::leg_jacobian(pose), ref::leg_jacobian(ref::mechanism_of(p), pose)),
+          kDoubleTolerance);
+    check(rates, relative_error(gen_offset::leg_rates(pose, rate), ref::leg_rates(ref::mechanism_of(p), pose, rate)),
+          kDoubleTolerance);
     check(accelerations,
-          relative_error(gen_offset::leg_accelerations(pose, rate, acc), ref::leg_accelerations(ref::mechanism_of(p), pose, rate, acc)),
+          relative_error(gen_offset::leg_accelerations(pose, rate, acc),
+                         ref::leg_accelerations(ref::mechanism_of(p), pose, rate, acc)),
           kDoubleTolerance);
     params::Vec6 F;
     params::Vec3 M;
@@ -86,9 +89,12 @@ TEST_CASE("A solver generated at build time from a parameter file equals the ref
     const params::Efforts expected = ref::inverse_dynamics(ref::mechanism_of(p), s.q, s.qd, s.qdd);
     check(forces, relative_error(F, expected.F), kDoubleTolerance);
     check(torques, relative_error(M, expected.M), kDoubleTolerance);
-    check(mass, relative_error(gen_offset::mass_matrix(s.q), ref::mass_matrix(ref::mechanism_of(p), s.q)), kDoubleTolerance);
-    check(bias, relative_error(gen_offset::bias_forces(s.q, s.qd), ref::bias_forces(ref::mechanism_of(p), s.q, s.qd)), kDoubleTolerance);
-    check(energy, relative_error(gen_offset::energy(s.q, s.qd)(0), ref::energy(ref::mechanism_of(p), s.q, s.qd)), kDoubleTolerance);
+    check(mass, relative_error(gen_offset::mass_matrix(s.q), ref::mass_matrix(ref::mechanism_of(p), s.q)),
+          kDoubleTolerance);
+    check(bias, relative_error(gen_offset::bias_forces(s.q, s.qd), ref::bias_forces(ref::mechanism_of(p), s.q, s.qd)),
+          kDoubleTolerance);
+    check(energy, relative_error(gen_offset::energy(s.q, s.qd)(0), ref::energy(ref::mechanism_of(p), s.q, s.qd)),
+          kDoubleTolerance);
     check(round_trip, relative_error(gen_offset::forward_dynamics(s.q, s.qd, F, M), s.qdd), kRoundTripTolerance);
     const params::Vec6 legs = ref::leg_lengths(ref::mechanism_of(p), pose);
     const params::Vec6 recovered = gen_offset::forward_kinematics(legs, params::Vec6(params::Vec6::Zero()));

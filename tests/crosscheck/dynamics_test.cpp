@@ -1,7 +1,5 @@
 // Cross-check of the generated dynamics against the reference: inverse dynamics (double and float),
 // mass matrix, bias forces, energy, forward ∘ inverse dynamics, and the mass matrix's definiteness.
-#include <catch2/catch.hpp>
-
 #include <algorithm>
 #include <cstdint>
 #include <limits>
@@ -9,6 +7,7 @@
 #include <vector>
 
 #include <Eigen/Eigenvalues>
+#include <catch2/catch.hpp>
 
 #include "runtime/reference/reference.h"
 #include "support/compare.h"
@@ -65,8 +64,11 @@ constexpr int kStatesPerSet = 100;
 class DynamicsSweep {
  public:
   explicit DynamicsSweep(const std::string& label)
-      : forces_(label + " inverse_dynamics F"), torques_(label + " inverse_dynamics M"),
-        mass_(label + " mass_matrix"), bias_(label + " bias_forces"), energy_(label + " energy"),
+      : forces_(label + " inverse_dynamics F"),
+        torques_(label + " inverse_dynamics M"),
+        mass_(label + " mass_matrix"),
+        bias_(label + " bias_forces"),
+        energy_(label + " energy"),
         forward_(label + " forward_dynamics") {}
 
   template <typename Solver>
@@ -75,9 +77,12 @@ class DynamicsSweep {
     const params::Efforts expected = ref::inverse_dynamics(ref::mechanism_of(p), s.q, s.qd, s.qdd);
     check_one(forces_, relative_error(efforts.F, expected.F), "F");
     check_one(torques_, relative_error(efforts.M, expected.M), "M");
-    check_one(mass_, relative_error(solver.mass_matrix(s.q), ref::mass_matrix(ref::mechanism_of(p), s.q)), "mass matrix");
-    check_one(bias_, relative_error(solver.bias_forces(s.q, s.qd), ref::bias_forces(ref::mechanism_of(p), s.q, s.qd)), "bias");
-    check_one(energy_, relative_error(solver.energy(s.q, s.qd), ref::energy(ref::mechanism_of(p), s.q, s.qd)), "energy");
+    check_one(mass_, relative_error(solver.mass_matrix(s.q), ref::mass_matrix(ref::mechanism_of(p), s.q)),
+              "mass matrix");
+    check_one(bias_, relative_error(solver.bias_forces(s.q, s.qd), ref::bias_forces(ref::mechanism_of(p), s.q, s.qd)),
+              "bias");
+    check_one(energy_, relative_error(solver.energy(s.q, s.qd), ref::energy(ref::mechanism_of(p), s.q, s.qd)),
+              "energy");
     const params::Vec9 expected_qdd = ref::forward_dynamics(ref::mechanism_of(p), s.q, s.qd, expected.F, expected.M);
     const double forward_error =
         relative_error(solver.forward_dynamics(s.q, s.qd, expected.F, expected.M), expected_qdd);
@@ -170,7 +175,8 @@ TEST_CASE("Generated dynamics equal the reference with non-default parameter set
     for (int n = 0; n < kStatesPerSet; ++n) {
       const State s = random.state();
       INFO("seed " << random.seed() << ", set " << k << ", state " << n << ":\n"
-                   << test_support::describe(p) << "\n" << test_support::describe(s));
+                   << test_support::describe(p) << "\n"
+                   << test_support::describe(s));
       sweep.check(solver, p, s);
     }
   }
@@ -195,14 +201,14 @@ TEST_CASE("Float inverse dynamics agree with the double reference within float r
     INFO("seed " << random.seed() << ", state " << n << ":\n" << test_support::describe(s));
     // The parameterized solver sees float-rounded parameters; the baked one rounds constants derived
     // from the exact defaults.
-    const params::Efforts expected_rounded = ref::inverse_dynamics(ref::mechanism_of(defaults_as_float), s.q, s.qd, s.qdd);
+    const params::Efforts expected_rounded =
+        ref::inverse_dynamics(ref::mechanism_of(defaults_as_float), s.q, s.qd, s.qdd);
     const params::Efforts expected_exact = ref::inverse_dynamics(ref::mechanism_of(defaults), s.q, s.qd, s.qdd);
     const auto from_gen = parameterized.inverse_dynamics(q, qd, qdd);
     const auto from_baked = baked.inverse_dynamics(q, qd, qdd);
-    const double errors[4] = {relative_error(from_gen.F, expected_rounded.F),
-                              relative_error(from_gen.M, expected_rounded.M),
-                              relative_error(from_baked.F, expected_exact.F),
-                              relative_error(from_baked.M, expected_exact.M)};
+    const double errors[4] = {
+        relative_error(from_gen.F, expected_rounded.F), relative_error(from_gen.M, expected_rounded.M),
+        relative_error(from_baked.F, expected_exact.F), relative_error(from_baked.M, expected_exact.M)};
     CAPTURE(errors[0], errors[1], errors[2], errors[3]);
     for (const double e : errors) CHECK(e <= kFloatEffortTolerance);
     gen_forces.update(errors[0]);
@@ -228,7 +234,8 @@ TEST_CASE("Generated forward dynamics inverts generated inverse dynamics at 1000
   };
   for (int n = 0; n < kStates; ++n) {
     const State s = random.state();
-    INFO("seed " << random.seed() << ", state " << n << ":\n" << test_support::describe(s) << "\nother parameters:\n"
+    INFO("seed " << random.seed() << ", state " << n << ":\n"
+                 << test_support::describe(s) << "\nother parameters:\n"
                  << test_support::describe(other));
     const double errors[3] = {round_trip(with_defaults, s), round_trip(baked, s), round_trip(with_other, s)};
     CAPTURE(errors[0], errors[1], errors[2]);
@@ -240,8 +247,7 @@ TEST_CASE("Generated forward dynamics inverts generated inverse dynamics at 1000
   for (const WorstCase* w : {&gen_worst, &baked_worst, &other_worst}) w->report();
 }
 
-TEST_CASE("The generated mass matrix is symmetric positive definite over the box and all ring angles",
-          "[crosscheck]") {
+TEST_CASE("The generated mass matrix is symmetric positive definite over the box and all ring angles", "[crosscheck]") {
   // Ring angles on a grid of π/4 over a full turn each (so q8 = ±π/2, the gimbal singularity, is
   // included: the rings are separate bodies, so M stays definite there), at the box corners and home,
   // then random states for everything in between.
@@ -253,8 +259,8 @@ TEST_CASE("The generated mass matrix is symmetric positive definite over the box
   INFO("other parameters:\n" << test_support::describe(other));
   WorstCase worst_inverse_condition("mass matrix max condition number lambda_max/lambda_min over box and ring angles");
   const auto check_all = [&](const params::Vec9& q) {
-    for (const double ratio : {check_definite(with_defaults, q), check_definite(baked, q),
-                               check_definite(with_other, q)}) {
+    for (const double ratio :
+         {check_definite(with_defaults, q), check_definite(baked, q), check_definite(with_other, q)}) {
       worst_inverse_condition.update(1.0 / ratio);
     }
   };
@@ -288,9 +294,10 @@ TEST_CASE("The inverse-dynamics comparison resolves modelling slips far beyond i
     const State s = random.state();
     INFO("state " << n << ":\n" << test_support::describe(s));
     const auto efforts = solver.inverse_dynamics(s.q, s.qd, s.qdd);
-    const double coupling =
-        effort_error(efforts, ref::inverse_dynamics(ref::mechanism_of(p), s.q, s.qd, s.qdd, ref::Coupling::PaperNeglected));
-    const double sign = effort_error(efforts, ref::inverse_dynamics(ref::mechanism_of(products_of_inertia(p)), s.q, s.qd, s.qdd));
+    const double coupling = effort_error(
+        efforts, ref::inverse_dynamics(ref::mechanism_of(p), s.q, s.qd, s.qdd, ref::Coupling::PaperNeglected));
+    const double sign =
+        effort_error(efforts, ref::inverse_dynamics(ref::mechanism_of(products_of_inertia(p)), s.q, s.qd, s.qdd));
     CHECK(coupling >= kSlipFloor);
     CHECK(sign >= kSlipFloor);
     smallest_coupling = std::min(smallest_coupling, coupling);

@@ -1,12 +1,12 @@
 // The generated fixed-step forward kinematics (gen and gen_default) over the workspace box, and the
 // reference Newton iteration count that justifies the generator's step count kForwardKinematicsSteps.
-#include <catch2/catch.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
+
+#include <catch2/catch.hpp>
 
 #include "generator/model/catalog.h"
 #include "runtime/reference/reference.h"
@@ -53,8 +53,8 @@ void check_recovers_box(const Solver& solver, const std::string& label) {
     const params::Vec6 legs = ref::leg_lengths(ref::mechanism_of(p), poses[n]);
     const params::Vec6 pose = solver.forward_kinematics(legs, params::Vec6::Zero());
     const double r = (ref::leg_lengths(ref::mechanism_of(p), pose) - legs).cwiseAbs().maxCoeff();
-    INFO("seed " << kPoseSeed << ", pose " << n << ": " << poses[n].transpose() << "\nrecovered "
-                 << pose.transpose() << "\nresidual " << r << " m");
+    INFO("seed " << kPoseSeed << ", pose " << n << ": " << poses[n].transpose() << "\nrecovered " << pose.transpose()
+                 << "\nresidual " << r << " m");
     CHECK(r <= kLegTolerance);
     residual.update(r);
     pose_error.update((pose - poses[n]).cwiseAbs().maxCoeff());
@@ -71,8 +71,7 @@ TEST_CASE("Generated forward kinematics recovers every pose of the box from home
   check_recovers_box(test_support::BakedSolver<double>{}, "gen_default");
 }
 
-TEST_CASE("The reference needs exactly the generated step count somewhere in the box, and never more",
-          "[crosscheck]") {
+TEST_CASE("The reference needs exactly the generated step count somewhere in the box, and never more", "[crosscheck]") {
   // Newton from home on the same poses: the largest iteration count must not exceed the generated steps
   // (else the generated solver would stop short), and must equal it (else one step fewer would do, and
   // the generated code would waste a full Newton step on every call).
@@ -83,8 +82,10 @@ TEST_CASE("The reference needs exactly the generated step count somewhere in the
   double worst_short_residual = 0;  // after kSteps − 1 steps
   for (std::size_t n = 0; n < poses.size(); ++n) {
     const params::Vec6 legs = ref::leg_lengths(ref::mechanism_of(p), poses[n]);
-    const ref::FkResult full = ref::forward_kinematics(ref::mechanism_of(p), legs, params::Vec6::Zero(), 50, kLegTolerance);
-    const ref::FkResult shorter = ref::forward_kinematics(ref::mechanism_of(p), legs, params::Vec6::Zero(), kSteps - 1, kLegTolerance);
+    const ref::FkResult full =
+        ref::forward_kinematics(ref::mechanism_of(p), legs, params::Vec6::Zero(), 50, kLegTolerance);
+    const ref::FkResult shorter =
+        ref::forward_kinematics(ref::mechanism_of(p), legs, params::Vec6::Zero(), kSteps - 1, kLegTolerance);
     INFO("pose " << n << ": " << poses[n].transpose() << ", iterations " << full.iterations);
     CHECK(full.converged);
     CHECK_FALSE(full.singular);

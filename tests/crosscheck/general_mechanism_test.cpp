@@ -3,11 +3,11 @@
 // joints, random axes and off-centre masses; and solvers baked at build time from the parameter files in
 // tests/crosscheck/mechanisms/ (a 6-6 with tilted axes, a plain 6-3 hexapod, a two-axis turntable with an
 // off-centre cabin, one ring about a tilted axis, a kinematics-only file).
-#include <catch2/catch.hpp>
-
-#include <Eigen/SVD>
 #include <cstdint>
 #include <string>
+
+#include <Eigen/SVD>
+#include <catch2/catch.hpp>
 
 #include "flightsim/solver.hpp"
 #include "general_6_6_solver.hpp"
@@ -87,25 +87,43 @@ void check_against_reference(const Solver& solver, const ref::Mechanism& mech, c
 }
 
 /// Forwarders to one generated namespace, so one check serves every solver.
-#define FLIGHTSIM_BAKED_KINEMATICS(NS)                                                                          \
-  static params::Vec6 leg_lengths(const params::Vec6& p) { return NS::leg_lengths(p); }                         \
-  static params::Mat6 leg_jacobian(const params::Vec6& p) { return NS::leg_jacobian(p); }                       \
-  static params::Vec6 leg_rates(const params::Vec6& p, const params::Vec6& r) { return NS::leg_rates(p, r); }   \
+#define FLIGHTSIM_BAKED_KINEMATICS(NS)                                                                         \
+  static params::Vec6 leg_lengths(const params::Vec6& p) { return NS::leg_lengths(p); }                        \
+  static params::Mat6 leg_jacobian(const params::Vec6& p) { return NS::leg_jacobian(p); }                      \
+  static params::Vec6 leg_rates(const params::Vec6& p, const params::Vec6& r) { return NS::leg_rates(p, r); }  \
   static params::Vec6 leg_accelerations(const params::Vec6& p, const params::Vec6& r, const params::Vec6& a) { \
-    return NS::leg_accelerations(p, r, a);                                                                      \
+    return NS::leg_accelerations(p, r, a);                                                                     \
   }
-#define FLIGHTSIM_BAKED_DYNAMICS(NS)                                                                              \
-  template <typename... A> static void inverse_dynamics(A&&... a) { NS::inverse_dynamics(std::forward<A>(a)...); } \
-  template <typename Q> static auto mass_matrix(const Q& q) { return NS::mass_matrix(q); }                       \
-  template <typename Q> static auto bias_forces(const Q& q, const Q& qd) { return NS::bias_forces(q, qd); }      \
-  template <typename Q> static double energy(const Q& q, const Q& qd) { return NS::energy(q, qd)(0); }           \
-  template <typename... A> static auto forward_dynamics(A&&... a) { return NS::forward_dynamics(std::forward<A>(a)...); }
+#define FLIGHTSIM_BAKED_DYNAMICS(NS)                    \
+  template <typename... A>                              \
+  static void inverse_dynamics(A&&... a) {              \
+    NS::inverse_dynamics(std::forward<A>(a)...);        \
+  }                                                     \
+  template <typename Q>                                 \
+  static auto mass_matrix(const Q& q) {                 \
+    return NS::mass_matrix(q);                          \
+  }                                                     \
+  template <typename Q>                                 \
+  static auto bias_forces(const Q& q, const Q& qd) {    \
+    return NS::bias_forces(q, qd);                      \
+  }                                                     \
+  template <typename Q>                                 \
+  static double energy(const Q& q, const Q& qd) {       \
+    return NS::energy(q, qd)(0);                        \
+  }                                                     \
+  template <typename... A>                              \
+  static auto forward_dynamics(A&&... a) {              \
+    return NS::forward_dynamics(std::forward<A>(a)...); \
+  }
 
 struct General66 {
   static constexpr bool kDynamics = true;
   FLIGHTSIM_BAKED_KINEMATICS(gen_general_6_6)
   FLIGHTSIM_BAKED_DYNAMICS(gen_general_6_6)
-  template <typename Q> static double gimbal_determinant(const Q& q) { return gen_general_6_6::gimbal_determinant(q); }
+  template <typename Q>
+  static double gimbal_determinant(const Q& q) {
+    return gen_general_6_6::gimbal_determinant(q);
+  }
 };
 struct Hexapod63 {
   static constexpr bool kDynamics = true;
@@ -114,9 +132,18 @@ struct Hexapod63 {
                                Eigen::Matrix<double, 1, 1>&) {
     F = gen_hexapod_6_3::inverse_dynamics(q, qd, qdd);  // no rings: the leg forces are the one result
   }
-  template <typename Q> static auto mass_matrix(const Q& q) { return gen_hexapod_6_3::mass_matrix(q); }
-  template <typename Q> static auto bias_forces(const Q& q, const Q& qd) { return gen_hexapod_6_3::bias_forces(q, qd); }
-  template <typename Q> static double energy(const Q& q, const Q& qd) { return gen_hexapod_6_3::energy(q, qd)(0); }
+  template <typename Q>
+  static auto mass_matrix(const Q& q) {
+    return gen_hexapod_6_3::mass_matrix(q);
+  }
+  template <typename Q>
+  static auto bias_forces(const Q& q, const Q& qd) {
+    return gen_hexapod_6_3::bias_forces(q, qd);
+  }
+  template <typename Q>
+  static double energy(const Q& q, const Q& qd) {
+    return gen_hexapod_6_3::energy(q, qd)(0);
+  }
   static params::Vec6 forward_dynamics(const params::Vec6& q, const params::Vec6& qd, const params::Vec6& F,
                                        const Eigen::Matrix<double, 1, 1>&) {
     return gen_hexapod_6_3::forward_dynamics(q, qd, F);
@@ -147,12 +174,30 @@ struct Parameterized {
   params::Vec6 leg_accelerations(const params::Vec6& pose, const params::Vec6& r, const params::Vec6& a) const {
     return gen::leg_accelerations(p, pose, r, a);
   }
-  template <typename... A> void inverse_dynamics(A&&... a) const { gen::inverse_dynamics(p, std::forward<A>(a)...); }
-  template <typename Q> auto mass_matrix(const Q& q) const { return gen::mass_matrix(p, q); }
-  template <typename Q> auto bias_forces(const Q& q, const Q& qd) const { return gen::bias_forces(p, q, qd); }
-  template <typename Q> double energy(const Q& q, const Q& qd) const { return gen::energy(p, q, qd)(0); }
-  template <typename... A> auto forward_dynamics(A&&... a) const { return gen::forward_dynamics(p, std::forward<A>(a)...); }
-  template <typename Q> double gimbal_determinant(const Q& q) const { return gen::gimbal_determinant(p, q); }
+  template <typename... A>
+  void inverse_dynamics(A&&... a) const {
+    gen::inverse_dynamics(p, std::forward<A>(a)...);
+  }
+  template <typename Q>
+  auto mass_matrix(const Q& q) const {
+    return gen::mass_matrix(p, q);
+  }
+  template <typename Q>
+  auto bias_forces(const Q& q, const Q& qd) const {
+    return gen::bias_forces(p, q, qd);
+  }
+  template <typename Q>
+  double energy(const Q& q, const Q& qd) const {
+    return gen::energy(p, q, qd)(0);
+  }
+  template <typename... A>
+  auto forward_dynamics(A&&... a) const {
+    return gen::forward_dynamics(p, std::forward<A>(a)...);
+  }
+  template <typename Q>
+  double gimbal_determinant(const Q& q) const {
+    return gen::gimbal_determinant(p, q);
+  }
 };
 
 ref::Mechanism mechanism_file(const char* name) {

@@ -1,11 +1,11 @@
 // Cross-check of the generated kinematics (gen:: with Params, gen_default:: with baked defaults, double
 // and float) against the hand-written reference ref:: at seeded random states.
-#include <catch2/catch.hpp>
-
 #include <cstdint>
 #include <string_view>
 #include <type_traits>
 #include <vector>
+
+#include <catch2/catch.hpp>
 
 #include "flightsim/default_solver.hpp"
 #include "flightsim/solver.hpp"
@@ -55,14 +55,17 @@ KinematicsErrors kinematics_errors(const Solver& solver, const params::Params& p
   return {relative_error(solver.leg_lengths(pose), ref::leg_lengths(ref::mechanism_of(p), pose)),
           relative_error(solver.leg_jacobian(pose), ref::leg_jacobian(ref::mechanism_of(p), pose)),
           relative_error(solver.leg_rates(pose, rate), ref::leg_rates(ref::mechanism_of(p), pose, rate)),
-          relative_error(solver.leg_accelerations(pose, rate, acc), ref::leg_accelerations(ref::mechanism_of(p), pose, rate, acc))};
+          relative_error(solver.leg_accelerations(pose, rate, acc),
+                         ref::leg_accelerations(ref::mechanism_of(p), pose, rate, acc))};
 }
 
 /// Worst errors of one solver over a sweep, reported under `label`.
 class KinematicsSweep {
  public:
   explicit KinematicsSweep(const std::string& label)
-      : lengths_(label + " leg_lengths"), jacobian_(label + " leg_jacobian"), rates_(label + " leg_rates"),
+      : lengths_(label + " leg_lengths"),
+        jacobian_(label + " leg_jacobian"),
+        rates_(label + " leg_rates"),
         accelerations_(label + " leg_accelerations") {}
 
   template <typename Solver>
@@ -104,8 +107,7 @@ bool same_params(const gen::Params<double>& a, const gen::Params<double>& b) { r
 
 }  // namespace
 
-TEST_CASE("The random parameter sets are valid files with off-diagonal inertias and a centre offset",
-          "[crosscheck]") {
+TEST_CASE("The random parameter sets are valid files with off-diagonal inertias and a centre offset", "[crosscheck]") {
   test_support::RandomStates random(kParamsSeed);
   for (int k = 0; k < 50; ++k) {
     const params::Params p = random.params();
@@ -151,7 +153,8 @@ TEST_CASE("Generated kinematics equal the reference with non-default parameter s
     for (int n = 0; n < kStatesPerSet; ++n) {
       const State s = random.state();
       INFO("seed " << random.seed() << ", set " << k << ", state " << n << ":\n"
-                   << test_support::describe(p) << "\n" << test_support::describe(s));
+                   << test_support::describe(p) << "\n"
+                   << test_support::describe(s));
       sweep.check(solver, p, s);
     }
   }
@@ -174,12 +177,13 @@ TEST_CASE("Float instantiations give leg lengths within float rounding of the do
     const Eigen::Matrix<float, 6, 1> pose = test_support::to_float(random.pose());
     const params::Vec6 exact_pose = test_support::to_double(pose);
     INFO("seed " << random.seed() << ", pose " << n << ": " << exact_pose.transpose());
-    const double gen_error =
-        relative_error(gen::leg_lengths(float_defaults, pose), ref::leg_lengths(ref::mechanism_of(defaults_as_float), exact_pose));
+    const double gen_error = relative_error(gen::leg_lengths(float_defaults, pose),
+                                            ref::leg_lengths(ref::mechanism_of(defaults_as_float), exact_pose));
     // The baked header rounds constants derived from the exact defaults, so compare with those.
-    const double baked_error = relative_error(gen_default::leg_lengths(pose), ref::leg_lengths(ref::mechanism_of(defaults), exact_pose));
-    const double other_error =
-        relative_error(gen::leg_lengths(float_other, pose), ref::leg_lengths(ref::mechanism_of(other_as_float), exact_pose));
+    const double baked_error =
+        relative_error(gen_default::leg_lengths(pose), ref::leg_lengths(ref::mechanism_of(defaults), exact_pose));
+    const double other_error = relative_error(gen::leg_lengths(float_other, pose),
+                                              ref::leg_lengths(ref::mechanism_of(other_as_float), exact_pose));
     CHECK(gen_error <= kFloatLengthTolerance);
     CHECK(baked_error <= kFloatLengthTolerance);
     CHECK(other_error <= kFloatLengthTolerance);

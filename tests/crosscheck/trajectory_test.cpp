@@ -1,6 +1,6 @@
 // Physics checks of the generated solvers along smooth motions: the power balance of MODEL.md (actuator
 // power = dE/dt) and leg rates/accelerations against finite differences of the generated leg lengths.
-#include <catch2/catch.hpp>
+#include "support/trajectory.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,13 +8,14 @@
 #include <limits>
 #include <string>
 
+#include <catch2/catch.hpp>
+
 #include "runtime/reference/reference.h"
 #include "support/compare.h"
 #include "support/finite_difference.h"
 #include "support/generated_params.h"
 #include "support/random_state.h"
 #include "support/solvers.h"
-#include "support/trajectory.h"
 
 namespace {
 
@@ -34,7 +35,7 @@ constexpr double kEnergyThirdDerivative = 1e3;  // W/s²
 // power's terms Σ|F_i L̇_i| + Σ|M_k q̇_k| stay above ~1 W along the scenario (the slow and the fast sines
 // never stop together), so 1e-6 relative to that gross power (the brief's bound) is ≥ 1e-6 W, above the
 // difference error and far below any missing term (a neglected ring gyroscopic torque is O(1 W)).
-constexpr double kPowerTolerance = 1e-6;  // relative to the gross power Σ|terms| at the instant
+constexpr double kPowerTolerance = 1e-6;      // relative to the gross power Σ|terms| at the instant
 constexpr double kPowerSampleInterval = 0.5;  // s
 // The paper's simplification (MODEL.md erratum 6: rings' angular momentum dropped from the leg forces)
 // must violate the balance by far more than kPowerTolerance somewhere along the scenario, or the
@@ -52,11 +53,11 @@ constexpr double kLegRateScale = 0.5;         // m/s
 // step (the test checks that the bound is below the tolerance): first difference of L ≲ 6e-11 m/s,
 // second difference of L ≲ 5e-8 m/s², first difference of L̇ ≲ 4e-11 m/s². An error in the symbolic
 // differentiation would be O(|L̇|) = O(0.1), eight orders above these.
-constexpr double kLegRateTolerance = 1e-9;           // m/s
-constexpr double kLegAccelerationTolerance = 5e-7;   // m/s² (second difference of L)
+constexpr double kLegRateTolerance = 1e-9;            // m/s
+constexpr double kLegAccelerationTolerance = 5e-7;    // m/s² (second difference of L)
 constexpr double kLegRateDerivativeTolerance = 1e-9;  // m/s² (first difference of L̇)
-constexpr double kLegSampleInterval = 0.1;  // s
-constexpr double kLegDuration = 20.0;       // s
+constexpr double kLegSampleInterval = 0.1;            // s
+constexpr double kLegDuration = 20.0;                 // s
 
 constexpr std::uint64_t kParamsSeed = 20220401;
 
@@ -78,8 +79,7 @@ template <typename Solver>
 void check_power_balance(const Solver& solver, const std::string& label) {
   const test_support::SineMotion paper = test_support::paper_scenario();
   const double step = test_support::balanced_first_step(kEnergyScale, kEnergyThirdDerivative);
-  const double difference_error =
-      test_support::first_difference_error(kEnergyScale, kEnergyThirdDerivative, step);
+  const double difference_error = test_support::first_difference_error(kEnergyScale, kEnergyThirdDerivative, step);
   INFO("step " << step << " s, difference error bound " << difference_error << " W");
   WorstCase worst("power balance " + label + ", max |P - dE/dt| / gross power");
   double smallest_gross = std::numeric_limits<double>::infinity();
@@ -118,7 +118,8 @@ double reference_power_violation(const params::Params& p, ref::Coupling coupling
     const double t = n * kPowerSampleInterval;
     const State s = paper(t);
     const params::Efforts efforts = ref::inverse_dynamics(ref::mechanism_of(p), s.q, s.qd, s.qdd, coupling);
-    const params::Vec6 leg_power = efforts.F.cwiseProduct(ref::leg_rates(ref::mechanism_of(p), s.q.head<6>(), s.qd.head<6>()));
+    const params::Vec6 leg_power =
+        efforts.F.cwiseProduct(ref::leg_rates(ref::mechanism_of(p), s.q.head<6>(), s.qd.head<6>()));
     const params::Vec3 ring_power = efforts.M.cwiseProduct(s.qd.tail<3>());
     const double gross = leg_power.cwiseAbs().sum() + ring_power.cwiseAbs().sum();
     const double net = leg_power.sum() + ring_power.sum();
@@ -176,8 +177,7 @@ TEST_CASE("Actuator power equals dE/dt along the paper scenario with the default
   check_power_balance(test_support::BakedSolver<double>{}, "gen_default");
 }
 
-TEST_CASE("Actuator power equals dE/dt along the paper scenario with a non-default parameter set",
-          "[crosscheck]") {
+TEST_CASE("Actuator power equals dE/dt along the paper scenario with a non-default parameter set", "[crosscheck]") {
   test_support::RandomStates random(kParamsSeed);
   const params::Params p = random.params();
   INFO("seed " << random.seed() << ", parameters:\n" << test_support::describe(p));

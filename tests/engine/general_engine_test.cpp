@@ -1,9 +1,8 @@
 // The CLI's generated engine (one compiled runtime-parameter solver per ring count) against its
 // reference engine on random general mechanisms with 0, 1, 2 and 3 rings: 6-6, 3-3, 6-3 and 3-6 hinge
 // layouts, random axes, every mass centre off its joint.
-#include <catch2/catch.hpp>
-
 #include <Eigen/SVD>
+#include <catch2/catch.hpp>
 
 #include "reference/random_mechanism.h"
 #include "runtime/engine/solver.h"
@@ -39,13 +38,14 @@ TEST_CASE("The generated engine equals the reference engine on random mechanisms
       const Solver generated(p, Engine::Generated), reference(p, Engine::Reference);
       for (int n = 0; n < 10; ++n) {
         const ref::testing::GeneralState s = random.state(mech);
-        INFO(rings << " rings, " << ref::testing::layout_name(layout) << ", state " << n << ": q = " << s.q.transpose());
+        INFO(rings << " rings, " << ref::testing::layout_name(layout) << ", state " << n
+                   << ": q = " << s.q.transpose());
         const params::Vec6 pose = s.q.head<6>(), rate = s.qd.head<6>(), acc = s.qdd.head<6>();
         CHECK(relative_error(generated.leg_lengths(pose), reference.leg_lengths(pose)) <= kKinematicsTolerance);
         CHECK(relative_error(generated.leg_jacobian(pose), reference.leg_jacobian(pose)) <= kKinematicsTolerance);
         CHECK(relative_error(generated.leg_rates(pose, rate), reference.leg_rates(pose, rate)) <= kKinematicsTolerance);
-        CHECK(relative_error(generated.leg_accelerations(pose, rate, acc), reference.leg_accelerations(pose, rate, acc)) <=
-              kKinematicsTolerance);
+        CHECK(relative_error(generated.leg_accelerations(pose, rate, acc),
+                             reference.leg_accelerations(pose, rate, acc)) <= kKinematicsTolerance);
         const double kappa = condition(ref::leg_line_matrix(mech, pose));
         const params::Efforts efforts = generated.inverse_dynamics(s.q, s.qd, s.qdd);
         const params::Efforts expected = reference.inverse_dynamics(s.q, s.qd, s.qdd);

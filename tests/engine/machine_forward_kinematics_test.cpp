@@ -46,7 +46,8 @@ TEST_CASE("a mirror-mode guess is refused, not answered, by both engines", "[ass
   for (int n = 0; n < 100; ++n) {
     const Vec6 pose = workspace_pose(p, random);
     for (const Solver& solver : engines) {
-      const MachineFkResult r = solver.machine_forward_kinematics(leg_lengths(mechanism_of(p), pose), mirrored(p, pose));
+      const MachineFkResult r =
+          solver.machine_forward_kinematics(leg_lengths(mechanism_of(p), pose), mirrored(p, pose));
       INFO(n);
       REQUIRE(r.fk.converged);
       CHECK_FALSE(r.answered());

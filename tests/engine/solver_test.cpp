@@ -1,8 +1,9 @@
 // Solver facade: holds its parameters and answers through the reference (both engines, for now).
+#include "runtime/engine/solver.h"
+
 #include <catch2/catch.hpp>
 
 #include "reference/reference_fixtures.h"
-#include "runtime/engine/solver.h"
 
 namespace {
 
@@ -23,8 +24,11 @@ void check_same_as_reference(const Solver& solver, const State& s) {
   CHECK(efforts.M == expected.M);
   CHECK(solver.forward_dynamics(s.q, s.qd, expected.F, expected.M) ==
         ref::forward_dynamics(ref::mechanism_of(p), s.q, s.qd, expected.F, expected.M));
-  const ref::FkResult fk = solver.forward_kinematics(ref::leg_lengths(ref::mechanism_of(p), pose), params::Vec6::Zero());
-  CHECK(fk.pose == ref::forward_kinematics(ref::mechanism_of(p), ref::leg_lengths(ref::mechanism_of(p), pose), params::Vec6::Zero()).pose);
+  const ref::FkResult fk =
+      solver.forward_kinematics(ref::leg_lengths(ref::mechanism_of(p), pose), params::Vec6::Zero());
+  CHECK(fk.pose == ref::forward_kinematics(ref::mechanism_of(p), ref::leg_lengths(ref::mechanism_of(p), pose),
+                                           params::Vec6::Zero())
+                       .pose);
 }
 
 }  // namespace

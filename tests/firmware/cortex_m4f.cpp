@@ -13,8 +13,8 @@ namespace gen_default {
 template float gimbal_determinant<float>(const Vec<float, 9>& q) noexcept;
 template void inverse_dynamics<float>(const Vec<float, 9>& q, const Vec<float, 9>& qd, const Vec<float, 9>& qdd,
                                       Vec<float, 6>& F, Vec<float, 3>& M) noexcept;
-template Vec<float, 9> forward_dynamics<float>(const Vec<float, 9>& q, const Vec<float, 9>& qd,
-                                               const Vec<float, 6>& F, const Vec<float, 3>& M) noexcept;
+template Vec<float, 9> forward_dynamics<float>(const Vec<float, 9>& q, const Vec<float, 9>& qd, const Vec<float, 6>& F,
+                                               const Vec<float, 3>& M) noexcept;
 template Eigen::Matrix<float, 9, 9> mass_matrix<float>(const Vec<float, 9>& q) noexcept;
 template Vec<float, 9> bias_forces<float>(const Vec<float, 9>& q, const Vec<float, 9>& qd) noexcept;
 template Vec<float, 1> energy<float>(const Vec<float, 9>& q, const Vec<float, 9>& qd) noexcept;

@@ -28,8 +28,8 @@ extern template Vec<float, 6> forward_kinematics_step<float>(const Vec<float, 6>
 extern template Vec<float, 6> forward_kinematics<float>(const Vec<float, 6>& legs, const Vec<float, 6>& guess) noexcept;
 extern template float assembly_mode_ok<float>(const Vec<float, 6>& pose) noexcept;
 extern template float gimbal_determinant<float>(const Vec<float, 9>& q) noexcept;
-extern template void inverse_dynamics<float>(const Vec<float, 9>& q, const Vec<float, 9>& qd,
-                                             const Vec<float, 9>& qdd, Vec<float, 6>& F, Vec<float, 3>& M) noexcept;
+extern template void inverse_dynamics<float>(const Vec<float, 9>& q, const Vec<float, 9>& qd, const Vec<float, 9>& qdd,
+                                             Vec<float, 6>& F, Vec<float, 3>& M) noexcept;
 extern template Vec<float, 9> forward_dynamics<float>(const Vec<float, 9>& q, const Vec<float, 9>& qd,
                                                       const Vec<float, 6>& F, const Vec<float, 3>& M) noexcept;
 extern template Eigen::Matrix<float, 9, 9> mass_matrix<float>(const Vec<float, 9>& q) noexcept;

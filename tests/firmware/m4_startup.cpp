@@ -42,5 +42,5 @@ extern "C" [[noreturn]] void reset_handler() {
 }
 
 // Initial stack pointer and reset vector; the probe takes no interrupts, so nothing else is needed.
-extern "C" __attribute__((section(".vectors"), used)) const void* const vector_table[2] = {
-    &_stack_top, reinterpret_cast<const void*>(&reset_handler)};
+extern "C" __attribute__((section(".vectors"), used))
+const void* const vector_table[2] = {&_stack_top, reinterpret_cast<const void*>(&reset_handler)};

@@ -15,9 +15,8 @@
 #include <utility>
 #include <vector>
 
-#include <catch2/catch.hpp>
-
 #include <Eigen/Core>
+#include <catch2/catch.hpp>
 
 #include "flightsim/default_solver.hpp"
 
@@ -110,9 +109,13 @@ Vector flat(const Eigen::MatrixBase<Derived>& m) {
 
 // Each generated function with its inputs flattened into one vector, evaluated in scalar type T.
 template <typename T>
-Vector leg_lengths_of(const Vector& in) { return flat(gen::leg_lengths<T>(slice<6, T>(in, 0))); }
+Vector leg_lengths_of(const Vector& in) {
+  return flat(gen::leg_lengths<T>(slice<6, T>(in, 0)));
+}
 template <typename T>
-Vector leg_jacobian_of(const Vector& in) { return flat(gen::leg_jacobian<T>(slice<6, T>(in, 0))); }
+Vector leg_jacobian_of(const Vector& in) {
+  return flat(gen::leg_jacobian<T>(slice<6, T>(in, 0)));
+}
 template <typename T>
 Vector leg_rates_of(const Vector& in) {
   return flat(gen::leg_rates<T>(slice<6, T>(in, 0), slice<6, T>(in, 6)));
@@ -142,24 +145,26 @@ Vector inverse_dynamics_of(const Vector& in) {
 }
 template <typename T>
 Vector forward_dynamics_of(const Vector& in) {
-  return flat(gen::forward_dynamics<T>(slice<9, T>(in, 0), slice<9, T>(in, 9), slice<6, T>(in, 18),
-                                       slice<3, T>(in, 24)));
+  return flat(
+      gen::forward_dynamics<T>(slice<9, T>(in, 0), slice<9, T>(in, 9), slice<6, T>(in, 18), slice<3, T>(in, 24)));
 }
 template <typename T>
-Vector mass_matrix_of(const Vector& in) { return flat(gen::mass_matrix<T>(slice<9, T>(in, 0))); }
+Vector mass_matrix_of(const Vector& in) {
+  return flat(gen::mass_matrix<T>(slice<9, T>(in, 0)));
+}
 template <typename T>
 Vector bias_forces_of(const Vector& in) {
   return flat(gen::bias_forces<T>(slice<9, T>(in, 0), slice<9, T>(in, 9)));
 }
 template <typename T>
-Vector energy_of(const Vector& in) { return flat(gen::energy<T>(slice<9, T>(in, 0), slice<9, T>(in, 9))); }
+Vector energy_of(const Vector& in) {
+  return flat(gen::energy<T>(slice<9, T>(in, 0), slice<9, T>(in, 9)));
+}
 
 // The inputs of each function at a mechanism state.
 Vector pose_inputs(const State& s) { return s.q.head<6>(); }
 Vector pose_rate_inputs(const State& s) { return join({s.q.head<6>(), s.qd.head<6>()}); }
-Vector pose_acceleration_inputs(const State& s) {
-  return join({s.q.head<6>(), s.qd.head<6>(), s.qdd.head<6>()});
-}
+Vector pose_acceleration_inputs(const State& s) { return join({s.q.head<6>(), s.qd.head<6>(), s.qdd.head<6>()}); }
 /// Measured legs of the state's pose, Newton started from the home pose as a firmware would at boot.
 Vector leg_measurement_inputs(const State& s) {
   return join({flat(gen::leg_lengths<double>(s.q.head<6>())), Vector::Zero(6)});
@@ -224,8 +229,9 @@ void check_float_agreement(const FunctionCase& f, const States& states) {
   }
   REQUIRE(largest_scale > 0.0);
   const double relative = largest_error / largest_scale;
-  INFO(f.name << ": largest float error " << largest_error << " at " << worst_at << ", relative to the largest |output| "
-              << largest_scale << ": " << relative << "; tolerance " << kFloatTolerance);
+  INFO(f.name << ": largest float error " << largest_error << " at " << worst_at
+              << ", relative to the largest |output| " << largest_scale << ": " << relative << "; tolerance "
+              << kFloatTolerance);
   CHECK(relative <= kFloatTolerance);
 }
 

@@ -8,7 +8,7 @@ namespace gen_hexapod {
 
 #include "kinematic_instantiations.inc"
 template Vec<float, 6> inverse_dynamics<float>(const Vec<float, 6>& q, const Vec<float, 6>& qd,
-                                                const Vec<float, 6>& qdd) noexcept;
+                                               const Vec<float, 6>& qdd) noexcept;
 template Eigen::Matrix<float, 6, 6> mass_matrix<float>(const Vec<float, 6>& q) noexcept;
 template Vec<float, 6> forward_dynamics<float>(const Vec<float, 6>& q, const Vec<float, 6>& qd,
                                                const Vec<float, 6>& F) noexcept;

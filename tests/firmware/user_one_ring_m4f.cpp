@@ -10,8 +10,8 @@ namespace gen_one_ring {
 template void inverse_dynamics<float>(const Vec<float, 7>& q, const Vec<float, 7>& qd, const Vec<float, 7>& qdd,
                                       Vec<float, 6>& F, Vec<float, 1>& M) noexcept;
 template Eigen::Matrix<float, 7, 7> mass_matrix<float>(const Vec<float, 7>& q) noexcept;
-template Vec<float, 7> forward_dynamics<float>(const Vec<float, 7>& q, const Vec<float, 7>& qd,
-                                               const Vec<float, 6>& F, const Vec<float, 1>& M) noexcept;
+template Vec<float, 7> forward_dynamics<float>(const Vec<float, 7>& q, const Vec<float, 7>& qd, const Vec<float, 6>& F,
+                                               const Vec<float, 1>& M) noexcept;
 template Vec<float, 7> bias_forces<float>(const Vec<float, 7>& q, const Vec<float, 7>& qd) noexcept;
 template Vec<float, 1> energy<float>(const Vec<float, 7>& q, const Vec<float, 7>& qd) noexcept;
 

@@ -8,8 +8,8 @@
 #include <exception>
 #include <string>
 
-#include "runtime/cli/vector_argument.h"
 #include "params/params.h"
+#include "runtime/cli/vector_argument.h"
 #include "runtime/motion/trajectory_file.h"
 
 namespace flightsim::fuzz {
@@ -28,9 +28,9 @@ Outcome guarded(std::string_view prefix, Parse&& parse) {
     return Outcome::kAccepted;
   } catch (const params::InputError& error) {
     const std::string_view message = error.what();
-    require(message.starts_with(prefix) && message.size() > prefix.size() + 2,
-            "InputError message does not start with '" + std::string(prefix) + "' and a reason: " +
-                std::string(message));
+    require(
+        message.starts_with(prefix) && message.size() > prefix.size() + 2,
+        "InputError message does not start with '" + std::string(prefix) + "' and a reason: " + std::string(message));
     return Outcome::kRejected;
   } catch (const ContractViolation&) {
     throw;
@@ -60,8 +60,7 @@ void check_vector(const Eigen::VectorXd& values, int expected_count) {
   }
   const Eigen::VectorXd again = cli::parse_vector(printed, kVectorArgument, expected_count);
   for (Eigen::Index i = 0; i < values.size(); ++i) {
-    require(same_bits(again(i), values(i)), "element " + std::to_string(i + 1) + " does not round-trip: " +
-                                                printed);
+    require(same_bits(again(i), values(i)), "element " + std::to_string(i + 1) + " does not round-trip: " + printed);
   }
 }
 
@@ -96,9 +95,7 @@ Outcome fuzz_vector(std::string_view data) {
   const int expected_count = 1 + selector % 12;
   return guarded(kVectorArgument, [&] {
     switch (selector / 12 % 3) {
-      case 0:
-        check_vector(cli::parse_vector(text, kVectorArgument, expected_count), expected_count);
-        break;
+      case 0: check_vector(cli::parse_vector(text, kVectorArgument, expected_count), expected_count); break;
       case 1: {
         const double value = cli::parse_number(text, kVectorArgument);
         require(std::isfinite(value), "parse_number accepted " + shortest(value));
@@ -117,7 +114,8 @@ Outcome fuzz_trajectory(std::string_view data) {
     const TrajectoryTable table = parse_trajectory_csv(data, kTrajectorySource, 9);
     check_table(table);
     const Motion motion = trajectory_motion(table);
-    for (const double fraction : {0.0, 0.5, 1.0}) static_cast<void>(motion.evaluate(fraction * motion.default_duration));
+    for (const double fraction : {0.0, 0.5, 1.0})
+      static_cast<void>(motion.evaluate(fraction * motion.default_duration));
   });
 }
 

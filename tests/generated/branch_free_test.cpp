@@ -1,8 +1,6 @@
 // Contract test (INTERFACE.md "Generated solver"): a token scan of every generated header, the copy
 // the build compiles and the committed one, finds no branch, loop, exception, allocation or dynamic
 // container, and no include beyond <cmath> and <Eigen/Core>.
-#include <catch2/catch.hpp>
-
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
@@ -12,14 +10,16 @@
 #include <string>
 #include <vector>
 
+#include <catch2/catch.hpp>
+
 namespace {
 
 namespace fs = std::filesystem;
 
 // Keywords and library names that mean a branch, a loop, an exception or an allocation.
-const std::set<std::string> kForbiddenWords = {"if",     "for",   "while",  "do",     "switch", "case",  "goto",
-                                               "throw",  "try",   "catch",  "new",    "delete", "malloc",
-                                               "calloc", "realloc", "alloca", "vector"};
+const std::set<std::string> kForbiddenWords = {"if",     "for",    "while",   "do",     "switch", "case",
+                                               "goto",   "throw",  "try",     "catch",  "new",    "delete",
+                                               "malloc", "calloc", "realloc", "alloca", "vector"};
 const std::set<std::string> kAllowedIncludes = {"<cmath>", "<Eigen/Core>"};
 
 struct Finding {
@@ -90,7 +90,8 @@ std::vector<Finding> scan(const std::string& source) {
       std::istringstream directive(original_line.substr(hash + 1));
       std::string name, target;
       directive >> name >> target;
-      if (name == "include" && !kAllowedIncludes.contains(target)) findings.push_back({number, "#include " + target, original_line});
+      if (name == "include" && !kAllowedIncludes.contains(target))
+        findings.push_back({number, "#include " + target, original_line});
       continue;
     }
     for (std::size_t i = 0; i < line.size();) {
@@ -137,8 +138,7 @@ void check_clean(const fs::path& header, const std::vector<Finding>& findings) {
 
 }  // namespace
 
-TEST_CASE("The scanner finds forbidden tokens in code and ignores comments, literals and longer names",
-          "[generated]") {
+TEST_CASE("The scanner finds forbidden tokens in code and ignores comments, literals and longer names", "[generated]") {
   const std::string sample =
       "#include <vector>\n"
       "// if while for new: only a comment\n"

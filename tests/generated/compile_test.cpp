@@ -1,11 +1,10 @@
 // Every function of both generated solvers and of linear_solve.hpp, instantiated for float and
 // double: results are finite at the home pose, and the baked and parameterized solvers agree there.
-#include <catch2/catch.hpp>
-
 #include <limits>
 #include <string>
 
 #include <Eigen/Core>
+#include <catch2/catch.hpp>
 
 #include "flightsim/default_solver.hpp"
 #include "flightsim/linear_solve.hpp"
@@ -35,9 +34,9 @@ void check_results(const std::string& function, const Eigen::MatrixBase<Derived1
   const Eigen::MatrixXd b = baked_result.template cast<double>();
   const Eigen::MatrixXd p = param_result.template cast<double>();
   const double difference = ((b - p).array().abs() / b.array().abs().max(1.0)).maxCoeff();
-  INFO(function << " at the home pose\n  default_solver: " << b.transpose() << "\n  solver(default_params): "
-                << p.transpose() << "\n  largest relative difference " << difference << " (tolerance " << tolerance
-                << ")");
+  INFO(function << " at the home pose\n  default_solver: " << b.transpose()
+                << "\n  solver(default_params): " << p.transpose() << "\n  largest relative difference " << difference
+                << " (tolerance " << tolerance << ")");
   CHECK(b.allFinite());
   CHECK(p.allFinite());
   CHECK(difference <= tolerance);

@@ -1,8 +1,6 @@
 // Accuracy of the generated branch-free solves (flightsim/linear_solve.hpp) against Eigen's FullPivLU
 // on 10^5 random well-conditioned systems each, in double and in float; the largest errors are
 // reported as warnings.
-#include <catch2/catch.hpp>
-
 #include <cmath>
 #include <limits>
 #include <random>
@@ -11,6 +9,7 @@
 #include <type_traits>
 
 #include <Eigen/Dense>
+#include <catch2/catch.hpp>
 
 #include "flightsim/linear_solve.hpp"
 
@@ -98,12 +97,14 @@ Worst worst_error(std::mt19937& rng, Draw draw, Solve solve) {
     const Eigen::Matrix<T, N, N> a = draw(rng).template cast<T>();
     const Eigen::Matrix<T, N, 1> b = random_rhs<N>(rng).template cast<T>();
     const Eigen::Matrix<double, N, 1> x = solve(a, b).template cast<double>();
-    const Eigen::Matrix<double, N, 1> reference = a.template cast<double>().fullPivLu().solve(b.template cast<double>());
+    const Eigen::Matrix<double, N, 1> reference =
+        a.template cast<double>().fullPivLu().solve(b.template cast<double>());
     const double error = (x - reference).norm() / reference.norm();
     if (!(error <= worst.error)) {  // also catches NaN
       std::ostringstream text;
       text.precision(17);
-      text << "\nsystem " << k << "\nA =\n" << a << "\nb = " << b.transpose() << "\ngenerated x = " << x.transpose()
+      text << "\nsystem " << k << "\nA =\n"
+           << a << "\nb = " << b.transpose() << "\ngenerated x = " << x.transpose()
            << "\nFullPivLU x = " << reference.transpose();
       worst = {std::isnan(error) ? std::numeric_limits<double>::infinity() : error, text.str()};
     }
@@ -123,20 +124,18 @@ const char* scalar_name() {
 
 }  // namespace
 
-TEMPLATE_TEST_CASE("solve_6x6 matches FullPivLU on 10^5 random systems with condition number 1e3", "[generated]",
-                   float, double) {
+TEMPLATE_TEST_CASE("solve_6x6 matches FullPivLU on 10^5 random systems with condition number 1e3", "[generated]", float,
+                   double) {
   std::mt19937 rng(kSeed);
-  const Worst worst = worst_error<TestType, 6>(rng, general_system<6>, [](const auto& a, const auto& b) {
-    return linear::solve_6x6(a, b);
-  });
+  const Worst worst = worst_error<TestType, 6>(rng, general_system<6>,
+                                               [](const auto& a, const auto& b) { return linear::solve_6x6(a, b); });
   check_accuracy(std::string("solve_6x6<") + scalar_name<TestType>() + ">", worst, bound_for<TestType>(6));
 }
 
 TEMPLATE_TEST_CASE("solve_spd_9x9 matches FullPivLU on 10^5 random SPD systems with condition number 1e3",
                    "[generated]", float, double) {
   std::mt19937 rng(kSeed + 1);
-  const Worst worst = worst_error<TestType, 9>(rng, spd_system<9>, [](const auto& a, const auto& b) {
-    return linear::solve_spd_9x9(a, b);
-  });
+  const Worst worst = worst_error<TestType, 9>(
+      rng, spd_system<9>, [](const auto& a, const auto& b) { return linear::solve_spd_9x9(a, b); });
   check_accuracy(std::string("solve_spd_9x9<") + scalar_name<TestType>() + ">", worst, bound_for<TestType>(9));
 }

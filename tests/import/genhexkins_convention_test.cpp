@@ -30,7 +30,8 @@ Vec6 random_pose(std::mt19937_64& generator) {
   std::uniform_real_distribution<double> angle(-std::numbers::pi, std::numbers::pi);
   std::uniform_real_distribution<double> pitch(-0.49 * std::numbers::pi, 0.49 * std::numbers::pi);
   return (Vec6() << position(generator), position(generator), position(generator), angle(generator), pitch(generator),
-          angle(generator)).finished();
+          angle(generator))
+      .finished();
 }
 
 }  // namespace
@@ -41,7 +42,8 @@ TEST_CASE("genhexkins' a, b, c give the rotation Rx(q4) Ry(q5) Rz(q6) of the pos
     const Vec6 q = random_pose(generator);
     const import::GenhexkinsPose pose = import::genhexkins_pose(q, kScale, kHome);
     CAPTURE(kSeed, sample, q.transpose(), pose.abc_degrees.transpose());
-    const double error = (flightsim::test::genhexkins_rotation(pose.abc_degrees) - ref::platform_rotation(q)).cwiseAbs().maxCoeff();
+    const double error =
+        (flightsim::test::genhexkins_rotation(pose.abc_degrees) - ref::platform_rotation(q)).cwiseAbs().maxCoeff();
     CHECK(error <= kRotationTolerance);
     CHECK(std::abs(pose.abc_degrees[1]) <= 90.0);
     CHECK((pose.position * kScale - q.head<3>() - flightsim::params::Vec3(0, 0, kHome)).cwiseAbs().maxCoeff() <= 1e-15);

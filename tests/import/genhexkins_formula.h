@@ -18,9 +18,8 @@ inline params::Mat3 genhexkins_rotation(const params::Vec3& abc_degrees) {
   const double sp = std::sin(angle[1]), cp = std::cos(angle[1]);
   const double sy = std::sin(angle[2]), cy = std::cos(angle[2]);
   params::Mat3 r;
-  r << cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr,
-       sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr,
-       -sp, cp * sr, cp * cr;
+  r << cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr, sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr,
+      -sp, cp * sr, cp * cr;
   return r;
 }
 

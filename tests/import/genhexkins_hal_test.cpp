@@ -19,7 +19,8 @@ std::string full_file() {
   for (int body = 0; body < 2; ++body)
     for (int strut = 0; strut < 6; ++strut)
       for (int axis = 0; axis < 3; ++axis)
-        text += fmt::format("setp genhexkins.{}.{}.{} {}\n", bodies[body], strut, "xyz"[axis], 100 * body + 10 * strut + axis);
+        text += fmt::format("setp genhexkins.{}.{}.{} {}\n", bodies[body], strut, "xyz"[axis],
+                            100 * body + 10 * strut + axis);
   return text;
 }
 
@@ -68,10 +69,11 @@ TEST_CASE("the reader takes NAME = VALUE, signs, exponents, comments and ignores
 }
 
 TEST_CASE("a missing value is an error naming every missing pin", "[import]") {
-  const std::string text = without_line(without_line(full_file(), "setp genhexkins.base.3.z 32"),
-                                        "setp genhexkins.platform.0.x 100");
-  CHECK(message_of(text) == "m.hal: missing genhexkins.base.3.z, genhexkins.platform.0.x (all 36 joint coordinates "
-                            "must be set)");
+  const std::string text =
+      without_line(without_line(full_file(), "setp genhexkins.base.3.z 32"), "setp genhexkins.platform.0.x 100");
+  CHECK(message_of(text) ==
+        "m.hal: missing genhexkins.base.3.z, genhexkins.platform.0.x (all 36 joint coordinates "
+        "must be set)");
   CHECK_THAT(message_of("setp other.pin 1\n"), Catch::Contains("m.hal: no setp line of any genhexkins.base.N.x/y/z"));
 }
 
@@ -82,19 +84,25 @@ TEST_CASE("a value given twice is an error naming the pin and both lines", "[imp
 
 TEST_CASE("a value that is not a finite number is an error naming the pin and the line", "[import]") {
   const std::string base = without_line(full_file(), "setp genhexkins.base.1.x 10");
-  CHECK(message_of(base + "setp genhexkins.base.1.x 1.5mm\n") == "m.hal:37: genhexkins.base.1.x: '1.5mm' is not a finite number");
-  CHECK(message_of(base + "setp genhexkins.base.1.x +-1\n") == "m.hal:37: genhexkins.base.1.x: '+-1' is not a finite number");
-  CHECK(message_of(base + "setp genhexkins.base.1.x inf\n") == "m.hal:37: genhexkins.base.1.x: 'inf' is not a finite number");
+  CHECK(message_of(base + "setp genhexkins.base.1.x 1.5mm\n") ==
+        "m.hal:37: genhexkins.base.1.x: '1.5mm' is not a finite number");
+  CHECK(message_of(base + "setp genhexkins.base.1.x +-1\n") ==
+        "m.hal:37: genhexkins.base.1.x: '+-1' is not a finite number");
+  CHECK(message_of(base + "setp genhexkins.base.1.x inf\n") ==
+        "m.hal:37: genhexkins.base.1.x: 'inf' is not a finite number");
   CHECK(message_of(base + "setp genhexkins.base.1.x 1e999\n") ==
         "m.hal:37: genhexkins.base.1.x: '1e999' is not a finite number");
-  CHECK_THAT(message_of(base + "setp genhexkins.base.1.x [HEXAPOD]BASE_1_X\n"),
-             Catch::Contains("m.hal:37: genhexkins.base.1.x: '[HEXAPOD]BASE_1_X' is not a finite number (INI substitutions"));
+  CHECK_THAT(
+      message_of(base + "setp genhexkins.base.1.x [HEXAPOD]BASE_1_X\n"),
+      Catch::Contains("m.hal:37: genhexkins.base.1.x: '[HEXAPOD]BASE_1_X' is not a finite number (INI substitutions"));
   CHECK(message_of(base + "setp genhexkins.base.1.x\n") == "m.hal:37: genhexkins.base.1.x: expected one value, got 0");
-  CHECK(message_of(base + "setp genhexkins.base.1.x 1 2\n") == "m.hal:37: genhexkins.base.1.x: expected one value, got 2");
+  CHECK(message_of(base + "setp genhexkins.base.1.x 1 2\n") ==
+        "m.hal:37: genhexkins.base.1.x: expected one value, got 2");
 }
 
 TEST_CASE("a base or platform pin with a bad index or axis is rejected, not dropped", "[import]") {
-  for (const char* pin : {"genhexkins.base.6.x", "genhexkins.platform.0.w", "genhexkins.base.00.x", "genhexkins.platform.1"}) {
+  for (const char* pin :
+       {"genhexkins.base.6.x", "genhexkins.platform.0.w", "genhexkins.base.00.x", "genhexkins.platform.1"}) {
     CAPTURE(pin);
     CHECK_THAT(message_of(full_file() + fmt::format("setp {} 1\n", pin)),
                Catch::StartsWith(fmt::format("m.hal:38: {}: not a genhexkins joint coordinate", pin)));

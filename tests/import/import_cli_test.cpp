@@ -41,7 +41,8 @@ TEST_CASE("import genhexkins prints a kinematics-only file of the scaled joints"
 TEST_CASE("import genhexkins --out writes the file it would print", "[import][cli]") {
   const flightsim::test::TempDir dir("import-out");
   const std::string out = (dir.path() / "machine.json").string();
-  const std::vector<std::string> command{"import", "genhexkins", fixture(), "--scale", "0.0254", "--home-height", "0.508"};
+  const std::vector<std::string> command{"import", "genhexkins",    fixture(), "--scale",
+                                         "0.0254", "--home-height", "0.508"};
   const auto printed = run_flightsim(command);
   auto with_out = command;
   with_out.insert(with_out.end(), {"--out", out});
@@ -62,7 +63,8 @@ TEST_CASE("import genhexkins rejects bad input with exit 2 naming the culprit", 
     CHECK(run.out.empty());
     CHECK_THAT(run.err, Catch::Contains(message));
   };
-  const auto import_of = [](const std::string& file, const std::string& scale = "0.0254", const std::string& height = "0.508") {
+  const auto import_of = [](const std::string& file, const std::string& scale = "0.0254",
+                            const std::string& height = "0.508") {
     return std::vector<std::string>{"import", "genhexkins", file, "--scale", scale, "--home-height", height};
   };
   expect_bad(import_of(fixture(), "0"), "--scale: must be positive, got 0");
@@ -72,7 +74,8 @@ TEST_CASE("import genhexkins rejects bad input with exit 2 naming the culprit", 
   expect_bad({"import", "urdf", fixture()}, "FORMAT: urdf not in {genhexkins}");
   expect_bad(import_of((dir.path() / "absent.hal").string()), "absent.hal: cannot open the HAL file");
   std::string missing = good;
-  missing.erase(missing.find("setp genhexkins.platform.4.y"), std::string("setp genhexkins.platform.4.y  -6.616\n").size());
+  missing.erase(missing.find("setp genhexkins.platform.4.y"),
+                std::string("setp genhexkins.platform.4.y  -6.616\n").size());
   expect_bad(import_of(dir.write("missing.hal", missing)), "missing.hal: missing genhexkins.platform.4.y");
   // Platform joints straight above the base joints: every leg vertical at home, so the platform can
   // turn about z without changing a length: the parser's home-singularity check refuses it.
@@ -80,8 +83,9 @@ TEST_CASE("import genhexkins rejects bad input with exit 2 naming the culprit", 
   for (int strut = 0; strut < 6; ++strut) {
     const double x = 20.0 * std::cos(strut * 1.0472), y = 20.0 * std::sin(strut * 1.0472);
     for (const char* body : {"base", "platform"})
-      vertical += fmt::format("setp genhexkins.{0}.{1}.x {2}\nsetp genhexkins.{0}.{1}.y {3}\nsetp genhexkins.{0}.{1}.z 0\n",
-                              body, strut, x, y);
+      vertical +=
+          fmt::format("setp genhexkins.{0}.{1}.x {2}\nsetp genhexkins.{0}.{1}.y {3}\nsetp genhexkins.{0}.{1}.z 0\n",
+                      body, strut, x, y);
   }
   expect_bad(import_of(dir.write("vertical.hal", vertical)), "the parameter file imported from");
 }

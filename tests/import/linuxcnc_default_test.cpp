@@ -42,7 +42,8 @@ Vec6 random_pose(std::mt19937_64& generator) {
   std::uniform_real_distribution<double> position(-0.05, 0.05);
   std::uniform_real_distribution<double> angle(-0.15, 0.15);
   return (Vec6() << position(generator), position(generator), position(generator), angle(generator), angle(generator),
-          angle(generator)).finished();
+          angle(generator))
+      .finished();
 }
 
 std::string join(const Vec6& values) {
@@ -72,8 +73,9 @@ TEST_CASE("LinuxCNC's default machine gives genhexkins' own leg lengths through 
 TEST_CASE("flightsim fk recovers the pose from genhexkins' leg lengths on LinuxCNC's default machine", "[import]") {
   const flightsim::test::TempDir dir("import-linuxcnc-fk");
   const std::string config = (dir.path() / "linuxcnc.json").string();
-  const auto imported = flightsim::test::run_flightsim({"import", "genhexkins", fixture(), "--scale", fmt::format("{}", kScale),
-                                                        "--home-height", fmt::format("{}", kHome), "--out", config});
+  const auto imported =
+      flightsim::test::run_flightsim({"import", "genhexkins", fixture(), "--scale", fmt::format("{}", kScale),
+                                      "--home-height", fmt::format("{}", kHome), "--out", config});
   REQUIRE(imported.exit_status == 0);
   const import::GenhexkinsJoints joints = import::load_genhexkins_hal_file(fixture());
   const Solver solver(params::load_params_file(config), Engine::Reference);
@@ -83,7 +85,8 @@ TEST_CASE("flightsim fk recovers the pose from genhexkins' leg lengths on LinuxC
     const import::GenhexkinsPose pose = import::genhexkins_pose(q, kScale, kHome);
     const Vec6 legs = kScale * flightsim::test::genhexkins_strut_lengths(joints, pose.position, pose.abc_degrees);
     for (const char* engine : {"generated", "reference"}) {
-      const auto run = flightsim::test::run_flightsim({"fk", "--config", config, "--legs", join(legs), "--engine", engine});
+      const auto run =
+          flightsim::test::run_flightsim({"fk", "--config", config, "--legs", join(legs), "--engine", engine});
       CAPTURE(engine, kSeed + 1, sample, q.transpose(), run.out, run.err);
       REQUIRE(run.exit_status == 0);
       const auto json = nlohmann::json::parse(run.out);

@@ -1,13 +1,14 @@
 // Tests - the closed-loop source (runtime/motion/closed_loop.h): convergence from a perturbed start, exact
 // tracking without one, the inverse run's efforts reproduced, option checks. Its CSV columns and report
 // section are tested in tests/output/tracking_output_test.cpp, the pipeline in tests/pipeline/.
-#include <catch2/catch.hpp>
+#include "runtime/motion/closed_loop.h"
 
 #include <cmath>
 #include <numbers>
 #include <sstream>
 
-#include "runtime/motion/closed_loop.h"
+#include <catch2/catch.hpp>
+
 #include "runtime/motion/scenario.h"
 #include "support/input_error.h"
 
@@ -17,7 +18,7 @@ namespace {
 // Tracking error of RK4 on the paper scenario without perturbation. The controller makes the error
 // dynamics linear and exact, so only RK4's truncation remains: O(h⁴ |q_ref⁽⁴⁾|) with the rings'
 // 0.5 (π/2)⁴ = 3.0 rad/s⁴ and h = 2.5 ms (100 Hz × 4 substeps): 1.2e-10 rad; measured 5.6e-11 rad.
-constexpr double kTrackingBound = 2e-10;     // rad, m
+constexpr double kTrackingBound = 2e-10;  // rad, m
 // After 10 s the transient e0 (1 + ωn t) e^{−ωn t} is 4e-42 e0, so the final error is tracking error only.
 constexpr double kFinalErrorBound = kTrackingBound;
 // RK4's amplification of the decay mode differs from e^{hλ} by (hλ)⁵/120 = 8e-11 per step at hλ = −0.025;
@@ -68,7 +69,8 @@ TEST_CASE("The closed loop converges to the paper scenario from a perturbed star
   const params::Vec9 expected = -perturbation() * (1.0 + kOmegaN * t) * std::exp(-kOmegaN * t);
   for (int i = 0; i < 9; ++i) {
     CAPTURE(i, run.tracking_errors[100][i], expected[i]);
-    CHECK(std::abs(run.tracking_errors[100][i] - expected[i]) <= kTransientRelative * std::abs(expected[i]) + kTrackingBound);
+    CHECK(std::abs(run.tracking_errors[100][i] - expected[i]) <=
+          kTransientRelative * std::abs(expected[i]) + kTrackingBound);
   }
 }
 

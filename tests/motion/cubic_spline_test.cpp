@@ -1,9 +1,10 @@
 // Tests - not-a-knot cubic spline: exact on cubics, orders of convergence 4/3/2 on smooth data.
 #include "runtime/motion/cubic_spline.h"
 
-#include <catch2/catch.hpp>
 #include <cmath>
 #include <vector>
+
+#include <catch2/catch.hpp>
 
 namespace flightsim {
 namespace {

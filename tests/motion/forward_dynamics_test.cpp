@@ -1,13 +1,13 @@
 // Tests - forward dynamics through the Solver facade: FD∘ID round trip (both engines) and energy
 // conservation of free motion integrated with RK4 (closed_loop.h, rk4.h).
-#include <catch2/catch.hpp>
-
 #include <cmath>
 #include <cstdint>
 #include <limits>
 
-#include "runtime/reference/reference.h"
+#include <catch2/catch.hpp>
+
 #include "runtime/motion/closed_loop.h"
+#include "runtime/reference/reference.h"
 #include "support/random_state.h"
 
 namespace flightsim {
@@ -26,7 +26,7 @@ constexpr int kRandomStates = 200;
 // roundoff being a random walk of ~16 eps per step (the 9×9 solve and the sums), sqrt(N) · 16 eps.
 constexpr double kDriftConstant = 1.0 / 2880.0;
 constexpr double kRoundoffPerStep = 16 * std::numeric_limits<double>::epsilon();
-constexpr double kDuration = 10.0;   // s
+constexpr double kDuration = 10.0;      // s
 constexpr double kEnergyRate = 1000.0;  // Hz: the brief's 1 kHz
 
 double drift_bound(double omega, double h, double duration) {

@@ -1,10 +1,11 @@
 // Tests - sample grid, sampling loop and the trajectory.csv writer.
 #include "runtime/motion/sampling.h"
 
-#include <catch2/catch.hpp>
 #include <cmath>
 #include <limits>
 #include <sstream>
+
+#include <catch2/catch.hpp>
 
 #include "params/params.h"
 #include "runtime/motion/scenario.h"

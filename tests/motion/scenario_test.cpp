@@ -1,9 +1,10 @@
 // Tests - built-in scenarios: analytic derivatives against central differences, the spin profile's promises.
 #include "runtime/motion/scenario.h"
 
-#include <catch2/catch.hpp>
 #include <cmath>
 #include <numbers>
+
+#include <catch2/catch.hpp>
 
 #include "params/params.h"
 #include "support/input_error.h"

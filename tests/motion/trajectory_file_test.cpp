@@ -1,11 +1,11 @@
 // Tests - trajectory CSV files: spline derivatives of an analytic motion, and every kind of bad input.
 #include "runtime/motion/trajectory_file.h"
 
-#include <fmt/format.h>
-
 #include <array>
-#include <catch2/catch.hpp>
 #include <cmath>
+
+#include <catch2/catch.hpp>
+#include <fmt/format.h>
 
 #include "params/params.h"
 #include "support/input_error.h"
@@ -106,9 +106,7 @@ TEST_CASE("Bad trajectory files are rejected naming line and column", "[simulati
     check_rejected(rows_csv(kHeader, {kRow0, kRow2, kRow1, kRow3}), "line 4, column 1 (t)");
     check_rejected(rows_csv(kHeader, {kRow0, kRow1, kRow1, kRow3}), "line 4, column 1 (t)");
   }
-  SECTION("too few rows") {
-    check_rejected(rows_csv(kHeader, {kRow0, kRow1, kRow2}), "line 5, column 1 (t)");
-  }
+  SECTION("too few rows") { check_rejected(rows_csv(kHeader, {kRow0, kRow1, kRow2}), "line 5, column 1 (t)"); }
   SECTION("non-finite value") {
     check_rejected(rows_csv(kHeader, {kRow0, "0.1,0,0,0,0,inf,0,0,0,0", kRow2, kRow3}), "line 3, column 6 (q5)");
     check_rejected(rows_csv(kHeader, {kRow0, kRow1, kRow2, "nan,0,0,0,0,0,0,0,0,0"}), "line 5, column 1 (t)");

@@ -1,14 +1,15 @@
 // Tests - the report's numbers against the same quantities recomputed from trajectory.csv read back.
 #include "runtime/output/report.h"
 
-#include <catch2/catch.hpp>
 #include <cmath>
 #include <limits>
 #include <numbers>
 #include <sstream>
 
-#include "runtime/engine/conditioning.h"
+#include <catch2/catch.hpp>
+
 #include "params/params.h"
+#include "runtime/engine/conditioning.h"
 #include "runtime/motion/scenario.h"
 #include "runtime/output/trajectory_csv.h"
 #include "support/csv_reader.h"

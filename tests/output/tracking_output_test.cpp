@@ -1,8 +1,8 @@
 // Tests - the outputs of a closed-loop run: the tracking-error columns of trajectory.csv
 // (runtime/output/trajectory_csv.h) and the tracking section of the report (tracking_report.h).
-#include <catch2/catch.hpp>
-
 #include <sstream>
+
+#include <catch2/catch.hpp>
 
 #include "runtime/motion/closed_loop.h"
 #include "runtime/motion/scenario.h"
@@ -41,14 +41,14 @@ TEST_CASE("The closed-loop CSV appends e1..e9 to the trajectory columns", "[outp
   for (std::size_t k = 0; k < table.rows.size(); ++k) {
     REQUIRE(table.rows[k].size() == static_cast<std::size_t>(kTrackingCsvColumns));
     for (int i = 0; i < 9; ++i) {
-      CHECK(table.rows[k][static_cast<std::size_t>(kCsvColumnError - 1 + i)] == run.tracking_errors[k][i]);  // round trip
+      CHECK(table.rows[k][static_cast<std::size_t>(kCsvColumnError - 1 + i)] ==
+            run.tracking_errors[k][i]);  // round trip
       CHECK(table.rows[k][static_cast<std::size_t>(1 + i)] == run.samples[k].q[i]);
     }
   }
 }
 
-TEST_CASE("The tracking summary gives the largest and final error and the settling time",
-          "[output][closed-loop]") {
+TEST_CASE("The tracking summary gives the largest and final error and the settling time", "[output][closed-loop]") {
   ClosedLoopOptions options;
   options.perturbation = perturbation();
   const Run run = run_paper(3.0, options);

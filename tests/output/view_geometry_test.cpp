@@ -49,13 +49,14 @@ TEST_CASE("A mechanism with fewer rings has as many ring bodies per frame", "[vi
     const MachineFrame frame = machine_frame(shape, sample);
     CHECK(frame.bodies.size() == 1 + rings);
     if (rings == 1)
-      CHECK((frame.bodies[1].rotation.toRotationMatrix() -
-             ref::platform_rotation(sample.q.head<6>()) * ref::rot_x(0.7)).norm() <= kRotationTolerance);
+      CHECK((frame.bodies[1].rotation.toRotationMatrix() - ref::platform_rotation(sample.q.head<6>()) * ref::rot_x(0.7))
+                .norm() <= kRotationTolerance);
   }
 }
 
 TEST_CASE("A ring's circle spans its joint axis and a unit vector across it, whatever the axis", "[view]") {
-  for (const params::Vec3& axis : {params::Vec3(1, 2, 2).normalized(), params::Vec3(0, -1, 0), params::Vec3(0.6, 0, -0.8)}) {
+  for (const params::Vec3& axis :
+       {params::Vec3(1, 2, 2).normalized(), params::Vec3(0, -1, 0), params::Vec3(0.6, 0, -0.8)}) {
     const params::Vec3 across = ring_circle_across(axis);
     INFO(axis.transpose());
     CHECK(std::abs(across.norm() - 1.0) <= 1e-15);
@@ -82,7 +83,8 @@ TEST_CASE("Each body sits where the reference puts it: platform at p, rings at C
     CHECK((frame.bodies[k].rotation.toRotationMatrix() - motion.bodies[k].rotation).norm() <= kRotationTolerance);
     if (k > 0) CHECK((frame.bodies[k].position - motion.center).norm() <= kRotationTolerance);
   }
-  CHECK((motion.center - (p + motion.bodies[0].rotation * params::Vec3(0.02, -0.03, 0.25))).norm() <= kRotationTolerance);
+  CHECK((motion.center - (p + motion.bodies[0].rotation * params::Vec3(0.02, -0.03, 0.25))).norm() <=
+        kRotationTolerance);
   for (std::size_t i = 0; i < 6; ++i)
     CHECK(frame.platform_hinges[i] == p + motion.bodies[0].rotation * shape.platform_hinges[i]);
 }

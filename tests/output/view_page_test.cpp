@@ -2,10 +2,11 @@
 // to trajectory.csv's and to the reference's, read back from the JSON as the page reads them.
 #include "runtime/output/view_page.h"
 
-#include <catch2/catch.hpp>
 #include <cmath>
-#include <nlohmann/json.hpp>
 #include <sstream>
+
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
 
 #include "params/params.h"
 #include "runtime/motion/scenario.h"
@@ -49,9 +50,9 @@ TEST_CASE("float32_base64 packs little-endian float32 with base64 padding", "[vi
 
 TEST_CASE("The page keeps every sample up to 100 Hz and at most max_frames frames", "[view]") {
   const ViewPageOptions options;
-  CHECK(view_frame_stride(5001, 50.0, options) == 1);     // the paper run at 100 Hz: every sample
-  CHECK(view_frame_stride(50001, 50.0, options) == 10);   // at 1 kHz: every tenth
-  CHECK(view_frame_stride(1, 0.0, options) == 1);         // one pose
+  CHECK(view_frame_stride(5001, 50.0, options) == 1);    // the paper run at 100 Hz: every sample
+  CHECK(view_frame_stride(50001, 50.0, options) == 10);  // at 1 kHz: every tenth
+  CHECK(view_frame_stride(1, 0.0, options) == 1);        // one pose
   // 400 s at 100 Hz: 40001 samples, at most 12000 frames.
   const std::size_t stride = view_frame_stride(40001, 400.0, options);
   CHECK((40000 + stride - 1) / stride + 1 <= options.max_frames);
@@ -75,7 +76,8 @@ TEST_CASE("The page data holds each frame's L and F as in trajectory.csv, and le
 
   const std::vector<float> t = array_of(frames, "t"), position = array_of(frames, "body_position"),
                            rotation = array_of(frames, "body_quaternion"), hinges = array_of(frames, "platform_hinges"),
-                           L = array_of(frames, "L"), F = array_of(frames, "F"), margin = array_of(frames, "stroke_margin");
+                           L = array_of(frames, "L"), F = array_of(frames, "F"),
+                           margin = array_of(frames, "stroke_margin");
   REQUIRE(t.size() == count);
   REQUIRE(position.size() == 3 * bodies * count);
   REQUIRE(rotation.size() == 4 * bodies * count);
@@ -100,7 +102,8 @@ TEST_CASE("The page data holds each frame's L and F as in trajectory.csv, and le
       CHECK(margin[6 * i + leg] == static_cast<float>(limit_margin));
       // The leg the page draws, from the base hinge to the upper end it is given, is L long.
       const params::Vec3 top(hinges[18 * i + 3 * leg], hinges[18 * i + 3 * leg + 1], hinges[18 * i + 3 * leg + 2]);
-      CHECK(std::abs((top - reference.base_hinges[leg]).norm() - csv_L) <= kFloat32HalfUlp * top.norm() + kSolverAgreement);
+      CHECK(std::abs((top - reference.base_hinges[leg]).norm() - csv_L) <=
+            kFloat32HalfUlp * top.norm() + kSolverAgreement);
     }
     // The platform body sits at p = (q1, q2, h + q3), its quaternion is R_P.
     const params::Vec6 pose(row.data() + kCsvColumnQ - 1);

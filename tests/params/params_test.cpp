@@ -1,13 +1,13 @@
 // Parameter files: defaults, round trip, and one rejection per validation rule of INTERFACE.md.
-#include <catch2/catch.hpp>
+#include "params/params.h"
 
 #include <cmath>
-#include <numbers>
 #include <functional>
-#include <nlohmann/json.hpp>
+#include <numbers>
 #include <string>
 
-#include "params/params.h"
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
 
 namespace {
 
@@ -166,16 +166,18 @@ TEST_CASE("A missing key is rejected by name", "[params]") {
 TEST_CASE("An unknown key is rejected by name", "[params]") {
   check_rejected(mutated([](Json& f) { f["geometry"]["n3"] = 1.0; }), "geometry.n3", "unknown key");
   check_rejected(mutated([](Json& f) { f["limit"] = f["limits"]; }), "limit", "unknown key");
-  check_rejected(mutated([](Json& f) { f["turntable"]["rings"][0]["color"] = "red"; }),
-                 "turntable.rings[0].color", "unknown key");
+  check_rejected(mutated([](Json& f) { f["turntable"]["rings"][0]["color"] = "red"; }), "turntable.rings[0].color",
+                 "unknown key");
 }
 
 TEST_CASE("A value of the wrong type is rejected", "[params]") {
   check_rejected(mutated([](Json& f) { f["gravity"] = "9.8"; }), "gravity", "expected a number, got string");
   check_rejected(mutated([](Json& f) { f["geometry"]["n1"] = true; }), "geometry.n1", "expected a number, got boolean");
   check_rejected(mutated([](Json& f) { f["geometry"] = 3; }), "geometry", "expected an object, got number");
-  check_rejected(mutated([](Json& f) { f["platform"]["inertia"] = {12, 12, 22, 0, 0}; }), "platform.inertia",
-                 "expected an array of 6 numbers, got 5 elements");
+  check_rejected(mutated([](Json& f) {
+                   f["platform"]["inertia"] = {12, 12, 22, 0, 0};
+                 }),
+                 "platform.inertia", "expected an array of 6 numbers, got 5 elements");
   check_rejected(mutated([](Json& f) { f["platform"]["inertia"][4] = nullptr; }), "platform.inertia[4]",
                  "expected a number, got null");
   check_rejected(mutated([](Json& f) { f["turntable"]["center_offset"] = 0; }), "turntable.center_offset",
@@ -216,8 +218,8 @@ TEST_CASE("Negative gravity is rejected", "[params]") {
 TEST_CASE("An inertia that is not positive definite is rejected with its principal moments", "[params]") {
   SECTION("diagonal: the brief's example message") {
     const Json file = mutated([](Json& f) { f["turntable"]["rings"][1]["inertia"] = {6, -1, 7, 0, 0, 0}; });
-    CHECK_THROWS_WITH(parse(file),
-                      "test.json: turntable.rings[1].inertia: not positive definite (principal moments 6, -1, 7 kg·m²)");
+    CHECK_THROWS_WITH(
+        parse(file), "test.json: turntable.rings[1].inertia: not positive definite (principal moments 6, -1, 7 kg·m²)");
   }
   SECTION("positive diagonal, indefinite through an off-diagonal entry") {
     // [[1, 2, 0], [2, 1, 0], [0, 0, 1]] has eigenvalues −1, 1, 3.
@@ -252,10 +254,20 @@ namespace {
 /// The default machine's geometry written as hinge points (3 decimals, a valid 6-6 layout).
 Json hinge_geometry() {
   return {{"h", 1.0},
-          {"base_hinges", {{0.52, 0.65, 0}, {0.303, 0.775, 0}, {-0.823, 0.125, 0}, {-0.823, -0.125, 0},
-                           {0.303, -0.775, 0}, {0.52, -0.65, 0}}},
-          {"platform_hinges", {{0.577, 0.1, 0}, {-0.202, 0.55, 0}, {-0.375, 0.45, 0}, {-0.375, -0.45, 0},
-                               {-0.202, -0.55, 0}, {0.577, -0.1, 0}}}};
+          {"base_hinges",
+           {{0.52, 0.65, 0},
+            {0.303, 0.775, 0},
+            {-0.823, 0.125, 0},
+            {-0.823, -0.125, 0},
+            {0.303, -0.775, 0},
+            {0.52, -0.65, 0}}},
+          {"platform_hinges",
+           {{0.577, 0.1, 0},
+            {-0.202, 0.55, 0},
+            {-0.375, 0.45, 0},
+            {-0.375, -0.45, 0},
+            {-0.202, -0.55, 0},
+            {0.577, -0.1, 0}}}};
 }
 
 }  // namespace
@@ -294,8 +306,8 @@ TEST_CASE("Coincident hinge points are valid when the home pose is regular, depe
   // A 6-3 layout: platform points pairwise coincident (legs 1-2, 3-4, 5-6 share a platform joint).
   CHECK_NOTHROW(parse(mutated([](Json& f) {
     f["geometry"] = hinge_geometry();
-    f["geometry"]["platform_hinges"] = {{0.4, 0.3, 0}, {0.4, 0.3, 0}, {-0.46, 0.2, 0}, {-0.46, 0.2, 0},
-                                        {0.06, -0.5, 0}, {0.06, -0.5, 0}};
+    f["geometry"]["platform_hinges"] = {{0.4, 0.3, 0},   {0.4, 0.3, 0},   {-0.46, 0.2, 0},
+                                        {-0.46, 0.2, 0}, {0.06, -0.5, 0}, {0.06, -0.5, 0}};
   })));
   // Legs 1 and 2 on the same line (same base and platform points): their wrenches are equal.
   check_rejected(mutated([](Json& f) {
@@ -326,14 +338,20 @@ TEST_CASE("A turntable has 0 to 3 rings with optional axes and mass-centre offse
                  "turntable.rings", "expected an array of 0 to 3 rings (outermost first), got 4 rings");
   check_rejected(mutated([](Json& f) { f["turntable"]["rings"][2]["name"] = "outer"; }), "turntable.rings[2].name",
                  "already the name of ring 0");
-  check_rejected(mutated([](Json& f) { f["turntable"]["rings"][1]["axis"] = {0, 0, 0}; }),
+  check_rejected(mutated([](Json& f) {
+                   f["turntable"]["rings"][1]["axis"] = {0, 0, 0};
+                 }),
                  "turntable.rings[1].axis", "non-zero");
   check_rejected(mutated([](Json& f) { f["turntable"]["rings"][1]["axis"] = "w"; }), "turntable.rings[1].axis",
                  "expected \"x\", \"y\", \"z\" or [x, y, z], got \"w\"");
-  check_rejected(mutated([](Json& f) { f["turntable"]["rings"][0]["com_offset"] = {0, 1}; }),
+  check_rejected(mutated([](Json& f) {
+                   f["turntable"]["rings"][0]["com_offset"] = {0, 1};
+                 }),
                  "turntable.rings[0].com_offset", "expected an array of 3 numbers");
-  check_rejected(mutated([](Json& f) { f["platform"]["com_offset"] = {0, 0, "a"}; }), "platform.com_offset[2]",
-                 "expected a number");
+  check_rejected(mutated([](Json& f) {
+                   f["platform"]["com_offset"] = {0, 0, "a"};
+                 }),
+                 "platform.com_offset[2]", "expected a number");
 }
 
 TEST_CASE("Without a platform the file describes kinematics only", "[params][general]") {
@@ -342,8 +360,8 @@ TEST_CASE("Without a platform the file describes kinematics only", "[params][gen
     f.erase("gravity");
   }));
   CHECK_FALSE(p.platform.has_value());
-  CHECK_THROWS_WITH(flightsim::params::require_platform(p, "id"), Catch::Contains("id needs") &&
-                                                                    Catch::Contains("no \"platform\" key"));
+  CHECK_THROWS_WITH(flightsim::params::require_platform(p, "id"),
+                    Catch::Contains("id needs") && Catch::Contains("no \"platform\" key"));
   check_rejected(mutated([](Json& f) { f.erase("gravity"); }), "gravity", "missing key");
 }
 

@@ -1,13 +1,13 @@
 // Cross-check of the benchmark peers (SymPy- and GiNaC-generated solvers, the hand-written fixed-size
 // Eigen solver in double and float) against the numeric reference model at seeded random states: a peer
 // that disagrees would make the benchmarks meaningless.
-#include <catch2/catch.hpp>
-
 #include <cmath>
 #include <cstdint>
 #include <random>
 #include <sstream>
 #include <string>
+
+#include <catch2/catch.hpp>
 
 #include "runtime/reference/reference.h"
 
@@ -60,8 +60,8 @@ State random_state(std::mt19937_64& rng) {
 std::string describe(int index, const State& s) {
   std::ostringstream text;
   text.precision(17);
-  text << "state " << index << " of seed " << kSeed << "\n  q   = " << s.q.transpose() << "\n  qd  = " << s.qd.transpose()
-       << "\n  qdd = " << s.qdd.transpose();
+  text << "state " << index << " of seed " << kSeed << "\n  q   = " << s.q.transpose()
+       << "\n  qd  = " << s.qd.transpose() << "\n  qdd = " << s.qdd.transpose();
   return text.str();
 }
 
@@ -93,10 +93,12 @@ void check_peer_against_reference(double tolerance = kRelativeTolerance) {
     const State s = random_state(rng);
     const params::Vec6 pose = s.q.head<6>();
     const params::Vec6 pose_rate = s.qd.head<6>();
-    check_close("leg_lengths", Peer::leg_lengths(pose), ref::leg_lengths(ref::mechanism_of(params), pose), index, s, tolerance);
-    check_close("leg_jacobian", Peer::leg_jacobian(pose), ref::leg_jacobian(ref::mechanism_of(params), pose), index, s, tolerance);
-    check_close("leg_rates", Peer::leg_rates(pose, pose_rate), ref::leg_rates(ref::mechanism_of(params), pose, pose_rate), index, s,
+    check_close("leg_lengths", Peer::leg_lengths(pose), ref::leg_lengths(ref::mechanism_of(params), pose), index, s,
                 tolerance);
+    check_close("leg_jacobian", Peer::leg_jacobian(pose), ref::leg_jacobian(ref::mechanism_of(params), pose), index, s,
+                tolerance);
+    check_close("leg_rates", Peer::leg_rates(pose, pose_rate),
+                ref::leg_rates(ref::mechanism_of(params), pose, pose_rate), index, s, tolerance);
 
     params::Vec6 forces;
     params::Vec3 torques;
@@ -116,7 +118,9 @@ void check_peer_against_reference(double tolerance = kRelativeTolerance) {
 template <typename T>
 struct HandPeer {
   template <int N>
-  static Eigen::Matrix<T, N, 1> in(const Eigen::Matrix<double, N, 1>& v) { return v.template cast<T>(); }
+  static Eigen::Matrix<T, N, 1> in(const Eigen::Matrix<double, N, 1>& v) {
+    return v.template cast<T>();
+  }
 
   static params::Vec6 leg_lengths(const params::Vec6& p) {
     return flightsim::peers::hand::leg_lengths(in(p)).template cast<double>();
@@ -150,7 +154,9 @@ TEST_CASE("The hand-written peer agrees with the reference at seeded random stat
 struct SympyPeer {
   static params::Vec6 leg_lengths(const params::Vec6& p) { return flightsim::peers::sympy::leg_lengths(p); }
   static params::Mat6 leg_jacobian(const params::Vec6& p) { return flightsim::peers::sympy::leg_jacobian(p); }
-  static params::Vec6 leg_rates(const params::Vec6& p, const params::Vec6& r) { return flightsim::peers::sympy::leg_rates(p, r); }
+  static params::Vec6 leg_rates(const params::Vec6& p, const params::Vec6& r) {
+    return flightsim::peers::sympy::leg_rates(p, r);
+  }
   static params::Vec6 forward_kinematics(const params::Vec6& legs, const params::Vec6& guess, int steps) {
     return flightsim::peers::sympy::forward_kinematics(legs, guess, steps);
   }
@@ -169,7 +175,9 @@ TEST_CASE("The SymPy peer agrees with the reference at seeded random states", "[
 struct GinacPeer {
   static params::Vec6 leg_lengths(const params::Vec6& p) { return flightsim::peers::ginac::leg_lengths(p); }
   static params::Mat6 leg_jacobian(const params::Vec6& p) { return flightsim::peers::ginac::leg_jacobian(p); }
-  static params::Vec6 leg_rates(const params::Vec6& p, const params::Vec6& r) { return flightsim::peers::ginac::leg_rates(p, r); }
+  static params::Vec6 leg_rates(const params::Vec6& p, const params::Vec6& r) {
+    return flightsim::peers::ginac::leg_rates(p, r);
+  }
   static params::Vec6 forward_kinematics(const params::Vec6& legs, const params::Vec6& guess, int steps) {
     return flightsim::peers::ginac::forward_kinematics(legs, guess, steps);
   }

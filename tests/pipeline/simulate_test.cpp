@@ -1,23 +1,23 @@
 // Tests - run_simulate end to end: files written, outcomes, trajectory files, the closed loop, gnuplot missing
 // or present.
 #include "runtime/pipeline/simulate.h"
-#include "runtime/pipeline/view_pose.h"
-#include "runtime/output/viewer_bundle.h"
 
-#include <fmt/format.h>
-
-#include <catch2/catch.hpp>
 #include <cstdlib>
 #include <numbers>
 #include <optional>
 #include <set>
 #include <sstream>
 
+#include <catch2/catch.hpp>
+#include <fmt/format.h>
+
 #include "params/params.h"
+#include "runtime/io/run_program.h"
 #include "runtime/output/figures.h"
 #include "runtime/output/report.h"
-#include "runtime/io/run_program.h"
 #include "runtime/output/trajectory_csv.h"
+#include "runtime/output/viewer_bundle.h"
+#include "runtime/pipeline/view_pose.h"
 #include "support/csv_reader.h"
 #include "support/input_error.h"
 #include "support/temp_dir.h"
@@ -211,8 +211,8 @@ TEST_CASE("With plots simulate writes view.html, with --no-plots not", "[simulat
   options.plots = true;
   const RunResult r = run(options);
   if (!viewer_bundle()) {
-    CHECK_THAT(r.err, Catch::Matchers::Contains("view.html not written") &&
-                          Catch::Matchers::Contains("FLIGHTSIM_VIEWER"));
+    CHECK_THAT(r.err,
+               Catch::Matchers::Contains("view.html not written") && Catch::Matchers::Contains("FLIGHTSIM_VIEWER"));
     return;
   }
   const std::string page = test::read_text(dir.path() / "out" / "view.html");

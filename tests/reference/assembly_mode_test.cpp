@@ -1,10 +1,10 @@
 // Reference assembly-mode margins: home, the mirror image through the base plane, the turned-over
 // platform and the canonical angle triple.
-#include <catch2/catch.hpp>
-
 #include <cmath>
 #include <numbers>
 #include <string>
+
+#include <catch2/catch.hpp>
 
 #include "runtime/reference/reference.h"
 #include "support/random_state.h"
@@ -28,8 +28,7 @@ TEST_CASE("home is inside the assembly mode with every margin 1", "[assembly_mod
   CHECK(assembly_mode_violations(m).empty());
 }
 
-TEST_CASE("the mirror image through the base plane fails the determinant and clearance tests",
-          "[assembly_mode]") {
+TEST_CASE("the mirror image through the base plane fails the determinant and clearance tests", "[assembly_mode]") {
   const Params p = default_params();
   const Mechanism mech = mechanism_of(p);
   flightsim::test_support::RandomStates random(1701);
@@ -72,4 +71,3 @@ TEST_CASE("canonical_pose keeps the rotation and wraps the angles", "[assembly_m
   at_minus_pi[3] = -std::numbers::pi;
   CHECK(canonical_pose(at_minus_pi)[3] == std::numbers::pi);
 }
-

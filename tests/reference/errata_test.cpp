@@ -1,20 +1,20 @@
 // MODEL.md "Errata": the paper's printed eqs. 2, 12 and 13, typed in as printed, disagree with the
 // model; the corrected forms (the reference) agree. Each test would fail if the printed formula were right.
-#include <catch2/catch.hpp>
-
 #include <cmath>
 #include <numbers>
 
-#include "reference/reference_fixtures.h"
+#include <catch2/catch.hpp>
+
 #include "params/hexagon.h"
+#include "reference/reference_fixtures.h"
 #include "runtime/reference/reference.h"
 
 namespace {
 
 using namespace flightsim::ref;
 namespace params = flightsim::params;
-using params::PlanarHexagon;
 using flightsim::ref::testing::State;
+using params::PlanarHexagon;
 
 constexpr double kRoundingTolerance = 1e-14;  // O(1 m) geometry, a few roundings
 // Central differences in time, step kTimeStep, along all_axes_trajectory: error ≲ 2e-8 (see
@@ -77,7 +77,9 @@ bool sides_alternate(const PlanarHexagon& points, double after_odd, double after
 
 // vee(Ṙ_P R_Pᵀ) by central differences along the trajectory.
 Vec3 omega_from_rotation(double t) {
-  const auto rotation_at = [](double time) { return platform_rotation(testing::all_axes_trajectory(time).q.head<6>()); };
+  const auto rotation_at = [](double time) {
+    return platform_rotation(testing::all_axes_trajectory(time).q.head<6>());
+  };
   const Mat3 r_dot = testing::central_difference(rotation_at, t, kTimeStep);
   return testing::vee(r_dot * rotation_at(t).transpose());
 }

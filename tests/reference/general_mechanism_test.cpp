@@ -2,14 +2,14 @@
 // coincident pairs, 0..3 rings about random non-orthogonal axes, mass centres off the joints. Hand
 // derivatives against central differences, power balance, FD ∘ ID, the mass matrix, Lagrange's
 // equations, forward kinematics, closed-form gravity moments and the gimbal determinant.
-#include <catch2/catch.hpp>
-
-#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <limits>
 #include <numbers>
 #include <string>
 #include <vector>
+
+#include <Eigen/Eigenvalues>
+#include <catch2/catch.hpp>
 
 #include "reference/random_mechanism.h"
 #include "reference/reference_checks.h"
@@ -22,12 +22,12 @@ using namespace flightsim::ref;
 namespace params = flightsim::params;
 using flightsim::ref::testing::central_difference;
 using flightsim::ref::testing::check_close;
+using flightsim::ref::testing::GeneralState;
+using flightsim::ref::testing::HingeLayout;
 using flightsim::ref::testing::kJacobianTolerance;
 using flightsim::ref::testing::kPoseStep;
 using flightsim::ref::testing::kTimeDerivativeTolerance;
 using flightsim::ref::testing::kTimeStep;
-using flightsim::ref::testing::GeneralState;
-using flightsim::ref::testing::HingeLayout;
 
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 // The mechanisms are drawn as large as the paper's (~1 m, masses 20–100 kg, inertias 2–15 kg·m²), so the
@@ -59,7 +59,8 @@ std::vector<Case> random_cases(unsigned seed) {
   std::vector<Case> cases;
   for (const HingeLayout layout : kLayouts) {
     for (int n = 0; n <= 3; ++n) {
-      cases.push_back({testing::layout_name(layout) + ", " + std::to_string(n) + " rings", random.mechanism(layout, n)});
+      cases.push_back(
+          {testing::layout_name(layout) + ", " + std::to_string(n) + " rings", random.mechanism(layout, n)});
     }
   }
   return cases;
@@ -112,7 +113,9 @@ TEST_CASE("General mechanisms: leg rates, accelerations and every body's motion 
     for (double t = 0.0; t < 6.0; t += 0.61) {
       CAPTURE(name, t);
       const GeneralState s = testing::general_trajectory(n, t);
-      const auto lengths_at = [&](double time) { return leg_lengths(mech, testing::general_trajectory(n, time).q.head<6>()); };
+      const auto lengths_at = [&](double time) {
+        return leg_lengths(mech, testing::general_trajectory(n, time).q.head<6>());
+      };
       const auto rates_at = [&](double time) {
         const GeneralState moved = testing::general_trajectory(n, time);
         return leg_rates(mech, moved.q.head<6>(), moved.qd.head<6>());
@@ -131,9 +134,12 @@ TEST_CASE("General mechanisms: leg rates, accelerations and every body's motion 
           return central_difference([&](double time) { return member(motion_at(time).bodies[k]); }, t, kTimeStep);
         };
         const Mat3 r_dot = d_dt([](const BodyState& b) { return b.rotation; });
-        check_close("ω = vee(Ṙ Rᵀ)", body.omega, testing::vee(r_dot * body.rotation.transpose()), kTimeDerivativeTolerance);
-        check_close("α = dω/dt", body.alpha, d_dt([](const BodyState& b) { return b.omega; }), kTimeDerivativeTolerance);
-        check_close("ṙ = dr/dt", body.com_velocity, d_dt([](const BodyState& b) { return b.com; }), kTimeDerivativeTolerance);
+        check_close("ω = vee(Ṙ Rᵀ)", body.omega, testing::vee(r_dot * body.rotation.transpose()),
+                    kTimeDerivativeTolerance);
+        check_close("α = dω/dt", body.alpha, d_dt([](const BodyState& b) { return b.omega; }),
+                    kTimeDerivativeTolerance);
+        check_close("ṙ = dr/dt", body.com_velocity, d_dt([](const BodyState& b) { return b.com; }),
+                    kTimeDerivativeTolerance);
         check_close("r̈ = dṙ/dt", body.com_acceleration, d_dt([](const BodyState& b) { return b.com_velocity; }),
                     kTimeDerivativeTolerance);
         check_close("R Rᵀ = I", (body.rotation * body.rotation.transpose()).eval(), Mat3::Identity(), 1e-14);
@@ -235,7 +241,8 @@ TEST_CASE("General mechanisms: h(q, 0) is ∂V/∂q and the velocity terms follo
   }
 }
 
-TEST_CASE("General mechanisms: forward kinematics recovers random poses from home, inside the assembly mode", "[reference][general]") {
+TEST_CASE("General mechanisms: forward kinematics recovers random poses from home, inside the assembly mode",
+          "[reference][general]") {
   testing::RandomMechanisms states(37);
   for (const auto& [name, mech] : random_cases(37)) {
     if (mech.ring_count() != 0) continue;  // pose-only: one mechanism per layout is enough
@@ -345,8 +352,8 @@ TEST_CASE("Wrong argument sizes and a missing platform are refused with a clear 
   testing::RandomMechanisms random(41);
   const Mechanism two_rings = random.mechanism(HingeLayout::SixSix, 2);
   const VecQ nine = VecQ::Zero(9), eight = VecQ::Zero(8);
-  CHECK_THROWS_WITH(inverse_dynamics(two_rings, nine, nine, nine), Catch::Contains("q has 9 entries") &&
-                                                                     Catch::Contains("needs 8"));
+  CHECK_THROWS_WITH(inverse_dynamics(two_rings, nine, nine, nine),
+                    Catch::Contains("q has 9 entries") && Catch::Contains("needs 8"));
   CHECK_THROWS_AS(mass_matrix(two_rings, nine), std::invalid_argument);
   CHECK_THROWS_AS(gimbal_determinant(two_rings, nine), std::invalid_argument);
   CHECK_THROWS_WITH(forward_dynamics(two_rings, eight, eight, Vec6::Zero(), VecM::Zero(3)), Catch::Contains("M has 3"));

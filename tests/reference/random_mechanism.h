@@ -3,12 +3,13 @@
 // axes, random mass-centre offsets and inertias) and states and trajectories of 6 + n coordinates.
 #pragma once
 
-#include <Eigen/Geometry>
-#include <Eigen/SVD>
 #include <cmath>
 #include <numbers>
 #include <random>
 #include <string>
+
+#include <Eigen/Geometry>
+#include <Eigen/SVD>
 
 #include "runtime/reference/reference.h"
 

@@ -2,9 +2,9 @@
 // the tolerances they allow for a mechanism of the paper's size (~1 m, rates up to ~10 rad/s).
 #pragma once
 
-#include <catch2/catch.hpp>
-
 #include <string>
+
+#include <catch2/catch.hpp>
 
 namespace flightsim::ref::testing {
 
@@ -22,8 +22,9 @@ inline constexpr double kTimeDerivativeTolerance = 1e-7;
 template <typename Actual, typename Expected>
 void check_close(const std::string& what, const Actual& actual, const Expected& expected, double tolerance) {
   const double error = (actual - expected).cwiseAbs().maxCoeff();
-  INFO(what << "\nactual:\n" << actual << "\nexpected:\n" << expected << "\nmax error " << error << " > tolerance "
-            << tolerance);
+  INFO(what << "\nactual:\n"
+            << actual << "\nexpected:\n"
+            << expected << "\nmax error " << error << " > tolerance " << tolerance);
   CHECK(error <= tolerance);
 }
 

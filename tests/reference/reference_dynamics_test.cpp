@@ -1,10 +1,10 @@
 // Reference dynamics and forward kinematics: power balance, forward ∘ inverse dynamics, the mass
 // matrix against the kinetic energy, gravity against the potential, velocity terms against Lagrange's
 // equations, Newton–Raphson round trips.
-#include <catch2/catch.hpp>
-
 #include <string>
 #include <vector>
+
+#include <catch2/catch.hpp>
 
 #include "reference/reference_checks.h"
 #include "reference/reference_fixtures.h"
@@ -76,7 +76,9 @@ TEST_CASE("Actuator power equals dE/dt along the paper scenario (defaults)", "[r
 }
 
 TEST_CASE("Actuator power equals dE/dt with a centre offset and off-diagonal inertias", "[reference]") {
-  SECTION("paper scenario") { check_power_balance(mechanism_of(testing::offset_params()), testing::paper_scenario, 50.0); }
+  SECTION("paper scenario") {
+    check_power_balance(mechanism_of(testing::offset_params()), testing::paper_scenario, 50.0);
+  }
   SECTION("every coordinate moving") {
     check_power_balance(mechanism_of(testing::offset_params()), testing::all_axes_trajectory, 10.0);
   }
@@ -88,8 +90,8 @@ TEST_CASE("The paper's neglected ring coupling violates the power balance", "[re
   double worst = 0.0;
   for (double t = 0.0; t <= 50.0; t += 0.25) {
     const State s = testing::paper_scenario(t);
-    worst = std::max(worst, std::abs(actuator_power(p, s, Coupling::PaperNeglected) -
-                                     energy_rate(p, testing::paper_scenario, t)));
+    worst = std::max(
+        worst, std::abs(actuator_power(p, s, Coupling::PaperNeglected) - energy_rate(p, testing::paper_scenario, t)));
   }
   INFO("largest power imbalance of the neglected model " << worst << " W");
   CHECK(worst > 1e3 * kPowerTolerance);
@@ -168,8 +170,8 @@ TEST_CASE("The velocity terms of h agree with Lagrange's equations of the energy
     for (int sample = 0; sample < 20; ++sample) {
       const State s = random.state();
       CAPTURE(seed, sample, s.q.transpose(), s.qd.transpose());
-      const Mat9 mass_rate = central_difference(
-          [&](double x) { return mass_matrix(p, (s.q + x * s.qd).eval()); }, 0.0, kPoseStep);
+      const Mat9 mass_rate =
+          central_difference([&](double x) { return mass_matrix(p, (s.q + x * s.qd).eval()); }, 0.0, kPoseStep);
       Vec9 kinetic_gradient;
       for (int j = 0; j < 9; ++j) {
         kinetic_gradient[j] = central_difference(
@@ -194,7 +196,8 @@ TEST_CASE("The paper's neglected coupling changes the leg forces only", "[refere
     const State s = random.state();
     CAPTURE(seed, sample, s.q.transpose(), s.qd.transpose(), s.qdd.transpose());
     const Efforts full = inverse_dynamics(mechanism_of(params::default_params()), s.q, s.qd, s.qdd, Coupling::Full);
-    const Efforts neglected = inverse_dynamics(mechanism_of(params::default_params()), s.q, s.qd, s.qdd, Coupling::PaperNeglected);
+    const Efforts neglected =
+        inverse_dynamics(mechanism_of(params::default_params()), s.q, s.qd, s.qdd, Coupling::PaperNeglected);
     CHECK(neglected.M == full.M);
     CHECK((neglected.F - full.F).cwiseAbs().maxCoeff() > 1.0);  // N: ring Ḣ of O(10 N·m) over ~0.5 m arms
   }

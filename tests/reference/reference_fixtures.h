@@ -79,7 +79,8 @@ class RandomStates {
   State state() {
     State s;
     s.q.head<6>() = pose();
-    for (int j = 6; j < 9; ++j) s.q[j] = std::uniform_real_distribution<double>(-std::numbers::pi, std::numbers::pi)(engine_);
+    for (int j = 6; j < 9; ++j)
+      s.q[j] = std::uniform_real_distribution<double>(-std::numbers::pi, std::numbers::pi)(engine_);
     std::normal_distribution<double> normal(0.0, 1.0);
     for (int j = 0; j < 9; ++j) {
       s.qd[j] = normal(engine_);

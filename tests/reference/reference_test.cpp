@@ -1,13 +1,14 @@
 // Reference kinematics: MODEL.md's published numbers, geometry, rotations, and every hand-derived
 // derivative (∂L/∂q, ω, ε_P, α_k, ċ, c̈, L̇, L̈) against central differences.
-#include <catch2/catch.hpp>
+#include "runtime/reference/reference.h"
 
 #include <string>
 #include <vector>
 
+#include <catch2/catch.hpp>
+
 #include "reference/reference_checks.h"
 #include "reference/reference_fixtures.h"
-#include "runtime/reference/reference.h"
 
 namespace {
 
@@ -37,7 +38,8 @@ TEST_CASE("With the default parameters every home leg is 1.1427 m long", "[refer
 }
 
 TEST_CASE("At rest in the home pose every leg carries 466.93 N and the ring motors nothing", "[reference]") {
-  const Efforts efforts = inverse_dynamics(mechanism_of(params::default_params()), Vec9::Zero(), Vec9::Zero(), Vec9::Zero());
+  const Efforts efforts =
+      inverse_dynamics(mechanism_of(params::default_params()), Vec9::Zero(), Vec9::Zero(), Vec9::Zero());
   for (int i = 0; i < 6; ++i) CHECK(efforts.F[i] == Approx(466.93).margin(kPublishedForceMargin));
   CHECK(efforts.M.cwiseAbs().maxCoeff() <= kRoundingTolerance);
 }
@@ -58,8 +60,10 @@ TEST_CASE("Both hexagons lie on one circle with alternating sides", "[reference]
       // Side from point i to i+1: platform n1 after odd-numbered points (a1a2, a3a4, a5a6), base m2.
       const int next = (i + 1) % 6;
       const bool after_odd = i % 2 == 0;
-      CHECK((points.platform_hinges[next] - points.platform_hinges[i]).norm() == Approx(after_odd ? n : m).margin(kRoundingTolerance));
-      CHECK((points.base_hinges[next] - points.base_hinges[i]).norm() == Approx(after_odd ? m : n).margin(kRoundingTolerance));
+      CHECK((points.platform_hinges[next] - points.platform_hinges[i]).norm() ==
+            Approx(after_odd ? n : m).margin(kRoundingTolerance));
+      CHECK((points.base_hinges[next] - points.base_hinges[i]).norm() ==
+            Approx(after_odd ? m : n).margin(kRoundingTolerance));
     }
   }
 }
@@ -152,8 +156,8 @@ TEST_CASE("ε_P, α_k and the centre's motion match central differences along a 
     };
     for (std::size_t k = 0; k < motion.bodies.size(); ++k) {
       CAPTURE(k);
-      check_close("α_k (k = 0: ε_P)", motion.bodies[k].alpha, d_dt([k](const BodyMotion& m) { return m.bodies[k].omega; }),
-                  kTimeDerivativeTolerance);
+      check_close("α_k (k = 0: ε_P)", motion.bodies[k].alpha,
+                  d_dt([k](const BodyMotion& m) { return m.bodies[k].omega; }), kTimeDerivativeTolerance);
     }
     check_close("ċ", motion.center_velocity, d_dt([](const BodyMotion& m) { return m.center; }),
                 kTimeDerivativeTolerance);

@@ -23,7 +23,8 @@ inline params::Params params_of(const ref::Mechanism& mech) {
   }
   p.h = mech.h;
   p.gravity = mech.gravity;
-  p.platform = params::PlatformParams{mech.platform->mass, entries(mech.platform->inertia), point(mech.platform->com_offset)};
+  p.platform =
+      params::PlatformParams{mech.platform->mass, entries(mech.platform->inertia), point(mech.platform->com_offset)};
   p.center_offset = point(mech.center_offset);
   for (std::size_t k = 0; k < mech.rings.size(); ++k) {
     const ref::Ring& ring = mech.rings[k];

@@ -24,12 +24,8 @@ struct ParameterizedSolver {
   V6 leg_lengths(const V6& x) const { return gen::leg_lengths(params, x); }
   Eigen::Matrix<T, 6, 6> leg_jacobian(const V6& x) const { return gen::leg_jacobian(params, x); }
   V6 leg_rates(const V6& x, const V6& v) const { return gen::leg_rates(params, x, v); }
-  V6 leg_accelerations(const V6& x, const V6& v, const V6& a) const {
-    return gen::leg_accelerations(params, x, v, a);
-  }
-  V6 forward_kinematics(const V6& legs, const V6& guess) const {
-    return gen::forward_kinematics(params, legs, guess);
-  }
+  V6 leg_accelerations(const V6& x, const V6& v, const V6& a) const { return gen::leg_accelerations(params, x, v, a); }
+  V6 forward_kinematics(const V6& legs, const V6& guess) const { return gen::forward_kinematics(params, legs, guess); }
   T assembly_mode_ok(const V6& x) const { return gen::assembly_mode_ok(params, x); }
   GeneratedEfforts<T> inverse_dynamics(const V9& q, const V9& qd, const V9& qdd) const {
     GeneratedEfforts<T> e;

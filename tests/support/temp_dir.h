@@ -1,11 +1,11 @@
 // Tests - a scratch directory per test case, removed afterwards.
 #pragma once
 
-#include <unistd.h>
-
 #include <filesystem>
 #include <fstream>
 #include <string>
+
+#include <unistd.h>
 
 namespace flightsim::test {
 

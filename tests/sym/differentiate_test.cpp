@@ -1,6 +1,6 @@
 // sym::derivative, jacobian and time_derivative against central finite differences of the
 // interpreter, and the memoization that differentiates each shared node once.
-#include <catch2/catch.hpp>
+#include "generator/sym/differentiate.h"
 
 #include <array>
 #include <cmath>
@@ -9,7 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "generator/sym/differentiate.h"
+#include <catch2/catch.hpp>
+
 #include "generator/sym/evaluate.h"
 #include "generator/sym/rotation.h"
 #include "generator/sym/traversal.h"
@@ -61,10 +62,11 @@ std::string describe(const Graph& g, const sym::Bindings& at) {
 }
 
 /// Reports the function, the point, the symbolic derivative and the finite difference together.
-void check_derivative(const std::string& what, const Graph& g, double symbolic, double numeric,
-                      const sym::Bindings& at, double tolerance = kFiniteDifferenceTolerance) {
-  INFO(what << " at" << describe(g, at) << " (seed " << kSeed << ")\n  symbolic " << symbolic << "\n  central difference "
-            << numeric << "\n  error " << std::abs(symbolic - numeric) << " > " << tolerance);
+void check_derivative(const std::string& what, const Graph& g, double symbolic, double numeric, const sym::Bindings& at,
+                      double tolerance = kFiniteDifferenceTolerance) {
+  INFO(what << " at" << describe(g, at) << " (seed " << kSeed << ")\n  symbolic " << symbolic
+            << "\n  central difference " << numeric << "\n  error " << std::abs(symbolic - numeric) << " > "
+            << tolerance);
   CHECK(std::abs(symbolic - numeric) <= tolerance);
 }
 
@@ -149,10 +151,9 @@ TEST_CASE("The Jacobian of Rx Ry Rz matches central differences in every entry",
     for (int i = 0; i < 3; ++i) at[angles[i].id()] = uniform(rng, -3.1, 3.1);
     for (int k = 0; k < 9; ++k) {
       for (int j = 0; j < 3; ++j) {
-        check_derivative("d R(" + std::to_string(k / 3) + "," + std::to_string(k % 3) + ") / d angle " +
-                             std::to_string(j),
-                         g, value_of(g, jac(k, j).id(), at), central_difference(g, entries[k].id(), angles[j].id(), at),
-                         at);
+        check_derivative(
+            "d R(" + std::to_string(k / 3) + "," + std::to_string(k % 3) + ") / d angle " + std::to_string(j), g,
+            value_of(g, jac(k, j).id(), at), central_difference(g, entries[k].id(), angles[j].id(), at), at);
       }
     }
   }
@@ -190,8 +191,8 @@ TEST_CASE("The second time derivative of sin(q) is -sin(q) qd^2 + cos(q) qdd", "
   CHECK(first.same_as(expected_first));
   std::mt19937 rng(kSeed + 3);
   for (int point = 0; point < kPointsPerRule; ++point) {
-    const sym::Bindings at{{q.id(), uniform(rng, -3.0, 3.0)}, {qd.id(), uniform(rng, -2.0, 2.0)},
-                           {qdd.id(), uniform(rng, -2.0, 2.0)}};
+    const sym::Bindings at{
+        {q.id(), uniform(rng, -3.0, 3.0)}, {qd.id(), uniform(rng, -2.0, 2.0)}, {qdd.id(), uniform(rng, -2.0, 2.0)}};
     // Same formula, different association ((s qd) qd vs s qd²): a few roundings of O(4) values.
     check_derivative("d2/dt2 sin(q)", g, value_of(g, second.id(), at), value_of(g, expected_second.id(), at), at,
                      1e-14);

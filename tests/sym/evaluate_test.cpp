@@ -1,6 +1,6 @@
 // sym::evaluate, the interpreter: each op against std:: math, composed expressions against hand
 // code, several roots at once, and the error for a symbol without a value.
-#include <catch2/catch.hpp>
+#include "generator/sym/evaluate.h"
 
 #include <cmath>
 #include <functional>
@@ -10,9 +10,9 @@
 #include <vector>
 
 #include <Eigen/Geometry>
+#include <catch2/catch.hpp>
 
 #include "generator/sym/check.h"
-#include "generator/sym/evaluate.h"
 #include "generator/sym/rotation.h"
 
 namespace {
@@ -33,9 +33,9 @@ constexpr double kCompositeTolerance = 1e-14;
 double uniform(std::mt19937& rng, double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); }
 
 /// Reports the expression, the inputs, the interpreter's value and the expected value.
-void check_value(const std::string& what, const std::string& inputs, double actual, double expected,
-                 double tolerance) {
-  INFO(what << " at " << inputs << " (seed " << kSeed << ")\n  interpreter " << actual << "\n  expected    " << expected);
+void check_value(const std::string& what, const std::string& inputs, double actual, double expected, double tolerance) {
+  INFO(what << " at " << inputs << " (seed " << kSeed << ")\n  interpreter " << actual << "\n  expected    "
+            << expected);
   CHECK(std::abs(actual - expected) <= tolerance);
 }
 
@@ -52,9 +52,12 @@ std::vector<OpCase> op_cases() {
       {"x * y", [](const Expr& x, const Expr& y) { return x * y; }, [](double x, double y) { return x * y; }},
       {"x / y", [](const Expr& x, const Expr& y) { return x / y; }, [](double x, double y) { return x / y; }},
       {"-x", [](const Expr& x, const Expr&) { return -x; }, [](double x, double) { return -x; }},
-      {"x^3", [](const Expr& x, const Expr&) { return sym::pow(x, 3); }, [](double x, double) { return std::pow(x, 3.0); }},
-      {"x^-2", [](const Expr& x, const Expr&) { return sym::pow(x, -2); }, [](double x, double) { return std::pow(x, -2.0); }},
-      {"sqrt(y)", [](const Expr&, const Expr& y) { return sym::sqrt(y); }, [](double, double y) { return std::sqrt(y); }},
+      {"x^3", [](const Expr& x, const Expr&) { return sym::pow(x, 3); },
+       [](double x, double) { return std::pow(x, 3.0); }},
+      {"x^-2", [](const Expr& x, const Expr&) { return sym::pow(x, -2); },
+       [](double x, double) { return std::pow(x, -2.0); }},
+      {"sqrt(y)", [](const Expr&, const Expr& y) { return sym::sqrt(y); },
+       [](double, double y) { return std::sqrt(y); }},
       {"sin(x)", [](const Expr& x, const Expr&) { return sym::sin(x); }, [](double x, double) { return std::sin(x); }},
       {"cos(x)", [](const Expr& x, const Expr&) { return sym::cos(x); }, [](double x, double) { return std::cos(x); }},
       {"copysign(y, x)", [](const Expr& x, const Expr& y) { return sym::copysign(y, x); },

@@ -1,10 +1,10 @@
 // sym::Graph: hash-consing, canonical operand order, construction-time identities and folding,
 // errors for constant division by zero, and independence of two graphs.
-#include <catch2/catch.hpp>
-
 #include <cmath>
 #include <limits>
 #include <string>
+
+#include <catch2/catch.hpp>
 
 #include "generator/sym/check.h"
 #include "generator/sym/expr.h"

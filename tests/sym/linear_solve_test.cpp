@@ -1,6 +1,6 @@
 // sym::householder_solve and sym::ldlt_solve, built symbolically and evaluated by the interpreter,
 // against Eigen's solvers on random well-conditioned systems of every size the model uses.
-#include <catch2/catch.hpp>
+#include "generator/sym/linear_solve.h"
 
 #include <cmath>
 #include <limits>
@@ -10,9 +10,9 @@
 #include <utility>
 
 #include <Eigen/Dense>
+#include <catch2/catch.hpp>
 
 #include "generator/sym/evaluate.h"
-#include "generator/sym/linear_solve.h"
 
 namespace {
 
@@ -43,9 +43,9 @@ void check_solution(const std::string& what, const Eigen::MatrixXd& a, const Eig
   const double tolerance = kStabilityFactor * cond * static_cast<double>(a.rows()) * kEps;
   const double error = (actual - expected).norm() / expected.norm();
   std::ostringstream text;
-  text << what << " (seed " << kSeed << ", cond " << cond << ")\nA =\n" << a << "\nb = " << b.transpose()
-       << "\nsymbolic x = " << actual.transpose() << "\nEigen x    = " << expected.transpose() << "\nrelative error "
-       << error << " > " << tolerance;
+  text << what << " (seed " << kSeed << ", cond " << cond << ")\nA =\n"
+       << a << "\nb = " << b.transpose() << "\nsymbolic x = " << actual.transpose()
+       << "\nEigen x    = " << expected.transpose() << "\nrelative error " << error << " > " << tolerance;
   INFO(text.str());
   CHECK(error <= tolerance);
 }

@@ -1,12 +1,12 @@
 // Output does not depend on the order nodes were created in. C++ leaves the evaluation order of
 // `a*b - c*d`'s operands unspecified (GCC and clang differ), so the same model code gives the same
 // DAG with other ids; canonical operand order, passes and the schedule must follow structure only.
-#include <catch2/catch.hpp>
-
 #include <span>
 #include <string>
 #include <utility>
 #include <vector>
+
+#include <catch2/catch.hpp>
 
 #include "generator/codegen/cpp_printer.h"
 #include "generator/codegen/function_spec.h"
@@ -47,13 +47,17 @@ struct Function {
 /// decides the creation order of symbols and of every pair of operands.
 Function build(Graph& g, First first) {
   // Named copies of the pairs the lambdas use: clang 14 cannot capture structured bindings.
-  const auto symbols = both(first, [&g] { return sym::symbol(g, "x"); }, [&g] { return sym::symbol(g, "z"); });
+  const auto symbols = both(
+      first, [&g] { return sym::symbol(g, "x"); }, [&g] { return sym::symbol(g, "z"); });
   const Expr x = symbols.first, z = symbols.second, y = sym::symbol(g, "y");
-  const auto products = both(first, [&] { return x * y; }, [&] { return z * x; });
+  const auto products = both(
+      first, [&] { return x * y; }, [&] { return z * x; });
   const Expr xy = products.first, zx = products.second;
-  const auto trig = both(first, [&] { return sym::sin(xy); }, [&] { return sym::cos(zx + y); });
+  const auto trig = both(
+      first, [&] { return sym::sin(xy); }, [&] { return sym::cos(zx + y); });
   const Expr s = trig.first, c = trig.second;
-  const auto [sum, product] = both(first, [&] { return s * 3.0 + c * y; }, [&] { return (xy - zx) * s; });
+  const auto [sum, product] = both(
+      first, [&] { return s * 3.0 + c * y; }, [&] { return (xy - zx) * s; });
   const auto [pythagoras, scaled] = both(
       first, [&] { return sym::pow(sym::cos(x), 2) * y + sym::pow(sym::sin(x), 2) * y + z * x + y * sym::sin(x); },
       [&] { return 2.0 * (z + y) * x; });
@@ -80,7 +84,8 @@ std::string scheduled_text(const Graph& g, const Function& f) {
   std::string text;
   for (const codegen::Instruction& ins : p.instructions)
     text += "t" + std::to_string(ins.temp) + " = " + codegen::expression_text(p, ins) + "\n";
-  for (const codegen::OutputSlot& out : p.outputs) text += codegen::element_text(out.element) + " = " + codegen::operand_text(p, out.value) + "\n";
+  for (const codegen::OutputSlot& out : p.outputs)
+    text += codegen::element_text(out.element) + " = " + codegen::operand_text(p, out.value) + "\n";
   return text;
 }
 

@@ -1,14 +1,14 @@
 // Construction-time rewrites are sound: random expression trees, built through Graph::make (which
 // folds, cancels, reorders and factors) and interpreted, equal the same trees evaluated directly in
 // double, within a running rounding-error bound.
-#include <catch2/catch.hpp>
-
 #include <array>
 #include <cmath>
 #include <limits>
 #include <random>
 #include <string>
 #include <vector>
+
+#include <catch2/catch.hpp>
 
 #include "generator/sym/evaluate.h"
 #include "generator/sym/expr.h"
@@ -79,7 +79,9 @@ class RandomTrees {
       case 7: return {-a.expr, {-x.value, x.error}, "-" + a.text};
       case 8: {  // division by a non-zero constant
         const double c = kConstants[1 + static_cast<std::size_t>(pick(static_cast<int>(kConstants.size()) - 1))];
-        return {a.expr / c, {x.value / c, x.error / std::abs(c) + u * std::abs(x.value / c)}, a.text + " / " + std::to_string(c)};
+        return {a.expr / c,
+                {x.value / c, x.error / std::abs(c) + u * std::abs(x.value / c)},
+                a.text + " / " + std::to_string(c)};
       }
       case 9: {  // square, as a product
         const double v = x.value * x.value;

@@ -1,11 +1,11 @@
 // "Small as a DAG, exponential as a tree": node counts of expressions, their derivatives and their
 // scheduled programs grow linearly with the nesting depth, and deep chains need no recursion.
-#include <catch2/catch.hpp>
-
 #include <cmath>
 #include <map>
 #include <string>
 #include <vector>
+
+#include <catch2/catch.hpp>
 
 #include "generator/codegen/function_spec.h"
 #include "generator/codegen/schedule.h"
@@ -70,9 +70,9 @@ struct Counts {
 void check_linear_growth(const std::string& what, const std::vector<Counts>& counts) {
   std::string table;
   for (std::size_t i = 0; i < counts.size(); ++i) {
-    table += "\n  depth " + std::to_string(kDepths[i]) + ": graph " + std::to_string(counts[i].graph) + ", with derivative " +
-             std::to_string(counts[i].derivative) + ", program " + std::to_string(counts[i].program) + ", tree " +
-             std::to_string(counts[i].tree);
+    table += "\n  depth " + std::to_string(kDepths[i]) + ": graph " + std::to_string(counts[i].graph) +
+             ", with derivative " + std::to_string(counts[i].derivative) + ", program " +
+             std::to_string(counts[i].program) + ", tree " + std::to_string(counts[i].tree);
   }
   INFO(what << table);
   const auto check_one = [&counts](const char* name, double Counts::*field) {

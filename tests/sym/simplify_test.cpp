@@ -1,17 +1,18 @@
 // sym::simplify_trig: the Pythagorean rewrite turns elementary angular velocities into the bare rate
 // (node-identically), and expressions it cannot simplify keep their value.
-#include <catch2/catch.hpp>
+#include "generator/sym/simplify.h"
 
 #include <cmath>
 #include <random>
 #include <string>
 #include <vector>
 
+#include <catch2/catch.hpp>
+
 #include "generator/sym/differentiate.h"
 #include "generator/sym/evaluate.h"
 #include "generator/sym/print.h"
 #include "generator/sym/rotation.h"
-#include "generator/sym/simplify.h"
 
 namespace {
 
@@ -99,8 +100,9 @@ TEST_CASE("sin^2 + cos^2 of one argument becomes 1, also inside a polynomial", "
   const Expr s = sym::sin(x * y), c = sym::cos(x * y);
   check_simplified("sin^2 + cos^2", sym::pow(s, 2) + sym::pow(c, 2), sym::constant(g, 1.0), Match::Node);
   check_simplified("y sin^2 + y cos^2", y * sym::pow(s, 2) + sym::pow(c, 2) * y, y, Match::Node);
-  check_simplified("cos^4 + 2 sin^2 cos^2 + sin^4", sym::pow(c, 4) + 2.0 * sym::pow(s, 2) * sym::pow(c, 2) + sym::pow(s, 4),
-                   sym::constant(g, 1.0), Match::Node);
+  check_simplified("cos^4 + 2 sin^2 cos^2 + sin^4",
+                   sym::pow(c, 4) + 2.0 * sym::pow(s, 2) * sym::pow(c, 2) + sym::pow(s, 4), sym::constant(g, 1.0),
+                   Match::Node);
   check_simplified("(x + y)^2 - x^2 - 2 x y", sym::pow(x + y, 2) - sym::pow(x, 2) - 2.0 * x * y, sym::pow(y, 2),
                    Match::Node);
 }
@@ -114,7 +116,8 @@ TEST_CASE("The angular velocity of Rx(a) Ry(b) keeps its value through simplific
   // MODEL.md, Kinematics: omega = ex ad + Rx(a) ey bd = (ad, cos(a) bd, sin(a) bd).
   const Expr expected[] = {ad, sym::cos(a) * bd, sym::sin(a) * bd};
   for (int i = 0; i < 3; ++i) {
-    check_simplified("component " + std::to_string(i) + " vs unsimplified", raw[i], raw[i], Match::Value, {a, b, ad, bd});
+    check_simplified("component " + std::to_string(i) + " vs unsimplified", raw[i], raw[i], Match::Value,
+                     {a, b, ad, bd});
     check_simplified("component " + std::to_string(i) + " vs ex ad + Rx ey bd", raw[i], expected[i], Match::Value,
                      {a, b, ad, bd});
   }

@@ -1,15 +1,16 @@
 // sym::substitute: baking parameters folds through construction, replacements are simultaneous,
 // the rebuild is memoized (linear in the DAG), and folding can surface a constant division by zero.
-#include <catch2/catch.hpp>
+#include "generator/sym/substitute.h"
 
 #include <string>
 #include <vector>
 
+#include <catch2/catch.hpp>
+
 #include "generator/sym/check.h"
-#include "generator/sym/expr.h"
 #include "generator/sym/evaluate.h"
+#include "generator/sym/expr.h"
 #include "generator/sym/print.h"
-#include "generator/sym/substitute.h"
 #include "generator/sym/traversal.h"
 
 namespace {

@@ -28,8 +28,8 @@ struct Temporary {
 
 /// The CSE'd form of one function's outputs.
 struct CseResult {
-  std::vector<Temporary> temporaries;   ///< in evaluation order
-  std::vector<GiNaC::ex> outputs;       ///< same order as the input outputs, over inputs and temporaries
+  std::vector<Temporary> temporaries;  ///< in evaluation order
+  std::vector<GiNaC::ex> outputs;      ///< same order as the input outputs, over inputs and temporaries
 };
 
 /// Runs the pass over `outputs`; temporaries are named `prefix` + 0, 1, ...

@@ -89,11 +89,11 @@ BodyChain chain_angular_velocities(matrix rotation, matrix omega, const std::vec
 /// MODEL.md "Geometry" (eqs. 1–2, corrected): platform points a_i (first) and base points b_i.
 std::pair<std::vector<matrix>, std::vector<matrix>> hinge_points(const PeerParams& p) {
   const double k = std::sqrt(3.0) / 6.0;
-  const double a_xy[6][2] = {{k * (2 * p.n1 + p.m1), p.m1 / 2},  {k * (p.m1 - p.n1), (p.m1 + p.n1) / 2},
-                             {-k * (p.n1 + 2 * p.m1), p.n1 / 2}, {-k * (p.n1 + 2 * p.m1), -p.n1 / 2},
+  const double a_xy[6][2] = {{k * (2 * p.n1 + p.m1), p.m1 / 2},       {k * (p.m1 - p.n1), (p.m1 + p.n1) / 2},
+                             {-k * (p.n1 + 2 * p.m1), p.n1 / 2},      {-k * (p.n1 + 2 * p.m1), -p.n1 / 2},
                              {k * (p.m1 - p.n1), -(p.m1 + p.n1) / 2}, {k * (2 * p.n1 + p.m1), -p.m1 / 2}};
-  const double b_xy[6][2] = {{k * (p.n2 + 2 * p.m2), p.n2 / 2},  {k * (p.n2 - p.m2), (p.m2 + p.n2) / 2},
-                             {-k * (2 * p.n2 + p.m2), p.m2 / 2}, {-k * (2 * p.n2 + p.m2), -p.m2 / 2},
+  const double b_xy[6][2] = {{k * (p.n2 + 2 * p.m2), p.n2 / 2},       {k * (p.n2 - p.m2), (p.m2 + p.n2) / 2},
+                             {-k * (2 * p.n2 + p.m2), p.m2 / 2},      {-k * (2 * p.n2 + p.m2), -p.m2 / 2},
                              {k * (p.n2 - p.m2), -(p.m2 + p.n2) / 2}, {k * (p.n2 + 2 * p.m2), -p.n2 / 2}};
   std::vector<matrix> a, b;
   for (int i = 0; i < 6; ++i) {
@@ -139,8 +139,8 @@ void build_dynamics(const PeerParams& params, const StateSymbols& s, const LegGe
   std::vector<matrix> h_dots;
   for (std::size_t k = 0; k < 4; ++k) {
     const auto& j = k == 0 ? params.platform_inertia : params.ring_inertias[k - 1];
-    h_dots.push_back(rate_of_angular_momentum(inertia_tensor(j), rotations[k], omegas[k],
-                                              time_derivative(omegas[k], s)));
+    h_dots.push_back(
+        rate_of_angular_momentum(inertia_tensor(j), rotations[k], omegas[k], time_derivative(omegas[k], s)));
   }
   std::vector<matrix> units;
   for (const matrix& l : g.legs) units.push_back(l.mul_scalar(1 / sqrt(dot(l, l))));  // s_i = l_i / L_i
@@ -168,7 +168,8 @@ void build_dynamics(const PeerParams& params, const StateSymbols& s, const LegGe
 }
 
 double number_at(const nlohmann::json& j, const std::string& key) {
-  if (!j.contains(key) || !j.at(key).is_number()) throw std::runtime_error("parameter file: missing number '" + key + "'");
+  if (!j.contains(key) || !j.at(key).is_number())
+    throw std::runtime_error("parameter file: missing number '" + key + "'");
   return j.at(key).get<double>();
 }
 

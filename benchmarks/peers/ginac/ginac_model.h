@@ -17,11 +17,11 @@ namespace flightsim::peers::ginac_gen {
 /// Every value of an INTERFACE.md parameter file that the model uses (SI units).
 struct PeerParams {
   double n1 = 0.90, m1 = 0.20, n2 = 1.30, m2 = 0.25, h = 1.00;  ///< m
-  double gravity = 9.80665;                                       ///< m/s²
-  double platform_mass = 80.0;                                    ///< kg
-  std::array<double, 6> platform_inertia{12, 12, 22, 0, 0, 0};    ///< kg·m², [Ixx Iyy Izz Ixy Ixz Iyz]
-  std::array<double, 3> center_offset{0, 0, 0};                   ///< m, platform frame
-  std::array<double, 3> ring_masses{40.0, 30.0, 100.0};           ///< kg: outer, middle, inner
+  double gravity = 9.80665;                                     ///< m/s²
+  double platform_mass = 80.0;                                  ///< kg
+  std::array<double, 6> platform_inertia{12, 12, 22, 0, 0, 0};  ///< kg·m², [Ixx Iyy Izz Ixy Ixz Iyz]
+  std::array<double, 3> center_offset{0, 0, 0};                 ///< m, platform frame
+  std::array<double, 3> ring_masses{40.0, 30.0, 100.0};         ///< kg: outer, middle, inner
   std::array<std::array<double, 6>, 3> ring_inertias{{{9, 7, 7, 0, 0, 0}, {6, 7, 6, 0, 0, 0}, {14, 14, 10, 0, 0, 0}}};
 };
 
@@ -38,12 +38,12 @@ struct StateSymbols {
 
 /// The outputs of one emitted function, in emission order.
 struct ModelOutputs {
-  std::vector<GiNaC::ex> leg_lengths;       ///< L_i (6)
-  std::vector<GiNaC::ex> leg_jacobian;      ///< ∂L_i/∂q_j, row-major (36)
-  std::vector<GiNaC::ex> leg_rates;         ///< L̇_i over q1..q6, q̇1..q̇6 (6)
-  std::vector<GiNaC::ex> dynamics_matrix;   ///< A of A F = b, row-major (36)
-  std::vector<GiNaC::ex> dynamics_rhs;      ///< b (6)
-  std::vector<GiNaC::ex> ring_torques;      ///< M1, M2, M3
+  std::vector<GiNaC::ex> leg_lengths;      ///< L_i (6)
+  std::vector<GiNaC::ex> leg_jacobian;     ///< ∂L_i/∂q_j, row-major (36)
+  std::vector<GiNaC::ex> leg_rates;        ///< L̇_i over q1..q6, q̇1..q̇6 (6)
+  std::vector<GiNaC::ex> dynamics_matrix;  ///< A of A F = b, row-major (36)
+  std::vector<GiNaC::ex> dynamics_rhs;     ///< b (6)
+  std::vector<GiNaC::ex> ring_torques;     ///< M1, M2, M3
 };
 
 /// Builds every output of MODEL.md "Kinematics" and "Inverse dynamics (Newton–Euler, coupled)" over

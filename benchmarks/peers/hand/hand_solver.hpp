@@ -51,11 +51,11 @@ inline constexpr double kCentreOffset[3] = {0, 0, 0};  // d, platform frame (m)
 // MODEL.md "Geometry": hinge points (x, y), z = 0; k = sqrt(3)/6.
 inline constexpr double kK = 0.28867513459481288225;
 inline constexpr double kPlatformPoints[6][2] = {
-    {kK * (2 * kN1 + kM1), kM1 / 2},  {kK * (kM1 - kN1), (kM1 + kN1) / 2},  {-kK * (kN1 + 2 * kM1), kN1 / 2},
+    {kK * (2 * kN1 + kM1), kM1 / 2},   {kK * (kM1 - kN1), (kM1 + kN1) / 2},  {-kK * (kN1 + 2 * kM1), kN1 / 2},
     {-kK * (kN1 + 2 * kM1), -kN1 / 2}, {kK * (kM1 - kN1), -(kM1 + kN1) / 2}, {kK * (2 * kN1 + kM1), -kM1 / 2}};
-inline constexpr double kBasePoints[6][2] = {
-    {kK * (kN2 + 2 * kM2), kN2 / 2},  {kK * (kN2 - kM2), (kM2 + kN2) / 2},  {-kK * (2 * kN2 + kM2), kM2 / 2},
-    {-kK * (2 * kN2 + kM2), -kM2 / 2}, {kK * (kN2 - kM2), -(kM2 + kN2) / 2}, {kK * (kN2 + 2 * kM2), -kN2 / 2}};
+inline constexpr double kBasePoints[6][2] = {{kK * (kN2 + 2 * kM2), kN2 / 2},      {kK * (kN2 - kM2), (kM2 + kN2) / 2},
+                                             {-kK * (2 * kN2 + kM2), kM2 / 2},     {-kK * (2 * kN2 + kM2), -kM2 / 2},
+                                             {kK * (kN2 - kM2), -(kM2 + kN2) / 2}, {kK * (kN2 + 2 * kM2), -kN2 / 2}};
 
 template <typename T>
 Mat3<T> inertia_tensor(const double (&e)[6]) {
@@ -84,7 +84,7 @@ struct SinCos {
 template <typename T>
 Mat3<T> platform_rotation(const SinCos<T>& a, const SinCos<T>& b, const SinCos<T>& c) {
   Mat3<T> R;
-  R << b.c * c.c, -b.c * c.s, b.s,                                  //
+  R << b.c * c.c, -b.c * c.s, b.s,                                           //
       a.c * c.s + a.s * b.s * c.c, a.c * c.c - a.s * b.s * c.s, -a.s * b.c,  //
       a.s * c.s - a.c * b.s * c.c, a.s * c.c + a.c * b.s * c.s, a.c * b.c;
   return R;
@@ -93,9 +93,9 @@ Mat3<T> platform_rotation(const SinCos<T>& a, const SinCos<T>& b, const SinCos<T
 /// The leg vectors l_i (columns) and the platform points in B, r_i = R_P a_i.
 template <typename T>
 struct Legs {
-  Mat3<T> R;                       ///< R_P
-  Eigen::Matrix<T, 3, 6> r, l;     ///< R_P a_i and l_i
-  Vec3<T> axis5, axis6;            ///< world axes of q5 and q6 (q4's is ex)
+  Mat3<T> R;                    ///< R_P
+  Eigen::Matrix<T, 3, 6> r, l;  ///< R_P a_i and l_i
+  Vec3<T> axis5, axis6;         ///< world axes of q5 and q6 (q4's is ex)
 };
 
 template <typename T>
@@ -213,8 +213,8 @@ void inverse_dynamics(const Vec9<T>& q, const Vec9<T>& qd, const Vec9<T>& qdd, V
   // Accelerations less gravity of A and of the turntable centre c = p + R_P d.
   const Vec3<T> g(T(0), T(0), T(-machine::kGravity));
   const Vec3<T> pdd_g = qdd.template head<3>() - g;
-  const Vec3<T> d = R * Vec3<T>(T(machine::kCentreOffset[0]), T(machine::kCentreOffset[1]),
-                                T(machine::kCentreOffset[2]));
+  const Vec3<T> d =
+      R * Vec3<T>(T(machine::kCentreOffset[0]), T(machine::kCentreOffset[1]), T(machine::kCentreOffset[2]));
   const Vec3<T> cdd_g = pdd_g + cross(platform.alpha, d) + cross(platform.omega, cross(platform.omega, d));
   const T ring_mass = T(machine::kRingMass[0] + machine::kRingMass[1] + machine::kRingMass[2]);
   const Vec3<T> ring_force = ring_mass * cdd_g;

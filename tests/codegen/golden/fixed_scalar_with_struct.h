@@ -22,7 +22,7 @@ using Vec = Eigen::Matrix<Scalar, N, 1>;
 /// A gain and two offsets.
 template <typename T>
 struct Gains {
-  T gain;             ///< multiplier (-)
+  T gain;  ///< multiplier (-)
   Vec<T, 2> offsets;  ///< added (m)
 };
 
@@ -34,6 +34,7 @@ inline Gains<T> default_gains() noexcept {
   p.offsets << T(0.25), T(-1e-07);
   return p;
 }
+
 
 /// Calls visit(name, member) for every member of Gains, in declaration order: a loader can fill it
 /// by name (the names are the parameter table's, docs/parameters.md).
@@ -69,6 +70,7 @@ inline Vec<T, 2> apply_gain(const Gains<T>& params, const Vec<T, 2>& x) noexcept
   y(1) = t1;
   return y;
 }
+
 
 /// apply_gain of (2 y0, x1) with y = apply_gain(x), plus y.
 ///

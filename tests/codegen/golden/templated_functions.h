@@ -12,9 +12,7 @@
 
 #include <Eigen/Core>
 
-namespace flightsim {
-namespace golden {
-namespace templated {
+namespace flightsim { namespace golden { namespace templated {
 
 template <typename Scalar, int N>
 using Vec = Eigen::Matrix<Scalar, N, 1>;
@@ -49,6 +47,7 @@ inline Vec<T, 2> rotate_2d(const Vec<T, 1>& angle, const Vec<T, 2>& v) noexcept 
   return rotated;
 }
 
+
 /// Every scalar op once: copysign, division, negative and positive powers, sqrt, literals.
 ///
 /// Inputs:
@@ -82,6 +81,7 @@ inline Vec<T, 1> mixed_ops(const Vec<T, 3>& in) noexcept {
   return value;
 }
 
+
 /// Several outputs are written through references.
 /// The doc comment may span lines.
 ///
@@ -93,8 +93,7 @@ inline Vec<T, 1> mixed_ops(const Vec<T, 3>& in) noexcept {
 ///   outer [-]: a0, a0 a1; a1 a0, 0.1
 /// Operations after CSE: 3 (add/sub 2, mul 1, div 0, sqrt 0, sin/cos 0, neg/copysign 0).
 template <typename T>
-inline void split_outputs(const Vec<T, 2>& a, const Vec<T, 1>& unused, Vec<T, 2>& sum_and_difference,
-                          Eigen::Matrix<T, 2, 2>& outer) noexcept {
+inline void split_outputs(const Vec<T, 2>& a, const Vec<T, 1>& unused, Vec<T, 2>& sum_and_difference, Eigen::Matrix<T, 2, 2>& outer) noexcept {
   static_cast<void>(unused);
   // Inputs (2)
   const T a0 = a(0);

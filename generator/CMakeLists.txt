@@ -22,6 +22,8 @@ flightsim_set_warnings(flightsim_sym)
 
 add_library(flightsim_codegen STATIC
   codegen/function_spec.cpp
+  codegen/arguments.cpp
+  codegen/linear_solve_specs.cpp
   codegen/schedule.cpp
   codegen/cpp_printer.cpp
   codegen/template.cpp
@@ -40,7 +42,6 @@ add_library(flightsim_model STATIC
   model/kinematics.cpp
   model/assembly_mode.cpp
   model/dynamics.cpp
-  model/linear_solve_specs.cpp
   model/catalog.cpp
 )
 add_library(flightsim::model ALIAS flightsim_model)

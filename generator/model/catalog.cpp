@@ -5,11 +5,12 @@
 
 #include <fmt/format.h>
 
+#include "generator/codegen/arguments.h"
 #include "generator/codegen/error.h"
+#include "generator/codegen/linear_solve_specs.h"
 #include "generator/model/assembly_mode.h"
 #include "generator/model/dynamics.h"
 #include "generator/model/kinematics.h"
-#include "generator/model/linear_solve_specs.h"
 #include "generator/sym/linear_solve.h"
 #include "generator/sym/simplify.h"
 #include "generator/sym/substitute.h"
@@ -19,37 +20,12 @@ namespace flightsim::model {
 namespace {
 
 using codegen::Argument;
-using codegen::eigen_argument;
+using codegen::call_result;
 using codegen::FunctionSpec;
-using codegen::scalar_argument;
-
-template <int R, int C>
-std::vector<sym::ExprId> ids_of(const sym::Matrix<R, C>& m) {
-  return {m.ids().begin(), m.ids().end()};
-}
-
-std::vector<std::string> names_of(const sym::Graph& g, const std::vector<sym::ExprId>& symbols) {
-  std::vector<std::string> names;
-  for (const sym::ExprId id : symbols) names.push_back(g.symbol_name(id));
-  return names;
-}
-
-/// Input argument whose elements are the given symbols, unpacked under the symbols' names.
-template <int N>
-Argument input(const char* name, const sym::Vector<N>& symbols, const char* doc, const char* units) {
-  const auto ids = ids_of(symbols);
-  return eigen_argument(name, N, 1, ids, doc, units, names_of(symbols.graph(), ids));
-}
-
-template <int R, int C>
-Argument output(const char* name, const sym::Matrix<R, C>& values, const char* doc, const char* units) {
-  return eigen_argument(name, R, C, ids_of(values), doc, units);
-}
-
-/// A single value returned as T (not Vec<T, 1>).
-Argument scalar_output(const char* name, const sym::Expr& value, const char* doc, const char* units) {
-  return scalar_argument(name, value.id(), doc, units);
-}
+using codegen::input;
+using codegen::output;
+using codegen::scalar_output;
+using codegen::vector_of;
 
 /// Symbols name_1..name_N.
 template <int N>
@@ -57,27 +33,6 @@ sym::Vector<N> symbol_vector(sym::Graph& g, const char* name) {
   sym::Vector<N> v(g);
   for (int i = 0; i < N; ++i) v.set(i, sym::symbol(g, fmt::format("{}{}", name, i + 1)));
   return v;
-}
-
-/// A call's result: R x C fresh symbols element_prefix1.., held in the caller's local `name` and
-/// unpacked under the symbols' names where the caller reads them.
-template <int R, int C = 1>
-Argument call_result(sym::Graph& g, const std::string& name, const std::string& element_prefix) {
-  const std::vector<sym::ExprId> ids = fresh_symbols(g, element_prefix, R * C);
-  return eigen_argument(name, R, C, ids, "", "", names_of(g, ids));
-}
-
-template <int R, int C = 1>
-sym::Matrix<R, C> matrix_of(sym::Graph& g, const Argument& argument) {
-  sym::Matrix<R, C> m(g);
-  for (int i = 0; i < R; ++i)
-    for (int k = 0; k < C; ++k) m.set(i, k, sym::Expr(g, argument.elements[static_cast<std::size_t>(C * i + k)]));
-  return m;
-}
-
-template <int N>
-sym::Vector<N> vector_of(sym::Graph& g, const Argument& argument) {
-  return matrix_of<N, 1>(g, argument);
 }
 
 /// One Newton-Raphson step pose <- pose - J(pose)^-1 (L(pose) - legs), written as calls of leg_lengths,
@@ -216,17 +171,17 @@ std::vector<FunctionSpec> dynamics_functions(sym::Graph& g, const ModelParameter
   const sym::Vector<1> e(g, {energy(p, motion)});
 
   const std::string q_doc = coordinates_doc(Rings);
-  const Argument q_in = input("q", q, q_doc.c_str(), "m, rad");
-  const Argument qd_in = input("qd", qd, fmt::format("rates qd1..qd{}", N).c_str(), "m/s, rad/s");
-  const Argument qdd_in = input("qdd", qdd, fmt::format("accelerations qdd1..qdd{}", N).c_str(), "m/s^2, rad/s^2");
+  const Argument q_in = input("q", q, q_doc, "m, rad");
+  const Argument qd_in = input("qd", qd, fmt::format("rates qd1..qd{}", N), "m/s, rad/s");
+  const Argument qdd_in = input("qdd", qdd, fmt::format("accelerations qdd1..qdd{}", N), "m/s^2, rad/s^2");
   const Argument f_in = input("F", leg_force_in, "leg forces F1..F6, > 0 pushes the platform away", "N");
   std::vector<Argument> id_outputs{output("F", vector_of<6>(g, forces), "leg forces F1..F6", "N")};
   std::vector<Argument> fd_inputs{q_in, qd_in, f_in};
   if constexpr (Rings > 0) {
     const sym::Vector<Rings> torques = as_vector<Rings>(g, ring_torques(p, motion));
-    id_outputs.push_back(output("M", torques, fmt::format("ring torques M1..M{}", Rings).c_str(), "N m"));
-    fd_inputs.push_back(input("M", as_vector<Rings>(g, ring_torque_in),
-                              fmt::format("ring motor torques M1..M{}", Rings).c_str(), "N m"));
+    id_outputs.push_back(output("M", torques, fmt::format("ring torques M1..M{}", Rings), "N m"));
+    fd_inputs.push_back(
+        input("M", as_vector<Rings>(g, ring_torque_in), fmt::format("ring motor torques M1..M{}", Rings), "N m"));
   }
   return {
       {"inverse_dynamics",
@@ -239,17 +194,17 @@ std::vector<FunctionSpec> dynamics_functions(sym::Graph& g, const ModelParameter
       {"mass_matrix",
        "Mass matrix M(q) = dQ/dqdd of the generalised forces (symmetric positive definite).",
        {q_in},
-       {output("mass", mass, fmt::format("{0}x{0} mass matrix in q coordinates", N).c_str(), "kg, kg m, kg m^2")}},
+       {output("mass", mass, fmt::format("{0}x{0} mass matrix in q coordinates", N), "kg, kg m, kg m^2")}},
       {"forward_dynamics",
        fmt::format("Accelerations qdd from M(q) qdd + h(q, qd) = (J_L^T F{}) (docs/model.md, Dynamics),\n"
                    "solved by a branch-free LDL^T factorisation of the mass matrix.",
                    torque_list(Rings)),
        std::move(fd_inputs),
-       {output("qdd", accelerations, fmt::format("accelerations qdd1..qdd{}", N).c_str(), "m/s^2, rad/s^2")}},
+       {output("qdd", accelerations, fmt::format("accelerations qdd1..qdd{}", N), "m/s^2, rad/s^2")}},
       {"bias_forces",
        "Velocity and gravity terms h(q, qd) = Q(q, qd, 0).",
        {q_in, qd_in},
-       {output("bias", bias, fmt::format("h1..h{}", N).c_str(), "N, N m")}},
+       {output("bias", bias, fmt::format("h1..h{}", N), "N, N m")}},
       {"energy",
        "Total energy E (kinetic + potential, docs/model.md power balance).",
        {q_in, qd_in},
@@ -271,7 +226,7 @@ FunctionSpec gimbal_determinant(sym::Graph& g, const ModelParameters& p, const C
           "Gimbal singularity measure det W, W = [R_P u_1, R_1 u_2, R_2 u_3] (the rings' joint axes in B as\n"
           "columns, docs/model.md): 0 where the ring-rate map loses rank, |det W| <= 1 (unit axes). For the\n"
           "default axes x, y, z it equals cos q8.",
-          {input("q", as_vector<9>(g, c.q), coordinates_doc(3).c_str(), "m, rad")},
+          {input("q", as_vector<9>(g, c.q), coordinates_doc(3), "m, rad")},
           {scalar_output("det", det, "det W", "1")}};
 }
 
@@ -280,7 +235,7 @@ FunctionSpec gimbal_determinant(sym::Graph& g, const ModelParameters& p, const C
 template <int Rings>
 std::vector<FunctionSpec> solver_functions(sym::Graph& g, const ModelParameters& p, bool with_dynamics) {
   const Coordinates c = make_coordinates(g, Rings);
-  std::vector<FunctionSpec> specs{solve_6x6_spec(g)};
+  std::vector<FunctionSpec> specs{codegen::solve_6x6_spec(g)};
   for (FunctionSpec& f : kinematics_functions(g, p, c)) specs.push_back(std::move(f));
   if constexpr (Rings == 3) specs.push_back(gimbal_determinant(g, p, c));
   if (with_dynamics)
@@ -396,7 +351,7 @@ const char* const kRegenerateCommitted =
 
 CatalogOutput generate_linear_solve(const codegen::Templates& templates) {
   sym::Graph g;
-  std::vector<FunctionSpec> specs{solve_6x6_spec(g), solve_spd_9x9_spec(g)};
+  std::vector<FunctionSpec> specs{codegen::solve_6x6_spec(g), codegen::solve_spd_9x9_spec(g)};
   const codegen::FileSpec file{"flightsim/linear_solve.hpp",
                                "flightsim::gen_linear",
                                "Branch-free solves of small dense linear systems (as used by the solvers).",

@@ -1,19 +1,13 @@
-// flightsim::model - specs of solve_6x6 and solve_spd_9x9 over symbolic A and b.
-#include "generator/model/linear_solve_specs.h"
+// flightsim::codegen - specs of solve_6x6 and solve_spd_9x9 over symbolic A and b.
+#include "generator/codegen/linear_solve_specs.h"
 
 #include <fmt/format.h>
 
-#include "generator/codegen/error.h"
+#include "generator/codegen/arguments.h"
 #include "generator/sym/linear_solve.h"
 
-namespace flightsim::model {
+namespace flightsim::codegen {
 namespace {
-
-sym::ExprId fresh_symbol(sym::Graph& g, const std::string& name) {
-  sym::ExprId existing{};
-  if (g.find_symbol(name, existing)) throw codegen::Error(fmt::format("symbol '{}' already exists in the graph", name));
-  return g.symbol(name);
-}
 
 struct SymbolicSystem {
   std::vector<sym::ExprId> a;  ///< row-major a<i><j>
@@ -29,15 +23,8 @@ SymbolicSystem symbolic_system(sym::Graph& g, int n) {
   return s;
 }
 
-std::vector<std::string> names_of(const sym::Graph& g, const std::vector<sym::ExprId>& symbols) {
-  std::vector<std::string> names;
-  for (const sym::ExprId id : symbols) names.push_back(g.symbol_name(id));
-  return names;
-}
-
-codegen::FunctionSpec solve_spec(const sym::Graph& g, const SymbolicSystem& system, int n, std::vector<sym::ExprId> x,
-                                 std::string name, std::string doc) {
-  using codegen::eigen_argument;
+FunctionSpec solve_spec(const sym::Graph& g, const SymbolicSystem& system, int n, std::vector<sym::ExprId> x,
+                        std::string name, std::string doc) {
   return {std::move(name),
           std::move(doc),
           {eigen_argument("A", n, n, system.a, "system matrix", "-", names_of(g, system.a)),
@@ -48,13 +35,7 @@ codegen::FunctionSpec solve_spec(const sym::Graph& g, const SymbolicSystem& syst
 
 }  // namespace
 
-std::vector<sym::ExprId> fresh_symbols(sym::Graph& g, const std::string& name, int n) {
-  std::vector<sym::ExprId> symbols;
-  for (int i = 0; i < n; ++i) symbols.push_back(fresh_symbol(g, fmt::format("{}{}", name, i + 1)));
-  return symbols;
-}
-
-codegen::FunctionSpec solve_6x6_spec(sym::Graph& g) {
+FunctionSpec solve_6x6_spec(sym::Graph& g) {
   const SymbolicSystem system = symbolic_system(g, 6);
   return solve_spec(
       g, system, 6, sym::detail::householder_solve(g, 6, system.a, system.b), "solve_6x6",
@@ -62,11 +43,11 @@ codegen::FunctionSpec solve_6x6_spec(sym::Graph& g) {
       "chosen with copysign, so there is no pivoting branch. Singular A gives non-finite x.");
 }
 
-codegen::FunctionSpec solve_spd_9x9_spec(sym::Graph& g) {
+FunctionSpec solve_spd_9x9_spec(sym::Graph& g) {
   const SymbolicSystem system = symbolic_system(g, 9);
   return solve_spec(g, system, 9, sym::detail::ldlt_solve(g, 9, system.a, system.b), "solve_spd_9x9",
                     "x with A x = b for a symmetric positive definite 9x9 A (only the lower triangle is read): LDL^T,\n"
                     "unrolled, no pivoting and no square roots.");
 }
 
-}  // namespace flightsim::model
+}  // namespace flightsim::codegen

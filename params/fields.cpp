@@ -26,6 +26,12 @@ std::span<double> in(std::optional<Section>& section, Member Section::*member) {
   }
 }
 
+/// An optional limit: its value when the file states it (the reader emplaces the stated ones first).
+std::span<double> stated(std::optional<LegLimits>& limits, std::optional<double> LegLimits::*member) {
+  if (!limits || !((*limits).*member)) return {};
+  return one(*((*limits).*member));
+}
+
 template <std::size_t K, typename Member>
 std::span<double> ring(Params& p, Member RingParams::*member) {
   if (p.rings.size() <= K) return {};
@@ -78,7 +84,7 @@ std::span<double> ring(Params& p, Member RingParams::*member) {
         [](Params& p) { return ring<K>(p, &RingParams::com_offset); }                        \
   }
 
-const std::array<Field, 26> kFields = {{
+const std::array<Field, 32> kFields = {{
     {"n1", "geometry.n1", 1, Shape::Number, Rule::Positive, false, "m", "platform hexagon long side (m)", false, -1,
      [](Params& p) { return in(p.hexagon, &Hexagon::n1); }},
     {"m1", "geometry.m1", 1, Shape::Number, Rule::Positive, false, "m", "platform hexagon short side (m)", false, -1,
@@ -94,6 +100,12 @@ const std::array<Field, 26> kFields = {{
     {"platform_hinges", "geometry.platform_hinges", 18, Shape::PointList, Rule::Finite, false, "m",
      "platform hinge points a_1..a_6 in the platform frame, x, y, z each (m)", true, -1,
      [](Params& p) { return points(p.platform_hinges); }},
+    {"base_hinge_axes", "geometry.base_hinge_axes", 18, Shape::PointList, Rule::Axis, true, "",
+     "base hinge mounting axes n_b,1..n_b,6 in B (unit vectors; default +Z)", false, -1,
+     [](Params& p) { return points(p.base_hinge_axes); }},
+    {"platform_hinge_axes", "geometry.platform_hinge_axes", 18, Shape::PointList, Rule::Axis, true, "",
+     "platform hinge mounting axes n_p,1..n_p,6 in the platform frame (unit vectors; default -Z)", false, -1,
+     [](Params& p) { return points(p.platform_hinge_axes); }},
     {"gravity", "gravity", 1, Shape::Number, Rule::NonNegative, true, "m/s²",
      "gravitational acceleration g0 (m/s^2); gravity is (0, 0, -g0)", true, -1,
      [](Params& p) { return one(p.gravity); }},
@@ -117,6 +129,18 @@ const std::array<Field, 26> kFields = {{
     {"leg_max", "limits.leg_max", 1, Shape::Number, Rule::Positive, false, "m",
      "longest allowed leg length (m); not used by the solver functions", true, -1,
      [](Params& p) { return in(p.limits, &LegLimits::leg_max); }},
+    {"base_joint_angle", "limits.base_joint_angle", 1, Shape::Number, Rule::OpenAngle, true, "rad",
+     "largest angle between a leg and its base hinge axis (rad)", false, -1,
+     [](Params& p) { return stated(p.limits, &LegLimits::base_joint_angle); }},
+    {"platform_joint_angle", "limits.platform_joint_angle", 1, Shape::Number, Rule::OpenAngle, true, "rad",
+     "largest angle between a leg and its platform hinge axis (rad)", false, -1,
+     [](Params& p) { return stated(p.limits, &LegLimits::platform_joint_angle); }},
+    {"leg_diameter", "limits.leg_diameter", 1, Shape::Number, Rule::Positive, true, "m",
+     "smallest allowed distance between the axes of two legs that share no hinge point (m)", false, -1,
+     [](Params& p) { return stated(p.limits, &LegLimits::leg_diameter); }},
+    {"max_condition", "limits.max_condition", 1, Shape::Number, Rule::AboveOne, true, "",
+     "largest allowed homogeneous condition number of the leg Jacobian", false, -1,
+     [](Params& p) { return stated(p.limits, &LegLimits::max_condition); }},
 }};
 
 #undef FLIGHTSIM_RING_ROWS

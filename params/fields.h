@@ -20,7 +20,10 @@ enum class Rule {
   Positive,     ///< > 0
   NonNegative,  ///< >= 0
   Inertia,      ///< six entries of a physical inertia tensor (inertia_problem)
-  Axis,         ///< a direction: "x", "y", "z" or a finite non-zero 3-vector, stored normalised
+  Axis,         ///< a direction: "x", "y", "z" or a finite non-zero 3-vector, stored normalised (per point
+                ///< for a point list)
+  OpenAngle,    ///< an angle in (0, π) rad
+  AboveOne,     ///< > 1
 };
 
 /// How the values are written in the file.
@@ -40,7 +43,8 @@ struct Field {
   std::string_view units;  ///< SI units as the reader's messages write them, e.g. "kg·m²"
   std::string_view doc;    ///< one line incl. units, for the generated Params<T>
   bool solver_input;       ///< carried by the generated Params<T> (false: the hexagon sides, from which
-                           ///< the hinge points the solver reads are derived)
+                           ///< the hinge points the solver reads are derived, and the workspace limits
+                           ///< and hinge axes, which no solver function reads)
   int ring;                ///< the ring (0..2) whose value this is, or -1 for the machine
   /// Where a Params holds the values; an empty span when the field's optional section is absent.
   std::span<double> (*values)(Params& params);

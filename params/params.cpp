@@ -1,11 +1,13 @@
 // Parameter files: defaults, the validating JSON reader and the writer (INTERFACE.md "Parameter file").
 #include "params/params.h"
 
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
 #include <limits>
+#include <numbers>
 #include <sstream>
 #include <vector>
 
@@ -66,16 +68,19 @@ class Reader {
 
   /// `x` if it satisfies the field's rule (a number rule; arrays are checked as a whole).
   double checked(double x, const std::string& key, const Field& field) const {
-    const std::string got = format_number(x) + " " + std::string(field.units);
+    const std::string got = format_number(x) + (field.units.empty() ? "" : " " + std::string(field.units));
     if (field.rule == Rule::Positive && !(x > 0.0)) fail(key, "must be positive, got " + got);
     if (field.rule == Rule::NonNegative && x < 0.0) fail(key, "must not be negative, got " + got);
+    if (field.rule == Rule::OpenAngle && !(x > 0.0 && x < std::numbers::pi))
+      fail(key, "must lie strictly between 0 and π rad, got " + got);
+    if (field.rule == Rule::AboveOne && !(x > 1.0)) fail(key, "must be greater than 1, got " + got);
     return x;
   }
 
   /// Reads and checks the values of `field` from `value`, into `out` (field.size numbers).
   void values(const Json& value, const Field& field, std::span<double> out) const {
     const std::string key(field.key);
-    if (field.rule == Rule::Axis) {
+    if (field.rule == Rule::Axis && field.shape != Shape::PointList) {
       axis(value, key, out);
     } else if (field.shape == Shape::Number) {
       out[0] = checked(number(value, key), key, field);
@@ -86,8 +91,14 @@ class Reader {
       if (!value.is_array() || value.size() != count) {
         fail(key, "expected an array of " + std::to_string(count) + " points [x, y, z], got " + shape_of(value));
       }
-      for (std::size_t i = 0; i < count; ++i)
-        numbers(value[i], key + "[" + std::to_string(i) + "]", out.subspan(3 * i, 3));
+      for (std::size_t i = 0; i < count; ++i) {
+        const std::string point_key = key + "[" + std::to_string(i) + "]";
+        if (field.rule == Rule::Axis) {
+          axis(value[i], point_key, out.subspan(3 * i, 3));
+        } else {
+          numbers(value[i], point_key, out.subspan(3 * i, 3));
+        }
+      }
     }
     if (field.rule == Rule::Inertia) {
       const std::string problem = inertia_problem({out[0], out[1], out[2], out[3], out[4], out[5]});
@@ -204,6 +215,8 @@ void read_geometry(const Reader& r, const Json& root, Params& p) {
     read_fields(r, g, "geometry", p, {"n1", "m1", "n2", "m2", "h"});
     set_hexagon_hinges(p);
   }
+  // Either form may state the hinge mounting axes; absent ones keep the defaults of Params.
+  read_fields(r, g, "geometry", p, {"base_hinge_axes", "platform_hinge_axes"});
   std::string problem = home_singularity_problem(p.base_hinges, p.platform_hinges, p.h);
   if (!problem.empty() && hexagon) problem += "; e.g. n1·n2 = m1·m2 makes the platform a scaled copy of the base";
   if (!problem.empty()) r.fail("geometry", problem);
@@ -250,12 +263,25 @@ void read_turntable(const Reader& r, const Json& root, Params& p) {
     read_ring(r, rings[k], "turntable.rings[" + std::to_string(k) + "]", k, p);
 }
 
+/// The optional limits by their key in "limits", in file order.
+struct OptionalLimit {
+  const char* key;
+  std::optional<double> LegLimits::*member;
+};
+constexpr std::array<OptionalLimit, 4> kOptionalLimits = {{{"base_joint_angle", &LegLimits::base_joint_angle},
+                                                           {"platform_joint_angle", &LegLimits::platform_joint_angle},
+                                                           {"leg_diameter", &LegLimits::leg_diameter},
+                                                           {"max_condition", &LegLimits::max_condition}}};
+
 void read_limits(const Reader& r, const Json& root, Params& p) {
   if (!root.contains("limits")) return;
   const Json& limits = root["limits"];
   r.expect_object(limits, "limits");
   check_section_keys(r, limits, "limits", {});
   p.limits = LegLimits{};
+  // The optional limits the file states get a value to read into; the others stay unstated.
+  for (const OptionalLimit& stated : kOptionalLimits)
+    if (limits.contains(stated.key)) (*p.limits).*stated.member = 0.0;
   read_section(r, limits, "limits", p);
   if (!(p.limits->leg_min < p.limits->leg_max)) {
     r.fail("limits", "leg_min (" + format_number(p.limits->leg_min) + " m) must be less than leg_max (" +
@@ -397,6 +423,10 @@ std::string to_json_text(const Params& params) {
                         {"base_hinges", point_list(params.base_hinges)},
                         {"platform_hinges", point_list(params.platform_hinges)}};
   }
+  if (params.base_hinge_axes != kDefaultBaseHingeAxes)
+    root["geometry"]["base_hinge_axes"] = point_list(params.base_hinge_axes);
+  if (params.platform_hinge_axes != kDefaultPlatformHingeAxes)
+    root["geometry"]["platform_hinge_axes"] = point_list(params.platform_hinge_axes);
   // A kinematics-only file needs no g0 (it may still state one).
   if (params.platform || params.gravity != 0.0) root["gravity"] = params.gravity;
   if (params.platform) {
@@ -419,7 +449,11 @@ std::string to_json_text(const Params& params) {
     }
     root["turntable"] = {{"center_offset", vector(params.center_offset)}, {"rings", rings}};
   }
-  if (params.limits) root["limits"] = {{"leg_min", params.limits->leg_min}, {"leg_max", params.limits->leg_max}};
+  if (params.limits) {
+    Json& limits = root["limits"] = {{"leg_min", params.limits->leg_min}, {"leg_max", params.limits->leg_max}};
+    for (const OptionalLimit& stated : kOptionalLimits)
+      if (const std::optional<double>& value = (*params.limits).*stated.member) limits[stated.key] = *value;
+  }
   // nlohmann writes doubles with the shortest round-trip representation.
   return collapse_flat_arrays(root.dump(2)) + "\n";
 }

@@ -55,26 +55,44 @@ struct RingParams {
 /// The most rings a turntable may have (outer, middle, inner).
 inline constexpr std::size_t kMaxRings = 3;
 
-/// Optional actuator stroke limits of every leg (m); leg_min < leg_max.
+/// The limits a parameter file states (MODEL.md "Workspace"): the actuator stroke of every leg (m,
+/// leg_min < leg_max, always stated together) and the optional workspace limits; an absent optional
+/// limit is not checked.
 struct LegLimits {
+  LegLimits() = default;
+  /// Only the stroke stated (a constructor, so LegLimits{min, max} names no optional limit).
+  LegLimits(double min, double max) : leg_min(min), leg_max(max) {}
   double leg_min = 0.0;
   double leg_max = 0.0;
+  std::optional<double> base_joint_angle;      ///< rad in (0, π): largest angle between leg and base hinge axis
+  std::optional<double> platform_joint_angle;  ///< rad in (0, π): the same at the platform hinge
+  std::optional<double> leg_diameter;          ///< m > 0: smallest distance between the axes of two legs
+  std::optional<double> max_condition;         ///< > 1: largest homogeneous condition number
   bool operator==(const LegLimits&) const = default;
 };
 
+/// Six copies of one hinge mounting axis.
+inline constexpr std::array<Point3, 6> uniform_axes(const Point3& axis) { return {axis, axis, axis, axis, axis, axis}; }
+
+/// The default hinge mounting axes (MODEL.md "Workspace"): +Z of B at the base, −Z of the platform frame.
+inline constexpr std::array<Point3, 6> kDefaultBaseHingeAxes = uniform_axes({0.0, 0.0, 1.0});
+inline constexpr std::array<Point3, 6> kDefaultPlatformHingeAxes = uniform_axes({0.0, 0.0, -1.0});
+
 /// Every value of a parameter file. A Params returned by default_params() or parse_params() is valid:
-/// positive lengths and masses, g0 >= 0, physical inertias, unit ring axes, 0..3 rings, and a leg
-/// Jacobian that is regular at home.
+/// positive lengths and masses, g0 >= 0, physical inertias, unit ring and hinge axes, 0..3 rings, limits
+/// in their ranges, and a leg Jacobian that is regular at home.
 struct Params {
   std::optional<Hexagon> hexagon;           ///< set when the file describes the hinges as hexagons
   std::array<Point3, 6> base_hinges{};      ///< b_i in B (m), leg i at index i−1; always set
   std::array<Point3, 6> platform_hinges{};  ///< a_i in the platform frame (m, origin A); always set
-  double h = 0;                             ///< m: home height of A above B
-  double gravity = 0;                       ///< m/s² (g0; gravity is (0, 0, −g0) in B)
-  std::optional<PlatformParams> platform;   ///< absent: a kinematics-only file (no dynamics)
-  Point3 center_offset{};                   ///< m, platform frame (d): turntable centre C = p + R_P d
-  std::vector<RingParams> rings;            ///< 0..3 rings, outermost first
-  std::optional<LegLimits> limits;          ///< absent: no stroke limits
+  std::array<Point3, 6> base_hinge_axes = kDefaultBaseHingeAxes;          ///< n_b,i in B (unit vectors); always set
+  std::array<Point3, 6> platform_hinge_axes = kDefaultPlatformHingeAxes;  ///< n_p,i, platform frame (unit)
+  double h = 0;                                                           ///< m: home height of A above B
+  double gravity = 0;                                                     ///< m/s² (g0; gravity is (0, 0, −g0) in B)
+  std::optional<PlatformParams> platform;  ///< absent: a kinematics-only file (no dynamics)
+  Point3 center_offset{};                  ///< m, platform frame (d): turntable centre C = p + R_P d
+  std::vector<RingParams> rings;           ///< 0..3 rings, outermost first
+  std::optional<LegLimits> limits;         ///< absent: no stroke limits
   bool operator==(const Params&) const = default;
 
   /// Number of generalised coordinates, 6 + number of rings.

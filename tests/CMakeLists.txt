@@ -107,7 +107,7 @@ flightsim_add_catch_test(generated_test
 target_compile_definitions(generated_test PRIVATE FLIGHTSIM_GENERATED_DIR="${compiled_generated_dir}"
                                                   FLIGHTSIM_COMMITTED_GENERATED_DIR="${PROJECT_SOURCE_DIR}/generated")
 flightsim_add_catch_test(params_test
-  SOURCES params/params_test.cpp
+  SOURCES params/params_test.cpp params/workspace_keys_test.cpp
   LIBRARIES flightsim_params nlohmann_json::nlohmann_json)
 target_compile_definitions(params_test PRIVATE
   FLIGHTSIM_DEFAULT_PARAMS_FILE="${PROJECT_SOURCE_DIR}/params/default_params.json")

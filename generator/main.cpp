@@ -8,19 +8,22 @@
 #include <filesystem>
 #include <iostream>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "generator/codegen/emit.h"
 #include "generator/codegen/error.h"
 #include "generator/codegen/output.h"
+#include "generator/codegen/schedule.h"
 #include "generator/model/catalog.h"
 #include "generator/sym/check.h"
 #include "generator/templates_location.h"
 
 namespace {
 
-using flightsim::model::CatalogOutput;
+namespace codegen = flightsim::codegen;
 
 constexpr int kInternalErrorExit = 3;
 
@@ -30,7 +33,34 @@ struct Options {
   bool report = false, prune = false, parameterized = false;
 };
 
-void print_report(const CatalogOutput& output) {
+/// Operation counts of one scheduled function (for --report and the docs).
+struct ReportRow {
+  std::string file;
+  std::string function;
+  codegen::OpStats stats;
+};
+
+struct Generated {
+  std::vector<codegen::GeneratedFile> files;
+  std::vector<ReportRow> report;
+};
+
+/// Schedules every function of every header and renders the headers.
+Generated schedule_and_emit(const std::vector<codegen::HeaderFunctions>& headers, const codegen::Templates& templates) {
+  Generated out;
+  for (const codegen::HeaderFunctions& header : headers) {
+    const std::string& file = header.file.relative_path;
+    const std::vector<codegen::Program> programs = codegen::build_programs(header.graph, header.functions);
+    for (std::size_t i = 0; i < programs.size(); ++i)
+      out.report.push_back({file, header.functions[i].name, programs[i].stats});
+    out.files.push_back(codegen::emit_header(header.file, header.functions, programs, templates));
+    for (const codegen::FunctionSpec& spec : header.report_only)
+      out.report.push_back({file + " (not emitted)", spec.name, codegen::build_program(header.graph, spec).stats});
+  }
+  return out;
+}
+
+void print_report(const Generated& output) {
   fmt::print("{:<45} {:<24} {:>7} {:>7} {:>7} {:>5} {:>5} {:>7} {:>7}\n", "file", "function", "add/sub", "mul", "div",
              "sqrt", "trig", "other", "total");
   for (const auto& r : output.report) {
@@ -51,22 +81,20 @@ void check_names(const Options& o) {
     const std::size_t sep = o.namespace_name.find("::", start);
     const std::string part = o.namespace_name.substr(start, sep == std::string::npos ? std::string::npos : sep - start);
     if (!is_identifier(part)) {
-      throw flightsim::codegen::Error("--namespace '" + o.namespace_name + "': '" + part +
-                                      "' is not a C++ identifier (expected e.g. acme::rig)");
+      throw codegen::Error("--namespace '" + o.namespace_name + "': '" + part +
+                           "' is not a C++ identifier (expected e.g. acme::rig)");
     }
     if (sep == std::string::npos) break;
     start = sep + 2;
   }
   if (!is_identifier(o.name)) {
-    throw flightsim::codegen::Error("--name '" + o.name +
-                                    "': expected a C identifier-like file name without folders or .hpp");
+    throw codegen::Error("--name '" + o.name + "': expected a C identifier-like file name without folders or .hpp");
   }
 }
 
-CatalogOutput generate(const Options& o) {
-  check_names(o);
-  const auto templates = flightsim::codegen::load_templates(o.templates_dir);
-  if (o.config.empty()) return flightsim::model::generate_committed(templates);
+/// The headers to generate: the committed ones, or one solver for --config.
+std::vector<codegen::HeaderFunctions> headers_for(const Options& o) {
+  if (o.config.empty()) return flightsim::model::committed_headers();
   const flightsim::params::Params params = flightsim::params::load_params_file(o.config);
   const std::string file_name = std::filesystem::path(o.config).filename().string();
   // True for the user's header: their own parameter file and this command, never our update-generated.
@@ -75,21 +103,24 @@ CatalogOutput generate(const Options& o) {
       "// generator), or run\n"
       "//   flightsim-codegen --config {} --name {} --namespace {} --scalar {}{} --out <dir>",
       file_name, file_name, o.name, o.namespace_name, o.scalar, o.parameterized ? " --parameterized" : "");
-  return flightsim::model::generate_solver(
+  std::vector<codegen::HeaderFunctions> headers;
+  headers.push_back(flightsim::model::solver_header(
       {o.name + ".hpp", o.namespace_name, o.scalar == "template" ? "" : o.scalar, o.parameterized, params,
-       fmt::format("generator/model with the parameters of {}", file_name), regenerate},
-      templates);
+       fmt::format("generator/model with the parameters of {}", file_name), regenerate}));
+  return headers;
 }
 
 int run(const Options& o) {
-  const CatalogOutput output = generate(o);
+  check_names(o);
+  const codegen::Templates templates = codegen::load_templates(o.templates_dir);
+  const Generated output = schedule_and_emit(headers_for(o), templates);
   if (o.report) print_report(output);
   if (!o.out_dir.empty()) {
-    flightsim::codegen::write_if_changed(o.out_dir, output.files);
-    if (o.prune) flightsim::codegen::remove_stale(o.out_dir, output.files);
+    codegen::write_if_changed(o.out_dir, output.files);
+    if (o.prune) codegen::remove_stale(o.out_dir, output.files);
   }
   if (!o.check_dir.empty()) {
-    const std::string problems = flightsim::codegen::check_up_to_date(o.check_dir, output.files);
+    const std::string problems = codegen::check_up_to_date(o.check_dir, output.files);
     if (!problems.empty()) {
       std::cerr << "flightsim-codegen: " << o.check_dir << " is not up to date:\n"
                 << problems
@@ -140,7 +171,7 @@ int main(int argc, char** argv) {
   }
   try {
     return run(o);
-  } catch (const flightsim::codegen::Error& e) {
+  } catch (const codegen::Error& e) {
     std::cerr << "flightsim-codegen: " << e.what() << "\n";
   } catch (const flightsim::sym::Error& e) {
     std::cerr << "flightsim-codegen: " << e.what() << "\n";

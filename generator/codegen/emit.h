@@ -38,6 +38,15 @@ struct FileSpec {
   std::string regenerate;  ///< how to regenerate this header: comment text after "Do not edit."
 };
 
+/// Everything one header is generated from: the functions, in emission order (a callee before its
+/// callers), over the graph that holds their nodes.
+struct HeaderFunctions {
+  FileSpec file;
+  sym::Graph graph;
+  std::vector<FunctionSpec> functions;
+  std::vector<FunctionSpec> report_only;  ///< scheduled for their operation counts, not emitted
+};
+
 /// The texts of the templates in templates/ (see load_templates in output.h).
 struct Templates {
   std::string header;         ///< header.h.tmpl

@@ -1,4 +1,4 @@
-// flightsim::model - building the function specs of the catalog and emitting them.
+// flightsim::model - building the function specs of the catalog.
 #include "generator/model/catalog.h"
 
 #include <set>
@@ -295,49 +295,40 @@ void add_parameter_input(const sym::Graph& g, std::vector<FunctionSpec>& specs, 
   }
 }
 
-CatalogOutput emit_file(sym::Graph& g, const codegen::FileSpec& file, std::vector<FunctionSpec> specs,
-                        const codegen::Templates& templates) {
-  CatalogOutput out;
-  const std::vector<codegen::Program> programs = codegen::build_programs(g, specs);
-  for (std::size_t i = 0; i < specs.size(); ++i)
-    out.report.push_back({file.relative_path, specs[i].name, programs[i].stats});
-  out.files.push_back(codegen::emit_header(file, specs, programs, templates));
-  return out;
-}
-
 }  // namespace
 
-CatalogOutput generate_solver(const SolverOptions& options, const codegen::Templates& templates) {
-  sym::Graph g;
-  codegen::FileSpec file{options.relative_path, options.namespace_name, "", options.source, options.scalar, {},
-                         options.regenerate};
+codegen::HeaderFunctions solver_header(const SolverOptions& options) {
+  codegen::HeaderFunctions header{
+      {options.relative_path, options.namespace_name, "", options.source, options.scalar, {}, options.regenerate},
+      {},
+      {},
+      {}};
+  sym::Graph& g = header.graph;
   const std::size_t rings = options.params.rings.size();
   const int dof = 6 + static_cast<int>(rings);
-  std::vector<FunctionSpec> specs;
   if (options.parameterized) {
     // Params<T> always carries the masses, so the runtime-parameter solver always has the dynamics.
     const SymbolicParameters symbolic = symbolic_parameters(g, rings);
-    specs = solver_functions(g, symbolic.values, true);
-    add_parameter_input(g, specs, symbolic.argument);
-    file.description =
+    header.functions = solver_functions(g, symbolic.values, true);
+    add_parameter_input(g, header.functions, symbolic.argument);
+    header.file.description =
         fmt::format("{}-DOF flight simulator solver; every parameter is a runtime input (Params<T>).", dof);
-    file.structs.push_back(params_struct(options.params));
-    return emit_file(g, file, std::move(specs), templates);
+    header.file.structs.push_back(params_struct(options.params));
+    return header;
   }
   const ModelParameters constants = constant_parameters(g, options.params);
   const bool with_dynamics = options.params.platform.has_value();
-  specs = solver_functions(g, constants, with_dynamics);
-  file.description = fmt::format("{}-DOF flight simulator solver with its parameters baked in as constants{}.", dof,
-                                 with_dynamics ? "" : " (kinematics only: the parameter file has no platform masses)");
-  CatalogOutput out = emit_file(g, file, std::move(specs), templates);
+  header.functions = solver_functions(g, constants, with_dynamics);
+  header.file.description =
+      fmt::format("{}-DOF flight simulator solver with its parameters baked in as constants{}.", dof,
+                  with_dynamics ? "" : " (kinematics only: the parameter file has no platform masses)");
   if (with_dynamics) {
-    const FunctionSpec system = rings == 0   ? leg_force_system_spec<0>(g, constants)
-                                : rings == 1 ? leg_force_system_spec<1>(g, constants)
-                                : rings == 2 ? leg_force_system_spec<2>(g, constants)
-                                             : leg_force_system_spec<3>(g, constants);
-    out.report.push_back({file.relative_path + " (not emitted)", system.name, codegen::build_program(g, system).stats});
+    header.report_only.push_back(rings == 0   ? leg_force_system_spec<0>(g, constants)
+                                 : rings == 1 ? leg_force_system_spec<1>(g, constants)
+                                 : rings == 2 ? leg_force_system_spec<2>(g, constants)
+                                              : leg_force_system_spec<3>(g, constants));
   }
-  return out;
+  return header;
 }
 
 namespace {
@@ -349,34 +340,32 @@ const char* const kRegenerateCommitted =
 
 }  // namespace
 
-CatalogOutput generate_linear_solve(const codegen::Templates& templates) {
-  sym::Graph g;
-  std::vector<FunctionSpec> specs{codegen::solve_6x6_spec(g), codegen::solve_spd_9x9_spec(g)};
-  const codegen::FileSpec file{"flightsim/linear_solve.hpp",
-                               "flightsim::gen_linear",
-                               "Branch-free solves of small dense linear systems (as used by the solvers).",
-                               "generator/sym/linear_solve.cpp",
-                               "",
-                               {},
-                               kRegenerateCommitted};
-  return emit_file(g, file, std::move(specs), templates);
+codegen::HeaderFunctions linear_solve_header() {
+  codegen::HeaderFunctions header{{"flightsim/linear_solve.hpp",
+                                   "flightsim::gen_linear",
+                                   "Branch-free solves of small dense linear systems (as used by the solvers).",
+                                   "generator/sym/linear_solve.cpp",
+                                   "",
+                                   {},
+                                   kRegenerateCommitted},
+                                  {},
+                                  {},
+                                  {}};
+  header.functions.push_back(codegen::solve_6x6_spec(header.graph));
+  header.functions.push_back(codegen::solve_spd_9x9_spec(header.graph));
+  return header;
 }
 
-CatalogOutput generate_committed(const codegen::Templates& templates) {
+std::vector<codegen::HeaderFunctions> committed_headers() {
   const params::Params defaults = params::default_params();
-  CatalogOutput all;
-  const auto append = [&all](CatalogOutput part) {
-    all.files.insert(all.files.end(), part.files.begin(), part.files.end());
-    all.report.insert(all.report.end(), part.report.begin(), part.report.end());
-  };
-  append(generate_solver({"flightsim/default_solver.hpp", "flightsim::gen_default", "", false, defaults,
-                          "generator/model with the default parameters of docs/model.md", kRegenerateCommitted},
-                         templates));
-  append(generate_solver({"flightsim/solver.hpp", "flightsim::gen", "", true, defaults,
-                          "generator/model, parameters as a runtime input", kRegenerateCommitted},
-                         templates));
-  append(generate_linear_solve(templates));
-  return all;
+  std::vector<codegen::HeaderFunctions> headers;
+  headers.push_back(
+      solver_header({"flightsim/default_solver.hpp", "flightsim::gen_default", "", false, defaults,
+                     "generator/model with the default parameters of docs/model.md", kRegenerateCommitted}));
+  headers.push_back(solver_header({"flightsim/solver.hpp", "flightsim::gen", "", true, defaults,
+                                   "generator/model, parameters as a runtime input", kRegenerateCommitted}));
+  headers.push_back(linear_solve_header());
+  return headers;
 }
 
 }  // namespace flightsim::model

@@ -1,12 +1,11 @@
 // flightsim::model - the generator's main table: which functions exist, with which inputs and
-// outputs, and which header each goes to.
+// outputs, and which header each goes to. Scheduling and emitting them is the caller's job.
 #pragma once
 
 #include <string>
 #include <vector>
 
 #include "generator/codegen/emit.h"
-#include "generator/codegen/schedule.h"
 #include "params/params.h"
 
 namespace flightsim::model {
@@ -27,26 +26,14 @@ struct SolverOptions {
   std::string regenerate;      ///< how to regenerate the header (comment text; no absolute paths)
 };
 
-/// Operation counts of one generated function (for --report and the docs).
-struct FunctionReport {
-  std::string file;
-  std::string function;
-  codegen::OpStats stats;
-};
-
-struct CatalogOutput {
-  std::vector<codegen::GeneratedFile> files;
-  std::vector<FunctionReport> report;
-};
-
-/// One solver header with every function of INTERFACE.md "Generated solver" (and extras).
-CatalogOutput generate_solver(const SolverOptions& options, const codegen::Templates& templates);
+/// The functions of one solver header: every function of INTERFACE.md "Generated solver" (and extras).
+codegen::HeaderFunctions solver_header(const SolverOptions& options);
 
 /// The branch-free linear solves as standalone functions (flightsim/linear_solve.hpp).
-CatalogOutput generate_linear_solve(const codegen::Templates& templates);
+codegen::HeaderFunctions linear_solve_header();
 
-/// Exactly the files committed under generated/ (INTERFACE.md): default_solver.hpp, solver.hpp and
+/// Exactly the headers committed under generated/ (INTERFACE.md): default_solver.hpp, solver.hpp and
 /// linear_solve.hpp.
-CatalogOutput generate_committed(const codegen::Templates& templates);
+std::vector<codegen::HeaderFunctions> committed_headers();
 
 }  // namespace flightsim::model

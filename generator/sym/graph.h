@@ -57,8 +57,10 @@ class Graph {
   Graph() = default;
   Graph(const Graph&) = delete;  // Expr handles point at their graph: a copy would silently split them
   Graph& operator=(const Graph&) = delete;
-  Graph(Graph&&) = delete;
-  Graph& operator=(Graph&&) = delete;
+  /// Moving keeps every ExprId valid but not the Expr and Matrix handles, which point at the graph:
+  /// move a graph once only ids refer to it, e.g. with the FunctionSpecs built over it.
+  Graph(Graph&&) noexcept = default;
+  Graph& operator=(Graph&&) noexcept = default;
 
   /// The symbol called `name`, created on first use. Names are unique within a graph.
   ExprId symbol(std::string_view name);

@@ -11,9 +11,7 @@
 #include "generator/model/assembly_mode.h"
 #include "generator/model/dynamics.h"
 #include "generator/model/kinematics.h"
-#include "generator/sym/linear_solve.h"
 #include "generator/sym/simplify.h"
-#include "generator/sym/substitute.h"
 #include "generator/sym/traversal.h"
 
 namespace flightsim::model {
@@ -72,14 +70,6 @@ FunctionSpec forward_kinematics(sym::Graph& g, const Argument& legs_in, const Ar
           {legs_in, guess_in},
           {output("pose", vector_of<6>(g, pose), "pose q1..q6", "m, rad")},
           std::move(steps)};
-}
-
-/// Entries of `values` as an N-vector.
-template <int N>
-sym::Vector<N> as_vector(sym::Graph& g, const std::vector<sym::Expr>& values) {
-  sym::Vector<N> v(g);
-  for (int i = 0; i < N; ++i) v.set(i, values.at(static_cast<std::size_t>(i)));
-  return v;
 }
 
 /// Names of the coordinates q1..q(6+n) for the doc comments, e.g. "pose, then outer, middle ring angles".
@@ -145,30 +135,19 @@ std::vector<FunctionSpec> kinematics_functions(sym::Graph& g, const ModelParamet
 template <int Rings>
 std::vector<FunctionSpec> dynamics_functions(sym::Graph& g, const ModelParameters& p, const Coordinates& c) {
   constexpr int N = 6 + Rings;
-  const sym::Vector<N> q = as_vector<N>(g, c.q), qd = as_vector<N>(g, c.qd), qdd = as_vector<N>(g, c.qdd);
+  const sym::Vector<N> q = vector_part<N>(c.q), qd = vector_part<N>(c.qd), qdd = vector_part<N>(c.qdd);
   const Legs legs_at_q = legs(g, p, c);
-  const sym::Matrix<6, 6> jacobian = leg_jacobian(legs_at_q, c);
   const BodyMotion motion = body_motion(p, c);
   const LegForceSystem system = leg_force_system(p, legs_at_q, motion);
+  const EquationsOfMotion<N> eom = equations_of_motion<N>(p, c, motion, leg_jacobian(legs_at_q, c));
+  const sym::Vector<6> leg_force_in = symbol_vector<6>(g, "F");
+  std::vector<sym::Expr> ring_torque_in;
+  for (int k = 0; k < Rings; ++k) ring_torque_in.push_back(sym::symbol(g, fmt::format("M{}", k + 1)));
+  const sym::Vector<N> qdd_under_efforts = accelerations(eom, efforts<N>(leg_force_in, ring_torque_in));
+  const sym::Vector<1> e(g, {energy(p, motion)});
   const Argument forces = call_result<6>(g, "leg_forces", "force");
   const codegen::Call solve_forces{
       "solve_6x6", {output("A", system.matrix, "", ""), output("b", system.rhs, "", "")}, forces};
-  const sym::Vector<N> q_force = as_vector<N>(g, generalized_forces(p, c, motion));
-  const sym::Matrix<N, N> mass = sym::jacobian(q_force, qdd);
-  sym::Substitution at_rest_acc;
-  for (int i = 0; i < N; ++i) at_rest_acc.emplace(qdd[i].id(), g.constant(0.0));
-  const auto bias_ids = sym::substitute(g, q_force.ids(), at_rest_acc);
-  sym::Vector<N> bias(g), actuation(g);
-  const sym::Vector<6> leg_force_in = symbol_vector<6>(g, "F");
-  const sym::Vector<6> leg_generalized = jacobian.transpose() * leg_force_in;  // virtual work: J_Lᵀ F
-  std::vector<sym::Expr> ring_torque_in;
-  for (int k = 0; k < Rings; ++k) ring_torque_in.push_back(sym::symbol(g, fmt::format("M{}", k + 1)));
-  for (int i = 0; i < N; ++i) {
-    bias.set(i, sym::Expr(g, bias_ids[static_cast<std::size_t>(i)]));
-    actuation.set(i, i < 6 ? leg_generalized[i] : ring_torque_in[static_cast<std::size_t>(i - 6)]);
-  }
-  const sym::Vector<N> accelerations = sym::ldlt_solve(mass, actuation - bias);
-  const sym::Vector<1> e(g, {energy(p, motion)});
 
   const std::string q_doc = coordinates_doc(Rings);
   const Argument q_in = input("q", q, q_doc, "m, rad");
@@ -178,10 +157,10 @@ std::vector<FunctionSpec> dynamics_functions(sym::Graph& g, const ModelParameter
   std::vector<Argument> id_outputs{output("F", vector_of<6>(g, forces), "leg forces F1..F6", "N")};
   std::vector<Argument> fd_inputs{q_in, qd_in, f_in};
   if constexpr (Rings > 0) {
-    const sym::Vector<Rings> torques = as_vector<Rings>(g, ring_torques(p, motion));
+    const sym::Vector<Rings> torques = vector_part<Rings>(ring_torques(p, motion));
     id_outputs.push_back(output("M", torques, fmt::format("ring torques M1..M{}", Rings), "N m"));
     fd_inputs.push_back(
-        input("M", as_vector<Rings>(g, ring_torque_in), fmt::format("ring motor torques M1..M{}", Rings), "N m"));
+        input("M", vector_part<Rings>(ring_torque_in), fmt::format("ring motor torques M1..M{}", Rings), "N m"));
   }
   return {
       {"inverse_dynamics",
@@ -194,17 +173,17 @@ std::vector<FunctionSpec> dynamics_functions(sym::Graph& g, const ModelParameter
       {"mass_matrix",
        "Mass matrix M(q) = dQ/dqdd of the generalised forces (symmetric positive definite).",
        {q_in},
-       {output("mass", mass, fmt::format("{0}x{0} mass matrix in q coordinates", N), "kg, kg m, kg m^2")}},
+       {output("mass", eom.mass, fmt::format("{0}x{0} mass matrix in q coordinates", N), "kg, kg m, kg m^2")}},
       {"forward_dynamics",
        fmt::format("Accelerations qdd from M(q) qdd + h(q, qd) = (J_L^T F{}) (docs/model.md, Dynamics),\n"
                    "solved by a branch-free LDL^T factorisation of the mass matrix.",
                    torque_list(Rings)),
        std::move(fd_inputs),
-       {output("qdd", accelerations, fmt::format("accelerations qdd1..qdd{}", N), "m/s^2, rad/s^2")}},
+       {output("qdd", qdd_under_efforts, fmt::format("accelerations qdd1..qdd{}", N), "m/s^2, rad/s^2")}},
       {"bias_forces",
        "Velocity and gravity terms h(q, qd) = Q(q, qd, 0).",
        {q_in, qd_in},
-       {output("bias", bias, fmt::format("h1..h{}", N), "N, N m")}},
+       {output("bias", eom.bias, fmt::format("h1..h{}", N), "N, N m")}},
       {"energy",
        "Total energy E (kinetic + potential, docs/model.md power balance).",
        {q_in, qd_in},
@@ -226,7 +205,7 @@ FunctionSpec gimbal_determinant(sym::Graph& g, const ModelParameters& p, const C
           "Gimbal singularity measure det W, W = [R_P u_1, R_1 u_2, R_2 u_3] (the rings' joint axes in B as\n"
           "columns, docs/model.md): 0 where the ring-rate map loses rank, |det W| <= 1 (unit axes). For the\n"
           "default axes x, y, z it equals cos q8.",
-          {input("q", as_vector<9>(g, c.q), coordinates_doc(3), "m, rad")},
+          {input("q", vector_part<9>(c.q), coordinates_doc(3), "m, rad")},
           {scalar_output("det", det, "det W", "1")}};
 }
 
@@ -263,10 +242,10 @@ FunctionSpec leg_force_system_spec(sym::Graph& g, const ModelParameters& p) {
   const LegForceSystem system = leg_force_system(p, legs(g, p, c), motion);
   FunctionSpec spec{"inverse_dynamics_system",
                     "",
-                    {input("q", as_vector<N>(g, c.q), "", ""), input("qd", as_vector<N>(g, c.qd), "", ""),
-                     input("qdd", as_vector<N>(g, c.qdd), "", "")},
+                    {input("q", vector_part<N>(c.q), "", ""), input("qd", vector_part<N>(c.qd), "", ""),
+                     input("qdd", vector_part<N>(c.qdd), "", "")},
                     {output("A", system.matrix, "", ""), output("b", system.rhs, "", "")}};
-  if constexpr (Rings > 0) spec.outputs.push_back(output("M", as_vector<Rings>(g, ring_torques(p, motion)), "", ""));
+  if constexpr (Rings > 0) spec.outputs.push_back(output("M", vector_part<Rings>(ring_torques(p, motion)), "", ""));
   return spec;
 }
 

@@ -1,6 +1,9 @@
 // flightsim::model - Newton-Euler terms as MODEL.md writes them.
 #include "generator/model/dynamics.h"
 
+#include "generator/sym/linear_solve.h"
+#include "generator/sym/substitute.h"
+
 namespace flightsim::model {
 namespace {
 
@@ -64,12 +67,10 @@ BodyMotion body_motion(const ModelParameters& p, const Coordinates& c) {
       point.mass = point.mass + body.mass;
       joined = true;
     }
-    if (!joined) m.ring_masses.push_back(moving_point(c, body.mass, com, center_arm + com_arm));
+    const PointMass own = moving_point(c, body.mass, com, center_arm + com_arm);
+    if (!joined) m.ring_masses.push_back(own);
     sym::Vector3 moment(g);  // (R_k c_k) x m_k (r̈_k - g): the ring's weight and inertia force about C
-    if (!is_zero(com_arm)) {
-      const PointMass own = moving_point(c, body.mass, com, center_arm + com_arm);
-      moment = sym::cross(com_arm, needed_force(p, own));
-    }
+    if (!is_zero(com_arm)) moment = sym::cross(com_arm, needed_force(p, own));
     m.ring_gravity_moment.push_back(moment);
   }
   return m;
@@ -139,6 +140,52 @@ std::vector<sym::Expr> generalized_forces(const ModelParameters& p, const Coordi
   }
   return q_force;
 }
+
+template <int N>
+EquationsOfMotion<N> equations_of_motion(const ModelParameters& p, const Coordinates& c, const BodyMotion& motion,
+                                         const sym::Matrix<6, 6>& leg_jacobian) {
+  sym::Graph& g = p.h.graph();
+  const sym::Vector<N> q_force = vector_part<N>(generalized_forces(p, c, motion));
+  EquationsOfMotion<N> eom{sym::jacobian(q_force, vector_part<N>(c.qdd)), sym::Vector<N>(g), sym::Matrix<N, N>(g)};
+  // Q is affine in q̈, so its value at q̈ = 0 is the rest of it.
+  sym::Substitution at_rest;
+  for (const sym::Expr& acceleration : c.qdd) at_rest.emplace(acceleration.id(), g.constant(0.0));
+  const std::vector<sym::ExprId> bias = sym::substitute(g, q_force.ids(), at_rest);
+  for (int i = 0; i < N; ++i) eom.bias.set(i, sym::Expr(g, bias[static_cast<std::size_t>(i)]));
+  const sym::Matrix<6, 6> leg_part = leg_jacobian.transpose();
+  for (int i = 0; i < N; ++i)
+    for (int j = 0; j < N; ++j)
+      if (i < 6 && j < 6)
+        eom.actuation.set(i, j, leg_part(i, j));
+      else if (i == j)
+        eom.actuation.set(i, j, sym::constant(g, 1.0));
+  return eom;
+}
+
+template <int N>
+sym::Vector<N> efforts(const sym::Vector<6>& leg_forces, const std::vector<sym::Expr>& ring_torques) {
+  FLIGHTSIM_CHECK(ring_torques.size() == static_cast<std::size_t>(N - 6), "efforts: one torque per ring");
+  sym::Vector<N> u(leg_forces.graph());
+  for (int i = 0; i < N; ++i) u.set(i, i < 6 ? leg_forces[i] : ring_torques[static_cast<std::size_t>(i - 6)]);
+  return u;
+}
+
+template <int N>
+sym::Vector<N> accelerations(const EquationsOfMotion<N>& equations, const sym::Vector<N>& efforts) {
+  return sym::ldlt_solve(equations.mass, equations.actuation * efforts - equations.bias);
+}
+
+// The machines have 0..3 rings.
+#define FLIGHTSIM_INSTANTIATE_DYNAMICS(N)                                                                             \
+  template EquationsOfMotion<N> equations_of_motion<N>(const ModelParameters&, const Coordinates&, const BodyMotion&, \
+                                                       const sym::Matrix<6, 6>&);                                     \
+  template sym::Vector<N> efforts<N>(const sym::Vector<6>&, const std::vector<sym::Expr>&);                           \
+  template sym::Vector<N> accelerations<N>(const EquationsOfMotion<N>&, const sym::Vector<N>&);
+FLIGHTSIM_INSTANTIATE_DYNAMICS(6)
+FLIGHTSIM_INSTANTIATE_DYNAMICS(7)
+FLIGHTSIM_INSTANTIATE_DYNAMICS(8)
+FLIGHTSIM_INSTANTIATE_DYNAMICS(9)
+#undef FLIGHTSIM_INSTANTIATE_DYNAMICS
 
 sym::Expr energy(const ModelParameters& p, const BodyMotion& m) {
   // E = Σ_k [½ m_k |ṙ_k|² + ½ ω_kᵀ J_kw ω_k + m_k g0 z(r_k)] (MODEL.md "General mechanisms").

@@ -45,6 +45,27 @@ std::vector<sym::Expr> ring_torques(const ModelParameters& p, const BodyMotion& 
 /// dynamics. Affine in q̈: M(q) = ∂Q/∂q̈, h(q, q̇) = Q at q̈ = 0.
 std::vector<sym::Expr> generalized_forces(const ModelParameters& p, const Coordinates& c, const BodyMotion& motion);
 
+/// MODEL.md's equations of motion M(q) q̈ + h(q, q̇) = B(q) u for the efforts u = (F ; M1..Mn).
+template <int N>
+struct EquationsOfMotion {
+  sym::Matrix<N, N> mass;       ///< M(q) = ∂Q/∂q̈, symmetric positive definite
+  sym::Vector<N> bias;          ///< h(q, q̇) = Q(q, q̇, 0): velocity and gravity terms
+  sym::Matrix<N, N> actuation;  ///< B(q) = diag(J_Lᵀ, I): Q = (J_Lᵀ F ; M1..Mn) by virtual work
+};
+
+/// The equations of motion of a machine with N = 6 + n coordinates, from its generalised forces.
+template <int N>
+EquationsOfMotion<N> equations_of_motion(const ModelParameters& p, const Coordinates& c, const BodyMotion& motion,
+                                         const sym::Matrix<6, 6>& leg_jacobian);
+
+/// The efforts u = (F1..F6 ; M1..Mn) as one vector, in the order of the coordinates they drive.
+template <int N>
+sym::Vector<N> efforts(const sym::Vector<6>& leg_forces, const std::vector<sym::Expr>& ring_torques);
+
+/// Forward dynamics: q̈ = M⁻¹ (B u − h), by a branch-free LDLᵀ factorisation of M.
+template <int N>
+sym::Vector<N> accelerations(const EquationsOfMotion<N>& equations, const sym::Vector<N>& efforts);
+
 /// E = kinetic + potential energy (MODEL.md power balance), J.
 sym::Expr energy(const ModelParameters& p, const BodyMotion& motion);
 

@@ -24,6 +24,7 @@ add_library(flightsim_codegen STATIC
   codegen/function_spec.cpp
   codegen/arguments.cpp
   codegen/linear_solve_specs.cpp
+  codegen/struct_input.cpp
   codegen/schedule.cpp
   codegen/cpp_printer.cpp
   codegen/template.cpp

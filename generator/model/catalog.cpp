@@ -1,18 +1,17 @@
-// flightsim::model - building the function specs of the catalog.
+// flightsim::model - the catalog as a table: each row is one generated function (name, doc, inputs,
+// outputs, calls) whose values come from kinematics, assembly_mode and dynamics; nothing is derived
+// here. A new function is one new row in kinematics_functions or dynamics_functions.
 #include "generator/model/catalog.h"
-
-#include <set>
 
 #include <fmt/format.h>
 
 #include "generator/codegen/arguments.h"
 #include "generator/codegen/error.h"
 #include "generator/codegen/linear_solve_specs.h"
+#include "generator/codegen/struct_input.h"
 #include "generator/model/assembly_mode.h"
 #include "generator/model/dynamics.h"
 #include "generator/model/kinematics.h"
-#include "generator/sym/simplify.h"
-#include "generator/sym/traversal.h"
 
 namespace flightsim::model {
 namespace {
@@ -24,14 +23,6 @@ using codegen::input;
 using codegen::output;
 using codegen::scalar_output;
 using codegen::vector_of;
-
-/// Symbols name_1..name_N.
-template <int N>
-sym::Vector<N> symbol_vector(sym::Graph& g, const char* name) {
-  sym::Vector<N> v(g);
-  for (int i = 0; i < N; ++i) v.set(i, sym::symbol(g, fmt::format("{}{}", name, i + 1)));
-  return v;
-}
 
 /// One Newton-Raphson step pose <- pose - J(pose)^-1 (L(pose) - legs), written as calls of leg_lengths,
 /// leg_jacobian and solve_6x6: one copy of each in firmware, shared with inverse_dynamics' solve.
@@ -93,9 +84,8 @@ std::vector<FunctionSpec> kinematics_functions(sym::Graph& g, const ModelParamet
   const sym::Vector<6> pose = vector_part<6>(c.q), pose_rate = vector_part<6>(c.qd), pose_acc = vector_part<6>(c.qdd);
   const Legs legs_at_q = legs(g, p, c);
   const sym::Matrix<6, 6> jacobian = leg_jacobian(legs_at_q, c);
-  const sym::Vector<6> rates = sym::time_derivative(legs_at_q.length, c.rates);
-  const sym::Vector<6> accelerations = sym::time_derivative(rates, c.rates);
-  const sym::Vector<6> measured = symbol_vector<6>(g, "L"), guess = symbol_vector<6>(g, "guess");
+  const LegRates rates = leg_rates(legs_at_q, c);
+  const sym::Vector<6> measured = sym::symbol_vector<6>(g, "L"), guess = sym::symbol_vector<6>(g, "guess");
   const Argument pose_in =
       input("pose", pose, "platform pose q1..q6 (position of A in B, then X-Y-Z angles)", "m, rad");
   const Argument rate_in = input("pose_rate", pose_rate, "pose rates qd1..qd6", "m/s, rad/s");
@@ -113,11 +103,11 @@ std::vector<FunctionSpec> kinematics_functions(sym::Graph& g, const ModelParamet
       {"leg_rates",
        "Leg rates dL/dt, the time derivative of leg_lengths.",
        {pose_in, rate_in},
-       {output("rates", rates, "leg rates Ld1..Ld6", "m/s")}},
+       {output("rates", rates.rate, "leg rates Ld1..Ld6", "m/s")}},
       {"leg_accelerations",
        "Leg accelerations d2L/dt2, the second time derivative of leg_lengths.",
        {pose_in, rate_in, acc_in},
-       {output("accelerations", accelerations, "Ldd1..Ldd6", "m/s^2")}},
+       {output("accelerations", rates.acceleration, "Ldd1..Ldd6", "m/s^2")}},
       forward_kinematics_step(g, pose, measured, legs_in, pose_in),
       forward_kinematics(g, legs_in, input("guess", guess, "starting pose", "m, rad")),
       {"assembly_mode_ok",
@@ -140,7 +130,7 @@ std::vector<FunctionSpec> dynamics_functions(sym::Graph& g, const ModelParameter
   const BodyMotion motion = body_motion(p, c);
   const LegForceSystem system = leg_force_system(p, legs_at_q, motion);
   const EquationsOfMotion<N> eom = equations_of_motion<N>(p, c, motion, leg_jacobian(legs_at_q, c));
-  const sym::Vector<6> leg_force_in = symbol_vector<6>(g, "F");
+  const sym::Vector<6> leg_force_in = sym::symbol_vector<6>(g, "F");
   std::vector<sym::Expr> ring_torque_in;
   for (int k = 0; k < Rings; ++k) ring_torque_in.push_back(sym::symbol(g, fmt::format("M{}", k + 1)));
   const sym::Vector<N> qdd_under_efforts = accelerations(eom, efforts<N>(leg_force_in, ring_torque_in));
@@ -191,22 +181,14 @@ std::vector<FunctionSpec> dynamics_functions(sym::Graph& g, const ModelParameter
   };
 }
 
-/// det W, W = [R_P u_1, R_1 u_2, R_2 u_3]: the gimbal singularity measure of a three-ring turntable.
-/// det W = det(R_P [u_1, J_1 u_2, J_1 J_2 u_3]) with the joint rotations J_k, and det R_P = 1: so it is
-/// built in the platform frame from q7, q8 alone, then sin² + cos² = 1 is applied.
-FunctionSpec gimbal_determinant(sym::Graph& g, const ModelParameters& p, const Coordinates& c) {
-  Coordinates at_home_pose = c;
-  for (std::size_t i = 3; i < 6; ++i) at_home_pose.q[i] = sym::constant(g, 0.0);  // R_P = I
-  const BodyFrames frames = body_frames(p, at_home_pose);
-  const sym::Vector3 u1 = ring_axis_in_base(p, frames, 0), u2 = ring_axis_in_base(p, frames, 1),
-                     u3 = ring_axis_in_base(p, frames, 2);
-  const sym::Expr det = sym::simplify_trig(sym::Vector<1>(g, {sym::dot(u1, sym::cross(u2, u3))}))[0];
+/// The gimbal singularity measure of a three-ring turntable.
+FunctionSpec gimbal_determinant_function(const ModelParameters& p, const Coordinates& c) {
   return {"gimbal_determinant",
           "Gimbal singularity measure det W, W = [R_P u_1, R_1 u_2, R_2 u_3] (the rings' joint axes in B as\n"
           "columns, docs/model.md): 0 where the ring-rate map loses rank, |det W| <= 1 (unit axes). For the\n"
           "default axes x, y, z it equals cos q8.",
           {input("q", vector_part<9>(c.q), coordinates_doc(3), "m, rad")},
-          {scalar_output("det", det, "det W", "1")}};
+          {scalar_output("det", gimbal_determinant(p, c), "det W", "1")}};
 }
 
 /// Every solver function for `Rings` rings, built in `g` from parameters `p` (symbols or constants);
@@ -216,7 +198,7 @@ std::vector<FunctionSpec> solver_functions(sym::Graph& g, const ModelParameters&
   const Coordinates c = make_coordinates(g, Rings);
   std::vector<FunctionSpec> specs{codegen::solve_6x6_spec(g)};
   for (FunctionSpec& f : kinematics_functions(g, p, c)) specs.push_back(std::move(f));
-  if constexpr (Rings == 3) specs.push_back(gimbal_determinant(g, p, c));
+  if constexpr (Rings == 3) specs.push_back(gimbal_determinant_function(p, c));
   if (with_dynamics)
     for (FunctionSpec& f : dynamics_functions<Rings>(g, p, c)) specs.push_back(std::move(f));
   return specs;
@@ -249,31 +231,6 @@ FunctionSpec leg_force_system_spec(sym::Graph& g, const ModelParameters& p) {
   return spec;
 }
 
-/// Adds the Params<T> input to every function that reads a parameter, directly or through a call, and
-/// passes it on in those calls (the linear solves read none).
-void add_parameter_input(const sym::Graph& g, std::vector<FunctionSpec>& specs, const Argument& params) {
-  std::vector<bool> is_parameter(g.size(), false);
-  for (const sym::ExprId id : params.elements) is_parameter[id.value] = true;
-  std::set<std::string> readers;
-  for (FunctionSpec& spec : specs) {
-    std::vector<sym::ExprId> roots;
-    for (const Argument& out : spec.outputs) roots.insert(roots.end(), out.elements.begin(), out.elements.end());
-    for (const codegen::Call& call : spec.calls)
-      for (const Argument& argument : call.arguments)
-        roots.insert(roots.end(), argument.elements.begin(), argument.elements.end());
-    bool reads = false;
-    for (const sym::ExprId id : sym::reachable_nodes(g, roots)) reads = reads || is_parameter[id.value];
-    for (codegen::Call& call : spec.calls) {
-      if (!readers.contains(call.callee)) continue;
-      call.arguments.insert(call.arguments.begin(), params);
-      reads = true;
-    }
-    if (!reads) continue;
-    spec.inputs.insert(spec.inputs.begin(), params);
-    readers.insert(spec.name);
-  }
-}
-
 }  // namespace
 
 codegen::HeaderFunctions solver_header(const SolverOptions& options) {
@@ -289,7 +246,7 @@ codegen::HeaderFunctions solver_header(const SolverOptions& options) {
     // Params<T> always carries the masses, so the runtime-parameter solver always has the dynamics.
     const SymbolicParameters symbolic = symbolic_parameters(g, rings);
     header.functions = solver_functions(g, symbolic.values, true);
-    add_parameter_input(g, header.functions, symbolic.argument);
+    codegen::add_struct_input(g, header.functions, symbolic.argument);
     header.file.description =
         fmt::format("{}-DOF flight simulator solver; every parameter is a runtime input (Params<T>).", dof);
     header.file.structs.push_back(params_struct(options.params));

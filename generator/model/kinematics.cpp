@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "generator/sym/rotation.h"
+#include "generator/sym/simplify.h"
 
 namespace flightsim::model {
 namespace {
@@ -97,6 +98,24 @@ sym::Matrix<6, 6> leg_jacobian(const Legs& legs, const Coordinates& c) {
 
 sym::Vector3 turntable_center(const ModelParameters& p, const Coordinates& c, const BodyFrames& frames) {
   return platform_position(p, c) + frames.platform.rotation * p.center_offset;  // MODEL.md: c = p + R_P d
+}
+
+LegRates leg_rates(const Legs& legs, const Coordinates& c) {
+  const sym::Vector<6> rate = sym::time_derivative(legs.length, c.rates);
+  return {rate, sym::time_derivative(rate, c.rates)};
+}
+
+sym::Expr gimbal_determinant(const ModelParameters& p, const Coordinates& c) {
+  // det W = det(R_P [u_1, J_1 u_2, J_1 J_2 u_3]) with the joint rotations J_k, and det R_P = 1: so it
+  // is built in the platform frame from q7, q8 alone, then sin² + cos² = 1 is applied.
+  FLIGHTSIM_CHECK(p.rings.size() == 3 && c.count() == 9, "gimbal_determinant: three rings");
+  sym::Graph& g = p.h.graph();
+  Coordinates at_home_pose = c;
+  for (std::size_t i = 3; i < 6; ++i) at_home_pose.q[i] = sym::constant(g, 0.0);  // R_P = I
+  const BodyFrames frames = body_frames(p, at_home_pose);
+  const sym::Vector3 u1 = ring_axis_in_base(p, frames, 0), u2 = ring_axis_in_base(p, frames, 1),
+                     u3 = ring_axis_in_base(p, frames, 2);
+  return sym::simplify_trig(sym::Vector<1>(g, {sym::dot(u1, sym::cross(u2, u3))}))[0];
 }
 
 }  // namespace flightsim::model

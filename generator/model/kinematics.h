@@ -38,6 +38,16 @@ Legs legs(sym::Graph& graph, const ModelParameters& p, const Coordinates& c);
 /// ∂L/∂(q1..q6) (6x6).
 sym::Matrix<6, 6> leg_jacobian(const Legs& legs, const Coordinates& c);
 
+/// Leg rates L̇ and accelerations L̈, the time derivatives of the lengths.
+struct LegRates {
+  sym::Vector<6> rate, acceleration;
+};
+LegRates leg_rates(const Legs& legs, const Coordinates& c);
+
+/// det W, W = [R_P u_1, R_1 u_2, R_2 u_3] (three rings): the gimbal singularity measure, 0 where the
+/// ring-rate map loses rank.
+sym::Expr gimbal_determinant(const ModelParameters& p, const Coordinates& c);
+
 /// Turntable centre c = p + R_P d in B (m).
 sym::Vector3 turntable_center(const ModelParameters& p, const Coordinates& c, const BodyFrames& frames);
 

@@ -7,6 +7,7 @@
 
 #include <array>
 #include <initializer_list>
+#include <string>
 
 #include "generator/sym/check.h"
 #include "generator/sym/expr.h"
@@ -80,6 +81,14 @@ template <int N>
 using Vector = Matrix<N, 1>;
 using Vector3 = Vector<3>;
 using Matrix3 = Matrix<3, 3>;
+
+/// The symbols prefix1..prefixN as a vector.
+template <int N>
+Vector<N> symbol_vector(Graph& graph, const std::string& prefix) {
+  Vector<N> v(graph);
+  for (int i = 0; i < N; ++i) v.set(i, symbol(graph, prefix + std::to_string(i + 1)));
+  return v;
+}
 
 template <int R, int C>
 Matrix<R, C> operator+(const Matrix<R, C>& a, const Matrix<R, C>& b) {

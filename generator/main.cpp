@@ -12,6 +12,7 @@
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "generator/codegen/emit.h"
 #include "generator/codegen/error.h"
@@ -146,9 +147,8 @@ int main(int argc, char** argv) {
   app.add_flag("--report", o.report, "Print the operation counts per function (after CSE)");
   app.add_flag("--prune", o.prune, "With --out: delete *.hpp files in the output folders that are no longer produced");
   app.add_option("--templates", o.templates_dir,
-                 "Folder with header.h.tmpl, function.h.tmpl, struct.h.tmpl (default: "
-                 "../share/flightsim/templates next to this program, here " +
-                     o.templates_dir + ")")
+                 fmt::format("Folder with {} (default: ../share/flightsim/templates next to this program, here {})",
+                             fmt::join(codegen::kTemplateFiles, ", "), o.templates_dir))
       ->check(CLI::ExistingDirectory);
   app.add_option("--config", o.config, "Parameter file (JSON; keys in docs/parameters.md): generate one solver for it")
       ->check(CLI::ExistingFile);

@@ -109,7 +109,7 @@ std::string render_function(const FileSpec& file, const FunctionSpec& spec, cons
       {"parameters", parameter_list(spec)},
       {"body", body_text(spec, program)},
   };
-  return render("function.h.tmpl", templates.function, values);
+  return render(kFunctionTemplate, templates.function, values);
 }
 
 std::string render_struct(const StructSpec& spec, const Templates& templates) {
@@ -133,7 +133,7 @@ std::string render_struct(const StructSpec& spec, const Templates& templates) {
       {"default_values", join(defaults, "\n")},
       {"field_visits", join(visits, "\n")},
   };
-  return render("struct.h.tmpl", templates.params_struct, values);
+  return render(kStructTemplate, templates.params_struct, values);
 }
 
 /// C++14 has no `namespace a::b {`: open and close each level.
@@ -175,7 +175,7 @@ GeneratedFile emit_header(const FileSpec& file, const std::vector<FunctionSpec>&
       {"types", structs.empty() ? "" : join(structs, "\n") + "\n"},
       {"functions", join(functions, "\n\n")},
   };
-  return {file.relative_path, render("header.h.tmpl", templates.header, values)};
+  return {file.relative_path, render(kHeaderTemplate, templates.header, values)};
 }
 
 }  // namespace flightsim::codegen

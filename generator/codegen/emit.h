@@ -4,6 +4,7 @@
 // bytes (no timestamps, no absolute paths, no dependence on hash order or pointer values).
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -46,6 +47,12 @@ struct HeaderFunctions {
   std::vector<FunctionSpec> functions;
   std::vector<FunctionSpec> report_only;  ///< scheduled for their operation counts, not emitted
 };
+
+/// The template files, one per Templates member; CMake's copy of the list is FLIGHTSIM_TEMPLATE_NAMES.
+inline constexpr const char* kHeaderTemplate = "header.h.tmpl";
+inline constexpr const char* kFunctionTemplate = "function.h.tmpl";
+inline constexpr const char* kStructTemplate = "struct.h.tmpl";
+inline constexpr std::array<const char*, 3> kTemplateFiles = {kHeaderTemplate, kFunctionTemplate, kStructTemplate};
 
 /// The texts of the templates in templates/ (see load_templates in output.h).
 struct Templates {

@@ -8,7 +8,7 @@
 
 namespace flightsim::codegen {
 
-/// Reads header.h.tmpl, function.h.tmpl and struct.h.tmpl from `directory`; Error if one is missing.
+/// Reads the kTemplateFiles from `directory`; Error if one is missing.
 Templates load_templates(const std::string& directory);
 
 /// Writes each file under `directory` (creating folders), touching only files whose bytes change,

@@ -8,6 +8,7 @@
 
 #include <catch2/catch.hpp>
 
+#include "generator/codegen/emit.h"
 #include "generator/codegen/error.h"
 
 namespace {
@@ -92,7 +93,7 @@ TEST_CASE("A missing key, an unused key or an unterminated tag is an error namin
 }
 
 TEST_CASE("Each template in templates/ renders with exactly the keys its header comment lists", "[template]") {
-  for (const char* name : {"header.h.tmpl", "function.h.tmpl", "struct.h.tmpl"}) {
+  for (const char* name : codegen::kTemplateFiles) {
     const std::string text = read_template(name);
     const TemplateValues keys = documented_keys(text);
     INFO(name << " documents " << keys.size() << " keys");

@@ -68,6 +68,10 @@ add_library(flightsim_runtime STATIC
   # pipeline: flightsim simulate, motion source -> samples -> outputs; flightsim view
   pipeline/simulate.cpp
   pipeline/view_pose.cpp
+  # workspace: the limits of a parameter file as margins of a pose, single-DOF excursions
+  workspace/excursions.cpp
+  workspace/limits.cpp
+  workspace/segment_distance.cpp
 )
 add_library(flightsim::runtime ALIAS flightsim_runtime)
 target_link_libraries(flightsim_runtime

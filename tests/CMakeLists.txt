@@ -120,6 +120,10 @@ flightsim_add_catch_test(engine_test
   SOURCES engine/solver_test.cpp engine/conditioning_test.cpp engine/machine_forward_kinematics_test.cpp
           engine/general_engine_test.cpp
   LIBRARIES flightsim_runtime)
+# runtime/workspace: the limit margins, segment distances and single-DOF excursions
+flightsim_add_catch_test(workspace_test
+  SOURCES workspace/excursions_test.cpp workspace/limits_test.cpp workspace/segment_distance_test.cpp
+  LIBRARIES flightsim_runtime)
 # Generated vs reference vs physics; two solvers generated at build time from a committed parameter file.
 flightsim_generate_solver(crosscheck_offset_solver CONFIG crosscheck/offset_params.json NAME offset_solver
                           NAMESPACE flightsim::gen_offset)

@@ -38,8 +38,10 @@ CLI::App* define_import(CLI::App& app, ImportArgs& args) {
   command->footer(
       "Reads the 36 joint coordinates (lines 'setp NAME VALUE' or 'NAME = VALUE', N = 0..5; comments,\n"
       "other lines and the other genhexkins pins are ignored) and writes a kinematics-only parameter file:\n"
-      "base_hinges = S * base.N, platform_hinges = S * platform.N, h = H; no platform, turntable or leg\n"
-      "limits (add them by hand). A pose q1..q6 of the result is genhexkins' x = q1/S, y = q2/S,\n"
+      "base_hinges = S * base.N, platform_hinges = S * platform.N, h = H, and when the file sets them\n"
+      "base_hinge_axes = base-n.N, platform_hinge_axes = platform-n.N (the joint axes, all six or none);\n"
+      "no platform, turntable or limits (add them by hand). A pose q1..q6 of the result is genhexkins' x = q1/S, y = "
+      "q2/S,\n"
       "z = (q3 + H)/S with Rz(c) Ry(b) Rx(a) = Rx(q4) Ry(q5) Rz(q6) (README, \"Your own machine\").\n"
       "Exit 2 if a coordinate is missing, set twice or not a number (the pin and line are named), S or H\n"
       "is not a positive number, or the leg Jacobian is singular at home (the parameter file check).\n"

@@ -28,6 +28,9 @@ params::Params genhexkins_machine(const GenhexkinsJoints& joints, double scale, 
     machine.platform_hinges[i] = scaled(joints.platform[i], scale);
   }
   machine.h = home_height;
+  // Axes are directions: no unit to scale; the parameter reader normalises them.
+  if (joints.base_axes) machine.base_hinge_axes = *joints.base_axes;
+  if (joints.platform_axes) machine.platform_hinge_axes = *joints.platform_axes;
   return machine;
 }
 

@@ -16,6 +16,8 @@ namespace flightsim::import {
 
 /// A kinematics-only machine (hinge points, h; no platform, turntable or limits) from genhexkins joints
 /// in the file's unit: `scale` converts that unit to m (> 0, finite), `home_height` is H in m (> 0).
+/// The joint axes given (base-n, platform-n) become the hinge mounting axes as written; without them
+/// the machine keeps the default axes.
 /// Not validated here: parse it back (params::parse_params) for the home-regularity check.
 params::Params genhexkins_machine(const GenhexkinsJoints& joints, double scale, double home_height);
 

@@ -15,10 +15,13 @@ namespace flightsim::import {
 namespace {
 
 constexpr std::string_view kPrefix = "genhexkins.";
-constexpr std::array<std::string_view, 2> kBodies{"base", "platform"};
+// The joints' points, then their optional axes (genhexkins' strut-length correction reads those).
+constexpr std::array<std::string_view, 4> kBodies{"base", "platform", "base-n", "platform-n"};
+constexpr std::size_t kPointBodies = 2;
+constexpr std::size_t kSlots = kBodies.size() * 18;
 constexpr std::string_view kAxes = "xyz";
 
-// One of the 36 values: body 0 (base) or 1 (platform), strut 0..5, axis 0..2.
+// One of the 72 values: body 0..3 (base, platform, base-n, platform-n), strut 0..5, axis 0..2.
 struct Coordinate {
   int body = 0;
   int strut = 0;
@@ -27,7 +30,39 @@ struct Coordinate {
 };
 
 std::string pin_name(const Coordinate& c) {
-  return fmt::format("{}{}.{}.{}", kPrefix, kBodies[c.body], c.strut, kAxes[c.axis]);
+  return fmt::format("{}{}.{}.{}", kPrefix, kBodies[static_cast<std::size_t>(c.body)], c.strut, kAxes[c.axis]);
+}
+
+// The pins of `body` not set (line 0), in pin order.
+std::vector<std::string> missing_pins(const std::array<int, kSlots>& line_of, int body) {
+  std::vector<std::string> missing;
+  for (int strut = 0; strut < 6; ++strut)
+    for (int axis = 0; axis < 3; ++axis) {
+      const Coordinate c{body, strut, axis};
+      if (line_of[static_cast<std::size_t>(c.slot())] == 0) missing.push_back(pin_name(c));
+    }
+  return missing;
+}
+
+// A body's six joint axes, all given or none; each must be a non-zero vector.
+std::optional<std::array<params::Point3, 6>> axes_of(const std::array<int, kSlots>& line_of,
+                                                     const std::array<params::Point3, 6>& values, int body,
+                                                     std::string_view source) {
+  const std::vector<std::string> missing = missing_pins(line_of, body);
+  if (missing.size() == 18) return std::nullopt;
+  if (!missing.empty()) {
+    throw params::InputError(fmt::format("{}: missing {} (the {} joint axes are set all six or not at all)", source,
+                                         fmt::join(missing.begin(), missing.end(), ", "),
+                                         kBodies[static_cast<std::size_t>(body)]));
+  }
+  for (int strut = 0; strut < 6; ++strut) {
+    const params::Point3& v = values[static_cast<std::size_t>(strut)];
+    if (v[0] == 0.0 && v[1] == 0.0 && v[2] == 0.0) {
+      throw params::InputError(fmt::format("{}: {}{}.{}.x/y/z: a joint axis must not be the zero vector", source,
+                                           kPrefix, kBodies[static_cast<std::size_t>(body)], strut));
+    }
+  }
+  return values;
 }
 
 std::vector<std::string_view> words_of(std::string_view line) {
@@ -57,8 +92,8 @@ std::optional<Assignment> assignment_of(const std::vector<std::string_view>& wor
 std::optional<Coordinate> coordinate_of(std::string_view pin, const std::string& where) {
   if (!pin.starts_with(kPrefix)) return std::nullopt;
   const std::string_view rest = pin.substr(kPrefix.size());
-  for (int body = 0; body < 2; ++body) {
-    const std::string_view stem = kBodies[body];
+  for (int body = 0; body < static_cast<int>(kBodies.size()); ++body) {
+    const std::string_view stem = kBodies[static_cast<std::size_t>(body)];
     if (!rest.starts_with(stem) || rest.size() == stem.size() || rest[stem.size()] != '.') continue;
     const std::string_view tail = rest.substr(stem.size() + 1);  // "N.c"
     if (tail.size() != 3 || tail[0] < '0' || tail[0] > '5' || tail[1] != '.' ||
@@ -96,8 +131,8 @@ double value_of(const Assignment& assignment, const std::string& where) {
 }  // namespace
 
 GenhexkinsJoints read_genhexkins_hal(std::string_view text, std::string_view source) {
-  std::array<int, 36> line_of{};  // 0: not given yet
-  GenhexkinsJoints joints;
+  std::array<int, kSlots> line_of{};  // 0: not given yet
+  std::array<std::array<params::Point3, 6>, kBodies.size()> values{};
   int line_number = 0;
   std::size_t start = 0;
   while (start <= text.size()) {
@@ -119,17 +154,13 @@ GenhexkinsJoints read_genhexkins_hal(std::string_view text, std::string_view sou
           fmt::format("{}: {} is set twice (first on line {})", where, assignment->pin, first_line));
     }
     first_line = line_number;
-    auto& points = coordinate->body == 0 ? joints.base : joints.platform;
-    points[static_cast<std::size_t>(coordinate->strut)][static_cast<std::size_t>(coordinate->axis)] = value;
+    values[static_cast<std::size_t>(coordinate->body)][static_cast<std::size_t>(coordinate->strut)]
+          [static_cast<std::size_t>(coordinate->axis)] = value;
   }
-  std::vector<std::string> missing;
-  for (int body = 0; body < 2; ++body)
-    for (int strut = 0; strut < 6; ++strut)
-      for (int axis = 0; axis < 3; ++axis) {
-        const Coordinate c{body, strut, axis};
-        if (line_of[static_cast<std::size_t>(c.slot())] == 0) missing.push_back(pin_name(c));
-      }
-  if (missing.size() == line_of.size()) {
+  std::vector<std::string> missing = missing_pins(line_of, 0);
+  const std::vector<std::string> missing_platform = missing_pins(line_of, 1);
+  missing.insert(missing.end(), missing_platform.begin(), missing_platform.end());
+  if (missing.size() == 18 * kPointBodies) {
     throw params::InputError(
         fmt::format("{}: no setp line of any {}base.N.x/y/z or {}platform.N.x/y/z pin "
                     "(not a genhexkins HAL file?)",
@@ -139,7 +170,7 @@ GenhexkinsJoints read_genhexkins_hal(std::string_view text, std::string_view sou
     throw params::InputError(fmt::format("{}: missing {} (all 36 joint coordinates must be set)", source,
                                          fmt::join(missing.begin(), missing.end(), ", ")));
   }
-  return joints;
+  return {values[0], values[1], axes_of(line_of, values[2], 2, source), axes_of(line_of, values[3], 3, source)};
 }
 
 GenhexkinsJoints load_genhexkins_hal_file(const std::string& path) {

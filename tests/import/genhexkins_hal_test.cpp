@@ -59,7 +59,7 @@ TEST_CASE("the reader takes NAME = VALUE, signs, exponents, comments and ignores
   text += "\tsetp genhexkins.platform.5.z -1.52E2\r\n";
   text += "# setp genhexkins.base.0.x 999   (a commented-out line)\n";
   text += "setp genhexkins.base.0.x -0.5\n";
-  text += "setp genhexkins.tool-offset 3\nsetp genhexkins.base-n.0.x 1\nsetp genhexkins.spindle-offset abc\n";
+  text += "setp genhexkins.tool-offset 3\nsetp genhexkins.screw-lead 0\nsetp genhexkins.spindle-offset abc\n";
   text += "net x-pos genhexkins.base.4.x\n\n";
   const auto joints = read_genhexkins_hal(text, "m.hal");
   CHECK(joints.base[2][1] == 21.0);
@@ -107,4 +107,50 @@ TEST_CASE("a base or platform pin with a bad index or axis is rejected, not drop
     CHECK_THAT(message_of(full_file() + fmt::format("setp {} 1\n", pin)),
                Catch::StartsWith(fmt::format("m.hal:38: {}: not a genhexkins joint coordinate", pin)));
   }
+}
+
+// The six axes of `body` ("base-n" or "platform-n"), axis N = (N + 1, −N, 2) so every value is distinct.
+std::string axes_lines(const std::string& body) {
+  std::string text;
+  for (int strut = 0; strut < 6; ++strut)
+    text += fmt::format("setp genhexkins.{0}.{1}.x {2}\nsetp genhexkins.{0}.{1}.y {3}\nsetp genhexkins.{0}.{1}.z 2\n",
+                        body, strut, strut + 1, -strut);
+  return text;
+}
+
+TEST_CASE("joint axes are optional: none leaves them unset, all six of a body are read", "[import][axes]") {
+  const auto plain = read_genhexkins_hal(full_file(), "m.hal");
+  CHECK_FALSE(plain.base_axes);
+  CHECK_FALSE(plain.platform_axes);
+  const auto with_base = read_genhexkins_hal(full_file() + axes_lines("base-n"), "m.hal");
+  REQUIRE(with_base.base_axes);
+  CHECK_FALSE(with_base.platform_axes);
+  for (std::size_t strut = 0; strut < 6; ++strut) {
+    const double n = static_cast<double>(strut);
+    CHECK((*with_base.base_axes)[strut] == flightsim::params::Point3{n + 1, -n, 2});
+  }
+  const auto both = read_genhexkins_hal(full_file() + axes_lines("base-n") + axes_lines("platform-n"), "m.hal");
+  REQUIRE(both.platform_axes);
+  CHECK((*both.platform_axes)[5] == flightsim::params::Point3{6, -5, 2});
+  // The joints themselves are untouched by the axes.
+  CHECK(both.base == plain.base);
+  CHECK(both.platform == plain.platform);
+}
+
+TEST_CASE("partial, zero or malformed joint axes are errors naming the pins", "[import][axes]") {
+  const std::string partial = without_line(full_file() + axes_lines("platform-n"), "setp genhexkins.platform-n.3.y -3");
+  CHECK(message_of(partial) ==
+        "m.hal: missing genhexkins.platform-n.3.y (the platform-n joint axes are set all six or not at all)");
+  CHECK_THAT(message_of(full_file() + "setp genhexkins.base-n.0.x 1\n"),
+             Catch::Contains("missing genhexkins.base-n.0.y, genhexkins.base-n.0.z, genhexkins.base-n.1.x"));
+  std::string zero = full_file() + axes_lines("base-n");
+  zero = without_line(zero, "setp genhexkins.base-n.2.x 3");
+  zero = without_line(zero, "setp genhexkins.base-n.2.y -2");
+  zero = without_line(zero, "setp genhexkins.base-n.2.z 2");
+  zero += "setp genhexkins.base-n.2.x 0\nsetp genhexkins.base-n.2.y 0\nsetp genhexkins.base-n.2.z -0\n";
+  CHECK(message_of(zero) == "m.hal: genhexkins.base-n.2.x/y/z: a joint axis must not be the zero vector");
+  CHECK_THAT(message_of(full_file() + "setp genhexkins.base-n.6.x 1\n"),
+             Catch::Contains("genhexkins.base-n.6.x: not a genhexkins joint coordinate"));
+  CHECK_THAT(message_of(full_file() + axes_lines("base-n") + "setp genhexkins.base-n.1.z 4\n"),
+             Catch::Contains("genhexkins.base-n.1.z is set twice"));
 }

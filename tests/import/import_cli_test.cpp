@@ -1,5 +1,6 @@
 // `flightsim import genhexkins` in process: the printed file parses to the imported machine, --out
 // writes the same bytes, and every bad input exits 2 naming the culprit.
+#include <cmath>
 #include <string>
 
 #include <catch2/catch.hpp>
@@ -36,6 +37,38 @@ TEST_CASE("import genhexkins prints a kinematics-only file of the scaled joints"
   CHECK_FALSE(machine.platform);
   CHECK(machine.rings.empty());
   CHECK_FALSE(machine.limits);
+}
+
+TEST_CASE("import genhexkins maps base-n / platform-n to the hinge axes, normalised", "[import][cli][axes]") {
+  const flightsim::test::TempDir dir("import-axes");
+  std::string text = flightsim::test::read_text(fixture());
+  for (int strut = 0; strut < 6; ++strut) {
+    // LinuxCNC's default axes: the base ones tilted 45° (written to six digits), the platform ones level.
+    text += fmt::format(
+        "setp genhexkins.base-n.{0}.x 0.0\nsetp genhexkins.base-n.{0}.y 0.707107\n"
+        "setp genhexkins.base-n.{0}.z 0.707107\n",
+        strut);
+    text += fmt::format(
+        "setp genhexkins.platform-n.{0}.x -2\nsetp genhexkins.platform-n.{0}.y 0\n"
+        "setp genhexkins.platform-n.{0}.z 0\n",
+        strut);
+  }
+  const auto run =
+      run_flightsim({"import", "genhexkins", dir.write("axes.hal", text), "--scale", "0.001", "--home-height", "0.03"});
+  CAPTURE(run.err);
+  REQUIRE(run.exit_status == flightsim::cli::kExitOk);
+  const params::Params machine = params::parse_params(run.out, "stdout");
+  for (std::size_t i = 0; i < 6; ++i) {
+    CHECK(machine.base_hinge_axes[i][0] == 0.0);
+    CHECK(machine.base_hinge_axes[i][1] == Approx(std::sqrt(0.5)).epsilon(1e-15));
+    CHECK(machine.base_hinge_axes[i][2] == Approx(std::sqrt(0.5)).epsilon(1e-15));
+    CHECK(machine.platform_hinge_axes[i] == params::Point3{-1, 0, 0});
+  }
+  // The joints are imported as without the axes.
+  const params::Params plain = import::genhexkins_machine(import::load_genhexkins_hal_file(fixture()), 0.001, 0.03);
+  CHECK(machine.base_hinges == plain.base_hinges);
+  CHECK(machine.platform_hinges == plain.platform_hinges);
+  CHECK(plain.base_hinge_axes == params::kDefaultBaseHingeAxes);
 }
 
 TEST_CASE("import genhexkins --out writes the file it would print", "[import][cli]") {

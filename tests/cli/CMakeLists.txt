@@ -84,6 +84,11 @@ flightsim_add_cli_test("help goes to stdout and exits 0" EXIT 0 ARGS --help
   STDOUT "ik.*fk.*id.*fd.*simulate.*view.*rad.*N·m.*Exit status")
 flightsim_add_cli_test("a bad vector exits 2 with the message on stderr only" EXIT 2 STDOUT_EMPTY
   ARGS ik --pose 1,2,3 STDERR "--pose: expected 6 comma-separated numbers, got 3")
+flightsim_add_cli_test("a file with workspace limits and hinge axes is accepted" EXIT 0
+  ARGS ik --config ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/workspace_limits.json --pose ${zeros6} STDOUT "${home_leg}")
+flightsim_add_cli_test("a joint-angle limit outside (0, pi) exits 2 naming the key" EXIT 2 STDOUT_EMPTY
+  ARGS ik --config ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/bad_joint_angle.json --pose ${zeros6}
+  STDERR "bad_joint_angle\\.json: limits\\.base_joint_angle: must lie strictly between 0 and")
 flightsim_add_cli_test("a command-line parse error exits 2, not CLI11's own status" EXIT 2 STDOUT_EMPTY
   ARGS frobnicate STDERR "unknown command .frobnicate.")
 flightsim_add_cli_test("a numerical failure exits 3 with the reason on stderr only" EXIT 3 STDOUT_EMPTY

@@ -59,6 +59,9 @@ add_library(flightsim_runtime STATIC
   output/trajectory_csv.cpp
   output/view_geometry.cpp
   output/view_page.cpp
+  output/workspace_figures.cpp
+  output/workspace_json.cpp
+  output/workspace_report.cpp
   # io: files and child processes
   io/output_file.cpp
   io/run_program.cpp
@@ -68,9 +71,14 @@ add_library(flightsim_runtime STATIC
   # pipeline: flightsim simulate, motion source -> samples -> outputs; flightsim view
   pipeline/simulate.cpp
   pipeline/view_pose.cpp
-  # workspace: the limits of a parameter file as margins of a pose, single-DOF excursions
+  # workspace: the limits of a parameter file as margins of a pose, single-DOF excursions, workspace
+  # scans and the datasheet (flightsim workspace)
+  workspace/datasheet.cpp
   workspace/excursions.cpp
+  workspace/grid.cpp
   workspace/limits.cpp
+  workspace/pose_evaluation.cpp
+  workspace/region.cpp
   workspace/segment_distance.cpp
 )
 add_library(flightsim::runtime ALIAS flightsim_runtime)
@@ -89,8 +97,10 @@ add_library(flightsim_cli STATIC
   cli/forward_options.cpp
   cli/import_command.cpp
   cli/leg_limit_check.cpp
+  cli/progress_bar.cpp
   cli/usage_hints.cpp
   cli/vector_argument.cpp
+  cli/workspace_command.cpp
 )
 target_link_libraries(flightsim_cli
   PUBLIC flightsim_runtime

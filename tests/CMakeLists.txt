@@ -171,7 +171,7 @@ flightsim_add_catch_test(motion_test
 # runtime/output: the report, the CSV columns, the tracking section and the 3-D page's data
 flightsim_add_catch_test(output_test
   SOURCES output/report_test.cpp output/tracking_output_test.cpp output/view_page_test.cpp
-          output/view_geometry_test.cpp
+          output/view_geometry_test.cpp output/workspace_output_test.cpp
   LIBRARIES flightsim_runtime fmt::fmt nlohmann_json::nlohmann_json)
 # viewer/: the page in headless Chromium (skipped without chromium unless FLIGHTSIM_REQUIRE_BROWSER=1)
 if(FLIGHTSIM_VIEWER)
@@ -182,6 +182,9 @@ if(FLIGHTSIM_VIEWER)
   set_tests_properties(viewer.browser PROPERTIES LABELS browser SKIP_RETURN_CODE 77 TIMEOUT 300)
 endif()
 # runtime/pipeline: run_simulate end to end
+flightsim_add_catch_test(workspace_scan_test
+  SOURCES workspace/grid_test.cpp workspace/region_test.cpp
+  LIBRARIES flightsim_runtime)
 flightsim_add_catch_test(pipeline_test
   SOURCES pipeline/simulate_test.cpp
   LIBRARIES flightsim_runtime fmt::fmt)

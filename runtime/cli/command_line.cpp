@@ -33,11 +33,7 @@ Run 'flightsim COMMAND --help' for a command's options and an example.)";
 std::string require_non_empty(const std::string& value) { return value.empty() ? "must not be empty" : ""; }
 
 void add_common_options(CLI::App& command, CommonArgs& args) {
-  command
-      .add_option("--config", args.config,
-                  "Parameter file (JSON, keys in docs/parameters.md); default: built-in defaults")
-      ->type_name("FILE")
-      ->check(require_non_empty, "", "NonEmpty");
+  add_config_option(command, args.config);
   command
       .add_option("--engine", args.engine,
                   "Solver: 'generated' (symbolically generated code) or 'reference' "
@@ -48,6 +44,13 @@ void add_common_options(CLI::App& command, CommonArgs& args) {
 }
 
 }  // namespace
+
+void add_config_option(CLI::App& command, std::string& config) {
+  command
+      .add_option("--config", config, "Parameter file (JSON, keys in docs/parameters.md); default: built-in defaults")
+      ->type_name("FILE")
+      ->check(require_non_empty, "", "NonEmpty");
+}
 
 CLI::App* define_ik(CLI::App& app, IkArgs& args) {
   CLI::App* command =

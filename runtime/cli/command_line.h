@@ -7,6 +7,7 @@
 
 #include "runtime/cli/forward_options.h"
 #include "runtime/cli/import_command.h"
+#include "runtime/cli/workspace_command.h"
 
 namespace CLI {
 class App;
@@ -78,7 +79,11 @@ struct Arguments {
   SimulateArgs simulate;
   ViewArgs view;
   ImportArgs import;
+  WorkspaceArgs workspace;
 };
+
+/// Adds `--config FILE` (a parameter file; empty, when not given, means the built-in defaults).
+void add_config_option(CLI::App& command, std::string& config);
 
 /// Sets up `app` as the flightsim command line: description and footer (units, exit statuses), at most
 /// one subcommand, CLI11 errors prefixed "flightsim: error:". The commands are added by command_table.h.

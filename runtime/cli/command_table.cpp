@@ -14,6 +14,7 @@
 #include "runtime/cli/import_command.h"
 #include "runtime/cli/leg_limit_check.h"
 #include "runtime/cli/vector_argument.h"
+#include "runtime/cli/workspace_command.h"
 #include "runtime/engine/solver.h"
 #include "runtime/pipeline/simulate.h"
 #include "runtime/pipeline/view_pose.h"
@@ -148,7 +149,11 @@ int run_import_command(const Arguments& all, std::ostream& out, std::ostream& er
   return run_import(all.import, out, err);
 }
 
-constexpr std::array<CommandEntry, 7> kCommands{{
+int run_workspace_command(const Arguments& all, std::ostream& out, std::ostream& err) {
+  return run_workspace(all.workspace, out, err);
+}
+
+constexpr std::array<CommandEntry, 8> kCommands{{
     {[](CLI::App& app, Arguments& args) { return define_ik(app, args.ik); }, run_ik_command},
     {[](CLI::App& app, Arguments& args) { return define_fk(app, args.fk); }, run_fk_command},
     {[](CLI::App& app, Arguments& args) { return define_id(app, args.id); }, run_id_command},
@@ -156,6 +161,7 @@ constexpr std::array<CommandEntry, 7> kCommands{{
     {[](CLI::App& app, Arguments& args) { return define_simulate(app, args.simulate); }, run_simulate_command},
     {[](CLI::App& app, Arguments& args) { return define_view(app, args.view); }, run_view_command},
     {[](CLI::App& app, Arguments& args) { return define_import(app, args.import); }, run_import_command},
+    {[](CLI::App& app, Arguments& args) { return define_workspace(app, args.workspace); }, run_workspace_command},
 }};
 
 }  // namespace

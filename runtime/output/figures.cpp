@@ -141,31 +141,41 @@ FigureResult make_figures(const params::Params& params, const Run& run, const st
   scripts.emplace_back("mechanism", mechanism_script(labels, samples, instants, mechanism.box));
   if (run.has_tracking())
     scripts.emplace_back("tracking_error", tracking_error_script(labels, samples.back().t, tracking_window, csv));
-  for (const auto& [name, text] : scripts) write_text(dir / (name + ".gp"), text);
-
-  FigureResult result;
+  std::vector<std::string> names;
   for (const auto& [name, text] : scripts) {
+    write_text(dir / (name + ".gp"), text);
+    names.push_back(name);
+  }
+  return draw_figures(dir, names, gnuplot, {"flightsim simulate", "trajectory.csv and report.md"}, err);
+}
+
+FigureResult draw_figures(const std::filesystem::path& dir, std::span<const std::string> names,
+                          const std::string& gnuplot, const FigureCommand& command, std::ostream& err) {
+  FigureResult result;
+  for (const std::string& name : names) {
     const FigureRun drawing = draw_figure(dir, name, gnuplot);
     if (!drawing.started) {
       result.gnuplot_missing = true;
       err << fmt::format(
-          "flightsim simulate: figures skipped: {}.\n  trajectory.csv and report.md are written; the "
+          "{}: figures skipped: {}.\n  {} are written; the "
           "gnuplot scripts are in {}.\n  Install gnuplot with `apt-get install gnuplot-nox`, or set "
           "FLIGHTSIM_GNUPLOT to the gnuplot executable.\n",
-          drawing.message, dir.string());
+          command.name, drawing.message, command.kept, dir.string());
       return result;
     }
     if (!drawing.drawn) {
       result.failures.push_back(name + ".png");
-      err << fmt::format("flightsim simulate: gnuplot ('{}') failed on {}.gp (exit status {}):\n{}\n", gnuplot, name,
+      err << fmt::format("{}: gnuplot ('{}') failed on {}.gp (exit status {}):\n{}\n", command.name, gnuplot, name,
                          drawing.exit_code, drawing.message);
       continue;
     }
     result.written.push_back(name + ".png");
   }
   if (!result.failures.empty())
-    err << "flightsim simulate: some figures are missing; trajectory.csv and report.md are written. A working "
-           "gnuplot with the pngcairo terminal comes with `apt-get install gnuplot-nox`.\n";
+    err << fmt::format(
+        "{}: some figures are missing; {} are written. A working "
+        "gnuplot with the pngcairo terminal comes with `apt-get install gnuplot-nox`.\n",
+        command.name, command.kept);
   return result;
 }
 

@@ -61,6 +61,18 @@ struct FigureRun {
 };
 FigureRun draw_figure(const std::filesystem::path& dir, const std::string& name, const std::string& gnuplot);
 
+/// Who draws figures, for the messages of draw_figures.
+struct FigureCommand {
+  std::string_view name;  ///< e.g. "flightsim simulate"
+  std::string_view kept;  ///< the outputs written whatever gnuplot does, e.g. "trajectory.csv and report.md"
+};
+
+/// draw_figure for each of `names` (their DIR/NAME.gp already written), stopping at the first one
+/// gnuplot cannot even start for. Messages about a missing or failing gnuplot, with the install hint
+/// `apt-get install gnuplot-nox`, go to `err`.
+FigureResult draw_figures(const std::filesystem::path& dir, std::span<const std::string> names,
+                          const std::string& gnuplot, const FigureCommand& command, std::ostream& err);
+
 /// Writes the scripts and mechanism.dat into `dir` (which already holds trajectory.csv of `run`) and
 /// runs `gnuplot` on each; a run with tracking errors adds tracking_error.png, whose top panel spans
 /// the first `tracking_window` s. Messages about a missing or failing gnuplot, with the install hint

@@ -10,6 +10,9 @@ flightsim_add_catch_test(cli_app_test
   SOURCES app_test.cpp command_cases_test.cpp machines_test.cpp usage_hints_test.cpp
   LIBRARIES flightsim_cli fmt::fmt nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_app_test PRIVATE FLIGHTSIM_CLI_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/fixtures")
+flightsim_add_catch_test(cli_workspace_test
+  SOURCES workspace_cli_test.cpp
+  LIBRARIES flightsim_cli nlohmann_json::nlohmann_json)
 flightsim_add_catch_test(cli_leg_limit_check_test
   SOURCES leg_limit_check_test.cpp
   LIBRARIES flightsim_cli fmt::fmt)

@@ -71,7 +71,8 @@ std::string slice_plot(const RegionScan& scan, const workspace::Limits& limits, 
                                   (iv > 0 && scan.region[point(iu, iv - 1)] != 0) ||
                                   (iv + 1 < grid.points && scan.region[point(iu, iv + 1)] != 0);
       if (next_to_region)
-        limiting[limits.describe(scan.samples[index].smallest)].emplace_back(grid.value(u, iu), grid.value(v, iv));
+        limiting[limits.describe(scan.samples[index].smallest, grid.pose(scan.seed, index))].emplace_back(
+            grid.value(u, iu), grid.value(v, iv));
     }
     fmt::format_to(out, "\n");
   }
@@ -170,9 +171,9 @@ FigureFiles excursions_figure(const workspace::Datasheet& sheet, const Datasheet
   FigureFiles files{"excursions",
                     header("excursions", "single-DOF excursions from home and what stops them", 1400, 700), ""};
   for (int c = 0; c < 6; ++c) {
-    const workspace::Excursion& e = sheet.excursions[c];
-    files.data +=
-        fmt::format("{} q{} {:.9g} {:.9g} \"{}\" \"{}\"\n", c % 3, c + 1, e.min, e.max, e.min_limit, e.max_limit);
+    const workspace::CoordinateExcursion& e = sheet.excursions[c];
+    files.data += fmt::format("{} q{} {:.9g} {:.9g} \"{}\" \"{}\"\n", c % 3, c + 1, e.min.value, e.max.value,
+                              e.min.limit, e.max.limit);
     if (c == 2) files.data += "\n\n";
   }
   // A double-quoted field of the data file is one string column (limit names have no double quotes).

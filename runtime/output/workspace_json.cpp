@@ -55,9 +55,9 @@ std::string workspace_json(const workspace::Datasheet& sheet, const workspace::D
   j["resolution"] = request.resolution;
   Json excursions;
   for (int c = 0; c < 6; ++c) {
-    const workspace::Excursion& e = sheet.excursions[c];
+    const workspace::CoordinateExcursion& e = sheet.excursions[c];
     excursions["q" + std::to_string(c + 1)] = {
-        {"min", e.min}, {"max", e.max}, {"min_limit", e.min_limit}, {"max_limit", e.max_limit}};
+        {"min", e.min.value}, {"max", e.max.value}, {"min_limit", e.min.limit}, {"max_limit", e.max.limit}};
   }
   j["excursions"] = excursions;
   j["translation_volume"] = sheet.translation.volume;

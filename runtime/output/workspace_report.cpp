@@ -50,9 +50,9 @@ std::string workspace_report(const workspace::Datasheet& sheet, const workspace:
   fmt::format_to(out, "Each coordinate alone, the others at home; the limit that stops each direction.\n\n");
   fmt::format_to(out, "| coordinate | min | stopped by | max | stopped by |\n|---|---|---|---|---|\n");
   for (int c = 0; c < 6; ++c) {
-    const workspace::Excursion& e = sheet.excursions[c];
-    fmt::format_to(out, "| q{} ({}) | {} | {} | {} | {} |\n", c + 1, c < 3 ? "m" : "rad", num(e.min), e.min_limit,
-                   num(e.max), e.max_limit);
+    const workspace::CoordinateExcursion& e = sheet.excursions[c];
+    fmt::format_to(out, "| q{} ({}) | {} | {} | {} | {} |\n", c + 1, c < 3 ? "m" : "rad", num(e.min.value), e.min.limit,
+                   num(e.max.value), e.max.limit);
   }
   fmt::format_to(out, "\n## Constant-orientation workspace (q4..q6 = {}, {}, {} rad)\n\n", num(request.attitude[0]),
                  num(request.attitude[1]), num(request.attitude[2]));

@@ -26,12 +26,12 @@ double translation_bound(const params::Params& params) {
 }
 
 // The first box of coordinates `first`..first+2: as wide as the excursions, so that most scans need no widening.
-std::array<double, 3> first_half_widths(const std::array<Excursion, 6>& excursions, int first,
+std::array<double, 3> first_half_widths(const std::array<CoordinateExcursion, 6>& excursions, int first,
                                         const std::array<double, 3>& cap) {
   std::array<double, 3> half{};
   for (int axis = 0; axis < 3; ++axis) {
-    const Excursion& e = excursions[first + axis];
-    half[axis] = std::clamp(kFirstBoxMargin * std::max(-e.min, e.max), kSmallestHalfWidth, cap[axis]);
+    const CoordinateExcursion& e = excursions[first + axis];
+    half[axis] = std::clamp(kFirstBoxMargin * std::max(-e.min.value, e.max.value), kSmallestHalfWidth, cap[axis]);
   }
   return half;
 }
@@ -55,14 +55,14 @@ std::optional<std::string> seed_violation(const PoseEvaluator& evaluator, const 
   const LimitMargin smallest = evaluator.limits().smallest(pose);
   if (smallest.margin >= 0) return std::nullopt;
   return fmt::format("{} (q1..q6 = {:g}, {:g}, {:g}, {:g}, {:g}, {:g}) violates {} (normalised margin {:.4g})", what,
-                     pose[0], pose[1], pose[2], pose[3], pose[4], pose[5], evaluator.limits().describe(smallest),
+                     pose[0], pose[1], pose[2], pose[3], pose[4], pose[5], evaluator.limits().describe(smallest, pose),
                      smallest.margin);
 }
 
 Datasheet compute_datasheet(const PoseEvaluator& evaluator, const DatasheetRequest& request,
                             const StageProgress& progress) {
   Datasheet sheet;
-  sheet.excursions = single_dof_excursions(evaluator.params(), evaluator.limits());
+  sheet.excursions = single_dof_excursions(evaluator.limits(), kExcursionStep);
   auto stage = [&progress](std::string_view name) -> Progress {
     if (!progress) return {};
     return [&progress, name](std::size_t done, std::size_t total) { progress(name, done, total); };

@@ -16,6 +16,9 @@
 
 namespace flightsim::workspace {
 
+/// Largest step (m or rad) of the excursion search before bisection: 1 mm and 1 mrad.
+inline constexpr double kExcursionStep = 1e-3;
+
 /// Grid points per axis of each workspace's box by default: the default machine's datasheet then
 /// takes a few seconds on two cores.
 inline constexpr int kDefaultResolution = 41;
@@ -34,7 +37,7 @@ struct DatasheetRequest {
 };
 
 struct Datasheet {
-  std::array<Excursion, 6> excursions;
+  std::array<CoordinateExcursion, 6> excursions;
   RegionScan translation;           ///< q1..q3 at the request's attitude, m³
   RegionScan orientation;           ///< q4..q6 at the request's position, rad³
   std::size_t poses_evaluated = 0;  ///< by both scans

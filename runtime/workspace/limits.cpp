@@ -184,6 +184,8 @@ std::string Limits::describe(const LimitMargin& limit) const {
   return "none";
 }
 
+double Limits::condition(const Vec6& pose) const { return condition_of(mechanism_, pose, characteristic_length_); }
+
 double homogeneous_condition(const params::Params& params, const Vec6& pose) {
   const ref::Mechanism mechanism = ref::mechanism_of(params);
   return condition_of(mechanism, pose, mean_lever_length(mechanism));

@@ -55,6 +55,9 @@ class Limits {
   /// share a hinge point.
   std::vector<double> margins(const params::Vec6& pose) const;
 
+  /// homogeneous_condition at `pose`, on the mechanism prepared once (for scans of many poses).
+  double condition(const params::Vec6& pose) const;
+
   /// The limits of the file (the stroke and the optional ones as stated).
   const params::LegLimits& stated() const { return limits_; }
 

@@ -24,7 +24,7 @@ PoseEvaluator::PoseEvaluator(params::Params params) : params_(std::move(params))
 
 PoseEvaluation PoseEvaluator::operator()(const params::Vec6& pose) const {
   PoseEvaluation result{limits_.smallest(pose), std::nan("")};
-  if (result.inside()) result.condition = homogeneous_condition(params_, pose);
+  if (result.inside()) result.condition = limits_.condition(pose);
   return result;
 }
 

@@ -32,10 +32,10 @@ TEST_CASE("workspace.json holds the excursions, both volumes and the speed", "[w
   const auto j = nlohmann::json::parse(workspace_json(c.sheet, c.request, {"built-in defaults"}));
   for (int q = 1; q <= 6; ++q) {
     const auto& e = j.at("excursions").at("q" + std::to_string(q));
-    CHECK(e.at("min").get<double>() == c.sheet.excursions[q - 1].min);
-    CHECK(e.at("max").get<double>() == c.sheet.excursions[q - 1].max);
-    CHECK(e.at("min_limit").get<std::string>() == c.sheet.excursions[q - 1].min_limit);
-    CHECK(e.at("max_limit").get<std::string>() == c.sheet.excursions[q - 1].max_limit);
+    CHECK(e.at("min").get<double>() == c.sheet.excursions[q - 1].min.value);
+    CHECK(e.at("max").get<double>() == c.sheet.excursions[q - 1].max.value);
+    CHECK(e.at("min_limit").get<std::string>() == c.sheet.excursions[q - 1].min.limit);
+    CHECK(e.at("max_limit").get<std::string>() == c.sheet.excursions[q - 1].max.limit);
   }
   CHECK(j.at("translation_volume").get<double>() == c.sheet.translation.volume);
   CHECK(j.at("orientation_volume").get<double>() == c.sheet.orientation.volume);
@@ -55,7 +55,7 @@ TEST_CASE("report.md tabulates the excursions and states volumes, worst conditio
   CHECK_THAT(report, Catch::Contains("parameters: rig.json"));
   CHECK_THAT(report, Catch::Contains("| q1 (m) | "));
   CHECK_THAT(report, Catch::Contains("| q6 (rad) | "));
-  CHECK_THAT(report, Catch::Contains(c.sheet.excursions[2].max_limit));
+  CHECK_THAT(report, Catch::Contains(c.sheet.excursions[2].max.limit));
   CHECK_THAT(report, Catch::Contains(" m³"));
   CHECK_THAT(report, Catch::Contains(" rad³"));
   CHECK_THAT(report, Catch::Contains("worst homogeneous condition number"));
@@ -84,7 +84,7 @@ TEST_CASE("the excursion chart has one bar per coordinate with both limits", "[w
   CHECK_THAT(chart.script, Catch::Contains("excursion from home (rad)"));
   for (int q = 0; q < 6; ++q) {
     CHECK_THAT(chart.data, Catch::Contains(" q" + std::to_string(q + 1) + " "));
-    CHECK_THAT(chart.data, Catch::Contains('"' + c.sheet.excursions[q].max_limit + '"'));
+    CHECK_THAT(chart.data, Catch::Contains('"' + c.sheet.excursions[q].max.limit + '"'));
   }
 }
 

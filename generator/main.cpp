@@ -30,7 +30,8 @@ constexpr int kInternalErrorExit = 3;
 
 struct Options {
   std::string out_dir, check_dir, templates_dir = flightsim::generator::default_templates_dir(), config,
-                                  name = "solver", namespace_name = "flightsim::gen_custom", scalar = "template";
+                                  name = "solver", namespace_name = "flightsim::gen_custom", scalar = "template",
+                                  trig = "inline";
   bool report = false, prune = false, parameterized = false;
 };
 
@@ -102,12 +103,13 @@ std::vector<codegen::HeaderFunctions> headers_for(const Options& o) {
   const std::string regenerate = fmt::format(
       "To regenerate, edit {} and rebuild (flightsim_generate_solver() reruns the\n"
       "// generator), or run\n"
-      "//   flightsim-codegen --config {} --name {} --namespace {} --scalar {}{} --out <dir>",
-      file_name, file_name, o.name, o.namespace_name, o.scalar, o.parameterized ? " --parameterized" : "");
+      "//   flightsim-codegen --config {} --name {} --namespace {} --scalar {}{}{} --out <dir>",
+      file_name, file_name, o.name, o.namespace_name, o.scalar, o.parameterized ? " --parameterized" : "",
+      o.trig == "std" ? " --trig std" : "");
   std::vector<codegen::HeaderFunctions> headers;
   headers.push_back(flightsim::model::solver_header(
       {o.name + ".hpp", o.namespace_name, o.scalar == "template" ? "" : o.scalar, o.parameterized, params,
-       fmt::format("generator/model with the parameters of {}", file_name), regenerate}));
+       fmt::format("generator/model with the parameters of {}", file_name), regenerate, o.trig == "inline"}));
   return headers;
 }
 
@@ -156,6 +158,10 @@ int main(int argc, char** argv) {
   app.add_option("--namespace", o.namespace_name, "With --config: C++ namespace (default: flightsim::gen_custom)");
   app.add_option("--scalar", o.scalar, "With --config: template (functions templated on T), float or double")
       ->check(CLI::IsMember({"template", "float", "double"}));
+  app.add_option("--trig", o.trig,
+                 "With --config: inline (default: sin and cos of each angle from one branch-free kernel "
+                 "emitted into the header, also for SIMD packet scalars) or std (std::sin, std::cos)")
+      ->check(CLI::IsMember({"inline", "std"}));
   app.add_flag("--parameterized", o.parameterized,
                "With --config: keep parameters a runtime Params<T> input (its defaults from the file)");
   try {

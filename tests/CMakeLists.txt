@@ -102,7 +102,7 @@ else()
 endif()
 flightsim_add_catch_test(generated_test
   SOURCES generated/compile_test.cpp generated/standalone_test.cpp generated/branch_free_test.cpp
-          generated/linear_solve_accuracy_test.cpp
+          generated/linear_solve_accuracy_test.cpp generated/sin_cos_test.cpp
   LIBRARIES flightsim_generated flightsim_generated_standalone Eigen3::Eigen)
 target_compile_definitions(generated_test PRIVATE FLIGHTSIM_GENERATED_DIR="${compiled_generated_dir}"
                                                   FLIGHTSIM_COMMITTED_GENERATED_DIR="${PROJECT_SOURCE_DIR}/generated")

@@ -17,6 +17,130 @@ namespace flightsim { namespace gen_default {
 template <typename Scalar, int N>
 using Vec = Eigen::Matrix<Scalar, N, 1>;
 
+/// sin and cos of one angle, from one shared range reduction.
+template <typename T>
+struct SinCos {
+  T sin;
+  T cos;
+};
+
+namespace sin_cos_detail {
+
+/// The real type whose coefficients a scalar type uses: T itself, or T::Scalar for packet types.
+template <typename...>
+struct Void {
+  using type = void;
+};
+template <typename T, typename = void>
+struct RealOf {
+  using type = T;
+};
+template <typename T>
+struct RealOf<T, typename Void<typename T::Scalar>::type> {
+  using type = typename T::Scalar;
+};
+
+/// v rounded to the nearest integer (ties to even) for |v| < magic / 3, magic = 1.5 * 2^(digits - 1):
+/// adding magic leaves no fraction bits, subtracting it again is exact.
+template <typename T>
+inline T round_to_integer(const T& v, const T& magic) {
+  return (v + magic) - magic;
+}
+
+/// sum + error == a + b exactly (Knuth's TwoSum: no branch, no assumption on which is larger).
+template <typename T>
+inline void two_sum(const T& a, const T& b, T& sum, T& error) {
+  sum = a + b;
+  const T b_part = sum - a;
+  const T a_part = sum - b_part;
+  error = (a - a_part) + (b - b_part);
+}
+
+/// 1.5 * 2^(digits - 1): see round_to_integer.
+inline double round_magic(double) { return 6755399441055744.0; }
+inline float round_magic(float) { return 12582912.0f; }
+
+/// x = k pi/2 + (r + r_lo) with k an integer and |r| <= pi/4 (1 + 2^-30): Cody-Waite with pi/2 split
+/// into three 37-bit parts, so that k * part is exact for |k| < 2^16 (|x| < 102900), and a fourth
+/// rounded part; the partial remainders are carried as exact sums (two_sum).
+template <typename T>
+inline void reduce(const T& x, T& k, T& r, T& r_lo, double) {
+  k = round_to_integer(x * T(0.6366197723675814), T(round_magic(0.0)));
+  const T r1 = x - k * T(1.5707963267923333);  // exact: k * part is exact and Sterbenz applies
+  T r2, e2, r3, e3;
+  two_sum(r1, -(k * T(2.5633441515839558e-12)), r2, e2);
+  two_sum(r2, -(k * T(1.0562999066944068e-23)), r3, e3);
+  two_sum(r3, (e2 + e3) - k * T(4.3359050650618903e-35), r, r_lo);
+}
+
+/// As above for float: four 11-bit parts (k * part exact for |k| < 2^13, |x| < 12867) and a fifth.
+template <typename T>
+inline void reduce(const T& x, T& k, T& r, T& r_lo, float) {
+  k = round_to_integer(x * T(0.63661975f), T(round_magic(0.0f)));
+  const T r1 = x - k * T(1.5703125f);
+  T r2, e2, r3, e3, r4, e4;
+  two_sum(r1, -(k * T(0.0004837513f)), r2, e2);
+  two_sum(r2, -(k * T(7.5495336e-08f)), r3, e3);
+  two_sum(r3, -(k * T(2.563283e-12f)), r4, e4);
+  two_sum(r4, ((e2 + e3) + e4) - k * T(6.123234e-17f), r, r_lo);
+}
+
+/// Minimax polynomials in z = r^2 on |r| <= pi/4 (plus the margin of reduce):
+/// sin r = r + r^3 sin_tail(z), cos r = 1 - z/2 + z^2 cos_tail(z).
+template <typename T>
+inline T sin_tail(const T& z, double) {
+  return T(-0.1666666666666663) + z * (T(0.008333333333322118) + z * (T(-0.00019841269829589544) + z * (T(2.755731362138769e-06) + z * (T(-2.5050747763147912e-08) + z * T(1.5896230173630036e-10)))));
+}
+template <typename T>
+inline T cos_tail(const T& z, double) {
+  return T(0.041666666666666595) + z * (T(-0.0013888888888873056) + z * (T(2.480158728885172e-05) + z * (T(-2.755731417930166e-07) + z * (T(2.0875700842632504e-09) + z * T(-1.1358536554891502e-11)))));
+}
+template <typename T>
+inline T sin_tail(const T& z, float) {
+  return T(-0.16666654f) + z * (T(0.008332143f) + z * T(-0.00019512736f));
+}
+template <typename T>
+inline T cos_tail(const T& z, float) {
+  return T(0.041666646f) + z * (T(-0.0013887291f) + z * T(2.4430246e-05f));
+}
+
+/// (sin, cos) of k pi/2 + r from those of r: bit 0 of k swaps them, bit 1 negates both. The bits are
+/// found by rounding (k + 1/2) / 2, and turned into exact 0/1 multipliers, so there is no branch.
+template <typename T>
+inline SinCos<T> place_in_quadrant(const T& k, const T& s, const T& c, const T& magic) {
+  const T k_half = round_to_integer(k * T(0.5) + T(0.25), magic);  // ceil(k / 2)
+  const T odd = k_half + k_half - k;                               // k mod 2
+  const T k_floor_half = k_half - odd;                             // floor(k / 2)
+  const T k_quarter = round_to_integer(k_floor_half * T(0.5) + T(0.25), magic);
+  const T high = k_quarter + k_quarter - k_floor_half;  // bit 1 of k
+  const T even = T(1) - odd;
+  const T sign = T(1) - (high + high);
+  return SinCos<T>{sign * (s * even + c * odd), sign * (c * even - s * odd)};
+}
+
+template <typename T, typename Real>
+inline SinCos<T> sin_cos(const T& x, Real precision) {
+  T k, r, r_lo;
+  reduce(x, k, r, r_lo, precision);
+  const T z = r * r;
+  const T half_z = T(0.5) * z;
+  // sin(r + r_lo) = sin r + r_lo cos r, with cos r = 1 - z/2 to the accuracy r_lo needs.
+  const T s = r + ((r * z) * sin_tail(z, precision) + (r_lo - half_z * r_lo));
+  // 1 - z/2 is rounded; its rounding error (1 - w) - z/2 is exact and added back.
+  const T w = T(1) - half_z;
+  const T c = w + (((T(1) - w) - half_z) + ((z * z) * cos_tail(z, precision) - r * r_lo));
+  return place_in_quadrant(k, s, c, T(round_magic(precision)));
+}
+
+}  // namespace sin_cos_detail
+
+/// sin(x) and cos(x) with one range reduction: branch-free, + - * only (so it works lane-wise for
+/// packet scalars), within 1.25 ulp for |x| < 102900 (double) / 12867 (float); NaN for NaN and +-Inf.
+template <typename T>
+inline SinCos<T> sin_cos(const T& x) noexcept {
+  return sin_cos_detail::sin_cos(x, typename sin_cos_detail::RealOf<T>::type());
+}
+
 /// x with A x = b for a general nonsingular 6x6 A: Householder QR, unrolled; the reflector signs are
 /// chosen with copysign, so there is no pivoting branch. Singular A gives non-finite x.
 ///
@@ -563,13 +687,16 @@ inline Vec<T, 6> leg_lengths(const Vec<T, 6>& pose) noexcept {
   const T q6 = pose(5);
   // Intermediates (116)
   const T t0 = T(1) + q3;
-  const T t1 = std::sin(q6);
-  const T t2 = std::cos(q6);
-  const T t3 = std::sin(q4);
-  const T t4 = std::cos(q4);
+  const SinCos<T> sc1 = sin_cos(q6);
+  const T t1 = sc1.sin;
+  const T t2 = sc1.cos;
+  const SinCos<T> sc3 = sin_cos(q4);
+  const T t3 = sc3.sin;
+  const T t4 = sc3.cos;
   const T t5 = t1 * t3;
-  const T t6 = std::sin(q5);
-  const T t7 = std::cos(q5);
+  const SinCos<T> sc6 = sin_cos(q5);
+  const T t6 = sc6.sin;
+  const T t7 = sc6.cos;
   const T t8 = t4 * t6;
   const T t9 = t8 * t2;
   const T t10 = t5 - t9;
@@ -708,13 +835,16 @@ inline Eigen::Matrix<T, 6, 6> leg_jacobian(const Vec<T, 6>& pose) noexcept {
   const T q6 = pose(5);
   // Intermediates (318)
   const T t0 = T(0.65) + q2;
-  const T t1 = std::sin(q5);
-  const T t2 = std::cos(q5);
-  const T t3 = std::sin(q4);
-  const T t4 = std::cos(q4);
+  const SinCos<T> sc1 = sin_cos(q5);
+  const T t1 = sc1.sin;
+  const T t2 = sc1.cos;
+  const SinCos<T> sc3 = sin_cos(q4);
+  const T t3 = sc3.sin;
+  const T t4 = sc3.cos;
   const T t5 = t1 * t3;
-  const T t6 = std::cos(q6);
-  const T t7 = std::sin(q6);
+  const SinCos<T> sc6 = sin_cos(q6);
+  const T t6 = sc6.cos;
+  const T t7 = sc6.sin;
   const T t8 = t5 * t6;
   const T t9 = t4 * t7;
   const T t10 = t8 + t9;
@@ -1092,13 +1222,16 @@ inline Vec<T, 6> leg_rates(const Vec<T, 6>& pose, const Vec<T, 6>& pose_rate) no
   const T qd6 = pose_rate(5);
   // Intermediates (252)
   const T t0 = T(1) + q3;
-  const T t1 = std::sin(q6);
-  const T t2 = std::cos(q6);
-  const T t3 = std::sin(q4);
-  const T t4 = std::cos(q4);
+  const SinCos<T> sc1 = sin_cos(q6);
+  const T t1 = sc1.sin;
+  const T t2 = sc1.cos;
+  const SinCos<T> sc3 = sin_cos(q4);
+  const T t3 = sc3.sin;
+  const T t4 = sc3.cos;
   const T t5 = t1 * t3;
-  const T t6 = std::sin(q5);
-  const T t7 = std::cos(q5);
+  const SinCos<T> sc6 = sin_cos(q5);
+  const T t6 = sc6.sin;
+  const T t7 = sc6.cos;
   const T t8 = t4 * t6;
   const T t9 = t8 * t2;
   const T t10 = t5 - t9;
@@ -1386,11 +1519,13 @@ inline Vec<T, 6> leg_accelerations(const Vec<T, 6>& pose, const Vec<T, 6>& pose_
   const T qdd5 = pose_acc(4);
   const T qdd6 = pose_acc(5);
   // Intermediates (490)
-  const T t0 = std::cos(q6);
-  const T t1 = std::sin(q6);
+  const SinCos<T> sc0 = sin_cos(q6);
+  const T t0 = sc0.cos;
+  const T t1 = sc0.sin;
   const T t2 = qd6 * t0;
-  const T t3 = std::cos(q4);
-  const T t4 = std::sin(q4);
+  const SinCos<T> sc3 = sin_cos(q4);
+  const T t3 = sc3.cos;
+  const T t4 = sc3.sin;
   const T t5 = qd4 * t3;
   const T t6 = t2 * t5;
   const T t7 = t3 * qdd4;
@@ -1406,8 +1541,9 @@ inline Vec<T, 6> leg_accelerations(const Vec<T, 6>& pose, const Vec<T, 6>& pose_
   const T t17 = t4 * t16;
   const T t18 = t17 + t6;
   const T t19 = t12 + t18;
-  const T t20 = std::cos(q5);
-  const T t21 = std::sin(q5);
+  const SinCos<T> sc20 = sin_cos(q5);
+  const T t20 = sc20.cos;
+  const T t21 = sc20.sin;
   const T t22 = qdd5 * t20;
   const T t23 = qd5 * t21;
   const T t24 = qd5 * t23;
@@ -2029,13 +2165,16 @@ inline T assembly_mode_ok(const Vec<T, 6>& pose) noexcept {
   const T q6 = pose(5);
   // Intermediates (546)
   const T t0 = T(1) + q3;
-  const T t1 = std::sin(q6);
-  const T t2 = std::cos(q6);
-  const T t3 = std::sin(q4);
-  const T t4 = std::cos(q4);
+  const SinCos<T> sc1 = sin_cos(q6);
+  const T t1 = sc1.sin;
+  const T t2 = sc1.cos;
+  const SinCos<T> sc3 = sin_cos(q4);
+  const T t3 = sc3.sin;
+  const T t4 = sc3.cos;
   const T t5 = t1 * t3;
-  const T t6 = std::sin(q5);
-  const T t7 = std::cos(q5);
+  const SinCos<T> sc6 = sin_cos(q5);
+  const T t6 = sc6.sin;
+  const T t7 = sc6.cos;
   const T t8 = t4 * t6;
   const T t9 = t8 * t2;
   const T t10 = t5 - t9;
@@ -2595,7 +2734,7 @@ inline T gimbal_determinant(const Vec<T, 9>& q) noexcept {
   // Inputs (1)
   const T q8 = q(7);
   // Intermediates (1)
-  const T t0 = std::cos(q8);
+  const T t0 = sin_cos(q8).cos;
   // Outputs
   T det;
   det = t0;
@@ -2642,21 +2781,26 @@ inline void inverse_dynamics(const Vec<T, 9>& q, const Vec<T, 9>& qd, const Vec<
   const T qdd8 = qdd(7);
   const T qdd9 = qdd(8);
   // Intermediates (754)
-  const T t0 = std::sin(q6);
-  const T t1 = std::cos(q6);
-  const T t2 = std::sin(q4);
-  const T t3 = std::cos(q4);
+  const SinCos<T> sc0 = sin_cos(q6);
+  const T t0 = sc0.sin;
+  const T t1 = sc0.cos;
+  const SinCos<T> sc2 = sin_cos(q4);
+  const T t2 = sc2.sin;
+  const T t3 = sc2.cos;
   const T t4 = t0 * t2;
-  const T t5 = std::sin(q5);
-  const T t6 = std::cos(q5);
+  const SinCos<T> sc5 = sin_cos(q5);
+  const T t5 = sc5.sin;
+  const T t6 = sc5.cos;
   const T t7 = t3 * t5;
   const T t8 = t7 * t1;
   const T t9 = t4 - t8;
-  const T t10 = std::sin(q8);
-  const T t11 = std::cos(q8);
+  const SinCos<T> sc10 = sin_cos(q8);
+  const T t10 = sc10.sin;
+  const T t11 = sc10.cos;
   const T t12 = t9 * t10;
-  const T t13 = std::cos(q7);
-  const T t14 = std::sin(q7);
+  const SinCos<T> sc13 = sin_cos(q7);
+  const T t13 = sc13.cos;
+  const T t14 = sc13.sin;
   const T t15 = t3 * t6;
   const T t16 = t13 * t15;
   const T t17 = t7 * t0;
@@ -2885,8 +3029,9 @@ inline void inverse_dynamics(const Vec<T, 9>& q, const Vec<T, 9>& qd, const Vec<
   const T t240 = t234 + t239;
   const T t241 = qd9 * t166;
   const T t242 = t240 + t241;
-  const T t243 = std::sin(q9);
-  const T t244 = std::cos(q9);
+  const SinCos<T> sc243 = sin_cos(q9);
+  const T t243 = sc243.sin;
+  const T t244 = sc243.cos;
   const T t245 = t217 * t243;
   const T t246 = t11 * t156;
   const T t247 = t10 * t164;
@@ -3478,21 +3623,26 @@ inline Eigen::Matrix<T, 9, 9> mass_matrix(const Vec<T, 9>& q) noexcept {
   const T q8 = q(7);
   const T q9 = q(8);
   // Intermediates (893)
-  const T t0 = std::sin(q6);
-  const T t1 = std::cos(q6);
-  const T t2 = std::sin(q4);
-  const T t3 = std::cos(q4);
+  const SinCos<T> sc0 = sin_cos(q6);
+  const T t0 = sc0.sin;
+  const T t1 = sc0.cos;
+  const SinCos<T> sc2 = sin_cos(q4);
+  const T t2 = sc2.sin;
+  const T t3 = sc2.cos;
   const T t4 = t0 * t2;
-  const T t5 = std::sin(q5);
-  const T t6 = std::cos(q5);
+  const SinCos<T> sc5 = sin_cos(q5);
+  const T t5 = sc5.sin;
+  const T t6 = sc5.cos;
   const T t7 = t3 * t5;
   const T t8 = t7 * t1;
   const T t9 = t4 - t8;
-  const T t10 = std::sin(q8);
-  const T t11 = std::cos(q8);
+  const SinCos<T> sc10 = sin_cos(q8);
+  const T t10 = sc10.sin;
+  const T t11 = sc10.cos;
   const T t12 = t9 * t10;
-  const T t13 = std::cos(q7);
-  const T t14 = std::sin(q7);
+  const SinCos<T> sc13 = sin_cos(q7);
+  const T t13 = sc13.cos;
+  const T t14 = sc13.sin;
   const T t15 = t3 * t6;
   const T t16 = t13 * t15;
   const T t17 = t7 * t0;
@@ -3531,8 +3681,9 @@ inline Eigen::Matrix<T, 9, 9> mass_matrix(const Vec<T, 9>& q) noexcept {
   const T t50 = t24 + t49;
   const T t51 = T(10) * t50;
   const T t52 = t23 * t51;
-  const T t53 = std::cos(q9);
-  const T t54 = std::sin(q9);
+  const SinCos<T> sc53 = sin_cos(q9);
+  const T t53 = sc53.cos;
+  const T t54 = sc53.sin;
   const T t55 = t13 * t43;
   const T t56 = t14 * t39;
   const T t57 = t55 - t56;
@@ -4497,21 +4648,26 @@ inline Vec<T, 9> forward_dynamics(const Vec<T, 9>& q, const Vec<T, 9>& qd, const
   const T M2 = M(1);
   const T M3 = M(2);
   // Intermediates (1852)
-  const T t0 = std::sin(q6);
-  const T t1 = std::cos(q6);
-  const T t2 = std::sin(q4);
-  const T t3 = std::cos(q4);
+  const SinCos<T> sc0 = sin_cos(q6);
+  const T t0 = sc0.sin;
+  const T t1 = sc0.cos;
+  const SinCos<T> sc2 = sin_cos(q4);
+  const T t2 = sc2.sin;
+  const T t3 = sc2.cos;
   const T t4 = t0 * t2;
-  const T t5 = std::sin(q5);
-  const T t6 = std::cos(q5);
+  const SinCos<T> sc5 = sin_cos(q5);
+  const T t5 = sc5.sin;
+  const T t6 = sc5.cos;
   const T t7 = t3 * t5;
   const T t8 = t7 * t1;
   const T t9 = t4 - t8;
-  const T t10 = std::sin(q8);
-  const T t11 = std::cos(q8);
+  const SinCos<T> sc10 = sin_cos(q8);
+  const T t10 = sc10.sin;
+  const T t11 = sc10.cos;
   const T t12 = t9 * t10;
-  const T t13 = std::cos(q7);
-  const T t14 = std::sin(q7);
+  const SinCos<T> sc13 = sin_cos(q7);
+  const T t13 = sc13.cos;
+  const T t14 = sc13.sin;
   const T t15 = t3 * t6;
   const T t16 = t13 * t15;
   const T t17 = t7 * t0;
@@ -4550,8 +4706,9 @@ inline Vec<T, 9> forward_dynamics(const Vec<T, 9>& q, const Vec<T, 9>& qd, const
   const T t50 = t24 + t49;
   const T t51 = T(10) * t50;
   const T t52 = t23 * t51;
-  const T t53 = std::cos(q9);
-  const T t54 = std::sin(q9);
+  const SinCos<T> sc53 = sin_cos(q9);
+  const T t53 = sc53.cos;
+  const T t54 = sc53.sin;
   const T t55 = t13 * t43;
   const T t56 = t14 * t39;
   const T t57 = t55 - t56;
@@ -6388,21 +6545,26 @@ inline Vec<T, 9> bias_forces(const Vec<T, 9>& q, const Vec<T, 9>& qd) noexcept {
   const T qd8 = qd(7);
   const T qd9 = qd(8);
   // Intermediates (580)
-  const T t0 = std::sin(q6);
-  const T t1 = std::cos(q6);
-  const T t2 = std::sin(q4);
-  const T t3 = std::cos(q4);
+  const SinCos<T> sc0 = sin_cos(q6);
+  const T t0 = sc0.sin;
+  const T t1 = sc0.cos;
+  const SinCos<T> sc2 = sin_cos(q4);
+  const T t2 = sc2.sin;
+  const T t3 = sc2.cos;
   const T t4 = t0 * t2;
-  const T t5 = std::sin(q5);
-  const T t6 = std::cos(q5);
+  const SinCos<T> sc5 = sin_cos(q5);
+  const T t5 = sc5.sin;
+  const T t6 = sc5.cos;
   const T t7 = t3 * t5;
   const T t8 = t7 * t1;
   const T t9 = t4 - t8;
-  const T t10 = std::sin(q8);
-  const T t11 = std::cos(q8);
+  const SinCos<T> sc10 = sin_cos(q8);
+  const T t10 = sc10.sin;
+  const T t11 = sc10.cos;
   const T t12 = t9 * t10;
-  const T t13 = std::cos(q7);
-  const T t14 = std::sin(q7);
+  const SinCos<T> sc13 = sin_cos(q7);
+  const T t13 = sc13.cos;
+  const T t14 = sc13.sin;
   const T t15 = t3 * t6;
   const T t16 = t13 * t15;
   const T t17 = t7 * t0;
@@ -6596,8 +6758,9 @@ inline Vec<T, 9> bias_forces(const Vec<T, 9>& q, const Vec<T, 9>& qd) noexcept {
   const T t205 = t199 + t204;
   const T t206 = qd9 * t148;
   const T t207 = t205 + t206;
-  const T t208 = std::sin(q9);
-  const T t209 = std::cos(q9);
+  const SinCos<T> sc208 = sin_cos(q9);
+  const T t208 = sc208.sin;
+  const T t209 = sc208.cos;
   const T t210 = t198 * t208;
   const T t211 = t11 * t99;
   const T t212 = t10 * t126;
@@ -7017,13 +7180,15 @@ inline Vec<T, 1> energy(const Vec<T, 9>& q, const Vec<T, 9>& qd) noexcept {
   const T t3 = qd3 * qd3;
   const T t4 = t2 + t3;
   const T t5 = T(40) * t4;
-  const T t6 = std::sin(q5);
-  const T t7 = std::cos(q5);
+  const SinCos<T> sc6 = sin_cos(q5);
+  const T t6 = sc6.sin;
+  const T t7 = sc6.cos;
   const T t8 = qd6 * t6;
   const T t9 = qd4 + t8;
   const T t10 = t6 * t9;
-  const T t11 = std::cos(q4);
-  const T t12 = std::sin(q4);
+  const SinCos<T> sc11 = sin_cos(q4);
+  const T t11 = sc11.cos;
+  const T t12 = sc11.sin;
   const T t13 = qd5 * t11;
   const T t14 = t12 * t7;
   const T t15 = qd6 * t14;
@@ -7039,8 +7204,9 @@ inline Vec<T, 1> energy(const Vec<T, 9>& q, const Vec<T, 9>& qd) noexcept {
   const T t25 = T(22) * t24;
   const T t26 = t25 * t24;
   const T t27 = t11 * t6;
-  const T t28 = std::sin(q6);
-  const T t29 = std::cos(q6);
+  const SinCos<T> sc28 = sin_cos(q6);
+  const T t28 = sc28.sin;
+  const T t29 = sc28.cos;
   const T t30 = t27 * t28;
   const T t31 = t29 * t12;
   const T t32 = t30 + t31;
@@ -7095,8 +7261,9 @@ inline Vec<T, 1> energy(const Vec<T, 9>& q, const Vec<T, 9>& qd) noexcept {
   const T t81 = t73 + t80;
   const T t82 = T(9) * t81;
   const T t83 = t81 * t82;
-  const T t84 = std::cos(q7);
-  const T t85 = std::sin(q7);
+  const SinCos<T> sc84 = sin_cos(q7);
+  const T t84 = sc84.cos;
+  const T t85 = sc84.sin;
   const T t86 = t84 * t37;
   const T t87 = t85 * t14;
   const T t88 = t86 - t87;
@@ -7133,8 +7300,9 @@ inline Vec<T, 1> energy(const Vec<T, 9>& q, const Vec<T, 9>& qd) noexcept {
   const T t119 = t102 + t118;
   const T t120 = T(0.5) * t119;
   const T t121 = t70 + t120;
-  const T t122 = std::sin(q8);
-  const T t123 = std::cos(q8);
+  const SinCos<T> sc122 = sin_cos(q8);
+  const T t122 = sc122.sin;
+  const T t123 = sc122.cos;
   const T t124 = t47 * t122;
   const T t125 = t114 * t123;
   const T t126 = t124 + t125;
@@ -7186,8 +7354,9 @@ inline Vec<T, 1> energy(const Vec<T, 9>& q, const Vec<T, 9>& qd) noexcept {
   const T t172 = t121 + t171;
   const T t173 = qd9 * t132;
   const T t174 = t134 + t173;
-  const T t175 = std::sin(q9);
-  const T t176 = std::cos(q9);
+  const SinCos<T> sc175 = sin_cos(q9);
+  const T t175 = sc175.sin;
+  const T t176 = sc175.cos;
   const T t177 = t88 * t175;
   const T t178 = t176 * t148;
   const T t179 = t177 + t178;

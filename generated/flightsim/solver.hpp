@@ -17,6 +17,130 @@ namespace flightsim { namespace gen {
 template <typename Scalar, int N>
 using Vec = Eigen::Matrix<Scalar, N, 1>;
 
+/// sin and cos of one angle, from one shared range reduction.
+template <typename T>
+struct SinCos {
+  T sin;
+  T cos;
+};
+
+namespace sin_cos_detail {
+
+/// The real type whose coefficients a scalar type uses: T itself, or T::Scalar for packet types.
+template <typename...>
+struct Void {
+  using type = void;
+};
+template <typename T, typename = void>
+struct RealOf {
+  using type = T;
+};
+template <typename T>
+struct RealOf<T, typename Void<typename T::Scalar>::type> {
+  using type = typename T::Scalar;
+};
+
+/// v rounded to the nearest integer (ties to even) for |v| < magic / 3, magic = 1.5 * 2^(digits - 1):
+/// adding magic leaves no fraction bits, subtracting it again is exact.
+template <typename T>
+inline T round_to_integer(const T& v, const T& magic) {
+  return (v + magic) - magic;
+}
+
+/// sum + error == a + b exactly (Knuth's TwoSum: no branch, no assumption on which is larger).
+template <typename T>
+inline void two_sum(const T& a, const T& b, T& sum, T& error) {
+  sum = a + b;
+  const T b_part = sum - a;
+  const T a_part = sum - b_part;
+  error = (a - a_part) + (b - b_part);
+}
+
+/// 1.5 * 2^(digits - 1): see round_to_integer.
+inline double round_magic(double) { return 6755399441055744.0; }
+inline float round_magic(float) { return 12582912.0f; }
+
+/// x = k pi/2 + (r + r_lo) with k an integer and |r| <= pi/4 (1 + 2^-30): Cody-Waite with pi/2 split
+/// into three 37-bit parts, so that k * part is exact for |k| < 2^16 (|x| < 102900), and a fourth
+/// rounded part; the partial remainders are carried as exact sums (two_sum).
+template <typename T>
+inline void reduce(const T& x, T& k, T& r, T& r_lo, double) {
+  k = round_to_integer(x * T(0.6366197723675814), T(round_magic(0.0)));
+  const T r1 = x - k * T(1.5707963267923333);  // exact: k * part is exact and Sterbenz applies
+  T r2, e2, r3, e3;
+  two_sum(r1, -(k * T(2.5633441515839558e-12)), r2, e2);
+  two_sum(r2, -(k * T(1.0562999066944068e-23)), r3, e3);
+  two_sum(r3, (e2 + e3) - k * T(4.3359050650618903e-35), r, r_lo);
+}
+
+/// As above for float: four 11-bit parts (k * part exact for |k| < 2^13, |x| < 12867) and a fifth.
+template <typename T>
+inline void reduce(const T& x, T& k, T& r, T& r_lo, float) {
+  k = round_to_integer(x * T(0.63661975f), T(round_magic(0.0f)));
+  const T r1 = x - k * T(1.5703125f);
+  T r2, e2, r3, e3, r4, e4;
+  two_sum(r1, -(k * T(0.0004837513f)), r2, e2);
+  two_sum(r2, -(k * T(7.5495336e-08f)), r3, e3);
+  two_sum(r3, -(k * T(2.563283e-12f)), r4, e4);
+  two_sum(r4, ((e2 + e3) + e4) - k * T(6.123234e-17f), r, r_lo);
+}
+
+/// Minimax polynomials in z = r^2 on |r| <= pi/4 (plus the margin of reduce):
+/// sin r = r + r^3 sin_tail(z), cos r = 1 - z/2 + z^2 cos_tail(z).
+template <typename T>
+inline T sin_tail(const T& z, double) {
+  return T(-0.1666666666666663) + z * (T(0.008333333333322118) + z * (T(-0.00019841269829589544) + z * (T(2.755731362138769e-06) + z * (T(-2.5050747763147912e-08) + z * T(1.5896230173630036e-10)))));
+}
+template <typename T>
+inline T cos_tail(const T& z, double) {
+  return T(0.041666666666666595) + z * (T(-0.0013888888888873056) + z * (T(2.480158728885172e-05) + z * (T(-2.755731417930166e-07) + z * (T(2.0875700842632504e-09) + z * T(-1.1358536554891502e-11)))));
+}
+template <typename T>
+inline T sin_tail(const T& z, float) {
+  return T(-0.16666654f) + z * (T(0.008332143f) + z * T(-0.00019512736f));
+}
+template <typename T>
+inline T cos_tail(const T& z, float) {
+  return T(0.041666646f) + z * (T(-0.0013887291f) + z * T(2.4430246e-05f));
+}
+
+/// (sin, cos) of k pi/2 + r from those of r: bit 0 of k swaps them, bit 1 negates both. The bits are
+/// found by rounding (k + 1/2) / 2, and turned into exact 0/1 multipliers, so there is no branch.
+template <typename T>
+inline SinCos<T> place_in_quadrant(const T& k, const T& s, const T& c, const T& magic) {
+  const T k_half = round_to_integer(k * T(0.5) + T(0.25), magic);  // ceil(k / 2)
+  const T odd = k_half + k_half - k;                               // k mod 2
+  const T k_floor_half = k_half - odd;                             // floor(k / 2)
+  const T k_quarter = round_to_integer(k_floor_half * T(0.5) + T(0.25), magic);
+  const T high = k_quarter + k_quarter - k_floor_half;  // bit 1 of k
+  const T even = T(1) - odd;
+  const T sign = T(1) - (high + high);
+  return SinCos<T>{sign * (s * even + c * odd), sign * (c * even - s * odd)};
+}
+
+template <typename T, typename Real>
+inline SinCos<T> sin_cos(const T& x, Real precision) {
+  T k, r, r_lo;
+  reduce(x, k, r, r_lo, precision);
+  const T z = r * r;
+  const T half_z = T(0.5) * z;
+  // sin(r + r_lo) = sin r + r_lo cos r, with cos r = 1 - z/2 to the accuracy r_lo needs.
+  const T s = r + ((r * z) * sin_tail(z, precision) + (r_lo - half_z * r_lo));
+  // 1 - z/2 is rounded; its rounding error (1 - w) - z/2 is exact and added back.
+  const T w = T(1) - half_z;
+  const T c = w + (((T(1) - w) - half_z) + ((z * z) * cos_tail(z, precision) - r * r_lo));
+  return place_in_quadrant(k, s, c, T(round_magic(precision)));
+}
+
+}  // namespace sin_cos_detail
+
+/// sin(x) and cos(x) with one range reduction: branch-free, + - * only (so it works lane-wise for
+/// packet scalars), within 1.25 ulp for |x| < 102900 (double) / 12867 (float); NaN for NaN and +-Inf.
+template <typename T>
+inline SinCos<T> sin_cos(const T& x) noexcept {
+  return sin_cos_detail::sin_cos(x, typename sin_cos_detail::RealOf<T>::type());
+}
+
 /// Every value of a parameter file (docs/parameters.md), SI units.
 template <typename T>
 struct Params {
@@ -686,13 +810,16 @@ inline Vec<T, 6> leg_lengths(const Params<T>& params, const Vec<T, 6>& pose) noe
   const T q6 = pose(5);
   // Intermediates (187)
   const T t0 = q2 - base_hinges_16;
-  const T t1 = std::cos(q4);
-  const T t2 = std::sin(q4);
-  const T t3 = std::cos(q6);
-  const T t4 = std::sin(q6);
+  const SinCos<T> sc1 = sin_cos(q4);
+  const T t1 = sc1.cos;
+  const T t2 = sc1.sin;
+  const SinCos<T> sc3 = sin_cos(q6);
+  const T t3 = sc3.cos;
+  const T t4 = sc3.sin;
   const T t5 = t1 * t3;
-  const T t6 = std::sin(q5);
-  const T t7 = std::cos(q5);
+  const SinCos<T> sc6 = sin_cos(q5);
+  const T t6 = sc6.sin;
+  const T t7 = sc6.cos;
   const T t8 = t6 * t2;
   const T t9 = t8 * t4;
   const T t10 = t5 - t9;
@@ -940,13 +1067,16 @@ inline Eigen::Matrix<T, 6, 6> leg_jacobian(const Params<T>& params, const Vec<T,
   const T q6 = pose(5);
   // Intermediates (476)
   const T t0 = q2 - base_hinges_16;
-  const T t1 = std::cos(q4);
-  const T t2 = std::sin(q4);
-  const T t3 = std::cos(q6);
-  const T t4 = std::sin(q6);
+  const SinCos<T> sc1 = sin_cos(q4);
+  const T t1 = sc1.cos;
+  const T t2 = sc1.sin;
+  const SinCos<T> sc3 = sin_cos(q6);
+  const T t3 = sc3.cos;
+  const T t4 = sc3.sin;
   const T t5 = t1 * t3;
-  const T t6 = std::sin(q5);
-  const T t7 = std::cos(q5);
+  const SinCos<T> sc6 = sin_cos(q5);
+  const T t6 = sc6.sin;
+  const T t7 = sc6.cos;
   const T t8 = t6 * t2;
   const T t9 = t8 * t4;
   const T t10 = t5 - t9;
@@ -1520,13 +1650,16 @@ inline Vec<T, 6> leg_rates(const Params<T>& params, const Vec<T, 6>& pose, const
   const T qd6 = pose_rate(5);
   // Intermediates (389)
   const T t0 = q2 - base_hinges_16;
-  const T t1 = std::cos(q4);
-  const T t2 = std::sin(q4);
-  const T t3 = std::cos(q6);
-  const T t4 = std::sin(q6);
+  const SinCos<T> sc1 = sin_cos(q4);
+  const T t1 = sc1.cos;
+  const T t2 = sc1.sin;
+  const SinCos<T> sc3 = sin_cos(q6);
+  const T t3 = sc3.cos;
+  const T t4 = sc3.sin;
   const T t5 = t1 * t3;
-  const T t6 = std::sin(q5);
-  const T t7 = std::cos(q5);
+  const SinCos<T> sc6 = sin_cos(q5);
+  const T t6 = sc6.sin;
+  const T t7 = sc6.cos;
   const T t8 = t6 * t2;
   const T t9 = t8 * t4;
   const T t10 = t5 - t9;
@@ -1989,11 +2122,13 @@ inline Vec<T, 6> leg_accelerations(const Params<T>& params, const Vec<T, 6>& pos
   const T qdd5 = pose_acc(4);
   const T qdd6 = pose_acc(5);
   // Intermediates (699)
-  const T t0 = std::cos(q4);
-  const T t1 = std::sin(q4);
+  const SinCos<T> sc0 = sin_cos(q4);
+  const T t0 = sc0.cos;
+  const T t1 = sc0.sin;
   const T t2 = qd4 * t0;
-  const T t3 = std::cos(q5);
-  const T t4 = std::sin(q5);
+  const SinCos<T> sc3 = sin_cos(q5);
+  const T t3 = sc3.cos;
+  const T t4 = sc3.sin;
   const T t5 = qd5 * t3;
   const T t6 = t2 * t5;
   const T t7 = qdd5 * t3;
@@ -2009,8 +2144,9 @@ inline Vec<T, 6> leg_accelerations(const Params<T>& params, const Vec<T, 6>& pos
   const T t17 = t4 * t16;
   const T t18 = t17 + t6;
   const T t19 = t12 + t18;
-  const T t20 = std::cos(q6);
-  const T t21 = std::sin(q6);
+  const SinCos<T> sc20 = sin_cos(q6);
+  const T t20 = sc20.cos;
+  const T t21 = sc20.sin;
   const T t22 = t19 * t20;
   const T t23 = qd6 * t21;
   const T t24 = t5 * t1;
@@ -2880,11 +3016,13 @@ inline T assembly_mode_ok(const Params<T>& params, const Vec<T, 6>& pose) noexce
   const T q5 = pose(4);
   const T q6 = pose(5);
   // Intermediates (1099)
-  const T t0 = std::sin(q5);
-  const T t1 = std::cos(q5);
+  const SinCos<T> sc0 = sin_cos(q5);
+  const T t0 = sc0.sin;
+  const T t1 = sc0.cos;
   const T t2 = platform_hinges_2 * t0;
-  const T t3 = std::cos(q6);
-  const T t4 = std::sin(q6);
+  const SinCos<T> sc3 = sin_cos(q6);
+  const T t3 = sc3.cos;
+  const T t4 = sc3.sin;
   const T t5 = t3 * t1;
   const T t6 = t5 * platform_hinges_0;
   const T t7 = t4 * t1;
@@ -2895,8 +3033,9 @@ inline T assembly_mode_ok(const Params<T>& params, const Vec<T, 6>& pose) noexce
   const T t12 = t10 + t11;
   const T t13 = q3 + h;
   const T t14 = t13 - base_hinges_2;
-  const T t15 = std::sin(q4);
-  const T t16 = std::cos(q4);
+  const SinCos<T> sc15 = sin_cos(q4);
+  const T t15 = sc15.sin;
+  const T t16 = sc15.cos;
   const T t17 = t4 * t15;
   const T t18 = t16 * t0;
   const T t19 = t18 * t3;
@@ -4012,14 +4151,16 @@ inline T gimbal_determinant(const Params<T>& params, const Vec<T, 9>& q) noexcep
   const T q8 = q(7);
   // Intermediates (149)
   const T t0 = outer_axis_0 * outer_axis_1;
-  const T t1 = std::cos(q7);
-  const T t2 = std::sin(q7);
+  const SinCos<T> sc1 = sin_cos(q7);
+  const T t1 = sc1.cos;
+  const T t2 = sc1.sin;
   const T t3 = T(1) - t1;
   const T t4 = t0 * t3;
   const T t5 = outer_axis_2 * t2;
   const T t6 = t4 + t5;
-  const T t7 = std::cos(q8);
-  const T t8 = std::sin(q8);
+  const SinCos<T> sc7 = sin_cos(q8);
+  const T t7 = sc7.cos;
+  const T t8 = sc7.sin;
   const T t9 = T(1) - t7;
   const T t10 = middle_axis_2 * middle_axis_2;
   const T t11 = middle_axis_1 * middle_axis_1;
@@ -4297,11 +4438,13 @@ inline void inverse_dynamics(const Params<T>& params, const Vec<T, 9>& q, const 
   const T qdd8 = qdd(7);
   const T qdd9 = qdd(8);
   // Intermediates (2343)
-  const T t0 = std::cos(q4);
-  const T t1 = std::sin(q4);
+  const SinCos<T> sc0 = sin_cos(q4);
+  const T t0 = sc0.cos;
+  const T t1 = sc0.sin;
   const T t2 = qd4 * t0;
-  const T t3 = std::cos(q5);
-  const T t4 = std::sin(q5);
+  const SinCos<T> sc3 = sin_cos(q5);
+  const T t3 = sc3.cos;
+  const T t4 = sc3.sin;
   const T t5 = qd5 * t3;
   const T t6 = t2 * t5;
   const T t7 = qdd5 * t3;
@@ -4317,8 +4460,9 @@ inline void inverse_dynamics(const Params<T>& params, const Vec<T, 9>& q, const 
   const T t17 = t4 * t16;
   const T t18 = t17 + t6;
   const T t19 = t12 + t18;
-  const T t20 = std::cos(q6);
-  const T t21 = std::sin(q6);
+  const SinCos<T> sc20 = sin_cos(q6);
+  const T t20 = sc20.cos;
+  const T t21 = sc20.sin;
   const T t22 = t19 * t20;
   const T t23 = qd6 * t21;
   const T t24 = t5 * t1;
@@ -4422,15 +4566,17 @@ inline void inverse_dynamics(const Params<T>& params, const Vec<T, 9>& q, const 
   const T t122 = t120 - t121;
   const T t123 = t4 * center_offset_2;
   const T t124 = t122 + t123;
-  const T t125 = std::sin(q9);
-  const T t126 = std::cos(q9);
+  const SinCos<T> sc125 = sin_cos(q9);
+  const T t125 = sc125.sin;
+  const T t126 = sc125.cos;
   const T t127 = inner_axis_0 * t125;
   const T t128 = T(1) - t126;
   const T t129 = inner_axis_1 * inner_axis_2;
   const T t130 = t128 * t129;
   const T t131 = t127 + t130;
-  const T t132 = std::cos(q8);
-  const T t133 = std::sin(q8);
+  const SinCos<T> sc132 = sin_cos(q8);
+  const T t132 = sc132.cos;
+  const T t133 = sc132.sin;
   const T t134 = T(1) - t132;
   const T t135 = middle_axis_1 * middle_axis_1;
   const T t136 = middle_axis_0 * middle_axis_0;
@@ -4440,8 +4586,9 @@ inline void inverse_dynamics(const Params<T>& params, const Vec<T, 9>& q, const 
   const T t140 = outer_axis_0 * outer_axis_0;
   const T t141 = outer_axis_1 * outer_axis_1;
   const T t142 = t140 + t141;
-  const T t143 = std::cos(q7);
-  const T t144 = std::sin(q7);
+  const SinCos<T> sc143 = sin_cos(q7);
+  const T t143 = sc143.cos;
+  const T t144 = sc143.sin;
   const T t145 = T(1) - t143;
   const T t146 = t142 * t145;
   const T t147 = T(1) - t146;
@@ -6775,14 +6922,16 @@ inline Eigen::Matrix<T, 9, 9> mass_matrix(const Params<T>& params, const Vec<T, 
   const T q8 = q(7);
   const T q9 = q(8);
   // Intermediates (2828)
-  const T t0 = std::sin(q9);
-  const T t1 = std::cos(q9);
+  const SinCos<T> sc0 = sin_cos(q9);
+  const T t0 = sc0.sin;
+  const T t1 = sc0.cos;
   const T t2 = inner_axis_1 * inner_axis_0;
   const T t3 = t0 * t2;
   const T t4 = t1 * inner_axis_2;
   const T t5 = t3 + t4;
-  const T t6 = std::cos(q8);
-  const T t7 = std::sin(q8);
+  const SinCos<T> sc6 = sin_cos(q8);
+  const T t6 = sc6.cos;
+  const T t7 = sc6.sin;
   const T t8 = T(1) - t6;
   const T t9 = middle_axis_0 * middle_axis_1;
   const T t10 = t8 * t9;
@@ -6791,18 +6940,22 @@ inline Eigen::Matrix<T, 9, 9> mass_matrix(const Params<T>& params, const Vec<T, 
   const T t13 = outer_axis_1 * outer_axis_1;
   const T t14 = outer_axis_2 * outer_axis_2;
   const T t15 = t13 + t14;
-  const T t16 = std::cos(q7);
-  const T t17 = std::sin(q7);
+  const SinCos<T> sc16 = sin_cos(q7);
+  const T t16 = sc16.cos;
+  const T t17 = sc16.sin;
   const T t18 = T(1) - t16;
   const T t19 = t15 * t18;
   const T t20 = T(1) - t19;
-  const T t21 = std::sin(q5);
-  const T t22 = std::cos(q5);
-  const T t23 = std::sin(q4);
-  const T t24 = std::cos(q4);
+  const SinCos<T> sc21 = sin_cos(q5);
+  const T t21 = sc21.sin;
+  const T t22 = sc21.cos;
+  const SinCos<T> sc23 = sin_cos(q4);
+  const T t23 = sc23.sin;
+  const T t24 = sc23.cos;
   const T t25 = t21 * t23;
-  const T t26 = std::cos(q6);
-  const T t27 = std::sin(q6);
+  const SinCos<T> sc26 = sin_cos(q6);
+  const T t26 = sc26.cos;
+  const T t27 = sc26.sin;
   const T t28 = t25 * t26;
   const T t29 = t24 * t27;
   const T t30 = t28 + t29;
@@ -9820,16 +9973,18 @@ inline Vec<T, 9> forward_dynamics(const Params<T>& params, const Vec<T, 9>& q, c
   const T M2 = M(1);
   const T M3 = M(2);
   // Intermediates (5237)
-  const T t0 = std::cos(q9);
-  const T t1 = std::sin(q9);
+  const SinCos<T> sc0 = sin_cos(q9);
+  const T t0 = sc0.cos;
+  const T t1 = sc0.sin;
   const T t2 = T(1) - t0;
   const T t3 = inner_axis_0 * inner_axis_0;
   const T t4 = inner_axis_1 * inner_axis_1;
   const T t5 = t3 + t4;
   const T t6 = t2 * t5;
   const T t7 = T(1) - t6;
-  const T t8 = std::cos(q8);
-  const T t9 = std::sin(q8);
+  const SinCos<T> sc8 = sin_cos(q8);
+  const T t8 = sc8.cos;
+  const T t9 = sc8.sin;
   const T t10 = T(1) - t8;
   const T t11 = middle_axis_1 * middle_axis_1;
   const T t12 = middle_axis_0 * middle_axis_0;
@@ -9839,20 +9994,23 @@ inline Vec<T, 9> forward_dynamics(const Params<T>& params, const Vec<T, 9>& q, c
   const T t16 = outer_axis_0 * outer_axis_0;
   const T t17 = outer_axis_1 * outer_axis_1;
   const T t18 = t16 + t17;
-  const T t19 = std::cos(q7);
-  const T t20 = std::sin(q7);
+  const SinCos<T> sc19 = sin_cos(q7);
+  const T t19 = sc19.cos;
+  const T t20 = sc19.sin;
   const T t21 = T(1) - t19;
   const T t22 = t18 * t21;
   const T t23 = T(1) - t22;
-  const T t24 = std::sin(q5);
-  const T t25 = std::cos(q5);
+  const SinCos<T> sc24 = sin_cos(q5);
+  const T t24 = sc24.sin;
+  const T t25 = sc24.cos;
   const T t26 = t23 * t24;
   const T t27 = outer_axis_0 * outer_axis_2;
   const T t28 = t27 * t21;
   const T t29 = outer_axis_1 * t20;
   const T t30 = t28 + t29;
-  const T t31 = std::cos(q6);
-  const T t32 = std::sin(q6);
+  const SinCos<T> sc31 = sin_cos(q6);
+  const T t31 = sc31.cos;
+  const T t32 = sc31.sin;
   const T t33 = t31 * t25;
   const T t34 = t30 * t33;
   const T t35 = outer_axis_2 * outer_axis_1;
@@ -9961,8 +10119,9 @@ inline Vec<T, 9> forward_dynamics(const Params<T>& params, const Vec<T, 9>& q, c
   const T t138 = qd9 * t137;
   const T t139 = t132 + t138;
   const T t140 = t116 * t139;
-  const T t141 = std::sin(q4);
-  const T t142 = std::cos(q4);
+  const SinCos<T> sc141 = sin_cos(q4);
+  const T t141 = sc141.sin;
+  const T t142 = sc141.cos;
   const T t143 = t24 * t141;
   const T t144 = t143 * t31;
   const T t145 = t142 * t32;
@@ -15150,16 +15309,18 @@ inline Vec<T, 9> bias_forces(const Params<T>& params, const Vec<T, 9>& q, const 
   const T qd8 = qd(7);
   const T qd9 = qd(8);
   // Intermediates (2922)
-  const T t0 = std::cos(q9);
-  const T t1 = std::sin(q9);
+  const SinCos<T> sc0 = sin_cos(q9);
+  const T t0 = sc0.cos;
+  const T t1 = sc0.sin;
   const T t2 = T(1) - t0;
   const T t3 = inner_axis_0 * inner_axis_0;
   const T t4 = inner_axis_1 * inner_axis_1;
   const T t5 = t3 + t4;
   const T t6 = t2 * t5;
   const T t7 = T(1) - t6;
-  const T t8 = std::cos(q8);
-  const T t9 = std::sin(q8);
+  const SinCos<T> sc8 = sin_cos(q8);
+  const T t8 = sc8.cos;
+  const T t9 = sc8.sin;
   const T t10 = T(1) - t8;
   const T t11 = middle_axis_1 * middle_axis_1;
   const T t12 = middle_axis_0 * middle_axis_0;
@@ -15169,20 +15330,23 @@ inline Vec<T, 9> bias_forces(const Params<T>& params, const Vec<T, 9>& q, const 
   const T t16 = outer_axis_0 * outer_axis_0;
   const T t17 = outer_axis_1 * outer_axis_1;
   const T t18 = t16 + t17;
-  const T t19 = std::cos(q7);
-  const T t20 = std::sin(q7);
+  const SinCos<T> sc19 = sin_cos(q7);
+  const T t19 = sc19.cos;
+  const T t20 = sc19.sin;
   const T t21 = T(1) - t19;
   const T t22 = t18 * t21;
   const T t23 = T(1) - t22;
-  const T t24 = std::sin(q5);
-  const T t25 = std::cos(q5);
+  const SinCos<T> sc24 = sin_cos(q5);
+  const T t24 = sc24.sin;
+  const T t25 = sc24.cos;
   const T t26 = t23 * t24;
   const T t27 = outer_axis_0 * outer_axis_2;
   const T t28 = t27 * t21;
   const T t29 = outer_axis_1 * t20;
   const T t30 = t28 + t29;
-  const T t31 = std::cos(q6);
-  const T t32 = std::sin(q6);
+  const SinCos<T> sc31 = sin_cos(q6);
+  const T t31 = sc31.cos;
+  const T t32 = sc31.sin;
   const T t33 = t31 * t25;
   const T t34 = t30 * t33;
   const T t35 = outer_axis_2 * outer_axis_1;
@@ -15291,8 +15455,9 @@ inline Vec<T, 9> bias_forces(const Params<T>& params, const Vec<T, 9>& q, const 
   const T t138 = qd9 * t137;
   const T t139 = t132 + t138;
   const T t140 = t116 * t139;
-  const T t141 = std::sin(q4);
-  const T t142 = std::cos(q4);
+  const SinCos<T> sc141 = sin_cos(q4);
+  const T t141 = sc141.sin;
+  const T t142 = sc141.cos;
   const T t143 = t24 * t141;
   const T t144 = t143 * t31;
   const T t145 = t142 * t32;
@@ -18170,34 +18335,40 @@ inline Vec<T, 1> energy(const Params<T>& params, const Vec<T, 9>& q, const Vec<T
   const T qd8 = qd(7);
   const T qd9 = qd(8);
   // Intermediates (1029)
-  const T t0 = std::sin(q9);
-  const T t1 = std::cos(q9);
+  const SinCos<T> sc0 = sin_cos(q9);
+  const T t0 = sc0.sin;
+  const T t1 = sc0.cos;
   const T t2 = inner_axis_0 * t0;
   const T t3 = T(1) - t1;
   const T t4 = inner_axis_1 * inner_axis_2;
   const T t5 = t3 * t4;
   const T t6 = t2 + t5;
-  const T t7 = std::cos(q8);
-  const T t8 = std::sin(q8);
+  const SinCos<T> sc7 = sin_cos(q8);
+  const T t7 = sc7.cos;
+  const T t8 = sc7.sin;
   const T t9 = T(1) - t7;
   const T t10 = middle_axis_1 * middle_axis_2;
   const T t11 = t9 * t10;
   const T t12 = t8 * middle_axis_0;
   const T t13 = t11 - t12;
   const T t14 = outer_axis_0 * outer_axis_1;
-  const T t15 = std::cos(q7);
-  const T t16 = std::sin(q7);
+  const SinCos<T> sc15 = sin_cos(q7);
+  const T t15 = sc15.cos;
+  const T t16 = sc15.sin;
   const T t17 = T(1) - t15;
   const T t18 = t14 * t17;
   const T t19 = outer_axis_2 * t16;
   const T t20 = t18 - t19;
-  const T t21 = std::sin(q5);
-  const T t22 = std::cos(q5);
-  const T t23 = std::sin(q4);
-  const T t24 = std::cos(q4);
+  const SinCos<T> sc21 = sin_cos(q5);
+  const T t21 = sc21.sin;
+  const T t22 = sc21.cos;
+  const SinCos<T> sc23 = sin_cos(q4);
+  const T t23 = sc23.sin;
+  const T t24 = sc23.cos;
   const T t25 = t21 * t23;
-  const T t26 = std::cos(q6);
-  const T t27 = std::sin(q6);
+  const SinCos<T> sc26 = sin_cos(q6);
+  const T t26 = sc26.cos;
+  const T t27 = sc26.sin;
   const T t28 = t25 * t26;
   const T t29 = t24 * t27;
   const T t30 = t28 + t29;

@@ -58,7 +58,35 @@ void append_call(std::string& out, const Program& program, std::size_t index) {
     if (slot.call == index) fmt::format_to(line, "const T {} = {};\n", slot.local_name, element_text(slot.element));
 }
 
-std::string body_text(const FunctionSpec& spec, const Program& program) {
+bool is_sin_or_cos(sym::Op op) { return op == sym::Op::Sin || op == sym::Op::Cos; }
+
+bool same_operand(const Operand& a, const Operand& b) {
+  return a.kind == b.kind && a.index == b.index && a.literal == b.literal;
+}
+
+/// Instruction `i` (a sin or cos) through the emitted kernel; when instruction i + 1 is its partner of
+/// the same angle (the scheduler puts them adjacent), both come from one call. Returns how many
+/// instructions were written.
+std::size_t append_sin_cos(std::string& out, const Program& program, std::size_t i, bool may_pair) {
+  const Instruction& first = program.instructions[i];
+  const auto field = [](const Instruction& in) { return in.op == sym::Op::Sin ? "sin" : "cos"; };
+  const auto name = [&](const Instruction& in) { return operand_text(program, {Operand::Kind::Temp, in.temp, 0.0}); };
+  const std::string angle = operand_text(program, first.a);
+  auto line = std::back_inserter(out);
+  if (may_pair && i + 1 < program.instructions.size()) {
+    const Instruction& second = program.instructions[i + 1];
+    if (is_sin_or_cos(second.op) && second.op != first.op && same_operand(first.a, second.a)) {
+      fmt::format_to(line, "const SinCos<T> sc{} = sin_cos({});\n", first.temp, angle);
+      fmt::format_to(line, "const T {} = sc{}.{};\n", name(first), first.temp, field(first));
+      fmt::format_to(line, "const T {} = sc{}.{};\n", name(second), first.temp, field(second));
+      return 2;
+    }
+  }
+  fmt::format_to(line, "const T {} = sin_cos({}).{};\n", name(first), angle, field(first));
+  return 1;
+}
+
+std::string body_text(const FunctionSpec& spec, const Program& program, bool inline_trig) {
   std::string out;
   out.reserve(64 * (program.instructions.size() + program.inputs.size() + program.outputs.size()));
   auto line = std::back_inserter(out);
@@ -74,6 +102,11 @@ std::string body_text(const FunctionSpec& spec, const Program& program) {
   };
   for (std::size_t i = 0; i < program.instructions.size(); ++i) {
     calls_before(i);
+    if (inline_trig && is_sin_or_cos(program.instructions[i].op)) {
+      const bool call_between = next_call < program.calls.size() && program.calls[next_call].position == i + 1;
+      i += append_sin_cos(out, program, i, !call_between) - 1;
+      continue;
+    }
     out += "const T ";
     append_operand(out, program, {Operand::Kind::Temp, program.instructions[i].temp, 0.0});
     out += " = ";
@@ -107,7 +140,7 @@ std::string render_function(const FileSpec& file, const FunctionSpec& spec, cons
       {"return_type", spec.outputs.size() == 1 ? type_text(spec.outputs[0].shape) : "void"},
       {"name", spec.name},
       {"parameters", parameter_list(spec)},
-      {"body", body_text(spec, program)},
+      {"body", body_text(spec, program, file.inline_trig)},
   };
   return render(kFunctionTemplate, templates.function, values);
 }
@@ -151,6 +184,13 @@ std::pair<std::string, std::string> namespace_lines(const std::string& qualified
   return {join(opens, " "), join(closes, "\n")};
 }
 
+bool uses_trig(const std::vector<Program>& programs) {
+  for (const Program& program : programs)
+    for (const Instruction& instruction : program.instructions)
+      if (is_sin_or_cos(instruction.op)) return true;
+  return false;
+}
+
 }  // namespace
 
 std::string op_count_summary(const OpStats& s) {
@@ -172,6 +212,7 @@ GeneratedFile emit_header(const FileSpec& file, const std::vector<FunctionSpec>&
       {"namespace_open", namespace_lines(file.namespace_name).first},
       {"namespace_close", namespace_lines(file.namespace_name).second},
       {"scalar_alias", file.scalar.empty() ? "" : fmt::format("using T = {};\n\n", file.scalar)},
+      {"sin_cos", file.inline_trig && uses_trig(programs) ? render(kSinCosTemplate, templates.sin_cos, {}) + "\n" : ""},
       {"types", structs.empty() ? "" : join(structs, "\n") + "\n"},
       {"functions", join(functions, "\n\n")},
   };

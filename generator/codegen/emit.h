@@ -36,7 +36,8 @@ struct FileSpec {
   std::string source;          ///< what it was generated from (no absolute paths)
   std::string scalar;          ///< "" = functions templated on T; "float"/"double" = fixed scalar
   std::vector<StructSpec> structs;
-  std::string regenerate;  ///< how to regenerate this header: comment text after "Do not edit."
+  std::string regenerate;   ///< how to regenerate this header: comment text after "Do not edit."
+  bool inline_trig = true;  ///< sin/cos through the emitted sin_cos kernel; false: std::sin / std::cos
 };
 
 /// Everything one header is generated from: the functions, in emission order (a callee before its
@@ -52,13 +53,16 @@ struct HeaderFunctions {
 inline constexpr const char* kHeaderTemplate = "header.h.tmpl";
 inline constexpr const char* kFunctionTemplate = "function.h.tmpl";
 inline constexpr const char* kStructTemplate = "struct.h.tmpl";
-inline constexpr std::array<const char*, 3> kTemplateFiles = {kHeaderTemplate, kFunctionTemplate, kStructTemplate};
+inline constexpr const char* kSinCosTemplate = "sin_cos.h.tmpl";
+inline constexpr std::array<const char*, 4> kTemplateFiles = {kHeaderTemplate, kFunctionTemplate, kStructTemplate,
+                                                              kSinCosTemplate};
 
 /// The texts of the templates in templates/ (see load_templates in output.h).
 struct Templates {
   std::string header;         ///< header.h.tmpl
   std::string function;       ///< function.h.tmpl
   std::string params_struct;  ///< struct.h.tmpl
+  std::string sin_cos;        ///< sin_cos.h.tmpl
 };
 
 struct GeneratedFile {

@@ -24,6 +24,7 @@ struct SolverOptions {
   params::Params params;       ///< baked values, or the defaults of Params<T>
   std::string source;          ///< provenance line for the preamble (no absolute paths)
   std::string regenerate;      ///< how to regenerate the header (comment text; no absolute paths)
+  bool inline_trig = true;     ///< sin/cos through the emitted sin_cos kernel; false: the standard library
 };
 
 /// The functions of one solver header: every function of INTERFACE.md "Generated solver" (and extras).

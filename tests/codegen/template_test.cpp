@@ -47,6 +47,7 @@ TemplateValues documented_keys(const std::string& text) {
     const std::size_t last = key.find_last_not_of(" \n");
     if (first == std::string::npos) continue;
     const std::string trimmed = key.substr(first, last - first + 1);
+    if (trimmed == "none") continue;  // a template without placeholders says so
     values.emplace(trimmed, "<" + trimmed + ">");
   }
   return values;
@@ -97,7 +98,7 @@ TEST_CASE("Each template in templates/ renders with exactly the keys its header 
     const std::string text = read_template(name);
     const TemplateValues keys = documented_keys(text);
     INFO(name << " documents " << keys.size() << " keys");
-    CHECK_FALSE(keys.empty());
+    CHECK((!keys.empty() || text.find("keys: none }}") != std::string::npos));
     std::string rendered;
     CHECK_NOTHROW(rendered = codegen::render(name, text, keys));
     CHECK(rendered.find("{{") == std::string::npos);

@@ -1,0 +1,152 @@
+#!/usr/bin/env python3
+"""Derives the constants of templates/sin_cos.h.tmpl and the terms of its error bound (mpmath only).
+
+Prints, for double and float:
+  - pi/2 split for Cody-Waite: parts with B = digits - kbits significant bits (k * part exact for
+    |k| < 2^kbits), then one part rounded to full precision, and what remains;
+  - the smallest |x - k pi/2| over the floating-point x of the claimed range (every k scanned);
+  - minimax (Remez) coefficients of sin r = r + r^3 S(r^2), cos r = 1 - r^2/2 + r^4 C(r^2) for
+    relative error on |r| <= pi/4 (1 + margin), rounded to the target precision, and the relative
+    error of the rounded polynomials;
+  - a first-order running error bound of the kernel's evaluation (every rounding of sin_cos.h.tmpl's
+    sin_cos), pointwise over r, in ulp, on top of the final rounding's 0.5 ulp.
+Run: python3 generator/codegen/sin_cos_minimax.py   (about two minutes)
+"""
+import struct
+
+import mpmath as mp
+
+mp.mp.dps = 60
+
+
+def to_precision(x, p):
+    return float(x) if p == 53 else struct.unpack('f', struct.pack('f', float(x)))[0]
+
+
+def round_bits(v, bits):
+    q = mp.mpf(2) ** (int(mp.floor(mp.log(abs(v), 2))) - bits + 1)
+    return mp.nint(v / q) * q
+
+
+def split_half_pi(p, kbits, exact_parts):
+    parts, rest = [], mp.pi / 2
+    for _ in range(exact_parts):
+        parts.append(round_bits(rest, p - kbits))
+        rest -= parts[-1]
+    parts.append(round_bits(rest, p))
+    return parts, rest - parts[-1]
+
+
+def smallest_remainder(p, k_max):
+    """min over k of the distance from k pi/2 to the nearest p-bit number (the closest x to a zero)."""
+    best = mp.inf
+    for k in range(1, k_max + 1):
+        y = k * mp.pi / 2
+        spacing = mp.mpf(2) ** (int(mp.floor(mp.log(y, 2))) - p + 1)
+        best = min(best, abs(mp.nint(y / spacing) * spacing - y))
+    return best
+
+
+def remez(g, w, a, b, n, iterations=12, grid=3000):
+    """Degree-n P minimising max |w (g - P)| on [a, b] (exchange on a fixed grid)."""
+    xs = [a + (b - a) * (1 - mp.cos(mp.pi * i / (n + 1))) / 2 for i in range(n + 2)]
+    for _ in range(iterations):
+        A, rhs = mp.matrix(n + 2, n + 2), mp.matrix(n + 2, 1)
+        for i, x in enumerate(xs):
+            for j in range(n + 1):
+                A[i, j] = x ** j
+            A[i, n + 1] = (-1) ** i / w(x)
+            rhs[i] = g(x)
+        sol = mp.lu_solve(A, rhs)
+        c = [sol[j] for j in range(n + 1)]
+        pts = [a + (b - a) * i / grid for i in range(grid + 1)]
+        vals = [w(x) * (g(x) - mp.polyval(c[::-1], x)) for x in pts]
+        ext = [0] + [i for i in range(1, grid) if (vals[i] - vals[i - 1]) * (vals[i + 1] - vals[i]) <= 0] + [grid]
+        sel = []
+        for i in ext:
+            if sel and mp.sign(vals[i]) == mp.sign(vals[sel[-1]]):
+                if abs(vals[i]) > abs(vals[sel[-1]]):
+                    sel[-1] = i
+            else:
+                sel.append(i)
+        while len(sel) > n + 2:
+            sel.pop(0 if abs(vals[sel[0]]) < abs(vals[sel[-1]]) else -1)
+        if len(sel) < n + 2:
+            break
+        xs = [pts[i] for i in sel]
+    return c
+
+
+def rounded_minimax(p, degree, R):
+    root = mp.sqrt
+    g_sin = lambda z: (mp.sin(root(z)) - root(z)) / root(z) ** 3
+    w_sin = lambda z: root(z) ** 3 / mp.sin(root(z))
+    g_cos = lambda z: (mp.cos(root(z)) - 1 + z / 2) / z ** 2
+    w_cos = lambda z: z ** 2 / mp.cos(root(z))
+    tiny = mp.mpf('1e-24')
+    S = [to_precision(x, p) for x in remez(g_sin, w_sin, tiny, R * R, degree)]
+    C = [to_precision(x, p) for x in remez(g_cos, w_cos, tiny, R * R, degree)]
+    err_s = err_c = mp.mpf(0)
+    for i in range(1, 20001):
+        r = R * i / 20000
+        z = r * r
+        err_s = max(err_s, abs((r + r ** 3 * mp.polyval(S[::-1], z)) / mp.sin(r) - 1))
+        err_c = max(err_c, abs((1 - z / 2 + z * z * mp.polyval(C[::-1], z)) / mp.cos(r) - 1))
+    return S, C, err_s, err_c
+
+
+def evaluation_bound(p, S, C, R, approx_s, approx_c, n=4000):
+    """max over r of (error of sin_cos's evaluation except the final rounding) / (u |result|)."""
+    u = mp.mpf(2) ** -p
+    worst_s = worst_c = mp.mpf(0)
+
+    def horner(coefs, z, ez):
+        q, e = mp.mpf(coefs[-1]), mp.mpf(0)
+        for a in reversed(coefs[:-1]):
+            m = q * z
+            em = z * e + abs(q) * ez + u * abs(m)
+            q = m + a
+            e = em + u * abs(q)
+        return q, e
+
+    for i in range(1, n + 1):
+        r = R * i / n
+        r_lo = u * r  # |r_lo| <= half an ulp of r
+        z = r * r
+        ez = u * z
+        P, eP = horner(S, z, ez)
+        A, eA = r * z, r * ez + u * r * z
+        B = A * P
+        eB = abs(P) * eA + A * eP + u * abs(B)
+        L = r_lo - z / 2 * r_lo
+        eL = r_lo * 2 * u + u * abs(L) + r_lo * z * z / 24  # roundings; r_lo (1 - z/2) vs r_lo cos r
+        tau = B + L
+        e_sin = eB + eL + u * abs(tau) + approx_s * mp.sin(r) + r_lo ** 2
+        worst_s = max(worst_s, e_sin / (u * mp.sin(r)))
+        Q, eQ = horner(C, z, ez)
+        zz = z * z
+        D = zz * Q
+        eD = abs(Q) * (2 * z * ez + u * zz) + zz * eQ + u * abs(D)
+        G = r * r_lo
+        eG = u * G + r_lo * r * z / 6 * mp.mpf('1.01')  # rounding; r r_lo vs r_lo sin r
+        corr = D - G
+        # corr and its sum with the exact rounding error of w = 1 - z/2 are rounded; z's own error
+        # moves z/2 by ez/2.
+        e_cos = eD + eG + 2 * u * abs(corr) + ez / 2 + approx_c * mp.cos(r) + r_lo ** 2
+        worst_c = max(worst_c, e_cos / (u * mp.cos(r)))
+    return worst_s, worst_c
+
+
+for name, p, kbits, exact_parts, degree, margin in (('double', 53, 16, 3, 5, mp.mpf(2) ** -30),
+                                                     ('float', 24, 13, 4, 2, mp.mpf(2) ** -8)):
+    print(f'== {name}: |k| < 2^{kbits}, |x| < {float((2 ** kbits - 0.5) * mp.pi / 2):.0f}')
+    parts, rest = split_half_pi(p, kbits, exact_parts)
+    print('  pi/2 parts:', [repr(to_precision(x, p)) for x in parts], ' remainder 2^%.1f' % mp.log(abs(rest), 2))
+    print('  smallest |x - k pi/2|: 2^%.1f' % mp.log(smallest_remainder(p, 2 ** kbits - 1), 2))
+    R = mp.pi / 4 * (1 + margin)
+    S, C, err_s, err_c = rounded_minimax(p, degree, R)
+    print('  sin coefficients:', [repr(x) for x in S], ' relative error', mp.nstr(err_s, 4))
+    print('  cos coefficients:', [repr(x) for x in C], ' relative error', mp.nstr(err_c, 4))
+    ws, wc = evaluation_bound(p, S, C, R, err_s, err_c)
+    print('  evaluation incl. approximation: sin %s ulp, cos %s ulp (+ 0.5 ulp final rounding)' %
+          (mp.nstr(ws, 3), mp.nstr(wc, 3)))

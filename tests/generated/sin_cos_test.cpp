@@ -1,0 +1,165 @@
+// Accuracy of the inline sin_cos kernel the generated solvers call (templates/sin_cos.h.tmpl, here
+// through flightsim/default_solver.hpp), in ulp against a higher-precision reference: long double
+// sinl/cosl for the double kernel, double std::sin/std::cos for the float kernel.
+//
+// The asserted bound is derived, not fitted (generator/codegen/sin_cos_minimax.py prints each term):
+// - range reduction: k pi/2 is subtracted with pi/2 split so that every k * part is exact and the
+//   partial remainders are exact sums, so the only errors are the roundings of the small tail terms
+//   and of the last part; over the whole claimed range (|x| < 102900 double, < 12867 float) the
+//   remainder closest to 0 is 2^-60.5 (double) / 2^-27.8 (float) (found by scanning every k), and the
+//   relative error of the reduced argument stays below 0.01 ulp;
+// - the minimax polynomials with rounded coefficients: relative error 1.1e-17 / 1.1e-18 (double sin /
+//   cos) and 7.3e-9 / 3.4e-10 (float), i.e. <= 0.13 ulp;
+// - evaluation: a first-order running error bound of every rounding in the evaluation, taken
+//   pointwise over |r| <= pi/4 (plus the margin of the reduction), including the approximation error:
+//   <= 0.68 / 0.70 ulp (double sin / cos) and 0.71 / 0.70 ulp (float);
+// - the final addition rounds to nearest: 0.5 ulp; the quadrant fix-up multiplies by 0 and +-1 only.
+// Sum: < 1.21 ulp (double), < 1.22 ulp (float); asserted: 1.25 ulp, which leaves 0.03 ulp for the
+// second-order terms. It holds with or without FMA contraction; it needs IEEE round-to-nearest and no
+// -ffast-math (reassociation would fold the exact-sum steps away).
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <random>
+#include <sstream>
+#include <vector>
+
+#include <catch2/catch.hpp>
+
+#include "flightsim/default_solver.hpp"
+
+namespace {
+
+namespace gen = flightsim::gen_default;
+
+constexpr double kBoundUlp = 1.25;
+constexpr double kDenseRange = 1e4;             // ring angles after many turns (issue: |x| up to 1e4 rad)
+constexpr double kDoubleClaimedRange = 102900;  // |k| < 2^16
+constexpr float kFloatClaimedRange = 12867.0f;  // |k| < 2^13
+constexpr long double kHalfPi = 1.570796326794896619231321691639751442L;
+
+/// Spacing of F at |reference| (the ulp the error is measured in); the smallest subnormal below.
+template <typename F>
+long double ulp_of(long double reference) {
+  const long double magnitude = std::fabs(reference);
+  if (magnitude < static_cast<long double>(std::numeric_limits<F>::min()))
+    return static_cast<long double>(std::numeric_limits<F>::denorm_min());
+  int exponent = 0;
+  std::frexp(magnitude, &exponent);  // magnitude = m 2^exponent, m in [0.5, 1)
+  return std::ldexp(1.0L, exponent - std::numeric_limits<F>::digits);
+}
+
+long double reference_sin(double x) { return std::sin(static_cast<long double>(x)); }
+long double reference_cos(double x) { return std::cos(static_cast<long double>(x)); }
+long double reference_sin(float x) { return std::sin(static_cast<double>(x)); }
+long double reference_cos(float x) { return std::cos(static_cast<double>(x)); }
+
+template <typename F>
+struct WorstError {
+  double ulp = 0.0;
+  F at = F(0);
+  const char* which = "";
+  long samples = 0;
+
+  void add(F x) {
+    const gen::SinCos<F> sc = gen::sin_cos(x);
+    check(x, sc.sin, reference_sin(x), "sin");
+    check(x, sc.cos, reference_cos(x), "cos");
+    ++samples;
+  }
+  void check(F x, F value, long double reference, const char* name) {
+    const double error =
+        static_cast<double>(std::fabs(static_cast<long double>(value) - reference) / ulp_of<F>(reference));
+    if (!(error <= ulp)) {  // also records NaN
+      ulp = error;
+      at = x;
+      which = name;
+    }
+  }
+  std::string describe() const {
+    std::ostringstream out;
+    out.precision(std::numeric_limits<F>::max_digits10);
+    out << "max error " << ulp << " ulp (" << which << " at x = " << at << ") over " << samples << " arguments";
+    return out.str();
+  }
+};
+
+/// x and its `steps` neighbours on each side.
+template <typename F>
+void add_with_neighbours(WorstError<F>& worst, F x, int steps) {
+  F below = x, above = x;
+  worst.add(x);
+  for (int i = 0; i < steps; ++i) {
+    below = std::nextafter(below, -std::numeric_limits<F>::infinity());
+    above = std::nextafter(above, std::numeric_limits<F>::infinity());
+    worst.add(below);
+    worst.add(above);
+  }
+}
+
+template <typename F>
+WorstError<F> sample_range(F range, long dense_samples) {
+  WorstError<F> worst;
+  // Dense: an even grid over [-1e4, 1e4] and random arguments over the whole claimed range.
+  for (long i = 0; i <= dense_samples; ++i)
+    worst.add(
+        static_cast<F>(-kDenseRange + 2.0 * kDenseRange * static_cast<double>(i) / static_cast<double>(dense_samples)));
+  std::mt19937_64 rng(20261217);
+  std::uniform_real_distribution<double> anywhere(-static_cast<double>(range), static_cast<double>(range));
+  for (long i = 0; i < dense_samples; ++i) worst.add(static_cast<F>(anywhere(rng)));
+  // Near every multiple of pi/2 (sin or cos near 0, where a weak reduction shows) and near every odd
+  // multiple of pi/4 (where the quadrant switches and |r| is largest).
+  const long k_max = static_cast<long>(static_cast<long double>(range) / kHalfPi);
+  for (long k = -k_max; k <= k_max; ++k) {
+    add_with_neighbours(worst, static_cast<F>(static_cast<long double>(k) * kHalfPi), 3);
+    add_with_neighbours(worst, static_cast<F>((static_cast<long double>(k) + 0.5L) * kHalfPi), 2);
+  }
+  // Zero, subnormals, the smallest normals and small arguments.
+  for (const F x : {F(0), std::numeric_limits<F>::denorm_min(), std::numeric_limits<F>::min() / F(3),
+                    std::numeric_limits<F>::min(), F(1e-20), F(1e-8), F(1e-4)}) {
+    add_with_neighbours(worst, x, 2);
+    add_with_neighbours(worst, -x, 2);
+  }
+  for (const F x : {range, -range}) add_with_neighbours(worst, x, 2);
+  return worst;
+}
+
+}  // namespace
+
+TEST_CASE("sin_cos (double) is within its derived ulp bound over the whole range") {
+  const WorstError<double> worst = sample_range(kDoubleClaimedRange, 1000000);
+  WARN("double: " << worst.describe());
+  CHECK(worst.ulp <= kBoundUlp);
+}
+
+TEST_CASE("sin_cos (float) is within its derived ulp bound over the whole range") {
+  const WorstError<float> worst = sample_range(kFloatClaimedRange, 1000000);
+  WARN("float: " << worst.describe());
+  CHECK(worst.ulp <= kBoundUlp);
+}
+
+TEST_CASE("sin_cos keeps sin and cos consistent with the identities it relies on") {
+  // Exact zeros and the sign pattern of the four quadrants at the multiples of pi/2 closest to k pi/2.
+  const gen::SinCos<double> zero = gen::sin_cos(0.0);
+  CHECK(zero.sin == 0.0);
+  CHECK(zero.cos == 1.0);
+  for (int k = -8; k <= 8; ++k) {
+    const double x = static_cast<double>(static_cast<long double>(k) * kHalfPi);
+    const gen::SinCos<double> sc = gen::sin_cos(x);
+    const int quadrant = ((k % 4) + 4) % 4;
+    CHECK(std::lround(sc.sin) == (quadrant == 1 ? 1 : quadrant == 3 ? -1 : 0));
+    CHECK(std::lround(sc.cos) == (quadrant == 0 ? 1 : quadrant == 2 ? -1 : 0));
+  }
+}
+
+TEST_CASE("sin_cos propagates NaN and gives NaN for infinite arguments, like std::sin") {
+  for (const double x : {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
+                         -std::numeric_limits<double>::infinity()}) {
+    const gen::SinCos<double> sc = gen::sin_cos(x);
+    CHECK(std::isnan(sc.sin));
+    CHECK(std::isnan(sc.cos));
+    const gen::SinCos<float> scf = gen::sin_cos(static_cast<float>(x));
+    CHECK(std::isnan(scf.sin));
+    CHECK(std::isnan(scf.cos));
+  }
+}

@@ -34,6 +34,7 @@ set(flightsim_bench_kernel_sources
   kernels_dynamics_generated.cpp
   kernels_dynamics_reference.cpp
   kernels_dynamics_peers.cpp
+  kernels_std_trig.cpp
 )
 set(flightsim_bench_peers "")
 foreach(peer flightsim_peer_hand flightsim_peer_sympy flightsim_peer_ginac)
@@ -68,6 +69,10 @@ endfunction()
 flightsim_generate_solver(flightsim_bench_general_6_6_solver
   CONFIG ${PROJECT_SOURCE_DIR}/tests/crosscheck/mechanisms/general_6_6.json
   NAME general_6_6_solver NAMESPACE flightsim::gen_general_6_6)
+# The default machine with std::sin / std::cos, to measure the inline sin_cos kernel against.
+flightsim_generate_solver(flightsim_bench_std_trig_solver
+  CONFIG ${PROJECT_SOURCE_DIR}/params/default_params.json
+  NAME default_solver_std_trig NAMESPACE flightsim::gen_default_std_trig TRIG std)
 foreach(cfg IN LISTS FLIGHTSIM_BENCHMARK_CONFIGS)
   add_library(flightsim_bench_reference_${cfg} STATIC ${flightsim_bench_reference_sources})
   target_link_libraries(flightsim_bench_reference_${cfg} PUBLIC flightsim_params Eigen3::Eigen)
@@ -76,7 +81,7 @@ foreach(cfg IN LISTS FLIGHTSIM_BENCHMARK_CONFIGS)
   add_library(flightsim_bench_kernels_${cfg} STATIC ${flightsim_bench_kernel_sources})
   target_link_libraries(flightsim_bench_kernels_${cfg}
     PUBLIC flightsim_bench_reference_${cfg}
-    PRIVATE flightsim_generated ${flightsim_bench_peers})
+    PRIVATE flightsim_generated flightsim_bench_std_trig_solver ${flightsim_bench_peers})
   flightsim_bench_configure(flightsim_bench_kernels_${cfg} ${cfg})
 
   foreach(area kinematics dynamics)

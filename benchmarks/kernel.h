@@ -95,6 +95,9 @@ inline constexpr const char* kSympy = "sympy";                     ///< flightsi
 inline constexpr const char* kGinac = "ginac";                     ///< flightsim::peers::ginac
 inline constexpr const char* kHand = "hand";                       ///< flightsim::peers::hand, double
 inline constexpr const char* kHandFloat = "hand_float";            ///< flightsim::peers::hand, float
+/// gen_default generated with --trig std (std::sin / std::cos instead of the inline sin_cos kernel)
+inline constexpr const char* kGeneratedStdTrig = "generated_std_trig";
+inline constexpr const char* kGeneratedStdTrigFloat = "generated_std_trig_float";
 
 /// True for the single-precision variants (their names end in "_float"; they fill the sink's float slots).
 inline bool is_single_precision(const std::string& variant) {
@@ -126,5 +129,8 @@ std::vector<Kernel> kinematics_peer_kernels(const Pool& pool);
 std::vector<Kernel> dynamics_generated_kernels(const Pool& pool);
 std::vector<Kernel> dynamics_reference_kernels(const Pool& pool);
 std::vector<Kernel> dynamics_peer_kernels(const Pool& pool);
+// leg_lengths and inverse_dynamics of the --trig std solver (kernels_std_trig.cpp).
+std::vector<Kernel> kinematics_std_trig_kernels(const Pool& pool);
+std::vector<Kernel> dynamics_std_trig_kernels(const Pool& pool);
 
 }  // namespace flightsim::bench

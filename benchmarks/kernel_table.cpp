@@ -12,6 +12,7 @@ void append(std::vector<Kernel>& to, std::vector<Kernel> from) {
 
 std::vector<Kernel> kinematics_kernels(const Pool& pool) {
   std::vector<Kernel> out = kinematics_generated_kernels(pool);
+  append(out, kinematics_std_trig_kernels(pool));
   append(out, kinematics_reference_kernels(pool));
   append(out, kinematics_peer_kernels(pool));
   return out;
@@ -19,6 +20,7 @@ std::vector<Kernel> kinematics_kernels(const Pool& pool) {
 
 std::vector<Kernel> dynamics_kernels(const Pool& pool) {
   std::vector<Kernel> out = dynamics_generated_kernels(pool);
+  append(out, dynamics_std_trig_kernels(pool));
   append(out, dynamics_reference_kernels(pool));
   append(out, dynamics_peer_kernels(pool));
   return out;

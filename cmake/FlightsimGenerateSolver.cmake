@@ -1,11 +1,12 @@
 # flightsim_generate_solver(<target> CONFIG <file.json> [NAME <header>] [NAMESPACE <ns>]
-#                           [SCALAR template|float|double] [PARAMETERIZED])
+#                           [SCALAR template|float|double] [PARAMETERIZED] [TRIG inline|std])
 #
 # Generates a solver from your own parameter file at build time and exposes it as the INTERFACE
 # target <target> (include "<header>.hpp"; depends on Eigen only). It is regenerated when the
 # parameter file, the templates or the generator change. NAME defaults to <target>, NAMESPACE to
 # flightsim::gen_custom, SCALAR to template (functions templated on T); PARAMETERIZED keeps the
-# parameters a runtime Params<T> input whose defaults come from the file.
+# parameters a runtime Params<T> input whose defaults come from the file. TRIG std makes the header call
+# std::sin / std::cos instead of its own sin_cos kernel (flightsim-codegen --trig; default inline).
 #
 # Works from any directory of a project that has the targets flightsim::flightsim-codegen and
 # flightsim::eigen, whether from add_subdirectory() of this repository or from find_package(flightsim):
@@ -22,7 +23,7 @@ function(flightsim_set_templates generator directory)
 endfunction()
 
 function(flightsim_generate_solver target)
-  cmake_parse_arguments(ARG "PARAMETERIZED" "CONFIG;NAME;NAMESPACE;SCALAR" "" ${ARGN})
+  cmake_parse_arguments(ARG "PARAMETERIZED" "CONFIG;NAME;NAMESPACE;SCALAR;TRIG" "" ${ARGN})
   if(NOT ARG_CONFIG)
     message(FATAL_ERROR "flightsim_generate_solver(${target}): CONFIG <parameter file> is required")
   endif()
@@ -45,6 +46,9 @@ function(flightsim_generate_solver target)
   set(extra)
   if(ARG_PARAMETERIZED)
     set(extra --parameterized)
+  endif()
+  if(ARG_TRIG)
+    list(APPEND extra --trig ${ARG_TRIG})
   endif()
   get_target_property(templates flightsim::flightsim-codegen FLIGHTSIM_TEMPLATE_FILES)
   get_target_property(templates_dir flightsim::flightsim-codegen FLIGHTSIM_TEMPLATE_DIR)

@@ -65,24 +65,24 @@ inline float round_magic(float) { return 12582912.0f; }
 /// rounded part; the partial remainders are carried as exact sums (two_sum).
 template <typename T>
 inline void reduce(const T& x, T& k, T& r, T& r_lo, double) {
-  k = round_to_integer(x * T(0.6366197723675814), T(round_magic(0.0)));
+  k = round_to_integer<T>(x * T(0.6366197723675814), T(round_magic(0.0)));
   const T r1 = x - k * T(1.5707963267923333);  // exact: k * part is exact and Sterbenz applies
   T r2, e2, r3, e3;
-  two_sum(r1, -(k * T(2.5633441515839558e-12)), r2, e2);
-  two_sum(r2, -(k * T(1.0562999066944068e-23)), r3, e3);
-  two_sum(r3, (e2 + e3) - k * T(4.3359050650618903e-35), r, r_lo);
+  two_sum<T>(r1, -(k * T(2.5633441515839558e-12)), r2, e2);
+  two_sum<T>(r2, -(k * T(1.0562999066944068e-23)), r3, e3);
+  two_sum<T>(r3, (e2 + e3) - k * T(4.3359050650618903e-35), r, r_lo);
 }
 
 /// As above for float: four 11-bit parts (k * part exact for |k| < 2^13, |x| < 12867) and a fifth.
 template <typename T>
 inline void reduce(const T& x, T& k, T& r, T& r_lo, float) {
-  k = round_to_integer(x * T(0.63661975f), T(round_magic(0.0f)));
+  k = round_to_integer<T>(x * T(0.63661975f), T(round_magic(0.0f)));
   const T r1 = x - k * T(1.5703125f);
   T r2, e2, r3, e3, r4, e4;
-  two_sum(r1, -(k * T(0.0004837513f)), r2, e2);
-  two_sum(r2, -(k * T(7.5495336e-08f)), r3, e3);
-  two_sum(r3, -(k * T(2.563283e-12f)), r4, e4);
-  two_sum(r4, ((e2 + e3) + e4) - k * T(6.123234e-17f), r, r_lo);
+  two_sum<T>(r1, -(k * T(0.0004837513f)), r2, e2);
+  two_sum<T>(r2, -(k * T(7.5495336e-08f)), r3, e3);
+  two_sum<T>(r3, -(k * T(2.563283e-12f)), r4, e4);
+  two_sum<T>(r4, ((e2 + e3) + e4) - k * T(6.123234e-17f), r, r_lo);
 }
 
 /// Minimax polynomials in z = r^2 on |r| <= pi/4 (plus the margin of reduce):
@@ -108,10 +108,10 @@ inline T cos_tail(const T& z, float) {
 /// found by rounding (k + 1/2) / 2, and turned into exact 0/1 multipliers, so there is no branch.
 template <typename T>
 inline SinCos<T> place_in_quadrant(const T& k, const T& s, const T& c, const T& magic) {
-  const T k_half = round_to_integer(k * T(0.5) + T(0.25), magic);  // ceil(k / 2)
+  const T k_half = round_to_integer<T>(k * T(0.5) + T(0.25), magic);  // ceil(k / 2)
   const T odd = k_half + k_half - k;                               // k mod 2
   const T k_floor_half = k_half - odd;                             // floor(k / 2)
-  const T k_quarter = round_to_integer(k_floor_half * T(0.5) + T(0.25), magic);
+  const T k_quarter = round_to_integer<T>(k_floor_half * T(0.5) + T(0.25), magic);
   const T high = k_quarter + k_quarter - k_floor_half;  // bit 1 of k
   const T even = T(1) - odd;
   const T sign = T(1) - (high + high);

@@ -44,7 +44,8 @@ std::string emit(const Graph& g, const codegen::FileSpec& file, const std::vecto
 
 /// Three templated functions: a by-value vector result with a sin/cos pair, every scalar op kind
 /// with literals, and out-parameters with an unused input, a bare-input and a constant output.
-std::string templated_functions() {
+/// `inline_trig` false: sin and cos spelled as std::sin, std::cos (flightsim-codegen --trig std).
+std::string templated_functions(bool inline_trig = true) {
   Graph g;
   const Expr theta = sym::symbol(g, "theta"), x = sym::symbol(g, "x"), y = sym::symbol(g, "y");
   const Expr c = sym::cos(theta), s = sym::sin(theta);
@@ -74,7 +75,8 @@ std::string templated_functions() {
                                "tests/codegen/emit_golden_test.cpp",
                                "",
                                {},
-                               kRegenerateGolden};
+                               kRegenerateGolden,
+                               inline_trig};
   return emit(g, file, specs);
 }
 
@@ -168,6 +170,15 @@ TEST_CASE("Templated functions render exactly as the approved golden file", "[go
 
 TEST_CASE("A fixed-scalar header with a parameter struct renders exactly as the approved golden file", "[golden]") {
   check_golden("fixed_scalar_with_struct.h", fixed_scalar_with_struct());
+}
+
+TEST_CASE("With --trig std, sin and cos are the standard library's and the header carries no kernel", "[golden]") {
+  const std::string with_kernel = templated_functions(true), with_std = templated_functions(false);
+  CHECK(with_kernel.find("const SinCos<T> sc0 = sin_cos(theta);") != std::string::npos);
+  CHECK(with_kernel.find("std::sin") == std::string::npos);
+  CHECK(with_std.find("std::cos(theta)") != std::string::npos);
+  CHECK(with_std.find("std::sin(theta)") != std::string::npos);
+  CHECK(with_std.find("sin_cos") == std::string::npos);
 }
 
 TEST_CASE("Emitting the same specs twice gives the same bytes", "[golden]") {

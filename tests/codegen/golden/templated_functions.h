@@ -17,6 +17,130 @@ namespace flightsim { namespace golden { namespace templated {
 template <typename Scalar, int N>
 using Vec = Eigen::Matrix<Scalar, N, 1>;
 
+/// sin and cos of one angle, from one shared range reduction.
+template <typename T>
+struct SinCos {
+  T sin;
+  T cos;
+};
+
+namespace sin_cos_detail {
+
+/// The real type whose coefficients a scalar type uses: T itself, or T::Scalar for packet types.
+template <typename...>
+struct Void {
+  using type = void;
+};
+template <typename T, typename = void>
+struct RealOf {
+  using type = T;
+};
+template <typename T>
+struct RealOf<T, typename Void<typename T::Scalar>::type> {
+  using type = typename T::Scalar;
+};
+
+/// v rounded to the nearest integer (ties to even) for |v| < magic / 3, magic = 1.5 * 2^(digits - 1):
+/// adding magic leaves no fraction bits, subtracting it again is exact.
+template <typename T>
+inline T round_to_integer(const T& v, const T& magic) {
+  return (v + magic) - magic;
+}
+
+/// sum + error == a + b exactly (Knuth's TwoSum: no branch, no assumption on which is larger).
+template <typename T>
+inline void two_sum(const T& a, const T& b, T& sum, T& error) {
+  sum = a + b;
+  const T b_part = sum - a;
+  const T a_part = sum - b_part;
+  error = (a - a_part) + (b - b_part);
+}
+
+/// 1.5 * 2^(digits - 1): see round_to_integer.
+inline double round_magic(double) { return 6755399441055744.0; }
+inline float round_magic(float) { return 12582912.0f; }
+
+/// x = k pi/2 + (r + r_lo) with k an integer and |r| <= pi/4 (1 + 2^-30): Cody-Waite with pi/2 split
+/// into three 37-bit parts, so that k * part is exact for |k| < 2^16 (|x| < 102900), and a fourth
+/// rounded part; the partial remainders are carried as exact sums (two_sum).
+template <typename T>
+inline void reduce(const T& x, T& k, T& r, T& r_lo, double) {
+  k = round_to_integer<T>(x * T(0.6366197723675814), T(round_magic(0.0)));
+  const T r1 = x - k * T(1.5707963267923333);  // exact: k * part is exact and Sterbenz applies
+  T r2, e2, r3, e3;
+  two_sum<T>(r1, -(k * T(2.5633441515839558e-12)), r2, e2);
+  two_sum<T>(r2, -(k * T(1.0562999066944068e-23)), r3, e3);
+  two_sum<T>(r3, (e2 + e3) - k * T(4.3359050650618903e-35), r, r_lo);
+}
+
+/// As above for float: four 11-bit parts (k * part exact for |k| < 2^13, |x| < 12867) and a fifth.
+template <typename T>
+inline void reduce(const T& x, T& k, T& r, T& r_lo, float) {
+  k = round_to_integer<T>(x * T(0.63661975f), T(round_magic(0.0f)));
+  const T r1 = x - k * T(1.5703125f);
+  T r2, e2, r3, e3, r4, e4;
+  two_sum<T>(r1, -(k * T(0.0004837513f)), r2, e2);
+  two_sum<T>(r2, -(k * T(7.5495336e-08f)), r3, e3);
+  two_sum<T>(r3, -(k * T(2.563283e-12f)), r4, e4);
+  two_sum<T>(r4, ((e2 + e3) + e4) - k * T(6.123234e-17f), r, r_lo);
+}
+
+/// Minimax polynomials in z = r^2 on |r| <= pi/4 (plus the margin of reduce):
+/// sin r = r + r^3 sin_tail(z), cos r = 1 - z/2 + z^2 cos_tail(z).
+template <typename T>
+inline T sin_tail(const T& z, double) {
+  return T(-0.1666666666666663) + z * (T(0.008333333333322118) + z * (T(-0.00019841269829589544) + z * (T(2.755731362138769e-06) + z * (T(-2.5050747763147912e-08) + z * T(1.5896230173630036e-10)))));
+}
+template <typename T>
+inline T cos_tail(const T& z, double) {
+  return T(0.041666666666666595) + z * (T(-0.0013888888888873056) + z * (T(2.480158728885172e-05) + z * (T(-2.755731417930166e-07) + z * (T(2.0875700842632504e-09) + z * T(-1.1358536554891502e-11)))));
+}
+template <typename T>
+inline T sin_tail(const T& z, float) {
+  return T(-0.16666654f) + z * (T(0.008332143f) + z * T(-0.00019512736f));
+}
+template <typename T>
+inline T cos_tail(const T& z, float) {
+  return T(0.041666646f) + z * (T(-0.0013887291f) + z * T(2.4430246e-05f));
+}
+
+/// (sin, cos) of k pi/2 + r from those of r: bit 0 of k swaps them, bit 1 negates both. The bits are
+/// found by rounding (k + 1/2) / 2, and turned into exact 0/1 multipliers, so there is no branch.
+template <typename T>
+inline SinCos<T> place_in_quadrant(const T& k, const T& s, const T& c, const T& magic) {
+  const T k_half = round_to_integer<T>(k * T(0.5) + T(0.25), magic);  // ceil(k / 2)
+  const T odd = k_half + k_half - k;                               // k mod 2
+  const T k_floor_half = k_half - odd;                             // floor(k / 2)
+  const T k_quarter = round_to_integer<T>(k_floor_half * T(0.5) + T(0.25), magic);
+  const T high = k_quarter + k_quarter - k_floor_half;  // bit 1 of k
+  const T even = T(1) - odd;
+  const T sign = T(1) - (high + high);
+  return SinCos<T>{sign * (s * even + c * odd), sign * (c * even - s * odd)};
+}
+
+template <typename T, typename Real>
+inline SinCos<T> sin_cos(const T& x, Real precision) {
+  T k, r, r_lo;
+  reduce(x, k, r, r_lo, precision);
+  const T z = r * r;
+  const T half_z = T(0.5) * z;
+  // sin(r + r_lo) = sin r + r_lo cos r, with cos r = 1 - z/2 to the accuracy r_lo needs.
+  const T s = r + ((r * z) * sin_tail(z, precision) + (r_lo - half_z * r_lo));
+  // 1 - z/2 is rounded; its rounding error (1 - w) - z/2 is exact and added back.
+  const T w = T(1) - half_z;
+  const T c = w + (((T(1) - w) - half_z) + ((z * z) * cos_tail(z, precision) - r * r_lo));
+  return place_in_quadrant(k, s, c, T(round_magic(precision)));
+}
+
+}  // namespace sin_cos_detail
+
+/// sin(x) and cos(x) with one range reduction: branch-free, + - * only (so it works lane-wise for
+/// packet scalars), within 1.25 ulp for |x| < 102900 (double) / 12867 (float); NaN for NaN and +-Inf.
+template <typename T>
+inline SinCos<T> sin_cos(const T& x) noexcept {
+  return sin_cos_detail::sin_cos(x, typename sin_cos_detail::RealOf<T>::type());
+}
+
 /// Rotates v by angle (counter-clockwise).
 ///
 /// Inputs:
@@ -32,8 +156,9 @@ inline Vec<T, 2> rotate_2d(const Vec<T, 1>& angle, const Vec<T, 2>& v) noexcept 
   const T x = v(0);
   const T y = v(1);
   // Intermediates (8)
-  const T t0 = std::cos(theta);
-  const T t1 = std::sin(theta);
+  const SinCos<T> sc0 = sin_cos(theta);
+  const T t0 = sc0.cos;
+  const T t1 = sc0.sin;
   const T t2 = y * t0;
   const T t3 = x * t1;
   const T t4 = t2 + t3;

@@ -50,6 +50,15 @@ else()
                  "(apt-get install qemu-system-arm)")
 endif()
 
+# The default machine generated with --trig std: its instruction counts are the table's column without
+# the inline sin_cos kernel.
+flightsim_generate_solver(firmware_std_trig_solver CONFIG ${PROJECT_SOURCE_DIR}/params/default_params.json
+                          NAME default_solver NAMESPACE flightsim::gen_default TRIG std)
+if(FLIGHTSIM_QEMU_ARM AND FLIGHTSIM_PYTHON3)
+  list(APPEND firmware_count_args
+       -DCOMPARE_HEADER=${CMAKE_CURRENT_BINARY_DIR}/firmware_std_trig_solver_generated/default_solver.hpp)
+endif()
+
 set(firmware_common_args
   -DCXX=${FLIGHTSIM_ARM_CXX} -DNM=${FLIGHTSIM_ARM_NM} -DSIZE=${FLIGHTSIM_ARM_SIZE}
   -DFLAGS=${firmware_flags_arg} -DSYSTEM_INCLUDES=${firmware_eigen_arg})
@@ -88,7 +97,7 @@ foreach(entry IN LISTS firmware_user_machines)
   set_tests_properties(firmware.cortex_m4f_user_${machine}_solver PROPERTIES LABELS firmware TIMEOUT 300)
 endforeach()
 # The headers must exist when ctest runs the checks.
-add_custom_target(firmware_user_solvers ALL DEPENDS ${firmware_user_targets})
+add_custom_target(firmware_user_solvers ALL DEPENDS ${firmware_user_targets} firmware_std_trig_solver_generate)
 
 # The checker's self-test: the canary's planted defects must each be reported.
 add_test(NAME firmware.check_reports_double_and_heap_use

@@ -31,6 +31,8 @@ import sys
 TOLERANCES = {"leg_lengths": 2e-5, "inverse_dynamics": 2e-4, "inverse_dynamics_torques": 2e-4}
 TRACE_PC = re.compile(rb"^Trace \d+: \S+ \[[0-9a-f]+/([0-9a-f]+)/")
 FUNCTION_NAME = re.compile(r"flightsim::gen_default::(\w+)<float>\(")
+# The inline sin_cos kernel and its helpers: part of the solver's code, but not called by the probe.
+KERNEL_NAME = re.compile(r"flightsim::gen_default::sin_cos(_detail::\w+)?<")
 
 
 class Image:
@@ -51,7 +53,9 @@ class Image:
             address, size, _, name = fields
             address = int(address, 16) & ~1  # Thumb bit
             match = FUNCTION_NAME.search(name)
-            if match:
+            if KERNEL_NAME.search(name):
+                ranges.append((address, address + int(size, 16)))
+            elif match:
                 self.entries[address] = match.group(1)
                 ranges.append((address, address + int(size, 16)))
         if len(marks) != 2 or not self.entries:

@@ -71,21 +71,15 @@ Datasheet compute_datasheet(const PoseEvaluator& evaluator, const DatasheetReque
   const std::array<double, 3> translation_cap{reach, reach, reach};
   const std::array<double, 3> rotation_cap{std::numbers::pi, std::numbers::pi, std::numbers::pi};
 
+  // Coordinates first..first+2 around `seed`, the first box from their excursions.
+  auto scan = [&](const params::Vec6& seed, int first, const std::array<double, 3>& cap, std::string_view name) {
+    const RegionRequest region{
+        seed, {first, first + 1, first + 2}, first_half_widths(sheet.excursions, first, cap), cap, request.resolution};
+    return scan_region(evaluator, region, stage(name));
+  };
   const auto start = std::chrono::steady_clock::now();
-  sheet.translation = scan_region(evaluator,
-                                  {request.translation_seed(),
-                                   {0, 1, 2},
-                                   first_half_widths(sheet.excursions, 0, translation_cap),
-                                   translation_cap,
-                                   request.resolution},
-                                  stage("translation workspace"));
-  sheet.orientation = scan_region(evaluator,
-                                  {request.orientation_seed(),
-                                   {3, 4, 5},
-                                   first_half_widths(sheet.excursions, 3, rotation_cap),
-                                   rotation_cap,
-                                   request.resolution},
-                                  stage("orientation workspace"));
+  sheet.translation = scan(request.translation_seed(), 0, translation_cap, "translation workspace");
+  sheet.orientation = scan(request.orientation_seed(), 3, rotation_cap, "orientation workspace");
   sheet.scan_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   sheet.poses_evaluated = sheet.translation.poses_evaluated + sheet.orientation.poses_evaluated;
   return sheet;

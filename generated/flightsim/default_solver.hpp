@@ -152,6 +152,8 @@ inline SinCos<T> sin_cos(const T& x) noexcept {
 /// Operations after CSE: 461 (add/sub 195, mul 240, div 11, sqrt 5, sin/cos 0, neg/copysign 10).
 template <typename T>
 inline Vec<T, 6> solve_6x6(const Eigen::Matrix<T, 6, 6>& A, const Vec<T, 6>& b) noexcept {
+  using std::sqrt;
+  using std::copysign;
   // Inputs (42)
   const T a00 = A(0, 0);
   const T a01 = A(0, 1);
@@ -207,8 +209,8 @@ inline Vec<T, 6> solve_6x6(const Eigen::Matrix<T, 6, 6>& A, const Vec<T, 6>& b) 
   const T t8 = t0 + t7;
   const T t9 = a50 * a50;
   const T t10 = t8 + t9;
-  const T t11 = std::sqrt(t10);
-  const T t12 = std::copysign(t11, a00);
+  const T t11 = sqrt(t10);
+  const T t12 = copysign(t11, a00);
   const T t13 = a00 + t12;
   const T t14 = t12 * t13;
   const T t15 = T(1) / t14;
@@ -257,8 +259,8 @@ inline Vec<T, 6> solve_6x6(const Eigen::Matrix<T, 6, 6>& A, const Vec<T, 6>& b) 
   const T t58 = t57 * t57;
   const T t59 = t55 + t58;
   const T t60 = t46 + t59;
-  const T t61 = std::sqrt(t60);
-  const T t62 = std::copysign(t61, t45);
+  const T t61 = sqrt(t60);
+  const T t62 = copysign(t61, t45);
   const T t63 = t45 + t62;
   const T t64 = t63 * t62;
   const T t65 = T(1) / t64;
@@ -333,8 +335,8 @@ inline Vec<T, 6> solve_6x6(const Eigen::Matrix<T, 6, 6>& A, const Vec<T, 6>& b) 
   const T t134 = t130 + t133;
   const T t135 = t119 * t119;
   const T t136 = t134 + t135;
-  const T t137 = std::sqrt(t136);
-  const T t138 = std::copysign(t137, t127);
+  const T t137 = sqrt(t136);
+  const T t138 = copysign(t137, t127);
   const T t139 = t127 + t138;
   const T t140 = t83 * t51;
   const T t141 = t74 - t140;
@@ -409,8 +411,8 @@ inline Vec<T, 6> solve_6x6(const Eigen::Matrix<T, 6, 6>& A, const Vec<T, 6>& b) 
   const T t210 = t209 * t209;
   const T t211 = t207 + t210;
   const T t212 = t204 + t211;
-  const T t213 = std::sqrt(t212);
-  const T t214 = std::copysign(t213, t209);
+  const T t213 = sqrt(t212);
+  const T t214 = copysign(t213, t209);
   const T t215 = t214 + t209;
   const T t216 = t215 * t214;
   const T t217 = T(1) / t216;
@@ -493,8 +495,8 @@ inline Vec<T, 6> solve_6x6(const Eigen::Matrix<T, 6, 6>& A, const Vec<T, 6>& b) 
   const T t294 = t293 * t293;
   const T t295 = t291 * t291;
   const T t296 = t294 + t295;
-  const T t297 = std::sqrt(t296);
-  const T t298 = std::copysign(t297, t293);
+  const T t297 = sqrt(t296);
+  const T t298 = copysign(t297, t293);
   const T t299 = t293 + t298;
   const T t300 = t227 * t206;
   const T t301 = t222 - t300;
@@ -678,6 +680,7 @@ inline Vec<T, 6> solve_6x6(const Eigen::Matrix<T, 6, 6>& A, const Vec<T, 6>& b) 
 /// Operations after CSE: 116 (add/sub 62, mul 42, div 0, sqrt 6, sin/cos 6, neg/copysign 0).
 template <typename T>
 inline Vec<T, 6> leg_lengths(const Vec<T, 6>& pose) noexcept {
+  using std::sqrt;
   // Inputs (6)
   const T q1 = pose(0);
   const T q2 = pose(1);
@@ -731,7 +734,7 @@ inline Vec<T, 6> leg_lengths(const Vec<T, 6>& pose) noexcept {
   const T t39 = t38 * t38;
   const T t40 = t26 + t39;
   const T t41 = t18 + t40;
-  const T t42 = std::sqrt(t41);
+  const T t42 = sqrt(t41);
   const T t43 = t11 + t15;
   const T t44 = T(0.45) * t14;
   const T t45 = T(0.37527767497325676) * t10;
@@ -757,7 +760,7 @@ inline Vec<T, 6> leg_lengths(const Vec<T, 6>& pose) noexcept {
   const T t65 = t64 * t64;
   const T t66 = t57 + t65;
   const T t67 = t49 + t66;
-  const T t68 = std::sqrt(t67);
+  const T t68 = sqrt(t67);
   const T t69 = T(0.125) + q2;
   const T t70 = t53 + t52;
   const T t71 = t69 - t70;
@@ -771,7 +774,7 @@ inline Vec<T, 6> leg_lengths(const Vec<T, 6>& pose) noexcept {
   const T t79 = t0 - t78;
   const T t80 = t79 * t79;
   const T t81 = t77 + t80;
-  const T t82 = std::sqrt(t81);
+  const T t82 = sqrt(t81);
   const T t83 = q2 - T(0.125);
   const T t84 = t54 + t83;
   const T t85 = t84 * t84;
@@ -781,7 +784,7 @@ inline Vec<T, 6> leg_lengths(const Vec<T, 6>& pose) noexcept {
   const T t89 = t0 + t46;
   const T t90 = t89 * t89;
   const T t91 = t88 + t90;
-  const T t92 = std::sqrt(t91);
+  const T t92 = sqrt(t91);
   const T t93 = t70 - t37;
   const T t94 = q2 - T(0.775);
   const T t95 = t93 + t94;
@@ -794,7 +797,7 @@ inline Vec<T, 6> leg_lengths(const Vec<T, 6>& pose) noexcept {
   const T t102 = t0 + t101;
   const T t103 = t102 * t102;
   const T t104 = t100 + t103;
-  const T t105 = std::sqrt(t104);
+  const T t105 = sqrt(t104);
   const T t106 = t61 + t24;
   const T t107 = t106 * t106;
   const T t108 = q2 - T(0.65);
@@ -804,7 +807,7 @@ inline Vec<T, 6> leg_lengths(const Vec<T, 6>& pose) noexcept {
   const T t112 = t43 + t0;
   const T t113 = t112 * t112;
   const T t114 = t111 + t113;
-  const T t115 = std::sqrt(t114);
+  const T t115 = sqrt(t114);
   // Outputs
   Vec<T, 6> lengths;
   lengths(0) = t115;
@@ -826,6 +829,7 @@ inline Vec<T, 6> leg_lengths(const Vec<T, 6>& pose) noexcept {
 /// Operations after CSE: 318 (add/sub 140, mul 160, div 6, sqrt 6, sin/cos 6, neg/copysign 0).
 template <typename T>
 inline Eigen::Matrix<T, 6, 6> leg_jacobian(const Vec<T, 6>& pose) noexcept {
+  using std::sqrt;
   // Inputs (6)
   const T q1 = pose(0);
   const T q2 = pose(1);
@@ -894,7 +898,7 @@ inline Eigen::Matrix<T, 6, 6> leg_jacobian(const Vec<T, 6>& pose) noexcept {
   const T t54 = t17 * t17;
   const T t55 = t53 + t54;
   const T t56 = t52 + t55;
-  const T t57 = std::sqrt(t56);
+  const T t57 = sqrt(t56);
   const T t58 = T(1) / t57;
   const T t59 = t51 * t58;
   const T t60 = t3 * t2;
@@ -954,7 +958,7 @@ inline Eigen::Matrix<T, 6, 6> leg_jacobian(const Vec<T, 6>& pose) noexcept {
   const T t114 = t113 * t113;
   const T t115 = t106 + t114;
   const T t116 = t98 + t115;
-  const T t117 = std::sqrt(t116);
+  const T t117 = sqrt(t116);
   const T t118 = T(1) / t117;
   const T t119 = T(0.45) * t10;
   const T t120 = T(0.37527767497325676) * t14;
@@ -1030,7 +1034,7 @@ inline Eigen::Matrix<T, 6, 6> leg_jacobian(const Vec<T, 6>& pose) noexcept {
   const T t190 = t188 + t189;
   const T t191 = t185 * t185;
   const T t192 = t190 + t191;
-  const T t193 = std::sqrt(t192);
+  const T t193 = sqrt(t192);
   const T t194 = T(1) / t193;
   const T t195 = t187 * t194;
   const T t196 = t153 - t154;
@@ -1059,7 +1063,7 @@ inline Eigen::Matrix<T, 6, 6> leg_jacobian(const Vec<T, 6>& pose) noexcept {
   const T t219 = t44 + t95;
   const T t220 = t219 * t219;
   const T t221 = t218 + t220;
-  const T t222 = std::sqrt(t221);
+  const T t222 = sqrt(t221);
   const T t223 = T(1) / t222;
   const T t224 = t126 - t125;
   const T t225 = t224 * t216;
@@ -1093,7 +1097,7 @@ inline Eigen::Matrix<T, 6, 6> leg_jacobian(const Vec<T, 6>& pose) noexcept {
   const T t253 = t44 + t252;
   const T t254 = t253 * t253;
   const T t255 = t251 + t254;
-  const T t256 = std::sqrt(t255);
+  const T t256 = sqrt(t255);
   const T t257 = T(1) / t256;
   const T t258 = t120 - t119;
   const T t259 = t258 - t20;
@@ -1139,7 +1143,7 @@ inline Eigen::Matrix<T, 6, 6> leg_jacobian(const Vec<T, 6>& pose) noexcept {
   const T t299 = t297 + t298;
   const T t300 = t294 * t294;
   const T t301 = t299 + t300;
-  const T t302 = std::sqrt(t301);
+  const T t302 = sqrt(t301);
   const T t303 = T(1) / t302;
   const T t304 = t296 * t303;
   const T t305 = t143 * t289;
@@ -1207,6 +1211,7 @@ inline Eigen::Matrix<T, 6, 6> leg_jacobian(const Vec<T, 6>& pose) noexcept {
 /// Operations after CSE: 252 (add/sub 126, mul 108, div 6, sqrt 6, sin/cos 6, neg/copysign 0).
 template <typename T>
 inline Vec<T, 6> leg_rates(const Vec<T, 6>& pose, const Vec<T, 6>& pose_rate) noexcept {
+  using std::sqrt;
   // Inputs (12)
   const T q1 = pose(0);
   const T q2 = pose(1);
@@ -1329,7 +1334,7 @@ inline Vec<T, 6> leg_rates(const Vec<T, 6>& pose, const Vec<T, 6>& pose_rate) no
   const T t102 = t96 * t96;
   const T t103 = t101 + t102;
   const T t104 = t100 + t103;
-  const T t105 = std::sqrt(t104);
+  const T t105 = sqrt(t104);
   const T t106 = T(1) / t105;
   const T t107 = t99 * t106;
   const T t108 = t11 + t15;
@@ -1357,7 +1362,7 @@ inline Vec<T, 6> leg_rates(const Vec<T, 6>& pose, const Vec<T, 6>& pose_rate) no
   const T t130 = t129 * t129;
   const T t131 = t122 + t130;
   const T t132 = t114 + t131;
-  const T t133 = std::sqrt(t132);
+  const T t133 = sqrt(t132);
   const T t134 = T(1) / t133;
   const T t135 = t75 - t83;
   const T t136 = T(0.45) * t82;
@@ -1396,7 +1401,7 @@ inline Vec<T, 6> leg_rates(const Vec<T, 6>& pose, const Vec<T, 6>& pose_rate) no
   const T t169 = t0 - t168;
   const T t170 = t169 * t169;
   const T t171 = t167 + t170;
-  const T t172 = std::sqrt(t171);
+  const T t172 = sqrt(t171);
   const T t173 = T(1) / t172;
   const T t174 = t137 - t136;
   const T t175 = qd2 - t174;
@@ -1427,7 +1432,7 @@ inline Vec<T, 6> leg_rates(const Vec<T, 6>& pose, const Vec<T, 6>& pose_rate) no
   const T t200 = t198 + t199;
   const T t201 = t194 * t194;
   const T t202 = t200 + t201;
-  const T t203 = std::sqrt(t202);
+  const T t203 = sqrt(t202);
   const T t204 = T(1) / t203;
   const T t205 = t197 * t204;
   const T t206 = t181 - t42;
@@ -1453,7 +1458,7 @@ inline Vec<T, 6> leg_rates(const Vec<T, 6>& pose, const Vec<T, 6>& pose_rate) no
   const T t226 = t224 + t225;
   const T t227 = t209 * t209;
   const T t228 = t226 + t227;
-  const T t229 = std::sqrt(t228);
+  const T t229 = sqrt(t228);
   const T t230 = T(1) / t229;
   const T t231 = t223 * t230;
   const T t232 = t126 + t61;
@@ -1473,7 +1478,7 @@ inline Vec<T, 6> leg_rates(const Vec<T, 6>& pose, const Vec<T, 6>& pose_rate) no
   const T t246 = t244 + t245;
   const T t247 = t241 * t241;
   const T t248 = t246 + t247;
-  const T t249 = std::sqrt(t248);
+  const T t249 = sqrt(t248);
   const T t250 = T(1) / t249;
   const T t251 = t243 * t250;
   // Outputs
@@ -1499,6 +1504,7 @@ inline Vec<T, 6> leg_rates(const Vec<T, 6>& pose, const Vec<T, 6>& pose_rate) no
 /// Operations after CSE: 490 (add/sub 244, mul 228, div 6, sqrt 6, sin/cos 6, neg/copysign 0).
 template <typename T>
 inline Vec<T, 6> leg_accelerations(const Vec<T, 6>& pose, const Vec<T, 6>& pose_rate, const Vec<T, 6>& pose_acc) noexcept {
+  using std::sqrt;
   // Inputs (18)
   const T q1 = pose(0);
   const T q2 = pose(1);
@@ -1739,7 +1745,7 @@ inline Vec<T, 6> leg_accelerations(const Vec<T, 6>& pose, const Vec<T, 6>& pose_
   const T t214 = t168 * t168;
   const T t215 = t213 + t214;
   const T t216 = t212 + t215;
-  const T t217 = std::sqrt(t216);
+  const T t217 = sqrt(t216);
   const T t218 = T(1) / t217;
   const T t219 = t211 * t218;
   const T t220 = t77 * t96;
@@ -1777,7 +1783,7 @@ inline Vec<T, 6> leg_accelerations(const Vec<T, 6>& pose, const Vec<T, 6>& pose_
   const T t252 = t251 * t251;
   const T t253 = t244 + t252;
   const T t254 = t236 + t253;
-  const T t255 = std::sqrt(t254);
+  const T t255 = sqrt(t254);
   const T t256 = T(1) / t255;
   const T t257 = T(0.45) * t200;
   const T t258 = T(0.37527767497325676) * t204;
@@ -1873,7 +1879,7 @@ inline Vec<T, 6> leg_accelerations(const Vec<T, 6>& pose, const Vec<T, 6>& pose_
   const T t348 = t346 + t347;
   const T t349 = t342 * t342;
   const T t350 = t348 + t349;
-  const T t351 = std::sqrt(t350);
+  const T t351 = sqrt(t350);
   const T t352 = T(1) / t351;
   const T t353 = t345 * t352;
   const T t354 = t332 * t329;
@@ -1895,7 +1901,7 @@ inline Vec<T, 6> leg_accelerations(const Vec<T, 6>& pose, const Vec<T, 6>& pose_
   const T t370 = t67 + t233;
   const T t371 = t370 * t370;
   const T t372 = t369 + t371;
-  const T t373 = std::sqrt(t372);
+  const T t373 = sqrt(t372);
   const T t374 = T(1) / t373;
   const T t375 = qd3 + t291;
   const T t376 = t375 * t375;
@@ -1960,7 +1966,7 @@ inline Vec<T, 6> leg_accelerations(const Vec<T, 6>& pose, const Vec<T, 6>& pose_
   const T t435 = t433 + t434;
   const T t436 = t426 * t426;
   const T t437 = t435 + t436;
-  const T t438 = std::sqrt(t437);
+  const T t438 = sqrt(t437);
   const T t439 = T(1) / t438;
   const T t440 = t432 * t439;
   const T t441 = t429 * t426;
@@ -1999,7 +2005,7 @@ inline Vec<T, 6> leg_accelerations(const Vec<T, 6>& pose, const Vec<T, 6>& pose_
   const T t474 = t472 + t473;
   const T t475 = t453 * t453;
   const T t476 = t474 + t475;
-  const T t477 = std::sqrt(t476);
+  const T t477 = sqrt(t476);
   const T t478 = T(1) / t477;
   const T t479 = t471 * t478;
   const T t480 = t467 * t464;
@@ -2156,6 +2162,8 @@ inline Vec<T, 6> forward_kinematics(const Vec<T, 6>& legs, const Vec<T, 6>& gues
 /// Operations after CSE: 546 (add/sub 230, mul 290, div 7, sqrt 6, sin/cos 6, neg/copysign 7).
 template <typename T>
 inline T assembly_mode_ok(const Vec<T, 6>& pose) noexcept {
+  using std::sqrt;
+  using std::copysign;
   // Inputs (6)
   const T q1 = pose(0);
   const T q2 = pose(1);
@@ -2221,7 +2229,7 @@ inline T assembly_mode_ok(const Vec<T, 6>& pose) noexcept {
   const T t51 = t38 + t50;
   const T t52 = t21 * t21;
   const T t53 = t51 + t52;
-  const T t54 = std::sqrt(t53);
+  const T t54 = sqrt(t53);
   const T t55 = T(1) / t54;
   const T t56 = t21 * t55;
   const T t57 = t15 - t11;
@@ -2237,7 +2245,7 @@ inline T assembly_mode_ok(const Vec<T, 6>& pose) noexcept {
   const T t67 = t62 + t66;
   const T t68 = t58 * t58;
   const T t69 = t67 + t68;
-  const T t70 = std::sqrt(t69);
+  const T t70 = sqrt(t69);
   const T t71 = T(1) / t70;
   const T t72 = t58 * t71;
   const T t73 = t72 * t59;
@@ -2259,7 +2267,7 @@ inline T assembly_mode_ok(const Vec<T, 6>& pose) noexcept {
   const T t89 = t88 * t88;
   const T t90 = t85 + t89;
   const T t91 = t80 + t90;
-  const T t92 = std::sqrt(t91);
+  const T t92 = sqrt(t91);
   const T t93 = T(1) / t92;
   const T t94 = t93 * t84;
   const T t95 = t0 + t19;
@@ -2272,7 +2280,7 @@ inline T assembly_mode_ok(const Vec<T, 6>& pose) noexcept {
   const T t102 = t101 * t101;
   const T t103 = t99 + t102;
   const T t104 = t96 + t103;
-  const T t105 = std::sqrt(t104);
+  const T t105 = sqrt(t104);
   const T t106 = T(1) / t105;
   const T t107 = t106 * t101;
   const T t108 = t107 * t47;
@@ -2295,7 +2303,7 @@ inline T assembly_mode_ok(const Vec<T, 6>& pose) noexcept {
   const T t125 = t0 - t16;
   const T t126 = t125 * t125;
   const T t127 = t124 + t126;
-  const T t128 = std::sqrt(t127);
+  const T t128 = sqrt(t127);
   const T t129 = T(1) / t128;
   const T t130 = t119 * t129;
   const T t131 = t118 * t130;
@@ -2456,7 +2464,7 @@ inline T assembly_mode_ok(const Vec<T, 6>& pose) noexcept {
   const T t286 = t77 + t0;
   const T t287 = t286 * t286;
   const T t288 = t285 + t287;
-  const T t289 = std::sqrt(t288);
+  const T t289 = sqrt(t288);
   const T t290 = T(1) / t289;
   const T t291 = t280 * t290;
   const T t292 = t77 * t291;
@@ -2678,38 +2686,38 @@ inline T assembly_mode_ok(const Vec<T, 6>& pose) noexcept {
   const T t508 = t494 - t507;
   const T t509 = t508 / T(-0.8196203023015063);
   const T t510 = t509 - t286;
-  const T t511 = std::copysign(t510, T(1));
+  const T t511 = copysign(t510, T(1));
   const T t512 = t510 + t511;
   const T t513 = T(0.5) * t512;
   const T t514 = t509 - t513;
   const T t515 = t514 - t21;
-  const T t516 = std::copysign(t515, T(1));
+  const T t516 = copysign(t515, T(1));
   const T t517 = t515 + t516;
   const T t518 = T(0.5) * t517;
   const T t519 = t514 - t518;
   const T t520 = t519 - t58;
-  const T t521 = std::copysign(t520, T(1));
+  const T t521 = copysign(t520, T(1));
   const T t522 = t521 + t520;
   const T t523 = T(0.5) * t522;
   const T t524 = t519 - t523;
   const T t525 = t524 - t125;
-  const T t526 = std::copysign(t525, T(1));
+  const T t526 = copysign(t525, T(1));
   const T t527 = t526 + t525;
   const T t528 = T(0.5) * t527;
   const T t529 = t524 - t528;
   const T t530 = t529 - t79;
-  const T t531 = std::copysign(t530, T(1));
+  const T t531 = copysign(t530, T(1));
   const T t532 = t531 + t530;
   const T t533 = T(0.5) * t532;
   const T t534 = t529 - t533;
   const T t535 = t534 - t95;
-  const T t536 = std::copysign(t535, T(1));
+  const T t536 = copysign(t535, T(1));
   const T t537 = t535 + t536;
   const T t538 = T(0.5) * t537;
   const T t539 = t534 - t538;
   const T t540 = t4 * t7;
   const T t541 = t539 - t540;
-  const T t542 = std::copysign(t541, T(1));
+  const T t542 = copysign(t541, T(1));
   const T t543 = t541 + t542;
   const T t544 = T(0.5) * t543;
   const T t545 = t539 - t544;
@@ -2755,6 +2763,7 @@ inline T gimbal_determinant(const Vec<T, 9>& q) noexcept {
 /// Operations after CSE: 1215 (add/sub 500, mul 661, div 17, sqrt 11, sin/cos 12, neg/copysign 14).
 template <typename T>
 inline void inverse_dynamics(const Vec<T, 9>& q, const Vec<T, 9>& qd, const Vec<T, 9>& qdd, Vec<T, 6>& F, Vec<T, 3>& M) noexcept {
+  using std::sqrt;
   // Inputs (24)
   const T q1 = q(0);
   const T q2 = q(1);
@@ -3361,7 +3370,7 @@ inline void inverse_dynamics(const Vec<T, 9>& q, const Vec<T, 9>& qd, const Vec<
   const T t571 = t570 * t570;
   const T t572 = t565 + t571;
   const T t573 = t559 + t572;
-  const T t574 = std::sqrt(t573);
+  const T t574 = sqrt(t573);
   const T t575 = T(1) / t574;
   const T t576 = t575 * t570;
   const T t577 = t576 * t562;
@@ -3393,7 +3402,7 @@ inline void inverse_dynamics(const Vec<T, 9>& q, const Vec<T, 9>& qd, const Vec<
   const T t603 = t602 * t602;
   const T t604 = t595 + t603;
   const T t605 = t592 + t604;
-  const T t606 = std::sqrt(t605);
+  const T t606 = sqrt(t605);
   const T t607 = T(1) / t606;
   const T t608 = t607 * t602;
   const T t609 = t585 * t608;
@@ -3413,7 +3422,7 @@ inline void inverse_dynamics(const Vec<T, 9>& q, const Vec<T, 9>& qd, const Vec<
   const T t623 = t554 - t622;
   const T t624 = t623 * t623;
   const T t625 = t621 + t624;
-  const T t626 = std::sqrt(t625);
+  const T t626 = sqrt(t625);
   const T t627 = T(1) / t626;
   const T t628 = t616 * t627;
   const T t629 = t613 * t628;
@@ -3429,7 +3438,7 @@ inline void inverse_dynamics(const Vec<T, 9>& q, const Vec<T, 9>& qd, const Vec<
   const T t639 = t554 + t589;
   const T t640 = t639 * t639;
   const T t641 = t638 + t640;
-  const T t642 = std::sqrt(t641);
+  const T t642 = sqrt(t641);
   const T t643 = T(1) / t642;
   const T t644 = t634 * t643;
   const T t645 = t598 * t644;
@@ -3449,7 +3458,7 @@ inline void inverse_dynamics(const Vec<T, 9>& q, const Vec<T, 9>& qd, const Vec<
   const T t659 = t554 + t658;
   const T t660 = t659 * t659;
   const T t661 = t657 + t660;
-  const T t662 = std::sqrt(t661);
+  const T t662 = sqrt(t661);
   const T t663 = T(1) / t662;
   const T t664 = t653 * t663;
   const T t665 = t650 * t664;
@@ -3466,7 +3475,7 @@ inline void inverse_dynamics(const Vec<T, 9>& q, const Vec<T, 9>& qd, const Vec<
   const T t676 = t586 + t554;
   const T t677 = t676 * t676;
   const T t678 = t675 + t677;
-  const T t679 = std::sqrt(t678);
+  const T t679 = sqrt(t678);
   const T t680 = T(1) / t679;
   const T t681 = t671 * t680;
   const T t682 = t681 * t599;
@@ -4622,6 +4631,7 @@ inline Eigen::Matrix<T, 9, 9> mass_matrix(const Vec<T, 9>& q) noexcept {
 /// Operations after CSE: 1852 (add/sub 744, mul 1078, div 12, sqrt 6, sin/cos 12, neg/copysign 0).
 template <typename T>
 inline Vec<T, 9> forward_dynamics(const Vec<T, 9>& q, const Vec<T, 9>& qd, const Vec<T, 6>& F, const Vec<T, 3>& M) noexcept {
+  using std::sqrt;
   // Inputs (24)
   const T q1 = q(0);
   const T q2 = q(1);
@@ -5854,7 +5864,7 @@ inline Vec<T, 9> forward_dynamics(const Vec<T, 9>& q, const Vec<T, 9>& qd, const
   const T t1197 = t1196 * t1196;
   const T t1198 = t1187 + t1197;
   const T t1199 = t1186 + t1198;
-  const T t1200 = std::sqrt(t1199);
+  const T t1200 = sqrt(t1199);
   const T t1201 = T(1) / t1200;
   const T t1202 = t1185 * t1201;
   const T t1203 = F5 * t1202;
@@ -5868,7 +5878,7 @@ inline Vec<T, 9> forward_dynamics(const Vec<T, 9>& q, const Vec<T, 9>& qd, const
   const T t1211 = t1177 + t1181;
   const T t1212 = t1211 * t1211;
   const T t1213 = t1210 + t1212;
-  const T t1214 = std::sqrt(t1213);
+  const T t1214 = sqrt(t1213);
   const T t1215 = T(1) / t1214;
   const T t1216 = t1211 * t1173;
   const T t1217 = t1162 * t1205;
@@ -5899,7 +5909,7 @@ inline Vec<T, 9> forward_dynamics(const Vec<T, 9>& q, const Vec<T, 9>& qd, const
   const T t1242 = t1236 + t1241;
   const T t1243 = t1233 * t1233;
   const T t1244 = t1242 + t1243;
-  const T t1245 = std::sqrt(t1244);
+  const T t1245 = sqrt(t1244);
   const T t1246 = T(1) / t1245;
   const T t1247 = t1235 * t1246;
   const T t1248 = F2 * t1247;
@@ -5916,7 +5926,7 @@ inline Vec<T, 9> forward_dynamics(const Vec<T, 9>& q, const Vec<T, 9>& qd, const
   const T t1259 = t1257 + t1258;
   const T t1260 = t1252 * t1252;
   const T t1261 = t1259 + t1260;
-  const T t1262 = std::sqrt(t1261);
+  const T t1262 = sqrt(t1261);
   const T t1263 = T(1) / t1262;
   const T t1264 = t1254 * t1263;
   const T t1265 = t1264 * F1;
@@ -5935,7 +5945,7 @@ inline Vec<T, 9> forward_dynamics(const Vec<T, 9>& q, const Vec<T, 9>& qd, const
   const T t1278 = t1275 + t1277;
   const T t1279 = t1272 * t1272;
   const T t1280 = t1278 + t1279;
-  const T t1281 = std::sqrt(t1280);
+  const T t1281 = sqrt(t1280);
   const T t1282 = T(1) / t1281;
   const T t1283 = t1274 * t1282;
   const T t1284 = F4 * t1283;
@@ -5953,7 +5963,7 @@ inline Vec<T, 9> forward_dynamics(const Vec<T, 9>& q, const Vec<T, 9>& qd, const
   const T t1296 = t1290 * t1290;
   const T t1297 = t1295 + t1296;
   const T t1298 = t1293 + t1297;
-  const T t1299 = std::sqrt(t1298);
+  const T t1299 = sqrt(t1298);
   const T t1300 = T(1) / t1299;
   const T t1301 = t1292 * t1300;
   const T t1302 = F6 * t1301;

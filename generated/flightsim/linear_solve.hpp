@@ -28,6 +28,8 @@ using Vec = Eigen::Matrix<Scalar, N, 1>;
 /// Operations after CSE: 461 (add/sub 195, mul 240, div 11, sqrt 5, sin/cos 0, neg/copysign 10).
 template <typename T>
 inline Vec<T, 6> solve_6x6(const Eigen::Matrix<T, 6, 6>& A, const Vec<T, 6>& b) noexcept {
+  using std::sqrt;
+  using std::copysign;
   // Inputs (42)
   const T a00 = A(0, 0);
   const T a01 = A(0, 1);
@@ -83,8 +85,8 @@ inline Vec<T, 6> solve_6x6(const Eigen::Matrix<T, 6, 6>& A, const Vec<T, 6>& b) 
   const T t8 = t0 + t7;
   const T t9 = a50 * a50;
   const T t10 = t8 + t9;
-  const T t11 = std::sqrt(t10);
-  const T t12 = std::copysign(t11, a00);
+  const T t11 = sqrt(t10);
+  const T t12 = copysign(t11, a00);
   const T t13 = a00 + t12;
   const T t14 = t12 * t13;
   const T t15 = T(1) / t14;
@@ -133,8 +135,8 @@ inline Vec<T, 6> solve_6x6(const Eigen::Matrix<T, 6, 6>& A, const Vec<T, 6>& b) 
   const T t58 = t57 * t57;
   const T t59 = t55 + t58;
   const T t60 = t46 + t59;
-  const T t61 = std::sqrt(t60);
-  const T t62 = std::copysign(t61, t45);
+  const T t61 = sqrt(t60);
+  const T t62 = copysign(t61, t45);
   const T t63 = t45 + t62;
   const T t64 = t63 * t62;
   const T t65 = T(1) / t64;
@@ -209,8 +211,8 @@ inline Vec<T, 6> solve_6x6(const Eigen::Matrix<T, 6, 6>& A, const Vec<T, 6>& b) 
   const T t134 = t130 + t133;
   const T t135 = t119 * t119;
   const T t136 = t134 + t135;
-  const T t137 = std::sqrt(t136);
-  const T t138 = std::copysign(t137, t127);
+  const T t137 = sqrt(t136);
+  const T t138 = copysign(t137, t127);
   const T t139 = t127 + t138;
   const T t140 = t83 * t51;
   const T t141 = t74 - t140;
@@ -285,8 +287,8 @@ inline Vec<T, 6> solve_6x6(const Eigen::Matrix<T, 6, 6>& A, const Vec<T, 6>& b) 
   const T t210 = t209 * t209;
   const T t211 = t207 + t210;
   const T t212 = t204 + t211;
-  const T t213 = std::sqrt(t212);
-  const T t214 = std::copysign(t213, t209);
+  const T t213 = sqrt(t212);
+  const T t214 = copysign(t213, t209);
   const T t215 = t214 + t209;
   const T t216 = t215 * t214;
   const T t217 = T(1) / t216;
@@ -369,8 +371,8 @@ inline Vec<T, 6> solve_6x6(const Eigen::Matrix<T, 6, 6>& A, const Vec<T, 6>& b) 
   const T t294 = t293 * t293;
   const T t295 = t291 * t291;
   const T t296 = t294 + t295;
-  const T t297 = std::sqrt(t296);
-  const T t298 = std::copysign(t297, t293);
+  const T t297 = sqrt(t296);
+  const T t298 = copysign(t297, t293);
   const T t299 = t293 + t298;
   const T t300 = t227 * t206;
   const T t301 = t222 - t300;

@@ -237,6 +237,8 @@ inline void for_each_field(Params<T>& p, Visitor&& visit) {
 /// Operations after CSE: 461 (add/sub 195, mul 240, div 11, sqrt 5, sin/cos 0, neg/copysign 10).
 template <typename T>
 inline Vec<T, 6> solve_6x6(const Eigen::Matrix<T, 6, 6>& A, const Vec<T, 6>& b) noexcept {
+  using std::sqrt;
+  using std::copysign;
   // Inputs (42)
   const T a00 = A(0, 0);
   const T a01 = A(0, 1);
@@ -292,8 +294,8 @@ inline Vec<T, 6> solve_6x6(const Eigen::Matrix<T, 6, 6>& A, const Vec<T, 6>& b) 
   const T t8 = t0 + t7;
   const T t9 = a50 * a50;
   const T t10 = t8 + t9;
-  const T t11 = std::sqrt(t10);
-  const T t12 = std::copysign(t11, a00);
+  const T t11 = sqrt(t10);
+  const T t12 = copysign(t11, a00);
   const T t13 = a00 + t12;
   const T t14 = t12 * t13;
   const T t15 = T(1) / t14;
@@ -342,8 +344,8 @@ inline Vec<T, 6> solve_6x6(const Eigen::Matrix<T, 6, 6>& A, const Vec<T, 6>& b) 
   const T t58 = t57 * t57;
   const T t59 = t55 + t58;
   const T t60 = t46 + t59;
-  const T t61 = std::sqrt(t60);
-  const T t62 = std::copysign(t61, t45);
+  const T t61 = sqrt(t60);
+  const T t62 = copysign(t61, t45);
   const T t63 = t45 + t62;
   const T t64 = t63 * t62;
   const T t65 = T(1) / t64;
@@ -418,8 +420,8 @@ inline Vec<T, 6> solve_6x6(const Eigen::Matrix<T, 6, 6>& A, const Vec<T, 6>& b) 
   const T t134 = t130 + t133;
   const T t135 = t119 * t119;
   const T t136 = t134 + t135;
-  const T t137 = std::sqrt(t136);
-  const T t138 = std::copysign(t137, t127);
+  const T t137 = sqrt(t136);
+  const T t138 = copysign(t137, t127);
   const T t139 = t127 + t138;
   const T t140 = t83 * t51;
   const T t141 = t74 - t140;
@@ -494,8 +496,8 @@ inline Vec<T, 6> solve_6x6(const Eigen::Matrix<T, 6, 6>& A, const Vec<T, 6>& b) 
   const T t210 = t209 * t209;
   const T t211 = t207 + t210;
   const T t212 = t204 + t211;
-  const T t213 = std::sqrt(t212);
-  const T t214 = std::copysign(t213, t209);
+  const T t213 = sqrt(t212);
+  const T t214 = copysign(t213, t209);
   const T t215 = t214 + t209;
   const T t216 = t215 * t214;
   const T t217 = T(1) / t216;
@@ -578,8 +580,8 @@ inline Vec<T, 6> solve_6x6(const Eigen::Matrix<T, 6, 6>& A, const Vec<T, 6>& b) 
   const T t294 = t293 * t293;
   const T t295 = t291 * t291;
   const T t296 = t294 + t295;
-  const T t297 = std::sqrt(t296);
-  const T t298 = std::copysign(t297, t293);
+  const T t297 = sqrt(t296);
+  const T t298 = copysign(t297, t293);
   const T t299 = t293 + t298;
   const T t300 = t227 * t206;
   const T t301 = t222 - t300;
@@ -764,6 +766,7 @@ inline Vec<T, 6> solve_6x6(const Eigen::Matrix<T, 6, 6>& A, const Vec<T, 6>& b) 
 /// Operations after CSE: 187 (add/sub 89, mul 86, div 0, sqrt 6, sin/cos 6, neg/copysign 0).
 template <typename T>
 inline Vec<T, 6> leg_lengths(const Params<T>& params, const Vec<T, 6>& pose) noexcept {
+  using std::sqrt;
   // Inputs (43)
   const T h = params.h;
   const T base_hinges_0 = params.base_hinges(0);
@@ -863,7 +866,7 @@ inline Vec<T, 6> leg_lengths(const Params<T>& params, const Vec<T, 6>& pose) noe
   const T t48 = t34 + t47;
   const T t49 = t48 * t48;
   const T t50 = t32 + t49;
-  const T t51 = std::sqrt(t50);
+  const T t51 = sqrt(t50);
   const T t52 = q2 - base_hinges_13;
   const T t53 = platform_hinges_12 * t14;
   const T t54 = t10 * platform_hinges_13;
@@ -890,7 +893,7 @@ inline Vec<T, 6> leg_lengths(const Params<T>& params, const Vec<T, 6>& pose) noe
   const T t75 = t69 + t74;
   const T t76 = t75 * t75;
   const T t77 = t68 + t76;
-  const T t78 = std::sqrt(t77);
+  const T t78 = sqrt(t77);
   const T t79 = q2 - base_hinges_10;
   const T t80 = t10 * platform_hinges_10;
   const T t81 = platform_hinges_9 * t14;
@@ -917,7 +920,7 @@ inline Vec<T, 6> leg_lengths(const Params<T>& params, const Vec<T, 6>& pose) noe
   const T t102 = t96 + t101;
   const T t103 = t102 * t102;
   const T t104 = t95 + t103;
-  const T t105 = std::sqrt(t104);
+  const T t105 = sqrt(t104);
   const T t106 = platform_hinges_8 * t45;
   const T t107 = t38 * platform_hinges_6;
   const T t108 = t42 * platform_hinges_7;
@@ -944,7 +947,7 @@ inline Vec<T, 6> leg_lengths(const Params<T>& params, const Vec<T, 6>& pose) noe
   const T t129 = t128 * t128;
   const T t130 = t121 + t129;
   const T t131 = t113 + t130;
-  const T t132 = std::sqrt(t131);
+  const T t132 = sqrt(t131);
   const T t133 = platform_hinges_3 * t38;
   const T t134 = t42 * platform_hinges_4;
   const T t135 = t133 + t134;
@@ -971,7 +974,7 @@ inline Vec<T, 6> leg_lengths(const Params<T>& params, const Vec<T, 6>& pose) noe
   const T t156 = t155 * t155;
   const T t157 = t148 + t156;
   const T t158 = t140 + t157;
-  const T t159 = std::sqrt(t158);
+  const T t159 = sqrt(t158);
   const T t160 = t33 - base_hinges_2;
   const T t161 = t38 * platform_hinges_0;
   const T t162 = platform_hinges_1 * t42;
@@ -998,7 +1001,7 @@ inline Vec<T, 6> leg_lengths(const Params<T>& params, const Vec<T, 6>& pose) noe
   const T t183 = t182 * t182;
   const T t184 = t175 + t183;
   const T t185 = t167 + t184;
-  const T t186 = std::sqrt(t185);
+  const T t186 = sqrt(t185);
   // Outputs
   Vec<T, 6> lengths;
   lengths(0) = t186;
@@ -1021,6 +1024,7 @@ inline Vec<T, 6> leg_lengths(const Params<T>& params, const Vec<T, 6>& pose) noe
 /// Operations after CSE: 476 (add/sub 186, mul 272, div 6, sqrt 6, sin/cos 6, neg/copysign 0).
 template <typename T>
 inline Eigen::Matrix<T, 6, 6> leg_jacobian(const Params<T>& params, const Vec<T, 6>& pose) noexcept {
+  using std::sqrt;
   // Inputs (43)
   const T h = params.h;
   const T base_hinges_0 = params.base_hinges(0);
@@ -1120,7 +1124,7 @@ inline Eigen::Matrix<T, 6, 6> leg_jacobian(const Params<T>& params, const Vec<T,
   const T t48 = t34 + t47;
   const T t49 = t48 * t48;
   const T t50 = t32 + t49;
-  const T t51 = std::sqrt(t50);
+  const T t51 = sqrt(t50);
   const T t52 = T(1) / t51;
   const T t53 = t37 - t35;
   const T t54 = t53 * platform_hinges_16;
@@ -1201,7 +1205,7 @@ inline Eigen::Matrix<T, 6, 6> leg_jacobian(const Params<T>& params, const Vec<T,
   const T t129 = t123 + t128;
   const T t130 = t129 * t129;
   const T t131 = t122 + t130;
-  const T t132 = std::sqrt(t131);
+  const T t132 = sqrt(t131);
   const T t133 = T(1) / t132;
   const T t134 = platform_hinges_12 * t10;
   const T t135 = t14 * platform_hinges_13;
@@ -1275,7 +1279,7 @@ inline Eigen::Matrix<T, 6, 6> leg_jacobian(const Params<T>& params, const Vec<T,
   const T t203 = t197 + t202;
   const T t204 = t203 * t203;
   const T t205 = t196 + t204;
-  const T t206 = std::sqrt(t205);
+  const T t206 = sqrt(t205);
   const T t207 = T(1) / t206;
   const T t208 = platform_hinges_9 * t10;
   const T t209 = platform_hinges_10 * t14;
@@ -1349,7 +1353,7 @@ inline Eigen::Matrix<T, 6, 6> leg_jacobian(const Params<T>& params, const Vec<T,
   const T t277 = t276 * t276;
   const T t278 = t269 + t277;
   const T t279 = t261 + t278;
-  const T t280 = std::sqrt(t279);
+  const T t280 = sqrt(t279);
   const T t281 = T(1) / t280;
   const T t282 = t10 * platform_hinges_6;
   const T t283 = platform_hinges_7 * t14;
@@ -1437,7 +1441,7 @@ inline Eigen::Matrix<T, 6, 6> leg_jacobian(const Params<T>& params, const Vec<T,
   const T t365 = t345 * t345;
   const T t366 = t364 + t365;
   const T t367 = t363 + t366;
-  const T t368 = std::sqrt(t367);
+  const T t368 = sqrt(t367);
   const T t369 = T(1) / t368;
   const T t370 = t362 * t369;
   const T t371 = platform_hinges_3 * t85;
@@ -1497,7 +1501,7 @@ inline Eigen::Matrix<T, 6, 6> leg_jacobian(const Params<T>& params, const Vec<T,
   const T t425 = t424 * t424;
   const T t426 = t417 + t425;
   const T t427 = t409 + t426;
-  const T t428 = std::sqrt(t427);
+  const T t428 = sqrt(t427);
   const T t429 = T(1) / t428;
   const T t430 = platform_hinges_0 * t42;
   const T t431 = t53 * platform_hinges_1;
@@ -1598,6 +1602,7 @@ inline Eigen::Matrix<T, 6, 6> leg_jacobian(const Params<T>& params, const Vec<T,
 /// Operations after CSE: 389 (add/sub 173, mul 198, div 6, sqrt 6, sin/cos 6, neg/copysign 0).
 template <typename T>
 inline Vec<T, 6> leg_rates(const Params<T>& params, const Vec<T, 6>& pose, const Vec<T, 6>& pose_rate) noexcept {
+  using std::sqrt;
   // Inputs (49)
   const T h = params.h;
   const T base_hinges_0 = params.base_hinges(0);
@@ -1703,7 +1708,7 @@ inline Vec<T, 6> leg_rates(const Params<T>& params, const Vec<T, 6>& pose, const
   const T t48 = t34 + t47;
   const T t49 = t48 * t48;
   const T t50 = t32 + t49;
-  const T t51 = std::sqrt(t50);
+  const T t51 = sqrt(t50);
   const T t52 = T(1) / t51;
   const T t53 = qd4 * t1;
   const T t54 = t53 * t4;
@@ -1830,7 +1835,7 @@ inline Vec<T, 6> leg_rates(const Params<T>& params, const Vec<T, 6>& pose, const
   const T t175 = t173 + t174;
   const T t176 = t164 * t164;
   const T t177 = t175 + t176;
-  const T t178 = std::sqrt(t177);
+  const T t178 = sqrt(t177);
   const T t179 = T(1) / t178;
   const T t180 = t172 * t179;
   const T t181 = t58 * platform_hinges_11;
@@ -1882,7 +1887,7 @@ inline Vec<T, 6> leg_rates(const Params<T>& params, const Vec<T, 6>& pose, const
   const T t227 = t225 + t226;
   const T t228 = t216 * t216;
   const T t229 = t227 + t228;
-  const T t230 = std::sqrt(t229);
+  const T t230 = sqrt(t229);
   const T t231 = T(1) / t230;
   const T t232 = t224 * t231;
   const T t233 = platform_hinges_8 * t45;
@@ -1911,7 +1916,7 @@ inline Vec<T, 6> leg_rates(const Params<T>& params, const Vec<T, 6>& pose, const
   const T t256 = t255 * t255;
   const T t257 = t248 + t256;
   const T t258 = t240 + t257;
-  const T t259 = std::sqrt(t258);
+  const T t259 = sqrt(t258);
   const T t260 = T(1) / t259;
   const T t261 = platform_hinges_7 * t75;
   const T t262 = t67 * platform_hinges_6;
@@ -1963,7 +1968,7 @@ inline Vec<T, 6> leg_rates(const Params<T>& params, const Vec<T, 6>& pose, const
   const T t308 = t307 * t307;
   const T t309 = t300 + t308;
   const T t310 = t292 + t309;
-  const T t311 = std::sqrt(t310);
+  const T t311 = sqrt(t310);
   const T t312 = T(1) / t311;
   const T t313 = platform_hinges_3 * t67;
   const T t314 = platform_hinges_4 * t75;
@@ -2038,7 +2043,7 @@ inline Vec<T, 6> leg_rates(const Params<T>& params, const Vec<T, 6>& pose, const
   const T t383 = t357 * t357;
   const T t384 = t382 + t383;
   const T t385 = t381 + t384;
-  const T t386 = std::sqrt(t385);
+  const T t386 = sqrt(t385);
   const T t387 = T(1) / t386;
   const T t388 = t380 * t387;
   // Outputs
@@ -2065,6 +2070,7 @@ inline Vec<T, 6> leg_rates(const Params<T>& params, const Vec<T, 6>& pose, const
 /// Operations after CSE: 699 (add/sub 315, mul 366, div 6, sqrt 6, sin/cos 6, neg/copysign 0).
 template <typename T>
 inline Vec<T, 6> leg_accelerations(const Params<T>& params, const Vec<T, 6>& pose, const Vec<T, 6>& pose_rate, const Vec<T, 6>& pose_acc) noexcept {
+  using std::sqrt;
   // Inputs (55)
   const T h = params.h;
   const T base_hinges_0 = params.base_hinges(0);
@@ -2381,7 +2387,7 @@ inline Vec<T, 6> leg_accelerations(const Params<T>& params, const Vec<T, 6>& pos
   const T t253 = t251 + t252;
   const T t254 = t203 * t203;
   const T t255 = t253 + t254;
-  const T t256 = std::sqrt(t255);
+  const T t256 = sqrt(t255);
   const T t257 = T(1) / t256;
   const T t258 = t250 * t257;
   const T t259 = t203 * t187;
@@ -2420,7 +2426,7 @@ inline Vec<T, 6> leg_accelerations(const Params<T>& params, const Vec<T, 6>& pos
   const T t292 = t286 + t291;
   const T t293 = t292 * t292;
   const T t294 = t285 + t293;
-  const T t295 = std::sqrt(t294);
+  const T t295 = sqrt(t294);
   const T t296 = T(1) / t295;
   const T t297 = platform_hinges_12 * t222;
   const T t298 = platform_hinges_13 * t236;
@@ -2506,7 +2512,7 @@ inline Vec<T, 6> leg_accelerations(const Params<T>& params, const Vec<T, 6>& pos
   const T t378 = t372 + t377;
   const T t379 = t378 * t378;
   const T t380 = t371 + t379;
-  const T t381 = std::sqrt(t380);
+  const T t381 = sqrt(t380);
   const T t382 = T(1) / t381;
   const T t383 = platform_hinges_9 * t171;
   const T t384 = platform_hinges_10 * t179;
@@ -2592,7 +2598,7 @@ inline Vec<T, 6> leg_accelerations(const Params<T>& params, const Vec<T, 6>& pos
   const T t464 = t463 * t463;
   const T t465 = t456 + t464;
   const T t466 = t448 + t465;
-  const T t467 = std::sqrt(t466);
+  const T t467 = sqrt(t466);
   const T t468 = T(1) / t467;
   const T t469 = platform_hinges_7 * t179;
   const T t470 = t171 * platform_hinges_6;
@@ -2678,7 +2684,7 @@ inline Vec<T, 6> leg_accelerations(const Params<T>& params, const Vec<T, 6>& pos
   const T t550 = t549 * t549;
   const T t551 = t542 + t550;
   const T t552 = t534 + t551;
-  const T t553 = std::sqrt(t552);
+  const T t553 = sqrt(t552);
   const T t554 = T(1) / t553;
   const T t555 = platform_hinges_3 * t171;
   const T t556 = platform_hinges_4 * t179;
@@ -2764,7 +2770,7 @@ inline Vec<T, 6> leg_accelerations(const Params<T>& params, const Vec<T, 6>& pos
   const T t636 = t635 * t635;
   const T t637 = t628 + t636;
   const T t638 = t620 + t637;
-  const T t639 = std::sqrt(t638);
+  const T t639 = sqrt(t638);
   const T t640 = T(1) / t639;
   const T t641 = t171 * platform_hinges_0;
   const T t642 = platform_hinges_1 * t179;
@@ -2971,6 +2977,8 @@ inline Vec<T, 6> forward_kinematics(const Params<T>& params, const Vec<T, 6>& le
 /// Operations after CSE: 1099 (add/sub 464, mul 591, div 19, sqrt 12, sin/cos 6, neg/copysign 7).
 template <typename T>
 inline T assembly_mode_ok(const Params<T>& params, const Vec<T, 6>& pose) noexcept {
+  using std::sqrt;
+  using std::copysign;
   // Inputs (43)
   const T h = params.h;
   const T base_hinges_0 = params.base_hinges(0);
@@ -3070,7 +3078,7 @@ inline T assembly_mode_ok(const Params<T>& params, const Vec<T, 6>& pose) noexce
   const T t48 = t12 * t12;
   const T t49 = t47 + t48;
   const T t50 = t31 + t49;
-  const T t51 = std::sqrt(t50);
+  const T t51 = sqrt(t50);
   const T t52 = T(1) / t51;
   const T t53 = t12 * t52;
   const T t54 = platform_hinges_8 * t27;
@@ -3099,7 +3107,7 @@ inline T assembly_mode_ok(const Params<T>& params, const Vec<T, 6>& pose) noexce
   const T t77 = t76 * t76;
   const T t78 = t69 + t77;
   const T t79 = t61 + t78;
-  const T t80 = std::sqrt(t79);
+  const T t80 = sqrt(t79);
   const T t81 = T(1) / t80;
   const T t82 = t81 * t68;
   const T t83 = platform_hinges_12 * t35;
@@ -3128,7 +3136,7 @@ inline T assembly_mode_ok(const Params<T>& params, const Vec<T, 6>& pose) noexce
   const T t106 = t100 + t105;
   const T t107 = t106 * t106;
   const T t108 = t99 + t107;
-  const T t109 = std::sqrt(t108);
+  const T t109 = sqrt(t108);
   const T t110 = T(1) / t109;
   const T t111 = t110 * t106;
   const T t112 = t87 * t111;
@@ -3161,7 +3169,7 @@ inline T assembly_mode_ok(const Params<T>& params, const Vec<T, 6>& pose) noexce
   const T t139 = t133 + t138;
   const T t140 = t139 * t139;
   const T t141 = t132 + t140;
-  const T t142 = std::sqrt(t141);
+  const T t142 = sqrt(t141);
   const T t143 = T(1) / t142;
   const T t144 = t143 * t130;
   const T t145 = t144 * t138;
@@ -3205,7 +3213,7 @@ inline T assembly_mode_ok(const Params<T>& params, const Vec<T, 6>& pose) noexce
   const T t183 = t174 + t182;
   const T t184 = t166 * t166;
   const T t185 = t183 + t184;
-  const T t186 = std::sqrt(t185);
+  const T t186 = sqrt(t185);
   const T t187 = T(1) / t186;
   const T t188 = t166 * t187;
   const T t189 = t159 * t188;
@@ -3292,7 +3300,7 @@ inline T assembly_mode_ok(const Params<T>& params, const Vec<T, 6>& pose) noexce
   const T t270 = t253 * t253;
   const T t271 = t269 + t270;
   const T t272 = t261 + t271;
-  const T t273 = std::sqrt(t272);
+  const T t273 = sqrt(t272);
   const T t274 = T(1) / t273;
   const T t275 = t253 * t274;
   const T t276 = t275 * t267;
@@ -3608,7 +3616,7 @@ inline T assembly_mode_ok(const Params<T>& params, const Vec<T, 6>& pose) noexce
   const T t586 = t585 + platform_hinges_17;
   const T t587 = t586 * t586;
   const T t588 = t584 + t587;
-  const T t589 = std::sqrt(t588);
+  const T t589 = sqrt(t588);
   const T t590 = T(1) / t589;
   const T t591 = t580 * t590;
   const T t592 = platform_hinges_12 - base_hinges_12;
@@ -3620,7 +3628,7 @@ inline T assembly_mode_ok(const Params<T>& params, const Vec<T, 6>& pose) noexce
   const T t598 = t597 * t597;
   const T t599 = t596 + t598;
   const T t600 = t595 + t599;
-  const T t601 = std::sqrt(t600);
+  const T t601 = sqrt(t600);
   const T t602 = T(1) / t601;
   const T t603 = t592 * t602;
   const T t604 = t591 * t603;
@@ -3637,7 +3645,7 @@ inline T assembly_mode_ok(const Params<T>& params, const Vec<T, 6>& pose) noexce
   const T t615 = t614 * t614;
   const T t616 = t613 + t615;
   const T t617 = t611 + t616;
-  const T t618 = std::sqrt(t617);
+  const T t618 = sqrt(t617);
   const T t619 = T(1) / t618;
   const T t620 = t619 * t610;
   const T t621 = platform_hinges_10 * t620;
@@ -3673,7 +3681,7 @@ inline T assembly_mode_ok(const Params<T>& params, const Vec<T, 6>& pose) noexce
   const T t651 = platform_hinges_8 + t650;
   const T t652 = t651 * t651;
   const T t653 = t649 + t652;
-  const T t654 = std::sqrt(t653);
+  const T t654 = sqrt(t653);
   const T t655 = T(1) / t654;
   const T t656 = t655 * t651;
   const T t657 = t644 * t656;
@@ -3721,7 +3729,7 @@ inline T assembly_mode_ok(const Params<T>& params, const Vec<T, 6>& pose) noexce
   const T t699 = t698 * t698;
   const T t700 = t697 + t699;
   const T t701 = t696 + t700;
-  const T t702 = std::sqrt(t701);
+  const T t702 = sqrt(t701);
   const T t703 = T(1) / t702;
   const T t704 = t693 * t703;
   const T t705 = platform_hinges_3 * t704;
@@ -3832,7 +3840,7 @@ inline T assembly_mode_ok(const Params<T>& params, const Vec<T, 6>& pose) noexce
   const T t810 = t809 * t809;
   const T t811 = t808 + t810;
   const T t812 = t807 + t811;
-  const T t813 = std::sqrt(t812);
+  const T t813 = sqrt(t812);
   const T t814 = T(1) / t813;
   const T t815 = t804 * t814;
   const T t816 = platform_hinges_2 * t815;
@@ -4059,7 +4067,7 @@ inline T assembly_mode_ok(const Params<T>& params, const Vec<T, 6>& pose) noexce
   const T t1037 = t1036 - base_hinges_2;
   const T t1038 = t1035 / t1037;
   const T t1039 = t1033 - t1038;
-  const T t1040 = std::copysign(t1039, T(1));
+  const T t1040 = copysign(t1039, T(1));
   const T t1041 = t1040 + t1039;
   const T t1042 = T(0.5) * t1041;
   const T t1043 = t1033 - t1042;
@@ -4069,7 +4077,7 @@ inline T assembly_mode_ok(const Params<T>& params, const Vec<T, 6>& pose) noexce
   const T t1047 = t1046 - base_hinges_5;
   const T t1048 = t1045 / t1047;
   const T t1049 = t1043 - t1048;
-  const T t1050 = std::copysign(t1049, T(1));
+  const T t1050 = copysign(t1049, T(1));
   const T t1051 = t1049 + t1050;
   const T t1052 = T(0.5) * t1051;
   const T t1053 = t1043 - t1052;
@@ -4079,7 +4087,7 @@ inline T assembly_mode_ok(const Params<T>& params, const Vec<T, 6>& pose) noexce
   const T t1057 = t1056 - base_hinges_8;
   const T t1058 = t1055 / t1057;
   const T t1059 = t1053 - t1058;
-  const T t1060 = std::copysign(t1059, T(1));
+  const T t1060 = copysign(t1059, T(1));
   const T t1061 = t1059 + t1060;
   const T t1062 = T(0.5) * t1061;
   const T t1063 = t1053 - t1062;
@@ -4089,7 +4097,7 @@ inline T assembly_mode_ok(const Params<T>& params, const Vec<T, 6>& pose) noexce
   const T t1067 = t1066 - base_hinges_11;
   const T t1068 = t1065 / t1067;
   const T t1069 = t1063 - t1068;
-  const T t1070 = std::copysign(t1069, T(1));
+  const T t1070 = copysign(t1069, T(1));
   const T t1071 = t1070 + t1069;
   const T t1072 = T(0.5) * t1071;
   const T t1073 = t1063 - t1072;
@@ -4099,7 +4107,7 @@ inline T assembly_mode_ok(const Params<T>& params, const Vec<T, 6>& pose) noexce
   const T t1077 = t1076 - base_hinges_14;
   const T t1078 = t1075 / t1077;
   const T t1079 = t1073 - t1078;
-  const T t1080 = std::copysign(t1079, T(1));
+  const T t1080 = copysign(t1079, T(1));
   const T t1081 = t1079 + t1080;
   const T t1082 = T(0.5) * t1081;
   const T t1083 = t1073 - t1082;
@@ -4109,12 +4117,12 @@ inline T assembly_mode_ok(const Params<T>& params, const Vec<T, 6>& pose) noexce
   const T t1087 = t1086 - base_hinges_17;
   const T t1088 = t1085 / t1087;
   const T t1089 = t1083 - t1088;
-  const T t1090 = std::copysign(t1089, T(1));
+  const T t1090 = copysign(t1089, T(1));
   const T t1091 = t1090 + t1089;
   const T t1092 = T(0.5) * t1091;
   const T t1093 = t1083 - t1092;
   const T t1094 = t1093 - t27;
-  const T t1095 = std::copysign(t1094, T(1));
+  const T t1095 = copysign(t1094, T(1));
   const T t1096 = t1095 + t1094;
   const T t1097 = T(0.5) * t1096;
   const T t1098 = t1093 - t1097;
@@ -4322,6 +4330,7 @@ inline T gimbal_determinant(const Params<T>& params, const Vec<T, 9>& q) noexcep
 /// Operations after CSE: 2804 (add/sub 1284, mul 1470, div 17, sqrt 11, sin/cos 12, neg/copysign 10).
 template <typename T>
 inline void inverse_dynamics(const Params<T>& params, const Vec<T, 9>& q, const Vec<T, 9>& qd, const Vec<T, 9>& qdd, Vec<T, 6>& F, Vec<T, 3>& M) noexcept {
+  using std::sqrt;
   // Inputs (114)
   const T h = params.h;
   const T base_hinges_0 = params.base_hinges(0);
@@ -6504,7 +6513,7 @@ inline void inverse_dynamics(const Params<T>& params, const Vec<T, 9>& q, const 
   const T t2057 = t2051 + t2056;
   const T t2058 = t2057 * t2057;
   const T t2059 = t2049 + t2058;
-  const T t2060 = std::sqrt(t2059);
+  const T t2060 = sqrt(t2059);
   const T t2061 = T(1) / t2060;
   const T t2062 = t2061 * t2039;
   const T t2063 = t2062 * t2046;
@@ -6537,7 +6546,7 @@ inline void inverse_dynamics(const Params<T>& params, const Vec<T, 9>& q, const 
   const T t2090 = t2084 + t2089;
   const T t2091 = t2090 * t2090;
   const T t2092 = t2083 + t2091;
-  const T t2093 = std::sqrt(t2092);
+  const T t2093 = sqrt(t2092);
   const T t2094 = T(1) / t2093;
   const T t2095 = t2094 * t2073;
   const T t2096 = t2095 * t2080;
@@ -6570,7 +6579,7 @@ inline void inverse_dynamics(const Params<T>& params, const Vec<T, 9>& q, const 
   const T t2123 = t2117 + t2122;
   const T t2124 = t2123 * t2123;
   const T t2125 = t2116 + t2124;
-  const T t2126 = std::sqrt(t2125);
+  const T t2126 = sqrt(t2125);
   const T t2127 = T(1) / t2126;
   const T t2128 = t2127 * t2106;
   const T t2129 = t2128 * t2113;
@@ -6603,7 +6612,7 @@ inline void inverse_dynamics(const Params<T>& params, const Vec<T, 9>& q, const 
   const T t2156 = t2155 * t2155;
   const T t2157 = t2153 + t2156;
   const T t2158 = t2145 + t2157;
-  const T t2159 = std::sqrt(t2158);
+  const T t2159 = sqrt(t2158);
   const T t2160 = T(1) / t2159;
   const T t2161 = t2160 * t2152;
   const T t2162 = t2137 * t2161;
@@ -6636,7 +6645,7 @@ inline void inverse_dynamics(const Params<T>& params, const Vec<T, 9>& q, const 
   const T t2189 = t2172 * t2172;
   const T t2190 = t2188 + t2189;
   const T t2191 = t2180 + t2190;
-  const T t2192 = std::sqrt(t2191);
+  const T t2192 = sqrt(t2191);
   const T t2193 = T(1) / t2192;
   const T t2194 = t2172 * t2193;
   const T t2195 = t2194 * t2186;
@@ -6669,7 +6678,7 @@ inline void inverse_dynamics(const Params<T>& params, const Vec<T, 9>& q, const 
   const T t2222 = t2221 * t2221;
   const T t2223 = t2214 + t2222;
   const T t2224 = t2206 + t2223;
-  const T t2225 = std::sqrt(t2224);
+  const T t2225 = sqrt(t2224);
   const T t2226 = T(1) / t2225;
   const T t2227 = t2226 * t2213;
   const T t2228 = t2227 * t2219;
@@ -9857,6 +9866,7 @@ inline Eigen::Matrix<T, 9, 9> mass_matrix(const Params<T>& params, const Vec<T, 
 /// Operations after CSE: 5237 (add/sub 2260, mul 2946, div 13, sqrt 6, sin/cos 12, neg/copysign 0).
 template <typename T>
 inline Vec<T, 9> forward_dynamics(const Params<T>& params, const Vec<T, 9>& q, const Vec<T, 9>& qd, const Vec<T, 6>& F, const Vec<T, 3>& M) noexcept {
+  using std::sqrt;
   // Inputs (114)
   const T h = params.h;
   const T base_hinges_0 = params.base_hinges(0);
@@ -11599,7 +11609,7 @@ inline Vec<T, 9> forward_dynamics(const Params<T>& params, const Vec<T, 9>& q, c
   const T t1617 = t1611 + t1616;
   const T t1618 = t1617 * t1617;
   const T t1619 = t1609 + t1618;
-  const T t1620 = std::sqrt(t1619);
+  const T t1620 = sqrt(t1619);
   const T t1621 = T(1) / t1620;
   const T t1622 = t1621 * t1607;
   const T t1623 = t1622 * F6;
@@ -11629,7 +11639,7 @@ inline Vec<T, 9> forward_dynamics(const Params<T>& params, const Vec<T, 9>& q, c
   const T t1647 = t1641 + t1646;
   const T t1648 = t1647 * t1647;
   const T t1649 = t1640 + t1648;
-  const T t1650 = std::sqrt(t1649);
+  const T t1650 = sqrt(t1649);
   const T t1651 = T(1) / t1650;
   const T t1652 = t1630 * t1651;
   const T t1653 = t1652 * F5;
@@ -11659,7 +11669,7 @@ inline Vec<T, 9> forward_dynamics(const Params<T>& params, const Vec<T, 9>& q, c
   const T t1677 = t1671 + t1676;
   const T t1678 = t1677 * t1677;
   const T t1679 = t1670 + t1678;
-  const T t1680 = std::sqrt(t1679);
+  const T t1680 = sqrt(t1679);
   const T t1681 = T(1) / t1680;
   const T t1682 = t1681 * t1668;
   const T t1683 = t1682 * F4;
@@ -11689,7 +11699,7 @@ inline Vec<T, 9> forward_dynamics(const Params<T>& params, const Vec<T, 9>& q, c
   const T t1707 = t1706 * t1706;
   const T t1708 = t1699 + t1707;
   const T t1709 = t1698 + t1708;
-  const T t1710 = std::sqrt(t1709);
+  const T t1710 = sqrt(t1709);
   const T t1711 = T(1) / t1710;
   const T t1712 = t1690 * t1711;
   const T t1713 = F2 * t1712;
@@ -11719,7 +11729,7 @@ inline Vec<T, 9> forward_dynamics(const Params<T>& params, const Vec<T, 9>& q, c
   const T t1737 = t1720 * t1720;
   const T t1738 = t1736 + t1737;
   const T t1739 = t1728 + t1738;
-  const T t1740 = std::sqrt(t1739);
+  const T t1740 = sqrt(t1739);
   const T t1741 = T(1) / t1740;
   const T t1742 = t1720 * t1741;
   const T t1743 = t1742 * F1;
@@ -11750,7 +11760,7 @@ inline Vec<T, 9> forward_dynamics(const Params<T>& params, const Vec<T, 9>& q, c
   const T t1768 = t1767 * t1767;
   const T t1769 = t1760 + t1768;
   const T t1770 = t1752 + t1769;
-  const T t1771 = std::sqrt(t1770);
+  const T t1771 = sqrt(t1770);
   const T t1772 = T(1) / t1771;
   const T t1773 = t1772 * t1767;
   const T t1774 = t1773 * F3;

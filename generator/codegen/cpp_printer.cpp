@@ -1,6 +1,7 @@
 // flightsim::codegen - C++ text of literals, operands and instructions.
 #include "generator/codegen/cpp_printer.h"
 
+#include <array>
 #include <charconv>
 #include <cstdlib>
 #include <iterator>
@@ -106,6 +107,21 @@ void append_expression(std::string& out, const Program& program, const Instructi
     append_operand(out, program, instruction.b);
   }
   out += ')';
+}
+
+std::string math_using_declarations(const Program& program, bool inline_trig) {
+  std::array<bool, sym::detail::kOpCount> called{};
+  for (const Instruction& instruction : program.instructions) {
+    const sym::OpTraits& t = sym::traits(instruction.op);
+    const bool trig = instruction.op == sym::Op::Sin || instruction.op == sym::Op::Cos;
+    if (!t.infix && !t.cpp.empty() && !(trig && inline_trig)) called[static_cast<std::size_t>(instruction.op)] = true;
+  }
+  std::string out;
+  for (std::size_t i = 0; i < called.size(); ++i)
+    if (called[i])
+      fmt::format_to(std::back_inserter(out), FMT_COMPILE("using std::{};\n"),
+                     sym::traits(static_cast<sym::Op>(i)).cpp);
+  return out;
 }
 
 std::string expression_text(const Program& program, const Instruction& instruction) {

@@ -2,7 +2,9 @@
 //
 // Literals are `T(<shortest round-trip double>)`, formatted with fmt so the text is identical on
 // every platform, and cast so that no double arithmetic leaks into float code. Integer powers are
-// written as products; math functions are the std:: overloads (float stays float).
+// written as products; math functions are called unqualified after a `using std::f;` in the function
+// body: the std:: overloads for float and double (float stays float), and overloads found by
+// argument-dependent lookup for a SIMD packet scalar (std::experimental::simd, runtime/batch/).
 #pragma once
 
 #include <string>
@@ -23,8 +25,13 @@ std::string element_text(const ElementRef& element);
 /// The text of one operand (a temp `t12`, an input local `q4`, or a literal).
 std::string operand_text(const Program& program, const Operand& operand);
 
-/// The right-hand side of one instruction, e.g. `t3 * t5`, `std::sin(q4)`, `t2 * t2 * t2`.
+/// The right-hand side of one instruction, e.g. `t3 * t5`, `sin(q4)`, `t2 * t2 * t2`.
 std::string expression_text(const Program& program, const Instruction& instruction);
+
+/// `using std::sqrt;` and the like, one line per <cmath> function the program calls (in op order), so
+/// that its unqualified calls resolve for float, double and packet scalars alike. With `inline_trig`
+/// sin and cos are the header's own sin_cos kernel, not <cmath> calls, and get no declaration.
+std::string math_using_declarations(const Program& program, bool inline_trig);
 
 /// Appending forms of the above, for emitting large bodies without temporary strings.
 void append_operand(std::string& out, const Program& program, const Operand& operand);

@@ -91,6 +91,7 @@ std::string body_text(const FunctionSpec& spec, const Program& program, bool inl
   out.reserve(64 * (program.instructions.size() + program.inputs.size() + program.outputs.size()));
   auto line = std::back_inserter(out);
   for (const std::string& unused : program.unused_arguments) fmt::format_to(line, "static_cast<void>({});\n", unused);
+  out += math_using_declarations(program, inline_trig);
   fmt::format_to(line, "// Inputs ({})\n", program.inputs.size());
   for (const InputSlot& in : program.inputs)
     fmt::format_to(line, "const T {} = {};\n", in.local_name, element_text(in.element));

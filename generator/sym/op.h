@@ -38,7 +38,7 @@ struct OpTraits {
   std::string_view name;  ///< lower-case name for debug output and reports
   int arity;              ///< 0 for leaves, 1 or 2 otherwise
   bool commutative;       ///< operands may be swapped (canonical order is applied)
-  std::string_view cpp;   ///< C++ spelling: infix operator or function name
+  std::string_view cpp;   ///< C++ spelling: infix operator, or the unqualified name of a <cmath> function
   bool infix;             ///< printed as `a op b` (or `op a` if unary) instead of `f(a, b)`
   Cost cost;              ///< its class in the operation counts
 };
@@ -55,10 +55,10 @@ constexpr OpTraits describe(Op op) {
     case Op::Div: return {"div", 2, false, "/", true, Cost::Div};
     case Op::Neg: return {"neg", 1, false, "-", true, Cost::Other};
     case Op::IntPow: return {"intpow", 1, false, "", false, Cost::Power};
-    case Op::Sqrt: return {"sqrt", 1, false, "std::sqrt", false, Cost::Sqrt};
-    case Op::Sin: return {"sin", 1, false, "std::sin", false, Cost::Trig};
-    case Op::Cos: return {"cos", 1, false, "std::cos", false, Cost::Trig};
-    case Op::CopySign: return {"copysign", 2, false, "std::copysign", false, Cost::Other};
+    case Op::Sqrt: return {"sqrt", 1, false, "sqrt", false, Cost::Sqrt};
+    case Op::Sin: return {"sin", 1, false, "sin", false, Cost::Trig};
+    case Op::Cos: return {"cos", 1, false, "cos", false, Cost::Trig};
+    case Op::CopySign: return {"copysign", 2, false, "copysign", false, Cost::Other};
   }
   return {"?", 0, false, "", false, Cost::None};  // unreachable: every enumerator is handled above
 }

@@ -1,0 +1,121 @@
+// Batch evaluation - one function of many states, split over SIMD lanes (packet.h) and threads.
+//
+// Threads are std::thread rather than OpenMP: nothing beyond the C++ standard library and no
+// compiler flag a user's build must also set; a batch is one contiguous range of packets per thread,
+// so the split and every result are deterministic (each state is computed alike in any lane and thread).
+//
+//   std::vector<Vec6> poses = ...;  std::vector<Vec6> lengths(poses.size());
+//   batch::evaluate_batch<8>(batch::inputs(poses), batch::outputs(lengths), {},
+//                            [](const auto& pose, auto& L) { L = gen_default::leg_lengths(pose); });
+//
+// Needs Eigen and the C++20 standard library only.
+#pragma once
+
+#include <algorithm>
+#include <cstddef>
+#include <functional>
+#include <span>
+#include <stdexcept>
+#include <thread>
+#include <tuple>
+#include <utility>
+#include <vector>
+
+#include "runtime/batch/options.h"
+#include "runtime/batch/packet.h"
+
+namespace flightsim::batch {
+
+/// Threads `options` asks for (0: the machine's hardware threads, at least 1).
+inline unsigned requested_threads(const Options& options) {
+  return options.threads > 0 ? options.threads : std::max(1u, std::thread::hardware_concurrency());
+}
+
+/// Calls body(first, valid) for consecutive packets of N states covering 0 .. count - 1 (valid = N
+/// but for a shorter last packet), each thread on one contiguous range of packets; the calling thread
+/// takes the first range. `body` must be safe to call concurrently on different states and must not
+/// throw (an exception escaping a thread ends the program).
+template <int N, typename Body>
+void for_each_packet(std::size_t count, const Options& options, Body&& body) {
+  static_assert(N >= 1, "a packet has at least one lane");
+  const std::size_t packets = (count + N - 1) / N;
+  if (packets == 0) return;
+  const std::size_t threads = std::min<std::size_t>(requested_threads(options), packets);
+  const auto run_range = [&body, count, packets, threads](std::size_t part) {
+    const std::size_t begin = packets * part / threads, end = packets * (part + 1) / threads;
+    for (std::size_t p = begin; p < end; ++p) {
+      const std::size_t first = p * N;
+      body(first, static_cast<int>(std::min<std::size_t>(N, count - first)));
+    }
+  };
+  std::vector<std::jthread> workers;
+  workers.reserve(threads - 1);
+  for (std::size_t part = 1; part < threads; ++part) workers.emplace_back(run_range, part);
+  run_range(0);
+}  // the jthreads join here
+
+/// The spans of `containers` (std::vector, std::array, std::span, ...) for evaluate_batch's inputs.
+template <typename... Containers>
+auto inputs(const Containers&... containers) {
+  return std::make_tuple(std::span<const typename Containers::value_type>(containers)...);
+}
+
+/// The spans of `containers` for evaluate_batch's outputs.
+template <typename... Containers>
+auto outputs(Containers&... containers) {
+  return std::make_tuple(std::span<typename Containers::value_type>(containers)...);
+}
+
+namespace detail {
+
+template <typename>
+struct PacketOf;
+template <typename T, int R, int C, int Options, int MaxR, int MaxC>
+struct PacketOf<Eigen::Matrix<T, R, C, Options, MaxR, MaxC>> {
+  template <int N>
+  using type = PacketMatrix<T, N, R, C>;
+};
+
+template <typename Tuple>
+std::size_t common_size(const Tuple& spans, std::size_t expected, const char* what) {
+  std::apply(
+      [&](const auto&... s) {
+        if (((s.size() != expected) || ...))
+          throw std::invalid_argument(std::string("evaluate_batch: every ") + what +
+                                      " must hold as many states as the first input");
+      },
+      spans);
+  return expected;
+}
+
+}  // namespace detail
+
+/// For every state k < count: function(in_0[k], ..., in_m[k], out_0[k], ..., out_n[k]), evaluated N
+/// states per call with packet scalars (the inputs as PacketMatrix, the outputs as PacketMatrix
+/// references to fill). `function` is a generic callable such as a lambda with auto parameters calling
+/// a generated function; ins and outs are tuples of spans of fixed-size Eigen matrices (inputs(),
+/// outputs()). Throws std::invalid_argument when the spans differ in length. The values are those of
+/// the scalar call state by state (bit for bit where both are compiled with the same FMA fusion).
+template <int N, typename... In, typename... Out, typename Function>
+void evaluate_batch(const std::tuple<std::span<const In>...>& ins, const std::tuple<std::span<Out>...>& outs,
+                    const Options& options, Function&& function) {
+  static_assert(sizeof...(In) >= 1, "evaluate_batch: at least one input");
+  const std::size_t count = std::get<0>(ins).size();
+  detail::common_size(ins, count, "input");
+  detail::common_size(outs, count, "output");
+  for_each_packet<N>(count, options, [&](std::size_t first, int valid) {
+    std::apply(
+        [&](const auto&... in) {
+          std::tuple<typename detail::PacketOf<Out>::template type<N>...> results;
+          std::apply([&](auto&... result) { function(load<N>(in, first, valid)..., result...); }, results);
+          std::apply(
+              [&](const auto&... result) {
+                std::apply([&](const auto&... out) { (store<N>(result, out, first, valid), ...); }, outs);
+              },
+              results);
+        },
+        ins);
+  });
+}
+
+}  // namespace flightsim::batch

@@ -4,8 +4,10 @@
 #pragma once
 
 #include <functional>
+#include <span>
 
 #include "params/params.h"
+#include "runtime/batch/options.h"
 #include "runtime/reference/fk_algorithms.h"
 #include "runtime/reference/reference.h"
 
@@ -26,6 +28,19 @@ struct BoundFunctions {
       forward_dynamics;
   /// det W of the ring axes at q: the generated function for three rings, 1 for fewer.
   std::function<double(const params::VecQ& q)> gimbal_determinant;
+
+  // The same functions for every state of equal-length spans at once, on SIMD lanes and threads
+  // (runtime/batch/): the values of one call per state.
+  std::function<void(std::span<const params::Vec6> poses, std::span<params::Vec6> lengths, const batch::Options&)>
+      leg_lengths_batch;
+  std::function<void(std::span<const params::Vec6> poses, std::span<params::Mat6> jacobians, const batch::Options&)>
+      leg_jacobian_batch;
+  std::function<void(std::span<const params::Vec6> poses, std::span<const params::Vec6> pose_rates,
+                     std::span<params::Vec6> leg_rates, const batch::Options&)>
+      leg_rates_batch;
+  std::function<void(std::span<const params::VecQ> q, std::span<const params::VecQ> qd,
+                     std::span<const params::VecQ> qdd, std::span<params::Efforts> efforts, const batch::Options&)>
+      inverse_dynamics_batch;
 };
 
 /// The generated solver for p's ring count with p's values converted to its Params<T>. Throws

@@ -4,9 +4,12 @@
 #pragma once
 
 #include <memory>
+#include <span>
 #include <utility>
+#include <vector>
 
 #include "params/params.h"
+#include "runtime/batch/evaluate_batch.h"
 #include "runtime/engine/generated_engine.h"
 #include "runtime/engine/generated_params.h"
 #include "runtime/reference/fk_algorithms.h"
@@ -51,6 +54,55 @@ struct Variant {
       return ns::forward_dynamics(std::forward<A>(a)...);           \
     }                                                               \
   }
+
+/// The dynamic-size coordinate vectors as the fixed size a variant's solver takes.
+template <typename Fixed>
+std::vector<Fixed> fixed_copies(std::span<const params::VecQ> values) {
+  return std::vector<Fixed>(values.begin(), values.end());
+}
+
+/// The batch functions of a variant's solver, bound to `g` (its Params<double>) broadcast to packets.
+template <typename Api, typename GeneratedParams>
+void bind_batches(BoundFunctions& f, const GeneratedParams& g) {
+  constexpr int n = Api::kRings;
+  constexpr int lanes = batch::kDefaultLanes<double>;
+  using Q = Eigen::Matrix<double, 6 + n, 1>;
+  using M = Eigen::Matrix<double, n, 1>;
+  const auto gp = std::make_shared<const decltype(batch::broadcast<batch::Packet<double, lanes>>(g))>(
+      batch::broadcast<batch::Packet<double, lanes>>(g));
+  f.leg_lengths_batch = [gp](std::span<const params::Vec6> poses, std::span<params::Vec6> lengths,
+                             const batch::Options& options) {
+    batch::evaluate_batch<lanes>(std::make_tuple(poses), std::make_tuple(lengths), options,
+                                 [&gp](const auto& pose, auto& L) { L = Api::leg_lengths(*gp, pose); });
+  };
+  f.leg_jacobian_batch = [gp](std::span<const params::Vec6> poses, std::span<params::Mat6> jacobians,
+                              const batch::Options& options) {
+    batch::evaluate_batch<lanes>(std::make_tuple(poses), std::make_tuple(jacobians), options,
+                                 [&gp](const auto& pose, auto& J) { J = Api::leg_jacobian(*gp, pose); });
+  };
+  f.leg_rates_batch = [gp](std::span<const params::Vec6> poses, std::span<const params::Vec6> pose_rates,
+                           std::span<params::Vec6> leg_rates, const batch::Options& options) {
+    batch::evaluate_batch<lanes>(
+        std::make_tuple(poses, pose_rates), std::make_tuple(leg_rates), options,
+        [&gp](const auto& pose, const auto& rate, auto& Ld) { Ld = Api::leg_rates(*gp, pose, rate); });
+  };
+  f.inverse_dynamics_batch = [gp](std::span<const params::VecQ> q, std::span<const params::VecQ> qd,
+                                  std::span<const params::VecQ> qdd, std::span<params::Efforts> efforts,
+                                  const batch::Options& options) {
+    const std::vector<Q> q_fixed = fixed_copies<Q>(q), qd_fixed = fixed_copies<Q>(qd), qdd_fixed = fixed_copies<Q>(qdd);
+    std::vector<params::Vec6> forces(efforts.size());
+    std::vector<M> torques(efforts.size());
+    batch::evaluate_batch<lanes>(batch::inputs(q_fixed, qd_fixed, qdd_fixed), batch::outputs(forces, torques), options,
+                                 [&gp](const auto& a, const auto& b, const auto& c, auto& F, auto& ring_torques) {
+                                   if constexpr (n == 0) {  // a plain hexapod's solver has no ring torques
+                                     F = Api::inverse_dynamics(*gp, a, b, c);
+                                   } else {
+                                     Api::inverse_dynamics(*gp, a, b, c, F, ring_torques);
+                                   }
+                                 });
+    for (std::size_t k = 0; k < efforts.size(); ++k) efforts[k] = {forces[k], torques[k]};
+  };
+}
 
 template <typename Api>
 Variant make_variant() {
@@ -100,6 +152,7 @@ Variant make_variant() {
         return 1.0;
       }
     };
+    bind_batches<Api>(f, *g);
     return f;
   };
   return v;

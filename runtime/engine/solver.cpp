@@ -1,9 +1,22 @@
 // Solver facade: dispatches every query to the chosen engine.
 #include "runtime/engine/solver.h"
 
+#include <initializer_list>
+#include <stdexcept>
+#include <string>
 #include <utility>
 
 namespace flightsim {
+namespace {
+
+// The reference engine's batch: the same check of the span lengths as the generated one's.
+void require_equal_lengths(const char* query, std::initializer_list<std::size_t> lengths) {
+  for (const std::size_t length : lengths)
+    if (length != *lengths.begin())
+      throw std::invalid_argument(std::string("Solver::") + query + ": batch spans of different lengths");
+}
+
+}  // namespace
 
 Solver::Solver(params::Params params, Engine engine)
     : params_(std::move(params)), mechanism_(ref::mechanism_of(params_)), engine_(engine) {
@@ -63,6 +76,35 @@ ref::FkResult Solver::forward_kinematics(const params::Vec6& legs, const params:
 ref::MachineFkResult Solver::machine_forward_kinematics(const params::Vec6& legs, const params::Vec6& guess,
                                                         const ref::ContinuationLimits& limits) const {
   return ref::machine_forward_kinematics(mechanism_, leg_model(), legs, guess, limits);
+}
+
+void Solver::leg_lengths(std::span<const params::Vec6> poses, std::span<params::Vec6> lengths,
+                         const batch::Options& options) const {
+  if (engine_ == Engine::Generated) return generated_.leg_lengths_batch(poses, lengths, options);
+  require_equal_lengths("leg_lengths", {poses.size(), lengths.size()});
+  for (std::size_t k = 0; k < poses.size(); ++k) lengths[k] = ref::leg_lengths(mechanism_, poses[k]);
+}
+
+void Solver::leg_jacobian(std::span<const params::Vec6> poses, std::span<params::Mat6> jacobians,
+                          const batch::Options& options) const {
+  if (engine_ == Engine::Generated) return generated_.leg_jacobian_batch(poses, jacobians, options);
+  require_equal_lengths("leg_jacobian", {poses.size(), jacobians.size()});
+  for (std::size_t k = 0; k < poses.size(); ++k) jacobians[k] = ref::leg_jacobian(mechanism_, poses[k]);
+}
+
+void Solver::leg_rates(std::span<const params::Vec6> poses, std::span<const params::Vec6> pose_rates,
+                       std::span<params::Vec6> leg_rates, const batch::Options& options) const {
+  if (engine_ == Engine::Generated) return generated_.leg_rates_batch(poses, pose_rates, leg_rates, options);
+  require_equal_lengths("leg_rates", {poses.size(), pose_rates.size(), leg_rates.size()});
+  for (std::size_t k = 0; k < poses.size(); ++k) leg_rates[k] = ref::leg_rates(mechanism_, poses[k], pose_rates[k]);
+}
+
+void Solver::inverse_dynamics(std::span<const params::VecQ> q, std::span<const params::VecQ> qd,
+                              std::span<const params::VecQ> qdd, std::span<params::Efforts> efforts,
+                              const batch::Options& options) const {
+  if (engine_ == Engine::Generated) return generated_.inverse_dynamics_batch(q, qd, qdd, efforts, options);
+  require_equal_lengths("inverse_dynamics", {q.size(), qd.size(), qdd.size(), efforts.size()});
+  for (std::size_t k = 0; k < q.size(); ++k) efforts[k] = ref::inverse_dynamics(mechanism_, q[k], qd[k], qdd[k]);
 }
 
 }  // namespace flightsim

@@ -1,7 +1,10 @@
 // The solver facade the CLI and the simulation use: validated parameters plus a choice of engine.
 #pragma once
 
+#include <span>
+
 #include "params/params.h"
+#include "runtime/batch/options.h"
 #include "runtime/engine/generated_engine.h"
 #include "runtime/reference/fk_algorithms.h"
 #include "runtime/reference/reference.h"
@@ -50,6 +53,19 @@ class Solver {
                                                   const ref::ContinuationLimits& limits = {}) const;
   /// This engine's L(q) and dL/dq.
   ref::LegModel leg_model() const;
+
+  // Batches: the query above for every state of equal-length spans (throws std::invalid_argument
+  // otherwise), with the same values as one call per state. The generated engine evaluates them on
+  // SIMD lanes and options.threads threads (runtime/batch/); the reference engine state by state.
+  void leg_lengths(std::span<const params::Vec6> poses, std::span<params::Vec6> lengths,
+                   const batch::Options& options = {}) const;
+  void leg_jacobian(std::span<const params::Vec6> poses, std::span<params::Mat6> jacobians,
+                    const batch::Options& options = {}) const;
+  void leg_rates(std::span<const params::Vec6> poses, std::span<const params::Vec6> pose_rates,
+                 std::span<params::Vec6> leg_rates, const batch::Options& options = {}) const;
+  void inverse_dynamics(std::span<const params::VecQ> q, std::span<const params::VecQ> qd,
+                        std::span<const params::VecQ> qdd, std::span<params::Efforts> efforts,
+                        const batch::Options& options = {}) const;
 
  private:
   params::Params params_;

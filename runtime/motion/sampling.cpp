@@ -1,7 +1,10 @@
 // Motion - sampling grid validation, the sample of a state, the inverse-dynamics sampling loop.
 #include "runtime/motion/sampling.h"
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -9,8 +12,43 @@
 
 namespace flightsim {
 namespace {
-constexpr double kIntegerTolerance = 1e-9;     // relative: absorbs decimal inputs like 0.07 s × 100 Hz
-constexpr std::size_t kProgressStride = 1024;  // samples between progress callbacks
+constexpr double kIntegerTolerance = 1e-9;  // relative: absorbs decimal inputs like 0.07 s × 100 Hz
+// Samples per batch of solver queries (and between progress callbacks): enough that starting the
+// batch's threads costs little next to the work, few enough for a steady progress display.
+constexpr std::size_t kSamplesPerBatch = 8192;
+
+// Appends samples first .. first + count - 1 of `grid`: the motion state by state, then the solver's
+// inverse dynamics, leg lengths and leg rates as batches (SIMD lanes and threads for the generated engine).
+void append_samples(const Solver& solver, const MotionFunction& motion, const SampleGrid& grid, std::size_t first,
+                    std::size_t count, std::vector<Sample>& samples) {
+  std::vector<params::VecQ> q(count), qd(count), qdd(count);
+  std::vector<params::Vec6> poses(count), pose_rates(count);
+  for (std::size_t k = 0; k < count; ++k) {
+    MotionState state = motion(grid.time(first + k));
+    poses[k] = state.q.head<6>();
+    pose_rates[k] = state.qd.head<6>();
+    q[k] = std::move(state.q);
+    qd[k] = std::move(state.qd);
+    qdd[k] = std::move(state.qdd);
+  }
+  std::vector<params::Efforts> efforts(count);
+  std::vector<params::Vec6> lengths(count), leg_rates(count);
+  solver.inverse_dynamics(q, qd, qdd, efforts);
+  solver.leg_lengths(poses, lengths);
+  solver.leg_rates(poses, pose_rates, leg_rates);
+  for (std::size_t k = 0; k < count; ++k) {
+    Sample& sample = samples.emplace_back();
+    sample.t = grid.time(first + k);
+    sample.q = q[k];
+    sample.qd = qd[k];
+    sample.qdd = qdd[k];
+    sample.L = lengths[k];
+    sample.Ld = leg_rates[k];
+    sample.F = efforts[k].F;
+    sample.M = efforts[k].M;
+  }
+}
+
 }  // namespace
 
 SampleGrid make_sample_grid(double duration, double rate) {
@@ -54,10 +92,9 @@ std::vector<Sample> sample_motion(const Solver& solver, const MotionFunction& mo
                                   const ProgressFunction& progress) {
   std::vector<Sample> samples;
   samples.reserve(grid.count);
-  for (std::size_t k = 0; k < grid.count; ++k) {
-    const double t = grid.time(k);
-    samples.push_back(evaluate_sample(solver, t, motion(t)));
-    if (progress && k % kProgressStride == 0) progress(k, grid.count);
+  for (std::size_t first = 0; first < grid.count; first += kSamplesPerBatch) {
+    if (progress) progress(first, grid.count);
+    append_samples(solver, motion, grid, first, std::min(kSamplesPerBatch, grid.count - first), samples);
   }
   if (progress) progress(grid.count, grid.count);
   return samples;

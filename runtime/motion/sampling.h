@@ -50,7 +50,9 @@ Sample evaluate_sample(const Solver& solver, double t, const MotionState& state)
 /// Called now and then with (samples done, samples in total); may be empty.
 using ProgressFunction = std::function<void(std::size_t done, std::size_t total)>;
 
-/// Evaluates `motion` at every grid time. Postcondition: result.size() == grid.count, result[k].t == grid.time(k).
+/// Evaluates `motion` at every grid time (state by state) and the solver at every state (in batches:
+/// SIMD lanes and threads for the generated engine, the values of evaluate_sample).
+/// Postcondition: result.size() == grid.count, result[k].t == grid.time(k).
 std::vector<Sample> sample_motion(const Solver& solver, const MotionFunction& motion, const SampleGrid& grid,
                                   const ProgressFunction& progress = {});
 

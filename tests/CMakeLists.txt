@@ -118,12 +118,18 @@ flightsim_add_catch_test(reference_test
 # runtime/engine: the Solver facade and the singularity measures
 flightsim_add_catch_test(engine_test
   SOURCES engine/solver_test.cpp engine/conditioning_test.cpp engine/machine_forward_kinematics_test.cpp
-          engine/general_engine_test.cpp
+          engine/general_engine_test.cpp engine/solver_batch_test.cpp
   LIBRARIES flightsim_runtime)
 # runtime/workspace: the limit margins, segment distances and single-DOF excursions
 flightsim_add_catch_test(workspace_test
   SOURCES workspace/excursions_test.cpp workspace/limits_test.cpp workspace/segment_distance_test.cpp
   LIBRARIES flightsim_runtime)
+# runtime/batch: packet scalars and the batch API on the committed default solver, bit for bit against the
+# scalar calls (no multiply-add fusion in either path, whatever flags a build adds).
+flightsim_add_catch_test(batch_test
+  SOURCES batch/packet_test.cpp batch/evaluate_batch_test.cpp
+  LIBRARIES flightsim_runtime flightsim_generated)
+target_compile_options(batch_test PRIVATE -ffp-contract=off)
 # Generated vs reference vs physics; two solvers generated at build time from a committed parameter file.
 flightsim_generate_solver(crosscheck_offset_solver CONFIG crosscheck/offset_params.json NAME offset_solver
                           NAMESPACE flightsim::gen_offset)

@@ -97,12 +97,19 @@ foreach(cfg IN LISTS FLIGHTSIM_BENCHMARK_CONFIGS)
   target_include_directories(general_mechanism_benchmark_${cfg} PRIVATE ${PROJECT_SOURCE_DIR})
   flightsim_bench_configure(general_mechanism_benchmark_${cfg} ${cfg})
 
+  # Batch evaluation: scalar calls vs packets on one and two threads (runtime/batch/).
+  add_executable(batch_benchmark_${cfg} batch_benchmark.cpp)
+  target_link_libraries(batch_benchmark_${cfg} PRIVATE flightsim_generated benchmark::benchmark)
+  target_include_directories(batch_benchmark_${cfg} PRIVATE ${PROJECT_SOURCE_DIR})
+  flightsim_bench_configure(batch_benchmark_${cfg} ${cfg})
+
   add_executable(benchmark_driver_${cfg} benchmark_driver.cpp)
   target_link_libraries(benchmark_driver_${cfg} PRIVATE flightsim_bench_kernels_${cfg})
   flightsim_bench_configure(benchmark_driver_${cfg} ${cfg})
 
   add_custom_target(benchmarks_${cfg} DEPENDS kinematics_benchmark_${cfg} dynamics_benchmark_${cfg}
-                                              benchmark_driver_${cfg} general_mechanism_benchmark_${cfg})
+                                              benchmark_driver_${cfg} general_mechanism_benchmark_${cfg}
+                                              batch_benchmark_${cfg})
 endforeach()
 
 # Smoke runs only: every binary starts, runs each benchmark briefly and exits 0 (timings never asserted);
@@ -113,6 +120,7 @@ if(FLIGHTSIM_BUILD_TESTS)
       add_test(NAME benchmark.${area}_${cfg}.smoke
                COMMAND ${area}_benchmark_${cfg} --benchmark_min_time=0.001)
     endforeach()
+    add_test(NAME benchmark.batch_${cfg}.smoke COMMAND batch_benchmark_${cfg} --benchmark_min_time=0.001)
     add_test(NAME benchmark.general_mechanism_${cfg}.smoke
              COMMAND general_mechanism_benchmark_${cfg} --benchmark_min_time=0.001)
     add_test(NAME benchmark.driver_${cfg}.variants_agree_with_reference

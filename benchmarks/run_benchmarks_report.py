@@ -15,6 +15,8 @@ PEER_FUNCTIONS = ("leg_lengths", "leg_jacobian", "leg_rates", "inverse_dynamics"
 KEPT_SECTIONS = {
     "analysis": ("Why goals were missed", "_Placeholder: analysis of the missed goals (emitted code, callgrind "
                  "annotate), written after a run; details and generator proposals go to the lead._"),
+    "batch": ("Batch evaluation (SIMD lanes and cores)", "_Placeholder: ns per state of benchmarks/"
+              "batch_benchmark.cpp (scalar call, lanes, lanes x 2 cores), measured by hand._"),
     "lead-notes": ("What was tried and what it bought", "_Placeholder for the lead: generator changes tried for "
                    "speed, and what each bought (function, before → after ns/call and instructions/call)._"),
 }
@@ -287,7 +289,10 @@ def write_results(data, path):
     lines += setup_section(data) + goal_section(data)
     title, _ = KEPT_SECTIONS["analysis"]
     lines += [f"## {title}", "", "<!-- keep:analysis:begin -->", kept["analysis"], "<!-- keep:analysis:end -->", ""]
-    lines += timing_section(data) + callgrind_section(data) + ops_section(data) + generation_section(data)
+    lines += timing_section(data)
+    title, _ = KEPT_SECTIONS["batch"]
+    lines += [f"## {title}", "", "<!-- keep:batch:begin -->", kept["batch"], "<!-- keep:batch:end -->", ""]
+    lines += callgrind_section(data) + ops_section(data) + generation_section(data)
     lines += check_section(data)
     title, _ = KEPT_SECTIONS["lead-notes"]
     lines += [f"## {title}", "", "<!-- keep:lead-notes:begin -->", kept["lead-notes"], "<!-- keep:lead-notes:end -->",

@@ -21,6 +21,7 @@
 #include <cstddef>
 #include <span>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -28,14 +29,19 @@
 
 namespace flightsim::batch {
 
-/// N lanes of T: fixed_size_simd's operators, constructors (from one T: every lane) and lane access.
+/// N lanes of T: fixed_size_simd's operators and lane access, built from one number (every lane, rounded
+/// to T once, as the scalar code's T(literal)), from a function of the lane index, or from the result of
+/// one of fixed_size_simd's operators.
 template <typename T, int N>
 struct Packet : std::experimental::fixed_size_simd<T, N> {
   using Lanes = std::experimental::fixed_size_simd<T, N>;
-  using Lanes::Lanes;
   Packet() = default;
-  /// The result of one of fixed_size_simd's operators.
-  Packet(const Lanes& lanes) : Lanes(lanes) {}  // NOLINT(google-explicit-constructor): `const T t = a * b;`
+  Packet(const Lanes& lanes) : Lanes(lanes) {}  // implicit: `const T t = a * b;`
+  template <typename U, std::enable_if_t<std::is_arithmetic_v<U>, int> = 0>
+  explicit Packet(U value) : Lanes(static_cast<T>(value)) {}
+  template <typename LaneValue,
+            std::enable_if_t<std::is_invocable_v<LaneValue, std::integral_constant<std::size_t, 0>>, int> = 0>
+  explicit Packet(LaneValue&& lane_value) : Lanes(std::forward<LaneValue>(lane_value)) {}
 };
 
 /// The <cmath> functions the generated code calls, lane by lane.

@@ -92,8 +92,8 @@ std::size_t common_size(const Tuple& spans, std::size_t expected, const char* wh
 
 /// For every state k < count: function(in_0[k], ..., in_m[k], out_0[k], ..., out_n[k]), evaluated N
 /// states per call with packet scalars (the inputs as PacketMatrix, the outputs as PacketMatrix
-/// references to fill). `function` is a generic callable such as a lambda with auto parameters calling
-/// a generated function; ins and outs are tuples of spans of fixed-size Eigen matrices (inputs(),
+/// references, every one of which it must write). `function` is a generic callable such as a lambda with auto
+/// parameters calling a generated function; ins and outs are tuples of spans of fixed-size Eigen matrices (inputs(),
 /// outputs()). Throws std::invalid_argument when the spans differ in length. The values are those of
 /// the scalar call state by state (bit for bit where both are compiled with the same FMA fusion).
 template <int N, typename... In, typename... Out, typename Function>

@@ -68,7 +68,10 @@ TEST_CASE("evaluate_batch refuses spans of different lengths before evaluating a
   std::vector<Vec6> too_few(4);
   bool called = false;
   CHECK_THROWS_AS(batch::evaluate_batch<8>(batch::inputs(poses), batch::outputs(too_few), {1},
-                                           [&called](const auto&, auto&) { called = true; }),
+                                           [&called](const auto& pose, auto& L) {
+                                             called = true;
+                                             L = pose;
+                                           }),
                   std::invalid_argument);
   CHECK_FALSE(called);
 }

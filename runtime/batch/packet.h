@@ -35,6 +35,7 @@ namespace flightsim::batch {
 template <typename T, int N>
 struct Packet : std::experimental::fixed_size_simd<T, N> {
   using Lanes = std::experimental::fixed_size_simd<T, N>;
+  using Scalar = T;  ///< the lanes' type, as Eigen's arrays name it (the generated sin_cos reads it)
   Packet() = default;
   Packet(const Lanes& lanes) : Lanes(lanes) {}  // implicit: `const T t = a * b;`
   template <typename U, std::enable_if_t<std::is_arithmetic_v<U>, int> = 0>

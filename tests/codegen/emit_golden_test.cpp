@@ -176,8 +176,11 @@ TEST_CASE("With --trig std, sin and cos are the standard library's and the heade
   const std::string with_kernel = templated_functions(true), with_std = templated_functions(false);
   CHECK(with_kernel.find("const SinCos<T> sc0 = sin_cos(theta);") != std::string::npos);
   CHECK(with_kernel.find("std::sin") == std::string::npos);
-  CHECK(with_std.find("std::cos(theta)") != std::string::npos);
-  CHECK(with_std.find("std::sin(theta)") != std::string::npos);
+  // The standard library's, called unqualified so that a packet scalar's overloads are found too.
+  CHECK(with_std.find("using std::cos;") != std::string::npos);
+  CHECK(with_std.find("using std::sin;") != std::string::npos);
+  CHECK(with_std.find(" = cos(theta);") != std::string::npos);
+  CHECK(with_std.find(" = sin(theta);") != std::string::npos);
   CHECK(with_std.find("sin_cos") == std::string::npos);
 }
 

@@ -182,6 +182,8 @@ inline Vec<T, 2> rotate_2d(const Vec<T, 1>& angle, const Vec<T, 2>& v) noexcept 
 /// Operations after CSE: 17 (add/sub 5, mul 8, div 2, sqrt 1, sin/cos 0, neg/copysign 1).
 template <typename T>
 inline Vec<T, 1> mixed_ops(const Vec<T, 3>& in) noexcept {
+  using std::sqrt;
+  using std::copysign;
   // Inputs (3)
   const T u = in(0);
   const T v = in(1);
@@ -189,8 +191,8 @@ inline Vec<T, 1> mixed_ops(const Vec<T, 3>& in) noexcept {
   // Intermediates (13)
   const T t0 = v * v;
   const T t1 = T(1) + t0;
-  const T t2 = std::sqrt(t1);
-  const T t3 = std::copysign(u, v);
+  const T t2 = sqrt(t1);
+  const T t3 = copysign(u, v);
   const T t4 = w * w;
   const T t5 = T(0.1) + t4;
   const T t6 = t3 / t5;

@@ -12,6 +12,8 @@ add_library(flightsim_sym STATIC
   sym/substitute.cpp
   sym/simplify.cpp
   sym/linear_solve.cpp
+  sym/branch_free.cpp
+  sym/geometry_branch_free.cpp
   sym/print.cpp
 )
 add_library(flightsim::sym ALIAS flightsim_sym)
@@ -42,6 +44,7 @@ add_library(flightsim_model STATIC
   model/geometry.cpp
   model/kinematics.cpp
   model/assembly_mode.cpp
+  model/workspace_margin.cpp
   model/dynamics.cpp
   model/catalog.cpp
 )

@@ -12,6 +12,8 @@
 #include "generator/model/assembly_mode.h"
 #include "generator/model/dynamics.h"
 #include "generator/model/kinematics.h"
+#include "generator/model/workspace_margin.h"
+#include "generator/sym/geometry_branch_free.h"
 
 namespace flightsim::model {
 namespace {
@@ -91,7 +93,7 @@ std::vector<FunctionSpec> kinematics_functions(sym::Graph& g, const ModelParamet
   const Argument rate_in = input("pose_rate", pose_rate, "pose rates qd1..qd6", "m/s, rad/s");
   const Argument acc_in = input("pose_acc", pose_acc, "pose accelerations qdd1..qdd6", "m/s^2, rad/s^2");
   const Argument legs_in = input("legs", measured, "measured leg lengths L1..L6", "m");
-  return {
+  std::vector<FunctionSpec> rows{
       {"leg_lengths",
        "Leg lengths L_i = |p + R_P a_i - b_i| (docs/model.md, Kinematics).",
        {pose_in},
@@ -119,6 +121,26 @@ std::vector<FunctionSpec> kinematics_functions(sym::Graph& g, const ModelParamet
        {pose_in},
        {scalar_output("margin", assembly_mode_margin(g, p, c, legs_at_q), "assembly-mode margin, > 0 inside", "1")}},
   };
+  if (!p.limits) return rows;  // a baked file without leg limits has no workspace
+  const WorkspaceMargin margin = workspace_margin(g, p, *p.limits, c, legs_at_q);
+  rows.push_back(
+      {"workspace_margin",
+       fmt::format("Smallest normalised margin to the workspace limits (docs/model.md, Workspace), >= 0 inside all of\n"
+                   "them, and which limit it is: 0..5 leg i+1's stroke, min(L - leg_min, leg_max - L) / (leg_max -\n"
+                   "leg_min); 6..11 base and 12..17 platform joint i+1, (limit - angle) / limit; 18..32 the leg pairs\n"
+                   "(1,2), (1,3), .., (5,6) without a common hinge, (distance - leg_diameter) / leg_diameter; 33 the\n"
+                   "condition number, max_condition / kappa - 1 (-1 at a singularity). Only stated limits take part:\n"
+                   "{}.\n"
+                   "Branch-free: the min by exact selections (the first of equal margins wins), the angles by\n"
+                   "half-angle steps and a series, kappa by {} sweeps of one-sided Jacobi on the scaled leg Jacobian.",
+                   p.limits->runtime_inputs
+                       ? "those of params that are not 0, and leg pairs whose hinges are 1e-9 m apart or more"
+                       : "those of the parameter file this solver was generated from",
+                   sym::kJacobiSweeps),
+       {pose_in},
+       {scalar_output("margin", margin.margin, "smallest normalised margin, >= 0 inside", "1"),
+        scalar_output("limit", margin.limit, "its limit index 0..33 (an exact integer)", "1")}});
+  return rows;
 }
 
 /// The functions of the equations of motion for a machine with `Rings` rings (N = 6 + Rings coordinates).

@@ -27,6 +27,42 @@ sym::Vector3 vector_at(sym::Graph& g, const std::vector<Expr>& e, std::size_t fi
 /// Ring k's field names are its position's: outer, middle, inner.
 constexpr std::array<std::string_view, params::kMaxRings> kRingFieldPrefix = {"outer", "middle", "inner"};
 
+/// Names of the optional limits, in LimitParameters' order.
+constexpr std::array<std::string_view, 4> kOptionalLimits = {"base_joint_angle", "platform_joint_angle", "leg_diameter",
+                                                             "max_condition"};
+
+/// Six axes from `field` if the table has it, else the MODEL.md default `fallback` for every hinge.
+std::array<sym::Vector3, 6> hinge_axes(sym::Graph& g, const FieldExprs& f, std::string_view field, double fallback_z) {
+  std::array<sym::Vector3, 6> out{sym::Vector3(g), sym::Vector3(g), sym::Vector3(g),
+                                  sym::Vector3(g), sym::Vector3(g), sym::Vector3(g)};
+  const auto found = f.find(field);
+  for (std::size_t i = 0; i < 6; ++i)
+    out[i] = found != f.end()
+                 ? vector_at(g, found->second, 3 * i)
+                 : sym::Vector3(g, {sym::constant(g, 0.0), sym::constant(g, 0.0), sym::constant(g, fallback_z)});
+  return out;
+}
+
+/// The workspace limits: `stated(name)` says whether an optional limit takes part (runtime inputs:
+/// always, a value of 0 leaves it out at run time).
+template <typename Stated>
+LimitParameters limit_parameters(sym::Graph& g, const FieldExprs& f, bool runtime_inputs, Stated stated) {
+  const auto optional = [&](std::string_view name) -> std::optional<Expr> {
+    const auto found = f.find(name);
+    if (found == f.end() || !stated(name)) return std::nullopt;
+    return found->second.at(0);
+  };
+  return {f.find("leg_min")->second.at(0),
+          f.find("leg_max")->second.at(0),
+          optional(kOptionalLimits[0]),
+          optional(kOptionalLimits[1]),
+          optional(kOptionalLimits[2]),
+          optional(kOptionalLimits[3]),
+          hinge_axes(g, f, "base_hinge_axes", 1.0),
+          hinge_axes(g, f, "platform_hinge_axes", -1.0),
+          runtime_inputs};
+}
+
 /// Builds ModelParameters for `ring_count` rings from the fields the model reads.
 ModelParameters assemble(sym::Graph& g, const FieldExprs& f, std::size_t ring_count) {
   const auto values = [&f](std::string_view name) -> const std::vector<Expr>& { return f.find(name)->second; };
@@ -45,7 +81,8 @@ ModelParameters assemble(sym::Graph& g, const FieldExprs& f, std::size_t ring_co
                     scalar("gravity"),
                     {scalar("platform_mass"), tensor("platform_inertia"), vector("platform_com_offset")},
                     vector("center_offset"),
-                    {}};
+                    {},
+                    std::nullopt};
   for (std::size_t k = 0; k < ring_count; ++k) {
     const auto name = [k](std::string_view what) { return fmt::format("{}_{}", kRingFieldPrefix[k], what); };
     p.rings.push_back(
@@ -83,7 +120,9 @@ SymbolicParameters symbolic_parameters(sym::Graph& graph, std::size_t ring_count
           {0, 0, std::string(field->name), field->size == 1 ? std::nullopt : std::optional(k)});
     }
   }
-  return {assemble(graph, fields, ring_count), argument};
+  ModelParameters values = assemble(graph, fields, ring_count);
+  values.limits = limit_parameters(graph, fields, true, [](std::string_view) { return true; });
+  return {std::move(values), argument};
 }
 
 ModelParameters constant_parameters(sym::Graph& graph, const params::Params& params) {
@@ -92,7 +131,11 @@ ModelParameters constant_parameters(sym::Graph& graph, const params::Params& par
     std::vector<Expr>& elements = fields[field->name];
     for (const double v : field_values(params, *field)) elements.push_back(sym::constant(graph, v));
   }
-  return assemble(graph, fields, params.rings.size());
+  ModelParameters values = assemble(graph, fields, params.rings.size());
+  if (params.limits)
+    values.limits = limit_parameters(
+        graph, fields, false, [&params](std::string_view name) { return !params::values(params, name).empty(); });
+  return values;
 }
 
 codegen::StructSpec params_struct(const params::Params& defaults) {

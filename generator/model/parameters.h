@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,19 @@ struct RingParameters {
   BodyParameters body;
 };
 
+/// The limits of MODEL.md "Workspace" that workspace_margin checks. Baked values: an optional limit is
+/// absent when the file does not state it (decided at generation). Runtime inputs: every optional limit
+/// is a Params<T> member and 0, never a valid value of any of them, means "not stated".
+struct LimitParameters {
+  sym::Expr leg_min, leg_max;                                       ///< m
+  std::optional<sym::Expr> base_joint_angle, platform_joint_angle;  ///< rad, in (0, pi)
+  std::optional<sym::Expr> leg_diameter;                            ///< m, > 0
+  std::optional<sym::Expr> max_condition;                           ///< > 1
+  std::array<sym::Vector3, 6> base_hinge_axes;                      ///< n_b,i in B (unit)
+  std::array<sym::Vector3, 6> platform_hinge_axes;                  ///< n_p,i in the platform frame (unit)
+  bool runtime_inputs;                                              ///< true: the values above are Params<T> symbols
+};
+
 /// The parameters as expressions (MODEL.md "General mechanisms").
 struct ModelParameters {
   std::array<sym::Vector3, 6> base_hinges;      ///< b_i in B (m)
@@ -36,6 +50,7 @@ struct ModelParameters {
   BodyParameters platform;                      ///< com offset c_0 from A
   sym::Vector3 center_offset;                   ///< m, platform frame (d)
   std::vector<RingParameters> rings;            ///< outermost first; com offsets c_k from C
+  std::optional<LimitParameters> limits;        ///< absent: a baked file without leg limits
 };
 
 /// Parameters of a solver for `ring_count` rings as symbols named like the Params<T> fields (`h`,

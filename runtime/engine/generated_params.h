@@ -33,13 +33,20 @@ void assign(Eigen::Matrix<T, R, C>& member, std::span<const double> values) {
 
 /// `defaults` (one generated solver's Params<T>) with every field of `p` written over it, member by
 /// member through that solver's field visitor (found by argument-dependent lookup, so this serves every
-/// generated variant). Fields of an absent optional section (no leg limits) keep the generated
-/// defaults, which no solver function reads. Precondition: `p` has the variant's ring count.
+/// generated variant). An optional limit `p` does not state becomes 0, which workspace_margin reads as
+/// "not stated"; the fields of an absent leg-limits section keep the generated defaults (no margin is
+/// meaningful without leg limits). Precondition: `p` has the variant's ring count.
 template <typename GeneratedParams>
 GeneratedParams filled_from(const params::Params& p, GeneratedParams defaults) {
   for_each_field(defaults, [&p](std::string_view name, auto& member) {
     const std::span<const double> values = params::values(p, name);
-    if (!values.empty()) detail::assign(member, values);
+    const params::Field& field = params::field(name);
+    if (!values.empty()) {
+      detail::assign(member, values);
+    } else if (p.limits && field.optional && field.key.starts_with("limits.")) {
+      const double not_stated = 0.0;
+      detail::assign(member, std::span<const double>(&not_stated, 1));
+    }
   });
   return defaults;
 }

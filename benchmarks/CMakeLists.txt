@@ -73,6 +73,9 @@ flightsim_generate_solver(flightsim_bench_general_6_6_solver
 flightsim_generate_solver(flightsim_bench_std_trig_solver
   CONFIG ${PROJECT_SOURCE_DIR}/params/default_params.json
   NAME default_solver_std_trig NAMESPACE flightsim::gen_default_std_trig TRIG std)
+flightsim_generate_solver(flightsim_bench_workspace_limits_solver
+  CONFIG ${PROJECT_SOURCE_DIR}/tests/crosscheck/workspace_limits.json
+  NAME workspace_limits_solver NAMESPACE flightsim::gen_workspace_limits)
 foreach(cfg IN LISTS FLIGHTSIM_BENCHMARK_CONFIGS)
   add_library(flightsim_bench_reference_${cfg} STATIC ${flightsim_bench_reference_sources})
   target_link_libraries(flightsim_bench_reference_${cfg} PUBLIC flightsim_params Eigen3::Eigen)
@@ -102,6 +105,14 @@ foreach(cfg IN LISTS FLIGHTSIM_BENCHMARK_CONFIGS)
   target_link_libraries(batch_benchmark_${cfg} PRIVATE flightsim_generated benchmark::benchmark)
   target_include_directories(batch_benchmark_${cfg} PRIVATE ${PROJECT_SOURCE_DIR})
   flightsim_bench_configure(batch_benchmark_${cfg} ${cfg})
+  # The per-cycle workspace check beside the leg lengths.
+  add_executable(workspace_margin_benchmark_${cfg} workspace_margin_benchmark.cpp)
+  target_link_libraries(workspace_margin_benchmark_${cfg}
+    PRIVATE flightsim_bench_workspace_limits_solver flightsim_generated flightsim_params benchmark::benchmark)
+  target_include_directories(workspace_margin_benchmark_${cfg} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(workspace_margin_benchmark_${cfg} PRIVATE
+    FLIGHTSIM_WORKSPACE_LIMITS_PARAMS="${PROJECT_SOURCE_DIR}/tests/crosscheck/workspace_limits.json")
+  flightsim_bench_configure(workspace_margin_benchmark_${cfg} ${cfg})
 
   add_executable(benchmark_driver_${cfg} benchmark_driver.cpp)
   target_link_libraries(benchmark_driver_${cfg} PRIVATE flightsim_bench_kernels_${cfg})
@@ -110,6 +121,7 @@ foreach(cfg IN LISTS FLIGHTSIM_BENCHMARK_CONFIGS)
   add_custom_target(benchmarks_${cfg} DEPENDS kinematics_benchmark_${cfg} dynamics_benchmark_${cfg}
                                               benchmark_driver_${cfg} general_mechanism_benchmark_${cfg}
                                               batch_benchmark_${cfg})
+                                              workspace_margin_benchmark_${cfg})
 endforeach()
 
 # Smoke runs only: every binary starts, runs each benchmark briefly and exits 0 (timings never asserted);
@@ -123,6 +135,8 @@ if(FLIGHTSIM_BUILD_TESTS)
     add_test(NAME benchmark.batch_${cfg}.smoke COMMAND batch_benchmark_${cfg} --benchmark_min_time=0.001)
     add_test(NAME benchmark.general_mechanism_${cfg}.smoke
              COMMAND general_mechanism_benchmark_${cfg} --benchmark_min_time=0.001)
+    add_test(NAME benchmark.workspace_margin_${cfg}.smoke
+             COMMAND workspace_margin_benchmark_${cfg} --benchmark_min_time=0.001)
     add_test(NAME benchmark.driver_${cfg}.variants_agree_with_reference
              COMMAND benchmark_driver_${cfg} --check)
     add_test(NAME benchmark.driver_${cfg}.measured_calls

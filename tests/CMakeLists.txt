@@ -150,6 +150,15 @@ flightsim_add_catch_test(crosscheck_test
 target_compile_definitions(crosscheck_test PRIVATE
   FLIGHTSIM_CROSSCHECK_OFFSET_PARAMS="${CMAKE_CURRENT_SOURCE_DIR}/crosscheck/offset_params.json"
   FLIGHTSIM_MECHANISMS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/crosscheck/mechanisms")
+# The generated workspace_margin against runtime/workspace's limit checks, and the branch-free geometry
+# it is built from; one solver baked at build time from a file that states every limit.
+flightsim_generate_solver(workspace_limits_solver CONFIG crosscheck/workspace_limits.json
+                          NAME workspace_limits_solver NAMESPACE flightsim::gen_workspace_limits)
+flightsim_add_catch_test(workspace_margin_test
+  SOURCES crosscheck/workspace_margin_test.cpp sym/geometry_branch_free_test.cpp
+  LIBRARIES flightsim_runtime flightsim_sym workspace_limits_solver)
+target_compile_definitions(workspace_margin_test PRIVATE
+  FLIGHTSIM_WORKSPACE_LIMITS_PARAMS="${CMAKE_CURRENT_SOURCE_DIR}/crosscheck/workspace_limits.json")
 # Benchmark peers vs the reference. The peer targets are created later (benchmarks/peers, and only when
 # their CAS is installed), so the TARGET checks run at the end of the top-level directory.
 function(flightsim_add_peers_test)

@@ -5,8 +5,8 @@ namespace flightsim::sym {
 
 Expr is_less(const Expr& a, const Expr& b) {
   Graph& g = a.graph();
-  // a - b < 0 (or -0, only when a = -0 and b = +0, i.e. equal) gives copysign -0.5; a rounded
-  // difference never changes sign, so the flag is the exact comparison.
+  // a - b < 0 (or -0, only when a = -0 and b = +0) gives copysign -0.5; a rounded difference never
+  // changes sign, so the flag is the exact comparison.
   return 0.5 - copysign(constant(g, 0.5), a - b);
 }
 

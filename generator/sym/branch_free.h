@@ -6,7 +6,7 @@
 
 namespace flightsim::sym {
 
-/// 1 where a < b, else 0 (also for a == b): 0.5 - copysign(0.5, a - b). Exact.
+/// 1 where a < b, else 0 (also for a == b, except a = -0, b = +0, which gives 1): 0.5 - copysign(0.5, a - b).
 Expr is_less(const Expr& a, const Expr& b);
 
 /// `if_one` where `flag` is 1, `if_zero` where it is 0: (1 - flag) if_zero + flag if_one. For a flag of

@@ -96,6 +96,21 @@ foreach(entry IN LISTS firmware_user_machines)
             -P ${CMAKE_CURRENT_SOURCE_DIR}/check_cortex_m4f.cmake)
   set_tests_properties(firmware.cortex_m4f_user_${machine}_solver PROPERTIES LABELS firmware TIMEOUT 300)
 endforeach()
+# The full workspace_margin (every limit stated): a kinematics-only solver of the default machine; its
+# Jacobi sweeps alone are about 15 KiB, hence the larger flash budget.
+flightsim_generate_solver(firmware_workspace_limits_solver CONFIG ${PROJECT_SOURCE_DIR}/tests/crosscheck/workspace_limits.json
+                          NAME workspace_limits_solver NAMESPACE flightsim::gen_workspace_limits)
+list(APPEND firmware_user_targets firmware_workspace_limits_solver_generate)
+set(user_dir ${CMAKE_CURRENT_BINARY_DIR}/firmware_workspace_limits_solver_generated)
+add_test(NAME firmware.cortex_m4f_user_workspace_limits_solver
+  COMMAND ${CMAKE_COMMAND} ${firmware_common_args}
+          -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/user_workspace_limits_m4f.cpp
+          -DINCLUDES=${user_dir} -DHEADER=${user_dir}/workspace_limits_solver.hpp -DNAMESPACE=gen_workspace_limits
+          -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/user_workspace_limits
+          -DTABLE=${CMAKE_BINARY_DIR}/firmware-table-workspace_limits.md
+          -DFLASH_BUDGET=98304 -DSTACK_BUDGET=4096 -DLINK_LIBRARIES=m|c|gcc
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_cortex_m4f.cmake)
+set_tests_properties(firmware.cortex_m4f_user_workspace_limits_solver PROPERTIES LABELS firmware TIMEOUT 300)
 # The headers must exist when ctest runs the checks.
 add_custom_target(firmware_user_solvers ALL DEPENDS ${firmware_user_targets} firmware_std_trig_solver_generate)
 

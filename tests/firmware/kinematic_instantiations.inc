@@ -9,3 +9,4 @@ template Vec<float, 6> leg_accelerations<float>(const Vec<float, 6>& pose, const
 template Vec<float, 6> forward_kinematics_step<float>(const Vec<float, 6>& legs, const Vec<float, 6>& pose) noexcept;
 template Vec<float, 6> forward_kinematics<float>(const Vec<float, 6>& legs, const Vec<float, 6>& guess) noexcept;
 template float assembly_mode_ok<float>(const Vec<float, 6>& pose) noexcept;
+template void workspace_margin<float>(const Vec<float, 6>& pose, float& margin, float& limit) noexcept;

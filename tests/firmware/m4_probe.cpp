@@ -27,6 +27,7 @@ extern template Vec<float, 6> forward_kinematics_step<float>(const Vec<float, 6>
                                                              const Vec<float, 6>& pose) noexcept;
 extern template Vec<float, 6> forward_kinematics<float>(const Vec<float, 6>& legs, const Vec<float, 6>& guess) noexcept;
 extern template float assembly_mode_ok<float>(const Vec<float, 6>& pose) noexcept;
+extern template void workspace_margin<float>(const Vec<float, 6>& pose, float& margin, float& limit) noexcept;
 extern template float gimbal_determinant<float>(const Vec<float, 9>& q) noexcept;
 extern template void inverse_dynamics<float>(const Vec<float, 9>& q, const Vec<float, 9>& qd, const Vec<float, 9>& qdd,
                                              Vec<float, 6>& F, Vec<float, 3>& M) noexcept;
@@ -117,6 +118,7 @@ int run_probe() {
   V6 (*volatile forward_kinematics_step)(const V6&, const V6&) = &gen::forward_kinematics_step<float>;
   V6 (*volatile forward_kinematics)(const V6&, const V6&) = &gen::forward_kinematics<float>;
   float (*volatile assembly_mode_ok)(const V6&) = &gen::assembly_mode_ok<float>;
+  void (*volatile workspace_margin)(const V6&, float&, float&) = &gen::workspace_margin<float>;
   float (*volatile gimbal_determinant)(const V9&) = &gen::gimbal_determinant<float>;
   void (*volatile inverse_dynamics)(const V9&, const V9&, const V9&, V6&, V3&) = &gen::inverse_dynamics<float>;
   M9 (*volatile mass_matrix)(const V9&) = &gen::mass_matrix<float>;
@@ -141,6 +143,9 @@ int run_probe() {
     print("forward_kinematics", k, forward_kinematics(legs, home));
     const float mode = assembly_mode_ok(pose);
     print("assembly_mode_ok", k, &mode, 1);
+    float margin[2];
+    workspace_margin(pose, margin[0], margin[1]);
+    print("workspace_margin", k, margin, 2);
     const float gimbal = gimbal_determinant(s.q);
     print("gimbal_determinant", k, &gimbal, 1);
     V6 forces;

@@ -2728,6 +2728,264 @@ inline T assembly_mode_ok(const Vec<T, 6>& pose) noexcept {
 }
 
 
+/// Smallest normalised margin to the workspace limits (docs/model.md, Workspace), >= 0 inside all of
+/// them, and which limit it is: 0..5 leg i+1's stroke, min(L - leg_min, leg_max - L) / (leg_max -
+/// leg_min); 6..11 base and 12..17 platform joint i+1, (limit - angle) / limit; 18..32 the leg pairs
+/// (1,2), (1,3), .., (5,6) without a common hinge, (distance - leg_diameter) / leg_diameter; 33 the
+/// condition number, max_condition / kappa - 1 (-1 at a singularity). Only stated limits take part:
+/// those of the parameter file this solver was generated from.
+/// Branch-free: the min by exact selections (the first of equal margins wins), the angles by
+/// half-angle steps and a series, kappa by 6 sweeps of one-sided Jacobi on the scaled leg Jacobian.
+///
+/// Inputs:
+///   pose [m, rad]: platform pose q1..q6 (position of A in B, then X-Y-Z angles)
+/// Outputs:
+///   margin [1]: smallest normalised margin, >= 0 inside
+///   limit [1]: its limit index 0..33 (an exact integer)
+/// Operations after CSE: 224 (add/sub 122, mul 79, div 0, sqrt 6, sin/cos 6, neg/copysign 11).
+template <typename T>
+inline void workspace_margin(const Vec<T, 6>& pose, T& margin, T& limit) noexcept {
+  // Inputs (6)
+  const T q1 = pose(0);
+  const T q2 = pose(1);
+  const T q3 = pose(2);
+  const T q4 = pose(3);
+  const T q5 = pose(4);
+  const T q6 = pose(5);
+  // Intermediates (224)
+  const T t0 = T(1) + q3;
+  const SinCos<T> sc1 = sin_cos(q6);
+  const T t1 = sc1.sin;
+  const T t2 = sc1.cos;
+  const SinCos<T> sc3 = sin_cos(q4);
+  const T t3 = sc3.sin;
+  const T t4 = sc3.cos;
+  const T t5 = t1 * t3;
+  const SinCos<T> sc6 = sin_cos(q5);
+  const T t6 = sc6.sin;
+  const T t7 = sc6.cos;
+  const T t8 = t4 * t6;
+  const T t9 = t8 * t2;
+  const T t10 = t5 - t9;
+  const T t11 = T(0.5773502691896257) * t10;
+  const T t12 = t8 * t1;
+  const T t13 = t2 * t3;
+  const T t14 = t12 + t13;
+  const T t15 = T(0.1) * t14;
+  const T t16 = t11 - t15;
+  const T t17 = t0 + t16;
+  const T t18 = t17 * t17;
+  const T t19 = t1 * t7;
+  const T t20 = T(0.1) * t19;
+  const T t21 = t2 * t7;
+  const T t22 = T(0.5773502691896257) * t21;
+  const T t23 = t20 + t22;
+  const T t24 = q1 - T(0.5196152422706631);
+  const T t25 = t23 + t24;
+  const T t26 = t25 * t25;
+  const T t27 = T(0.65) + q2;
+  const T t28 = t6 * t3;
+  const T t29 = t28 * t2;
+  const T t30 = t4 * t1;
+  const T t31 = t29 + t30;
+  const T t32 = T(0.5773502691896257) * t31;
+  const T t33 = t4 * t2;
+  const T t34 = t28 * t1;
+  const T t35 = t33 - t34;
+  const T t36 = T(0.1) * t35;
+  const T t37 = t32 - t36;
+  const T t38 = t27 + t37;
+  const T t39 = t38 * t38;
+  const T t40 = t26 + t39;
+  const T t41 = t18 + t40;
+  const T t42 = std::sqrt(t41);
+  const T t43 = t42 - T(0.9);
+  const T t44 = T(1.4) - t42;
+  const T t45 = t44 - t43;
+  const T t46 = std::copysign(T(0.5), t45);
+  const T t47 = T(0.5) - t46;
+  const T t48 = T(1) - t47;
+  const T t49 = t43 * t48;
+  const T t50 = t44 * t47;
+  const T t51 = t49 + t50;
+  const T t52 = T(2.0000000000000004) * t51;
+  const T t53 = T(0.125) + q2;
+  const T t54 = T(0.37527767497325676) * t31;
+  const T t55 = T(0.45) * t35;
+  const T t56 = t54 + t55;
+  const T t57 = t53 - t56;
+  const T t58 = t57 * t57;
+  const T t59 = T(0.45) * t19;
+  const T t60 = T(0.37527767497325676) * t21;
+  const T t61 = t59 - t60;
+  const T t62 = T(0.8227241335952167) + q1;
+  const T t63 = t61 + t62;
+  const T t64 = t63 * t63;
+  const T t65 = t58 + t64;
+  const T t66 = T(0.37527767497325676) * t10;
+  const T t67 = T(0.45) * t14;
+  const T t68 = t66 + t67;
+  const T t69 = t0 - t68;
+  const T t70 = t69 * t69;
+  const T t71 = t65 + t70;
+  const T t72 = std::sqrt(t71);
+  const T t73 = T(1.4) - t72;
+  const T t74 = t72 - T(0.9);
+  const T t75 = t73 - t74;
+  const T t76 = std::copysign(T(0.5), t75);
+  const T t77 = T(0.5) - t76;
+  const T t78 = T(1) - t77;
+  const T t79 = t78 * t74;
+  const T t80 = t77 * t73;
+  const T t81 = t79 + t80;
+  const T t82 = T(2.0000000000000004) * t81;
+  const T t83 = t55 - t54;
+  const T t84 = q2 - T(0.125);
+  const T t85 = t83 + t84;
+  const T t86 = t85 * t85;
+  const T t87 = t60 + t59;
+  const T t88 = t62 - t87;
+  const T t89 = t88 * t88;
+  const T t90 = t86 + t89;
+  const T t91 = t67 - t66;
+  const T t92 = t0 + t91;
+  const T t93 = t92 * t92;
+  const T t94 = t90 + t93;
+  const T t95 = std::sqrt(t94);
+  const T t96 = t95 - T(0.9);
+  const T t97 = T(1.4) - t95;
+  const T t98 = t97 - t96;
+  const T t99 = std::copysign(T(0.5), t98);
+  const T t100 = T(0.5) - t99;
+  const T t101 = T(1) - t100;
+  const T t102 = t96 * t101;
+  const T t103 = t97 * t100;
+  const T t104 = t102 + t103;
+  const T t105 = T(2.0000000000000004) * t104;
+  const T t106 = t56 - t37;
+  const T t107 = q2 - T(0.775);
+  const T t108 = t106 + t107;
+  const T t109 = t108 * t108;
+  const T t110 = q1 - T(0.30310889132455354);
+  const T t111 = t61 + t23;
+  const T t112 = t110 - t111;
+  const T t113 = t112 * t112;
+  const T t114 = t109 + t113;
+  const T t115 = t68 - t16;
+  const T t116 = t0 + t115;
+  const T t117 = t116 * t116;
+  const T t118 = t114 + t117;
+  const T t119 = std::sqrt(t118);
+  const T t120 = T(1.4) - t119;
+  const T t121 = t119 - T(0.9);
+  const T t122 = t120 - t121;
+  const T t123 = std::copysign(T(0.5), t122);
+  const T t124 = T(0.5) - t123;
+  const T t125 = T(1) - t124;
+  const T t126 = t125 * t121;
+  const T t127 = t124 * t120;
+  const T t128 = t126 + t127;
+  const T t129 = T(2.0000000000000004) * t128;
+  const T t130 = t22 - t20;
+  const T t131 = t130 + t24;
+  const T t132 = t131 * t131;
+  const T t133 = t36 + t32;
+  const T t134 = q2 - T(0.65);
+  const T t135 = t133 + t134;
+  const T t136 = t135 * t135;
+  const T t137 = t132 + t136;
+  const T t138 = t11 + t15;
+  const T t139 = t138 + t0;
+  const T t140 = t139 * t139;
+  const T t141 = t137 + t140;
+  const T t142 = std::sqrt(t141);
+  const T t143 = T(1.4) - t142;
+  const T t144 = t142 - T(0.9);
+  const T t145 = t143 - t144;
+  const T t146 = std::copysign(T(0.5), t145);
+  const T t147 = T(0.5) - t146;
+  const T t148 = t147 * t143;
+  const T t149 = T(1) - t147;
+  const T t150 = t144 * t149;
+  const T t151 = t148 + t150;
+  const T t152 = t128 - t151;
+  const T t153 = T(2.0000000000000004) * t152;
+  const T t154 = std::copysign(T(0.5), t153);
+  const T t155 = T(0.5) - t154;
+  const T t156 = t129 * t155;
+  const T t157 = T(2.0000000000000004) * t151;
+  const T t158 = T(1) - t155;
+  const T t159 = t157 * t158;
+  const T t160 = t156 + t159;
+  const T t161 = t105 - t160;
+  const T t162 = std::copysign(T(0.5), t161);
+  const T t163 = T(0.5) - t162;
+  const T t164 = t105 * t163;
+  const T t165 = T(1) - t163;
+  const T t166 = t160 * t165;
+  const T t167 = t164 + t166;
+  const T t168 = t82 - t167;
+  const T t169 = std::copysign(T(0.5), t168);
+  const T t170 = T(0.5) - t169;
+  const T t171 = T(1) - t170;
+  const T t172 = t171 * t167;
+  const T t173 = t82 * t170;
+  const T t174 = t172 + t173;
+  const T t175 = t138 + t91;
+  const T t176 = t0 - t175;
+  const T t177 = t176 * t176;
+  const T t178 = T(0.775) + q2;
+  const T t179 = t133 + t83;
+  const T t180 = t178 - t179;
+  const T t181 = t180 * t180;
+  const T t182 = t87 - t130;
+  const T t183 = t182 + t110;
+  const T t184 = t183 * t183;
+  const T t185 = t181 + t184;
+  const T t186 = t177 + t185;
+  const T t187 = std::sqrt(t186);
+  const T t188 = T(1.4) - t187;
+  const T t189 = t187 - T(0.9);
+  const T t190 = t188 - t189;
+  const T t191 = std::copysign(T(0.5), t190);
+  const T t192 = T(0.5) - t191;
+  const T t193 = t192 * t188;
+  const T t194 = T(1) - t192;
+  const T t195 = t194 * t189;
+  const T t196 = t193 + t195;
+  const T t197 = T(2.0000000000000004) * t196;
+  const T t198 = t197 - t174;
+  const T t199 = std::copysign(T(0.5), t198);
+  const T t200 = T(0.5) - t199;
+  const T t201 = T(1) - t200;
+  const T t202 = t174 * t201;
+  const T t203 = t200 * t197;
+  const T t204 = t202 + t203;
+  const T t205 = t52 - t204;
+  const T t206 = std::copysign(T(0.5), t205);
+  const T t207 = T(0.5) - t206;
+  const T t208 = T(1) - t207;
+  const T t209 = T(4) * t200;
+  const T t210 = t165 * t155;
+  const T t211 = T(2) * t163;
+  const T t212 = t210 + t211;
+  const T t213 = t212 * t171;
+  const T t214 = T(3) * t170;
+  const T t215 = t213 + t214;
+  const T t216 = t201 * t215;
+  const T t217 = t209 + t216;
+  const T t218 = t208 * t217;
+  const T t219 = T(5) * t207;
+  const T t220 = t218 + t219;
+  const T t221 = t52 * t207;
+  const T t222 = t204 * t208;
+  const T t223 = t221 + t222;
+  // Outputs
+  margin = t223;
+  limit = t220;
+}
+
+
 /// Gimbal singularity measure det W, W = [R_P u_1, R_1 u_2, R_2 u_3] (the rings' joint axes in B as
 /// columns, docs/model.md): 0 where the ring-rate map loses rank, |det W| <= 1 (unit axes). For the
 /// default axes x, y, z it equals cos q8.

@@ -105,6 +105,7 @@ foreach(cfg IN LISTS FLIGHTSIM_BENCHMARK_CONFIGS)
   target_link_libraries(batch_benchmark_${cfg} PRIVATE flightsim_generated benchmark::benchmark)
   target_include_directories(batch_benchmark_${cfg} PRIVATE ${PROJECT_SOURCE_DIR})
   flightsim_bench_configure(batch_benchmark_${cfg} ${cfg})
+
   # The per-cycle workspace check beside the leg lengths.
   add_executable(workspace_margin_benchmark_${cfg} workspace_margin_benchmark.cpp)
   target_link_libraries(workspace_margin_benchmark_${cfg}
@@ -120,8 +121,7 @@ foreach(cfg IN LISTS FLIGHTSIM_BENCHMARK_CONFIGS)
 
   add_custom_target(benchmarks_${cfg} DEPENDS kinematics_benchmark_${cfg} dynamics_benchmark_${cfg}
                                               benchmark_driver_${cfg} general_mechanism_benchmark_${cfg}
-                                              batch_benchmark_${cfg})
-                                              workspace_margin_benchmark_${cfg})
+                                              batch_benchmark_${cfg} workspace_margin_benchmark_${cfg})
 endforeach()
 
 # Smoke runs only: every binary starts, runs each benchmark briefly and exits 0 (timings never asserted);

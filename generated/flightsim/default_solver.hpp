@@ -2745,6 +2745,8 @@ inline T assembly_mode_ok(const Vec<T, 6>& pose) noexcept {
 /// Operations after CSE: 224 (add/sub 122, mul 79, div 0, sqrt 6, sin/cos 6, neg/copysign 11).
 template <typename T>
 inline void workspace_margin(const Vec<T, 6>& pose, T& margin, T& limit) noexcept {
+  using std::sqrt;
+  using std::copysign;
   // Inputs (6)
   const T q1 = pose(0);
   const T q2 = pose(1);
@@ -2798,11 +2800,11 @@ inline void workspace_margin(const Vec<T, 6>& pose, T& margin, T& limit) noexcep
   const T t39 = t38 * t38;
   const T t40 = t26 + t39;
   const T t41 = t18 + t40;
-  const T t42 = std::sqrt(t41);
+  const T t42 = sqrt(t41);
   const T t43 = t42 - T(0.9);
   const T t44 = T(1.4) - t42;
   const T t45 = t44 - t43;
-  const T t46 = std::copysign(T(0.5), t45);
+  const T t46 = copysign(T(0.5), t45);
   const T t47 = T(0.5) - t46;
   const T t48 = T(1) - t47;
   const T t49 = t43 * t48;
@@ -2828,11 +2830,11 @@ inline void workspace_margin(const Vec<T, 6>& pose, T& margin, T& limit) noexcep
   const T t69 = t0 - t68;
   const T t70 = t69 * t69;
   const T t71 = t65 + t70;
-  const T t72 = std::sqrt(t71);
+  const T t72 = sqrt(t71);
   const T t73 = T(1.4) - t72;
   const T t74 = t72 - T(0.9);
   const T t75 = t73 - t74;
-  const T t76 = std::copysign(T(0.5), t75);
+  const T t76 = copysign(T(0.5), t75);
   const T t77 = T(0.5) - t76;
   const T t78 = T(1) - t77;
   const T t79 = t78 * t74;
@@ -2851,11 +2853,11 @@ inline void workspace_margin(const Vec<T, 6>& pose, T& margin, T& limit) noexcep
   const T t92 = t0 + t91;
   const T t93 = t92 * t92;
   const T t94 = t90 + t93;
-  const T t95 = std::sqrt(t94);
+  const T t95 = sqrt(t94);
   const T t96 = t95 - T(0.9);
   const T t97 = T(1.4) - t95;
   const T t98 = t97 - t96;
-  const T t99 = std::copysign(T(0.5), t98);
+  const T t99 = copysign(T(0.5), t98);
   const T t100 = T(0.5) - t99;
   const T t101 = T(1) - t100;
   const T t102 = t96 * t101;
@@ -2875,11 +2877,11 @@ inline void workspace_margin(const Vec<T, 6>& pose, T& margin, T& limit) noexcep
   const T t116 = t0 + t115;
   const T t117 = t116 * t116;
   const T t118 = t114 + t117;
-  const T t119 = std::sqrt(t118);
+  const T t119 = sqrt(t118);
   const T t120 = T(1.4) - t119;
   const T t121 = t119 - T(0.9);
   const T t122 = t120 - t121;
-  const T t123 = std::copysign(T(0.5), t122);
+  const T t123 = copysign(T(0.5), t122);
   const T t124 = T(0.5) - t123;
   const T t125 = T(1) - t124;
   const T t126 = t125 * t121;
@@ -2898,11 +2900,11 @@ inline void workspace_margin(const Vec<T, 6>& pose, T& margin, T& limit) noexcep
   const T t139 = t138 + t0;
   const T t140 = t139 * t139;
   const T t141 = t137 + t140;
-  const T t142 = std::sqrt(t141);
+  const T t142 = sqrt(t141);
   const T t143 = T(1.4) - t142;
   const T t144 = t142 - T(0.9);
   const T t145 = t143 - t144;
-  const T t146 = std::copysign(T(0.5), t145);
+  const T t146 = copysign(T(0.5), t145);
   const T t147 = T(0.5) - t146;
   const T t148 = t147 * t143;
   const T t149 = T(1) - t147;
@@ -2910,7 +2912,7 @@ inline void workspace_margin(const Vec<T, 6>& pose, T& margin, T& limit) noexcep
   const T t151 = t148 + t150;
   const T t152 = t128 - t151;
   const T t153 = T(2.0000000000000004) * t152;
-  const T t154 = std::copysign(T(0.5), t153);
+  const T t154 = copysign(T(0.5), t153);
   const T t155 = T(0.5) - t154;
   const T t156 = t129 * t155;
   const T t157 = T(2.0000000000000004) * t151;
@@ -2918,14 +2920,14 @@ inline void workspace_margin(const Vec<T, 6>& pose, T& margin, T& limit) noexcep
   const T t159 = t157 * t158;
   const T t160 = t156 + t159;
   const T t161 = t105 - t160;
-  const T t162 = std::copysign(T(0.5), t161);
+  const T t162 = copysign(T(0.5), t161);
   const T t163 = T(0.5) - t162;
   const T t164 = t105 * t163;
   const T t165 = T(1) - t163;
   const T t166 = t160 * t165;
   const T t167 = t164 + t166;
   const T t168 = t82 - t167;
-  const T t169 = std::copysign(T(0.5), t168);
+  const T t169 = copysign(T(0.5), t168);
   const T t170 = T(0.5) - t169;
   const T t171 = T(1) - t170;
   const T t172 = t171 * t167;
@@ -2943,11 +2945,11 @@ inline void workspace_margin(const Vec<T, 6>& pose, T& margin, T& limit) noexcep
   const T t184 = t183 * t183;
   const T t185 = t181 + t184;
   const T t186 = t177 + t185;
-  const T t187 = std::sqrt(t186);
+  const T t187 = sqrt(t186);
   const T t188 = T(1.4) - t187;
   const T t189 = t187 - T(0.9);
   const T t190 = t188 - t189;
-  const T t191 = std::copysign(T(0.5), t190);
+  const T t191 = copysign(T(0.5), t190);
   const T t192 = T(0.5) - t191;
   const T t193 = t192 * t188;
   const T t194 = T(1) - t192;
@@ -2955,14 +2957,14 @@ inline void workspace_margin(const Vec<T, 6>& pose, T& margin, T& limit) noexcep
   const T t196 = t193 + t195;
   const T t197 = T(2.0000000000000004) * t196;
   const T t198 = t197 - t174;
-  const T t199 = std::copysign(T(0.5), t198);
+  const T t199 = copysign(T(0.5), t198);
   const T t200 = T(0.5) - t199;
   const T t201 = T(1) - t200;
   const T t202 = t174 * t201;
   const T t203 = t200 * t197;
   const T t204 = t202 + t203;
   const T t205 = t52 - t204;
-  const T t206 = std::copysign(T(0.5), t205);
+  const T t206 = copysign(T(0.5), t205);
   const T t207 = T(0.5) - t206;
   const T t208 = T(1) - t207;
   const T t209 = T(4) * t200;

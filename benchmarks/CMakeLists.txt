@@ -105,6 +105,11 @@ foreach(cfg IN LISTS FLIGHTSIM_BENCHMARK_CONFIGS)
   target_link_libraries(batch_benchmark_${cfg} PRIVATE flightsim_generated benchmark::benchmark)
   target_include_directories(batch_benchmark_${cfg} PRIVATE ${PROJECT_SOURCE_DIR})
   flightsim_bench_configure(batch_benchmark_${cfg} ${cfg})
+  if(cfg STREQUAL "native")
+    # GCC 12 warns inside its own AVX-512 sqrt intrinsic (_mm512_undefined_pd seen as uninitialised,
+    # GCC bug 105593, fixed in GCC 13) wherever std::experimental::simd's sqrt is inlined.
+    target_compile_options(batch_benchmark_${cfg} PRIVATE -Wno-uninitialized)
+  endif()
 
   # The per-cycle workspace check beside the leg lengths.
   add_executable(workspace_margin_benchmark_${cfg} workspace_margin_benchmark.cpp)

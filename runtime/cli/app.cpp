@@ -21,10 +21,14 @@ namespace {
 
 int run_parsed(const std::vector<std::pair<const CLI::App*, const CommandEntry*>>& commands, const Arguments& args,
                std::ostream& out, std::ostream& err) {
-  for (const auto& [command, entry] : commands)
+  std::string names;
+  for (const auto& [command, entry] : commands) {
     if (command->parsed()) return entry->run(args, out, err);
-  err << "flightsim: error: a command is required (ik, fk, id, fd or simulate)\n"
-         "Run 'flightsim --help' for usage.\n";
+    names += (names.empty() ? "" : ", ") + command->get_name();
+  }
+  // The list comes from the command table, so a new command is named here without another edit.
+  err << "flightsim: error: a command is required (one of " << names << ")\n"
+      << "Run 'flightsim --help' for usage.\n";
   return kExitBadInput;
 }
 

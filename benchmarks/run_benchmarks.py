@@ -136,6 +136,15 @@ def function_bodies(text):
     return bodies
 
 
+def without_sin_cos_kernel(text):
+    """The header without the inline sin_cos kernel (templates/sin_cos.h.tmpl): on this ruler a call
+    `sin_cos(x)` counts as the sin and the cos it returns, as std::sin and std::cos count, so the three
+    generators stay comparable; the kernel's own arithmetic is in its ulp test and the time tables."""
+    text = re.sub(r"namespace sin_cos_detail \{.*?\}  // namespace sin_cos_detail\n", "", text, flags=re.S)
+    return re.sub(r"template <typename T>\ninline SinCos<T> sin_cos\(const T& x\) noexcept \{.*?\n\}\n", "",
+                  text, flags=re.S)
+
+
 def count_statement(expr, counts):
     """Adds the operations of one right-hand side, every operation counted once as written."""
     tokens = [(k, v) for m in TOKEN.finditer(expr) for k, v in m.groupdict().items() if v is not None]
@@ -171,7 +180,9 @@ def count_statement(expr, counts):
                     counts["call"] += 1
                 prev, i = ("id", ")"), j + 1
                 continue
-            if base in MATH_CALLS:
+            if base == "sin_cos":
+                counts["trig"] += 2
+            elif base in MATH_CALLS:
                 counts["trig" if base in ("sin", "cos", "tan") else "sqrt" if base == "sqrt" else "call"] += 1
         if kind == "op" and value in "+-*/":
             binary = prev is not None and (prev[0] in ("num", "id") or prev[1] == ")")
@@ -189,7 +200,7 @@ def uniform_op_counts(header_path):
     T(c), literals, element reads and writes free; unary minus counted apart). `lu` marks bodies that call
     Eigen's PartialPivLU."""
     with open(header_path) as f:
-        bodies = function_bodies(f.read())
+        bodies = function_bodies(without_sin_cos_kernel(f.read()))
     own, callees = {}, {}
     for name, body in bodies.items():
         counts = dict.fromkeys(("add", "mul", "div", "sqrt", "trig", "neg", "call"), 0)

@@ -1,8 +1,10 @@
 // Benchmarks - batch evaluation (runtime/batch/): ns per state of the default solver's leg_lengths and
 // inverse_dynamics, in double and float, as one scalar call per state, as packets of kDefaultLanes
-// states on one thread, and as packets on two threads, side by side in one run. Each iteration
-// evaluates the same pool of states (array of structures in, array of structures out, so the batch
-// rows include the transposition to and from lanes that evaluate_batch does).
+// states on one thread, and as packets on two threads, side by side in one run. Two threads come either
+// started by each call (small and large batches: what a thread costs to start shows) or kept in a
+// batch::Workers across calls. Each iteration evaluates the same states (array of structures in, array
+// of structures out, so the batch rows include the transposition to and from lanes that evaluate_batch
+// does).
 #include <cstddef>
 #include <random>
 #include <vector>
@@ -18,8 +20,9 @@ using namespace flightsim;
 template <typename T, int R>
 using Vec = Eigen::Matrix<T, R, 1>;
 
-// Enough states that starting a second thread (tens of microseconds) is small next to the work.
+// The states of one batch; kLargeBatch for the rows that start their threads per call.
 constexpr std::size_t kPoolStates = 16384;
+constexpr std::size_t kLargeBatch = 16 * kPoolStates;
 
 // States in the other benchmarks' workspace box: pose within ±0.1 m, ±0.08 m, ±0.25 rad, ring angles
 // any, rates and accelerations U(±2).
@@ -28,20 +31,14 @@ struct Pool {
   std::vector<Vec<T, 6>> poses, lengths, forces;
   std::vector<Vec<T, 9>> q, qd, qdd;
   std::vector<Vec<T, 3>> torques;
-  Pool()
-      : poses(kPoolStates),
-        lengths(kPoolStates),
-        forces(kPoolStates),
-        q(kPoolStates),
-        qd(kPoolStates),
-        qdd(kPoolStates),
-        torques(kPoolStates) {
+  explicit Pool(std::size_t states)
+      : poses(states), lengths(states), forces(states), q(states), qd(states), qdd(states), torques(states) {
     std::mt19937_64 engine(20261217);
     const auto uniform = [&engine](double bound) {
       return static_cast<T>(std::uniform_real_distribution<double>(-bound, bound)(engine));
     };
     const double box[9] = {0.1, 0.1, 0.08, 0.25, 0.25, 0.25, 3.14159, 3.14159, 3.14159};
-    for (std::size_t k = 0; k < kPoolStates; ++k) {
+    for (std::size_t k = 0; k < states; ++k) {
       for (int j = 0; j < 9; ++j) {
         q[k][j] = uniform(box[j]);
         qd[k][j] = uniform(2.0);
@@ -53,9 +50,9 @@ struct Pool {
 };
 
 template <typename T>
-Pool<T>& pool() {
-  static Pool<T> p;
-  return p;
+Pool<T>& pool(std::size_t states) {
+  static Pool<T> small(kPoolStates), large(kLargeBatch);
+  return states == kPoolStates ? small : large;
 }
 
 // Leg lengths and inverse dynamics as generic calls, for scalars and packets alike.
@@ -88,16 +85,16 @@ struct InverseDynamics {
   }
 };
 
-void per_state(benchmark::State& state) {
-  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * kPoolStates));
-  state.counters["ns_per_state"] = benchmark::Counter(static_cast<double>(state.iterations() * kPoolStates) * 1e-9,
+void per_state(benchmark::State& state, std::size_t states) {
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * states));
+  state.counters["ns_per_state"] = benchmark::Counter(static_cast<double>(state.iterations() * states) * 1e-9,
                                                       benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
 // N = 1: one scalar call per state.
 template <typename Function, typename T>
 void scalar_calls(benchmark::State& state) {
-  Pool<T>& p = pool<T>();
+  Pool<T>& p = pool<T>(kPoolStates);
   const auto ins = Function::inputs(p);
   const auto outs = Function::outputs(p);
   for (auto _ : state) {
@@ -106,29 +103,52 @@ void scalar_calls(benchmark::State& state) {
                  ins);
     benchmark::ClobberMemory();
   }
-  per_state(state);
+  per_state(state, kPoolStates);
 }
 
-// Packets of kDefaultLanes<T> states through evaluate_batch on state.range(0) threads.
+// Packets of kDefaultLanes<T> states through evaluate_batch on state.range(0) threads started by each
+// call, batches of state.range(1) states.
 template <typename Function, typename T>
 void packets(benchmark::State& state) {
-  Pool<T>& p = pool<T>();
+  const auto states = static_cast<std::size_t>(state.range(1));
+  Pool<T>& p = pool<T>(states);
   const batch::Options options{static_cast<unsigned>(state.range(0))};
   for (auto _ : state) {
     batch::evaluate_batch<batch::kDefaultLanes<T>>(Function::inputs(p), Function::outputs(p), options, Function{});
     benchmark::ClobberMemory();
   }
-  per_state(state);
+  per_state(state, states);
 }
 
-BENCHMARK_TEMPLATE(scalar_calls, LegLengths, double)->UseRealTime();
-BENCHMARK_TEMPLATE(packets, LegLengths, double)->Arg(1)->Arg(2)->UseRealTime();
-BENCHMARK_TEMPLATE(scalar_calls, LegLengths, float)->UseRealTime();
-BENCHMARK_TEMPLATE(packets, LegLengths, float)->Arg(1)->Arg(2)->UseRealTime();
-BENCHMARK_TEMPLATE(scalar_calls, InverseDynamics, double)->UseRealTime();
-BENCHMARK_TEMPLATE(packets, InverseDynamics, double)->Arg(1)->Arg(2)->UseRealTime();
-BENCHMARK_TEMPLATE(scalar_calls, InverseDynamics, float)->UseRealTime();
-BENCHMARK_TEMPLATE(packets, InverseDynamics, float)->Arg(1)->Arg(2)->UseRealTime();
+// The same on state.range(0) threads kept in a batch::Workers across calls, batches of kPoolStates.
+template <typename Function, typename T>
+void packets_on_workers(benchmark::State& state) {
+  Pool<T>& p = pool<T>(kPoolStates);
+  batch::Workers workers(static_cast<unsigned>(state.range(0)));
+  const batch::Options options{0, &workers};
+  for (auto _ : state) {
+    batch::evaluate_batch<batch::kDefaultLanes<T>>(Function::inputs(p), Function::outputs(p), options, Function{});
+    benchmark::ClobberMemory();
+  }
+  per_state(state, kPoolStates);
+}
+
+void batch_shapes(benchmark::internal::Benchmark* b) {
+  b->ArgNames({"threads", "states"});
+  for (const std::int64_t threads : {1, 2})
+    for (const std::int64_t states : {kPoolStates, kLargeBatch}) b->Args({threads, states});
+  b->UseRealTime();
+}
+
+#define FLIGHTSIM_BATCH_ROWS(Function, T)                        \
+  BENCHMARK_TEMPLATE(scalar_calls, Function, T)->UseRealTime();  \
+  BENCHMARK_TEMPLATE(packets, Function, T)->Apply(batch_shapes); \
+  BENCHMARK_TEMPLATE(packets_on_workers, Function, T)->ArgName("threads")->Arg(1)->Arg(2)->UseRealTime()
+
+FLIGHTSIM_BATCH_ROWS(LegLengths, double);
+FLIGHTSIM_BATCH_ROWS(LegLengths, float);
+FLIGHTSIM_BATCH_ROWS(InverseDynamics, double);
+FLIGHTSIM_BATCH_ROWS(InverseDynamics, float);
 
 }  // namespace
 

@@ -23,18 +23,21 @@
 
 #include "runtime/batch/options.h"
 #include "runtime/batch/packet.h"
+#include "runtime/batch/workers.h"
 
 namespace flightsim::batch {
 
-/// Threads `options` asks for (0: the machine's hardware threads, at least 1).
+/// Threads `options` asks for (0: all of its workers', else the machine's hardware threads; at least 1).
 inline unsigned requested_threads(const Options& options) {
+  if (options.workers) return std::min(options.workers->size(), options.threads > 0 ? options.threads : ~0u);
   return options.threads > 0 ? options.threads : std::max(1u, std::thread::hardware_concurrency());
 }
 
 /// Calls body(first, valid) for consecutive packets of N states covering 0 .. count - 1 (valid = N
 /// but for a shorter last packet), each thread on one contiguous range of packets; the calling thread
-/// takes the first range. `body` must be safe to call concurrently on different states and must not
-/// throw (an exception escaping a thread ends the program).
+/// takes the first range; the other ranges go to options.workers, or to threads started for this call.
+/// `body` must be safe to call concurrently on different states and must not throw (an exception
+/// escaping a thread ends the program).
 template <int N, typename Body>
 void for_each_packet(std::size_t count, const Options& options, Body&& body) {
   static_assert(N >= 1, "a packet has at least one lane");
@@ -48,6 +51,7 @@ void for_each_packet(std::size_t count, const Options& options, Body&& body) {
       body(first, static_cast<int>(std::min<std::size_t>(N, count - first)));
     }
   };
+  if (options.workers && threads > 1) return options.workers->run(threads, run_range);
   std::vector<std::jthread> workers;
   workers.reserve(threads - 1);
   for (std::size_t part = 1; part < threads; ++part) workers.emplace_back(run_range, part);

@@ -1,19 +1,21 @@
 # flightsim_generate_solver(<target> CONFIG <file.json> [NAME <header>] [NAMESPACE <ns>]
-#                           [SCALAR template|float|double] [PARAMETERIZED] [TRIG inline|std])
+#                           [SCALAR template|float|double] [PARAMETERIZED] [TRIG auto|inline|std])
 #
 # Generates a solver from your own parameter file at build time and exposes it as the INTERFACE
 # target <target> (include "<header>.hpp"; depends on Eigen only). It is regenerated when the
 # parameter file, the templates or the generator change. NAME defaults to <target>, NAMESPACE to
 # flightsim::gen_custom, SCALAR to template (functions templated on T); PARAMETERIZED keeps the
-# parameters a runtime Params<T> input whose defaults come from the file. TRIG std makes the header call
-# std::sin / std::cos instead of its own sin_cos kernel (flightsim-codegen --trig; default inline).
+# parameters a runtime Params<T> input whose defaults come from the file. TRIG (flightsim-codegen --trig):
+# inline (default) computes sin and cos with the header's branch-free kernel for every scalar type,
+# auto with the standard library for float and double and the kernel for SIMD packets (faster for
+# scalar calls), std with std::sin / std::cos only.
 #
 # Works from any directory of a project that has the targets flightsim::flightsim-codegen and
 # flightsim::eigen, whether from add_subdirectory() of this repository or from find_package(flightsim):
 # everything it needs is read from those targets, never from a variable of the scope it was defined in.
 
 # The templates flightsim-codegen reads (its C++ side: load_templates in generator/codegen/output.cpp).
-set(FLIGHTSIM_TEMPLATE_NAMES header.h.tmpl function.h.tmpl struct.h.tmpl sin_cos.h.tmpl)
+set(FLIGHTSIM_TEMPLATE_NAMES header.h.tmpl function.h.tmpl struct.h.tmpl sin_cos.h.tmpl sin_cos_scalar.h.tmpl)
 
 # Records on the generator target where its templates are (FLIGHTSIM_TEMPLATE_DIR) and which files
 # they are (FLIGHTSIM_TEMPLATE_FILES), so that generation rules from any scope name and depend on them.

@@ -94,6 +94,12 @@ void check_names(const Options& o) {
   }
 }
 
+codegen::Trig trig_mode(const std::string& option) {
+  if (option == "auto") return codegen::Trig::automatic;
+  if (option == "std") return codegen::Trig::library;
+  return codegen::Trig::kernel;
+}
+
 /// The headers to generate: the committed ones, or one solver for --config.
 std::vector<codegen::HeaderFunctions> headers_for(const Options& o) {
   if (o.config.empty()) return flightsim::model::committed_headers();
@@ -105,11 +111,11 @@ std::vector<codegen::HeaderFunctions> headers_for(const Options& o) {
       "// generator), or run\n"
       "//   flightsim-codegen --config {} --name {} --namespace {} --scalar {}{}{} --out <dir>",
       file_name, file_name, o.name, o.namespace_name, o.scalar, o.parameterized ? " --parameterized" : "",
-      o.trig == "std" ? " --trig std" : "");
+      o.trig == "inline" ? "" : " --trig " + o.trig);
   std::vector<codegen::HeaderFunctions> headers;
   headers.push_back(flightsim::model::solver_header(
       {o.name + ".hpp", o.namespace_name, o.scalar == "template" ? "" : o.scalar, o.parameterized, params,
-       fmt::format("generator/model with the parameters of {}", file_name), regenerate, o.trig == "inline"}));
+       fmt::format("generator/model with the parameters of {}", file_name), regenerate, trig_mode(o.trig)}));
   return headers;
 }
 
@@ -159,9 +165,11 @@ int main(int argc, char** argv) {
   app.add_option("--scalar", o.scalar, "With --config: template (functions templated on T), float or double")
       ->check(CLI::IsMember({"template", "float", "double"}));
   app.add_option("--trig", o.trig,
-                 "With --config: inline (default: sin and cos of each angle from one branch-free kernel "
-                 "emitted into the header, also for SIMD packet scalars) or std (std::sin, std::cos)")
-      ->check(CLI::IsMember({"inline", "std"}));
+                 "With --config: how sin and cos are computed. inline (default): one branch-free kernel "
+                 "emitted into the header, for every scalar type (constant time; SIMD packets give the scalar "
+                 "call's bits); auto: the standard library's for float and double (faster for one call at a "
+                 "time), the kernel for other types such as packets; std: std::sin and std::cos only")
+      ->check(CLI::IsMember({"auto", "inline", "std"}));
   app.add_flag("--parameterized", o.parameterized,
                "With --config: keep parameters a runtime Params<T> input (its defaults from the file)");
   try {

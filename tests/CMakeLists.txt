@@ -126,9 +126,11 @@ flightsim_add_catch_test(workspace_test
   LIBRARIES flightsim_runtime)
 # runtime/batch: packet scalars and the batch API on the committed default solver, bit for bit against the
 # scalar calls (no multiply-add fusion in either path, whatever flags a build adds).
+flightsim_generate_solver(batch_auto_trig_solver CONFIG ${PROJECT_SOURCE_DIR}/params/default_params.json
+                          NAME default_solver_auto_trig NAMESPACE flightsim::gen_auto_trig TRIG auto)
 flightsim_add_catch_test(batch_test
-  SOURCES batch/packet_test.cpp batch/evaluate_batch_test.cpp
-  LIBRARIES flightsim_runtime flightsim_generated)
+  SOURCES batch/packet_test.cpp batch/evaluate_batch_test.cpp batch/trig_auto_test.cpp batch/workers_test.cpp
+  LIBRARIES flightsim_runtime flightsim_generated batch_auto_trig_solver)
 target_compile_options(batch_test PRIVATE -ffp-contract=off)
 # Generated vs reference vs physics; two solvers generated at build time from a committed parameter file.
 flightsim_generate_solver(crosscheck_offset_solver CONFIG crosscheck/offset_params.json NAME offset_solver

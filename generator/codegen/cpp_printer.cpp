@@ -109,12 +109,13 @@ void append_expression(std::string& out, const Program& program, const Instructi
   out += ')';
 }
 
-std::string math_using_declarations(const Program& program, bool inline_trig) {
+std::string math_using_declarations(const Program& program, bool through_sin_cos) {
   std::array<bool, sym::detail::kOpCount> called{};
   for (const Instruction& instruction : program.instructions) {
     const sym::OpTraits& t = sym::traits(instruction.op);
     const bool trig = instruction.op == sym::Op::Sin || instruction.op == sym::Op::Cos;
-    if (!t.infix && !t.cpp.empty() && !(trig && inline_trig)) called[static_cast<std::size_t>(instruction.op)] = true;
+    if (!t.infix && !t.cpp.empty() && !(trig && through_sin_cos))
+      called[static_cast<std::size_t>(instruction.op)] = true;
   }
   std::string out;
   for (std::size_t i = 0; i < called.size(); ++i)

@@ -29,9 +29,9 @@ std::string operand_text(const Program& program, const Operand& operand);
 std::string expression_text(const Program& program, const Instruction& instruction);
 
 /// `using std::sqrt;` and the like, one line per <cmath> function the program calls (in op order), so
-/// that its unqualified calls resolve for float, double and packet scalars alike. With `inline_trig`
-/// sin and cos are the header's own sin_cos kernel, not <cmath> calls, and get no declaration.
-std::string math_using_declarations(const Program& program, bool inline_trig);
+/// that its unqualified calls resolve for float, double and packet scalars alike. With `through_sin_cos`
+/// sin and cos are calls of the header's own sin_cos, not of <cmath>, and get no declaration.
+std::string math_using_declarations(const Program& program, bool through_sin_cos);
 
 /// Appending forms of the above, for emitting large bodies without temporary strings.
 void append_operand(std::string& out, const Program& program, const Operand& operand);

@@ -86,12 +86,12 @@ std::size_t append_sin_cos(std::string& out, const Program& program, std::size_t
   return 1;
 }
 
-std::string body_text(const FunctionSpec& spec, const Program& program, bool inline_trig) {
+std::string body_text(const FunctionSpec& spec, const Program& program, bool through_sin_cos) {
   std::string out;
   out.reserve(64 * (program.instructions.size() + program.inputs.size() + program.outputs.size()));
   auto line = std::back_inserter(out);
   for (const std::string& unused : program.unused_arguments) fmt::format_to(line, "static_cast<void>({});\n", unused);
-  out += math_using_declarations(program, inline_trig);
+  out += math_using_declarations(program, through_sin_cos);
   fmt::format_to(line, "// Inputs ({})\n", program.inputs.size());
   for (const InputSlot& in : program.inputs)
     fmt::format_to(line, "const T {} = {};\n", in.local_name, element_text(in.element));
@@ -103,7 +103,7 @@ std::string body_text(const FunctionSpec& spec, const Program& program, bool inl
   };
   for (std::size_t i = 0; i < program.instructions.size(); ++i) {
     calls_before(i);
-    if (inline_trig && is_sin_or_cos(program.instructions[i].op)) {
+    if (through_sin_cos && is_sin_or_cos(program.instructions[i].op)) {
       const bool call_between = next_call < program.calls.size() && program.calls[next_call].position == i + 1;
       i += append_sin_cos(out, program, i, !call_between) - 1;
       continue;
@@ -141,7 +141,7 @@ std::string render_function(const FileSpec& file, const FunctionSpec& spec, cons
       {"return_type", spec.outputs.size() == 1 ? type_text(spec.outputs[0].shape) : "void"},
       {"name", spec.name},
       {"parameters", parameter_list(spec)},
-      {"body", body_text(spec, program, file.inline_trig)},
+      {"body", body_text(spec, program, file.trig != Trig::library)},
   };
   return render(kFunctionTemplate, templates.function, values);
 }
@@ -192,6 +192,14 @@ bool uses_trig(const std::vector<Program>& programs) {
   return false;
 }
 
+/// The sin_cos kernel, with the float and double overloads that call the standard library under
+/// Trig::automatic.
+std::string sin_cos_text(Trig trig, const Templates& templates) {
+  const std::string scalar_overloads =
+      trig == Trig::automatic ? "\n" + render(kSinCosScalarTemplate, templates.sin_cos_scalar, {}) : "";
+  return render(kSinCosTemplate, templates.sin_cos, {{"scalar_overloads", scalar_overloads}}) + "\n";
+}
+
 }  // namespace
 
 std::string op_count_summary(const OpStats& s) {
@@ -213,7 +221,7 @@ GeneratedFile emit_header(const FileSpec& file, const std::vector<FunctionSpec>&
       {"namespace_open", namespace_lines(file.namespace_name).first},
       {"namespace_close", namespace_lines(file.namespace_name).second},
       {"scalar_alias", file.scalar.empty() ? "" : fmt::format("using T = {};\n\n", file.scalar)},
-      {"sin_cos", file.inline_trig && uses_trig(programs) ? render(kSinCosTemplate, templates.sin_cos, {}) + "\n" : ""},
+      {"sin_cos", file.trig != Trig::library && uses_trig(programs) ? sin_cos_text(file.trig, templates) : ""},
       {"types", structs.empty() ? "" : join(structs, "\n") + "\n"},
       {"functions", join(functions, "\n\n")},
   };

@@ -29,6 +29,13 @@ struct StructSpec {
   std::vector<StructField> fields;
 };
 
+/// How the emitted functions compute sin and cos (flightsim-codegen --trig).
+enum class Trig {
+  kernel,     ///< through sin_cos(): the branch-free kernel for every scalar type (the default)
+  automatic,  ///< through sin_cos(): the standard library's for float and double, the kernel for packets
+  library,    ///< std::sin and std::cos, called unqualified; no kernel in the header
+};
+
 struct FileSpec {
   std::string relative_path;   ///< e.g. flightsim/solver.hpp
   std::string namespace_name;  ///< e.g. flightsim::gen
@@ -36,8 +43,8 @@ struct FileSpec {
   std::string source;          ///< what it was generated from (no absolute paths)
   std::string scalar;          ///< "" = functions templated on T; "float"/"double" = fixed scalar
   std::vector<StructSpec> structs;
-  std::string regenerate;   ///< how to regenerate this header: comment text after "Do not edit."
-  bool inline_trig = true;  ///< sin/cos through the emitted sin_cos kernel; false: std::sin / std::cos
+  std::string regenerate;  ///< how to regenerate this header: comment text after "Do not edit."
+  Trig trig = Trig::kernel;
 };
 
 /// Everything one header is generated from: the functions, in emission order (a callee before its
@@ -54,15 +61,17 @@ inline constexpr const char* kHeaderTemplate = "header.h.tmpl";
 inline constexpr const char* kFunctionTemplate = "function.h.tmpl";
 inline constexpr const char* kStructTemplate = "struct.h.tmpl";
 inline constexpr const char* kSinCosTemplate = "sin_cos.h.tmpl";
-inline constexpr std::array<const char*, 4> kTemplateFiles = {kHeaderTemplate, kFunctionTemplate, kStructTemplate,
-                                                              kSinCosTemplate};
+inline constexpr const char* kSinCosScalarTemplate = "sin_cos_scalar.h.tmpl";
+inline constexpr std::array<const char*, 5> kTemplateFiles = {kHeaderTemplate, kFunctionTemplate, kStructTemplate,
+                                                              kSinCosTemplate, kSinCosScalarTemplate};
 
 /// The texts of the templates in templates/ (see load_templates in output.h).
 struct Templates {
-  std::string header;         ///< header.h.tmpl
-  std::string function;       ///< function.h.tmpl
-  std::string params_struct;  ///< struct.h.tmpl
-  std::string sin_cos;        ///< sin_cos.h.tmpl
+  std::string header;          ///< header.h.tmpl
+  std::string function;        ///< function.h.tmpl
+  std::string params_struct;   ///< struct.h.tmpl
+  std::string sin_cos;         ///< sin_cos.h.tmpl
+  std::string sin_cos_scalar;  ///< sin_cos_scalar.h.tmpl
 };
 
 struct GeneratedFile {

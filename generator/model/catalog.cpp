@@ -261,7 +261,7 @@ codegen::HeaderFunctions solver_header(const SolverOptions& options) {
       {},
       {},
       {}};
-  header.file.inline_trig = options.inline_trig;
+  header.file.trig = options.trig;
   sym::Graph& g = header.graph;
   const std::size_t rings = options.params.rings.size();
   const int dof = 6 + static_cast<int>(rings);

@@ -17,14 +17,14 @@ inline constexpr int kForwardKinematicsSteps = 5;
 
 /// How to generate one solver header.
 struct SolverOptions {
-  std::string relative_path;   ///< e.g. flightsim/solver.hpp
-  std::string namespace_name;  ///< e.g. flightsim::gen
-  std::string scalar;          ///< "" (templated on T), "float" or "double"
-  bool parameterized = false;  ///< true: parameters are a Params<T> input; false: `params` baked in
-  params::Params params;       ///< baked values, or the defaults of Params<T>
-  std::string source;          ///< provenance line for the preamble (no absolute paths)
-  std::string regenerate;      ///< how to regenerate the header (comment text; no absolute paths)
-  bool inline_trig = true;     ///< sin/cos through the emitted sin_cos kernel; false: the standard library
+  std::string relative_path;                   ///< e.g. flightsim/solver.hpp
+  std::string namespace_name;                  ///< e.g. flightsim::gen
+  std::string scalar;                          ///< "" (templated on T), "float" or "double"
+  bool parameterized = false;                  ///< true: parameters are a Params<T> input; false: `params` baked in
+  params::Params params;                       ///< baked values, or the defaults of Params<T>
+  std::string source;                          ///< provenance line for the preamble (no absolute paths)
+  std::string regenerate;                      ///< how to regenerate the header (comment text; no absolute paths)
+  codegen::Trig trig = codegen::Trig::kernel;  ///< how sin and cos are computed (--trig)
 };
 
 /// The functions of one solver header: every function of INTERFACE.md "Generated solver" (and extras).

@@ -44,8 +44,8 @@ std::string emit(const Graph& g, const codegen::FileSpec& file, const std::vecto
 
 /// Three templated functions: a by-value vector result with a sin/cos pair, every scalar op kind
 /// with literals, and out-parameters with an unused input, a bare-input and a constant output.
-/// `inline_trig` false: sin and cos spelled as std::sin, std::cos (flightsim-codegen --trig std).
-std::string templated_functions(bool inline_trig = true) {
+/// `trig`: how sin and cos are spelled (flightsim-codegen --trig; the golden file has the default).
+std::string templated_functions(codegen::Trig trig = codegen::Trig::kernel) {
   Graph g;
   const Expr theta = sym::symbol(g, "theta"), x = sym::symbol(g, "x"), y = sym::symbol(g, "y");
   const Expr c = sym::cos(theta), s = sym::sin(theta);
@@ -76,7 +76,7 @@ std::string templated_functions(bool inline_trig = true) {
                                "",
                                {},
                                kRegenerateGolden,
-                               inline_trig};
+                               trig};
   return emit(g, file, specs);
 }
 
@@ -173,7 +173,8 @@ TEST_CASE("A fixed-scalar header with a parameter struct renders exactly as the 
 }
 
 TEST_CASE("With --trig std, sin and cos are the standard library's and the header carries no kernel", "[golden]") {
-  const std::string with_kernel = templated_functions(true), with_std = templated_functions(false);
+  const std::string with_kernel = templated_functions(codegen::Trig::kernel),
+                    with_std = templated_functions(codegen::Trig::library);
   CHECK(with_kernel.find("const SinCos<T> sc0 = sin_cos(theta);") != std::string::npos);
   CHECK(with_kernel.find("std::sin") == std::string::npos);
   // The standard library's, called unqualified so that a packet scalar's overloads are found too.
@@ -182,6 +183,18 @@ TEST_CASE("With --trig std, sin and cos are the standard library's and the heade
   CHECK(with_std.find(" = cos(theta);") != std::string::npos);
   CHECK(with_std.find(" = sin(theta);") != std::string::npos);
   CHECK(with_std.find("sin_cos") == std::string::npos);
+}
+
+TEST_CASE("Under --trig auto the header adds float and double overloads of sin_cos to the kernel", "[golden]") {
+  const std::string automatic = templated_functions(codegen::Trig::automatic),
+                    kernel = templated_functions(codegen::Trig::kernel);
+  const std::string overload = "inline SinCos<double> sin_cos(double x) noexcept";
+  CHECK(automatic.find(overload) != std::string::npos);
+  CHECK(kernel.find(overload) == std::string::npos);
+  for (const std::string* header : {&automatic, &kernel}) {
+    CHECK(header->find("inline SinCos<T> sin_cos(const T& x) noexcept") != std::string::npos);
+    CHECK(header->find("const SinCos<T> sc0 = sin_cos(theta);") != std::string::npos);
+  }
 }
 
 TEST_CASE("Emitting the same specs twice gives the same bytes", "[golden]") {

@@ -1,4 +1,4 @@
-// Accuracy of the inline sin_cos kernel the generated solvers call (templates/sin_cos.h.tmpl, here
+// Accuracy of the branch-free sin_cos kernel of the generated solvers (templates/sin_cos.h.tmpl, here
 // through flightsim/default_solver.hpp), in ulp against a higher-precision reference: long double
 // sinl/cosl for the double kernel, double std::sin/std::cos for the float kernel.
 //

@@ -1,17 +1,20 @@
 // Batch evaluation - one function of many states, split over SIMD lanes (packet.h) and threads.
 //
 // Threads are std::thread rather than OpenMP: nothing beyond the C++ standard library and no
-// compiler flag a user's build must also set; a batch is one contiguous range of packets per thread,
-// so the split and every result are deterministic (each state is computed alike in any lane and thread).
+// compiler flag a user's build must also set. Packets are fixed runs of N consecutive states and each
+// is computed alike in any thread, so every result is deterministic however the threads share them.
+// A caller with many batches keeps a batch::Workers (workers.h) and passes it in the options.
 //
 //   std::vector<Vec6> poses = ...;  std::vector<Vec6> lengths(poses.size());
-//   batch::evaluate_batch<8>(batch::inputs(poses), batch::outputs(lengths), {},
+//   batch::Workers workers;  // optional: threads kept across calls
+//   batch::evaluate_batch<8>(batch::inputs(poses), batch::outputs(lengths), {0, &workers},
 //                            [](const auto& pose, auto& L) { L = gen_default::leg_lengths(pose); });
 //
 // Needs Eigen and the C++20 standard library only.
 #pragma once
 
 #include <algorithm>
+#include <atomic>
 #include <cstddef>
 #include <functional>
 #include <span>
@@ -34,9 +37,10 @@ inline unsigned requested_threads(const Options& options) {
 }
 
 /// Calls body(first, valid) for consecutive packets of N states covering 0 .. count - 1 (valid = N
-/// but for a shorter last packet), each thread on one contiguous range of packets; the calling thread
-/// takes the first range; the other ranges go to options.workers, or to threads started for this call.
-/// `body` must be safe to call concurrently on different states and must not throw (an exception
+/// but for a shorter last packet). The threads - the calling one, those of options.workers or threads
+/// started for this call - take runs of consecutive packets from a shared counter until none is left,
+/// so a thread on a busier core simply takes fewer; which thread computes a state never changes its
+/// value. `body` must be safe to call concurrently on different states and must not throw (an exception
 /// escaping a thread ends the program).
 template <int N, typename Body>
 void for_each_packet(std::size_t count, const Options& options, Body&& body) {
@@ -44,18 +48,24 @@ void for_each_packet(std::size_t count, const Options& options, Body&& body) {
   const std::size_t packets = (count + N - 1) / N;
   if (packets == 0) return;
   const std::size_t threads = std::min<std::size_t>(requested_threads(options), packets);
-  const auto run_range = [&body, count, packets, threads](std::size_t part) {
-    const std::size_t begin = packets * part / threads, end = packets * (part + 1) / threads;
-    for (std::size_t p = begin; p < end; ++p) {
-      const std::size_t first = p * N;
-      body(first, static_cast<int>(std::min<std::size_t>(N, count - first)));
+  // About 8 runs per thread: few enough that the counter costs nothing, enough to even out the cores.
+  const std::size_t run_length = std::max<std::size_t>(1, packets / (8 * threads));
+  std::atomic<std::size_t> next_packet{0};
+  const auto take_runs = [&body, &next_packet, count, packets, run_length](std::size_t) {
+    for (std::size_t begin = next_packet.fetch_add(run_length); begin < packets;
+         begin = next_packet.fetch_add(run_length)) {
+      for (std::size_t p = begin; p < std::min(packets, begin + run_length); ++p) {
+        const std::size_t first = p * N;
+        body(first, static_cast<int>(std::min<std::size_t>(N, count - first)));
+      }
     }
   };
-  if (options.workers && threads > 1) return options.workers->run(threads, run_range);
+  if (threads == 1) return take_runs(0);
+  if (options.workers) return options.workers->run(threads, take_runs);
   std::vector<std::jthread> workers;
   workers.reserve(threads - 1);
-  for (std::size_t part = 1; part < threads; ++part) workers.emplace_back(run_range, part);
-  run_range(0);
+  for (std::size_t part = 1; part < threads; ++part) workers.emplace_back(take_runs, part);
+  take_runs(0);
 }  // the jthreads join here
 
 /// The spans of `containers` (std::vector, std::array, std::span, ...) for evaluate_batch's inputs.

@@ -9,18 +9,19 @@
 #include <fmt/format.h>
 
 #include "params/params.h"
+#include "runtime/batch/workers.h"
 
 namespace flightsim {
 namespace {
 constexpr double kIntegerTolerance = 1e-9;  // relative: absorbs decimal inputs like 0.07 s × 100 Hz
-// Samples per batch of solver queries (and between progress callbacks): enough that starting the
-// batch's threads costs little next to the work, few enough for a steady progress display.
+// Samples per batch of solver queries (and between progress callbacks): enough that handing a batch to
+// the worker threads costs little next to the work, few enough for a steady progress display.
 constexpr std::size_t kSamplesPerBatch = 8192;
 
 // Appends samples first .. first + count - 1 of `grid`: the motion state by state, then the solver's
 // inverse dynamics, leg lengths and leg rates as batches (SIMD lanes and threads for the generated engine).
 void append_samples(const Solver& solver, const MotionFunction& motion, const SampleGrid& grid, std::size_t first,
-                    std::size_t count, std::vector<Sample>& samples) {
+                    std::size_t count, const batch::Options& options, std::vector<Sample>& samples) {
   std::vector<params::VecQ> q(count), qd(count), qdd(count);
   std::vector<params::Vec6> poses(count), pose_rates(count);
   for (std::size_t k = 0; k < count; ++k) {
@@ -33,9 +34,9 @@ void append_samples(const Solver& solver, const MotionFunction& motion, const Sa
   }
   std::vector<params::Efforts> efforts(count);
   std::vector<params::Vec6> lengths(count), leg_rates(count);
-  solver.inverse_dynamics(q, qd, qdd, efforts);
-  solver.leg_lengths(poses, lengths);
-  solver.leg_rates(poses, pose_rates, leg_rates);
+  solver.inverse_dynamics(q, qd, qdd, efforts, options);
+  solver.leg_lengths(poses, lengths, options);
+  solver.leg_rates(poses, pose_rates, leg_rates, options);
   for (std::size_t k = 0; k < count; ++k) {
     Sample& sample = samples.emplace_back();
     sample.t = grid.time(first + k);
@@ -92,9 +93,11 @@ std::vector<Sample> sample_motion(const Solver& solver, const MotionFunction& mo
                                   const ProgressFunction& progress) {
   std::vector<Sample> samples;
   samples.reserve(grid.count);
+  batch::Workers workers;  // one set of threads for every batch of the run
+  const batch::Options options{0, &workers};
   for (std::size_t first = 0; first < grid.count; first += kSamplesPerBatch) {
     if (progress) progress(first, grid.count);
-    append_samples(solver, motion, grid, first, std::min(kSamplesPerBatch, grid.count - first), samples);
+    append_samples(solver, motion, grid, first, std::min(kSamplesPerBatch, grid.count - first), options, samples);
   }
   if (progress) progress(grid.count, grid.count);
   return samples;

@@ -1,15 +1,17 @@
 // Batch evaluation - threads kept alive across evaluate_batch calls.
 //
-// Starting a thread per call is enough for one large batch, but a new thread needs time to reach an idle
-// core: on this project's 2-vCPU VM a second thread paid off only for calls of ~20 ms and more (measured
-// in benchmarks/batch_benchmark.cpp). A caller that evaluates batch after batch (a simulation loop, a
-// workspace scan in chunks) keeps one Workers and passes it in batch::Options. Between calls each worker
-// spins for a short while before it sleeps (the wait policy of OpenMP runtimes), so back-to-back calls
-// find it already running on its core; a worker that has slept is woken by C++20 atomic notify.
+// Starting a thread per call is enough for one large batch, but a new thread needs time to reach an
+// idle core: on this project's 2-vCPU VM two threads started per call gave 0.5-1.45 x one thread's
+// speed for calls of 0.1-1 ms of work and 1.4-2.1 x for calls of 2-18 ms (benchmarks/RESULTS.md, "Batch").
+// A caller that evaluates batch after batch (a simulation loop, a workspace scan in chunks) keeps one
+// Workers and passes it in batch::Options. Between calls each worker spins for a short while before it
+// sleeps (the wait policy of OpenMP runtimes), so back-to-back calls find it already running on its
+// core; a worker that has slept is woken by C++20 atomic notify.
 //
 // Needs the C++20 standard library only.
 #pragma once
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstddef>
@@ -45,7 +47,8 @@ class Workers {
   unsigned size() const { return static_cast<unsigned>(threads_.size()) + 1; }
 
   /// Calls task(part) for every part < min(parts, size()), part 0 on the calling thread, and returns when
-  /// all have returned. `task` must not throw. Calls from several threads at once are taken one at a time.
+  /// all have returned. `task` must not throw, nor call run() of the same Workers (it would wait for
+  /// itself). Calls from several threads at once are taken one at a time.
   void run(std::size_t parts, const std::function<void(std::size_t)>& task) {
     const std::lock_guard<std::mutex> one_run_at_a_time(run_mutex_);
     parts_ = std::min<std::size_t>(parts, size());

@@ -51,8 +51,12 @@ struct Pool {
 
 template <typename T>
 Pool<T>& pool(std::size_t states) {
-  static Pool<T> small(kPoolStates), large(kLargeBatch);
-  return states == kPoolStates ? small : large;
+  if (states == kPoolStates) {
+    static Pool<T> small(kPoolStates);
+    return small;
+  }
+  static Pool<T> large(kLargeBatch);  // built only when a large-batch row runs
+  return large;
 }
 
 // Leg lengths and inverse dynamics as generic calls, for scalars and packets alike.

@@ -1,5 +1,6 @@
 # flightsim_generate_solver(<target> CONFIG <file.json> [NAME <header>] [NAMESPACE <ns>]
-#                           [SCALAR template|float|double] [PARAMETERIZED] [TRIG auto|inline|std])
+#                           [SCALAR template|float|double] [PARAMETERIZED] [TRIG auto|inline|std]
+#                           [FUNCTIONS <name>...])
 #
 # Generates a solver from your own parameter file at build time and exposes it as the INTERFACE
 # target <target> (include "<header>.hpp"; depends on Eigen only). It is regenerated when the
@@ -8,7 +9,8 @@
 # parameters a runtime Params<T> input whose defaults come from the file. TRIG (flightsim-codegen --trig):
 # inline (default) computes sin and cos with the header's branch-free kernel for every scalar type,
 # auto with the standard library for float and double and the kernel for SIMD packets (faster for
-# scalar calls), std with std::sin / std::cos only.
+# scalar calls), std with std::sin / std::cos only. FUNCTIONS (flightsim-codegen --functions) emits only
+# the functions named and those they call; it also names the on-request workspace scan kernels.
 #
 # Works from any directory of a project that has the targets flightsim::flightsim-codegen and
 # flightsim::eigen, whether from add_subdirectory() of this repository or from find_package(flightsim):
@@ -25,7 +27,7 @@ function(flightsim_set_templates generator directory)
 endfunction()
 
 function(flightsim_generate_solver target)
-  cmake_parse_arguments(ARG "PARAMETERIZED" "CONFIG;NAME;NAMESPACE;SCALAR;TRIG" "" ${ARGN})
+  cmake_parse_arguments(ARG "PARAMETERIZED" "CONFIG;NAME;NAMESPACE;SCALAR;TRIG" "FUNCTIONS" ${ARGN})
   if(NOT ARG_CONFIG)
     message(FATAL_ERROR "flightsim_generate_solver(${target}): CONFIG <parameter file> is required")
   endif()
@@ -51,6 +53,10 @@ function(flightsim_generate_solver target)
   endif()
   if(ARG_TRIG)
     list(APPEND extra --trig ${ARG_TRIG})
+  endif()
+  if(ARG_FUNCTIONS)
+    list(JOIN ARG_FUNCTIONS "," functions)
+    list(APPEND extra --functions ${functions})
   endif()
   get_target_property(templates flightsim::flightsim-codegen FLIGHTSIM_TEMPLATE_FILES)
   get_target_property(templates_dir flightsim::flightsim-codegen FLIGHTSIM_TEMPLATE_DIR)

@@ -32,6 +32,7 @@ struct Options {
   std::string out_dir, check_dir, templates_dir = flightsim::generator::default_templates_dir(), config,
                                   name = "solver", namespace_name = "flightsim::gen_custom", scalar = "template",
                                   trig = "inline";
+  std::vector<std::string> functions;
   bool report = false, prune = false, parameterized = false;
 };
 
@@ -109,13 +110,15 @@ std::vector<codegen::HeaderFunctions> headers_for(const Options& o) {
   const std::string regenerate = fmt::format(
       "To regenerate, edit {} and rebuild (flightsim_generate_solver() reruns the\n"
       "// generator), or run\n"
-      "//   flightsim-codegen --config {} --name {} --namespace {} --scalar {}{}{} --out <dir>",
+      "//   flightsim-codegen --config {} --name {} --namespace {} --scalar {}{}{}{} --out <dir>",
       file_name, file_name, o.name, o.namespace_name, o.scalar, o.parameterized ? " --parameterized" : "",
-      o.trig == "inline" ? "" : " --trig " + o.trig);
+      o.trig == "inline" ? "" : " --trig " + o.trig,
+      o.functions.empty() ? "" : fmt::format(" --functions {}", fmt::join(o.functions, ",")));
   std::vector<codegen::HeaderFunctions> headers;
   headers.push_back(flightsim::model::solver_header(
       {o.name + ".hpp", o.namespace_name, o.scalar == "template" ? "" : o.scalar, o.parameterized, params,
-       fmt::format("generator/model with the parameters of {}", file_name), regenerate, trig_mode(o.trig)}));
+       fmt::format("generator/model with the parameters of {}", file_name), regenerate, trig_mode(o.trig),
+       o.functions}));
   return headers;
 }
 
@@ -172,11 +175,18 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"auto", "inline", "std"}));
   app.add_flag("--parameterized", o.parameterized,
                "With --config: keep parameters a runtime Params<T> input (its defaults from the file)");
+  app.add_option("--functions", o.functions,
+                 "With --config: emit only these functions (comma-separated) and the functions they call. Also "
+                 "names the workspace scan kernels stroke_margin, geometric_margin and inverse_condition, which "
+                 "are emitted only on request (default: every other function)")
+      ->delimiter(',');
   try {
     app.parse(argc, argv);
     if (o.out_dir.empty() && o.check_dir.empty() && !o.report) {
       throw CLI::ValidationError("nothing to do: give --out DIR, --check DIR or --report");
     }
+    if (!o.functions.empty() && o.config.empty())
+      throw CLI::ValidationError("--functions needs --config: the committed headers always hold every function");
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {

@@ -44,7 +44,7 @@ flightsim_add_catch_test(codegen_emitted_test
 target_include_directories(codegen_emitted_test PRIVATE ${codegen_test_header_dir})
 # The flightsim-codegen command line: exit codes, --report rows, --check on altered copies, determinism.
 function(flightsim_add_codegen_cli_test name exit_status)
-  cmake_parse_arguments(ARG "" "STDOUT;STDERR" "ARGS" ${ARGN})
+  cmake_parse_arguments(ARG "" "STDOUT;STDERR;STDOUT_EXCLUDES" "ARGS" ${ARGN})
   set(command_line "$<TARGET_FILE:flightsim-codegen>")
   foreach(argument IN LISTS ARG_ARGS)
     string(APPEND command_line "|${argument}")
@@ -55,6 +55,9 @@ function(flightsim_add_codegen_cli_test name exit_status)
   endif()
   if(DEFINED ARG_STDERR)
     list(APPEND defines "-DEXPECT_STDERR_REGEX=${ARG_STDERR}")
+  endif()
+  if(DEFINED ARG_STDOUT_EXCLUDES)
+    list(APPEND defines "-DEXPECT_STDOUT_EXCLUDES=${ARG_STDOUT_EXCLUDES}")
   endif()
   add_test(NAME "codegen_cli: ${name}" COMMAND ${CMAKE_COMMAND} ${defines} -P ${CMAKE_CURRENT_SOURCE_DIR}/codegen/codegen_cli_case.cmake)
 endfunction()
@@ -73,6 +76,23 @@ flightsim_add_codegen_cli_test("a --namespace with an empty part exits 2" 2
   ARGS --config ${codegen_cli_params} --namespace flightsim:: --out ${codegen_cli_dir}/empty_namespace STDERR "namespace")
 flightsim_add_codegen_cli_test("a --name that leaves the output folder exits 2" 2
   ARGS --config ${codegen_cli_params} --name ../escaped --out ${codegen_cli_dir}/bad_name/out STDERR "name")
+# --functions: a selection keeps the functions it calls; the workspace scan kernels only on request.
+set(codegen_cli_limits ${PROJECT_SOURCE_DIR}/params/default_params.json)
+flightsim_add_codegen_cli_test("--functions keeps the functions the selection calls" 0
+  ARGS --config ${codegen_cli_limits} --functions forward_kinematics --report
+  STDOUT "solve_6x6.*leg_lengths.*leg_jacobian.*forward_kinematics_step.*forward_kinematics "
+  STDOUT_EXCLUDES "inverse_dynamics |workspace_margin|leg_rates")
+flightsim_add_codegen_cli_test("the workspace scan kernels are emitted only when --functions names them" 0
+  ARGS --config ${codegen_cli_limits} --report STDOUT "workspace_margin"
+  STDOUT_EXCLUDES "stroke_margin|geometric_margin|inverse_condition")
+flightsim_add_codegen_cli_test("--functions emits a named scan kernel" 0
+  ARGS --config ${codegen_cli_limits} --parameterized --functions inverse_condition --report
+  STDOUT "inverse_condition" STDOUT_EXCLUDES "leg_lengths|workspace_margin")
+flightsim_add_codegen_cli_test("--functions naming an unknown function exits 2 listing the known ones" 2
+  ARGS --config ${codegen_cli_limits} --functions leg_lengths,frobnicate --report
+  STDERR "no function 'frobnicate'.*leg_jacobian")
+flightsim_add_codegen_cli_test("--functions without --config exits 2" 2
+  ARGS --functions leg_lengths --report STDERR "needs --config")
 add_test(NAME "codegen_cli: --report prints one row per function with consistent counts"
   COMMAND ${CMAKE_COMMAND} -DGENERATOR=$<TARGET_FILE:flightsim-codegen> -DWORK_DIR=${codegen_cli_dir}/report
           -DMIN_ROWS=22 -P ${CMAKE_CURRENT_SOURCE_DIR}/codegen/codegen_report_case.cmake)
@@ -158,7 +178,7 @@ flightsim_generate_solver(workspace_limits_solver CONFIG crosscheck/workspace_li
                           NAME workspace_limits_solver NAMESPACE flightsim::gen_workspace_limits)
 flightsim_add_catch_test(workspace_margin_test
   SOURCES crosscheck/workspace_margin_test.cpp sym/geometry_branch_free_test.cpp
-  LIBRARIES flightsim_runtime flightsim_sym workspace_limits_solver)
+  LIBRARIES flightsim_runtime flightsim_sym workspace_limits_solver flightsim_workspace_scan_kernels)
 target_compile_definitions(workspace_margin_test PRIVATE
   FLIGHTSIM_WORKSPACE_LIMITS_PARAMS="${CMAKE_CURRENT_SOURCE_DIR}/crosscheck/workspace_limits.json")
 # Benchmark peers vs the reference. The peer targets are created later (benchmarks/peers, and only when
@@ -198,10 +218,13 @@ if(FLIGHTSIM_VIEWER)
             --screenshot ${CMAKE_CURRENT_BINARY_DIR}/viewer_browser-view.png)
   set_tests_properties(viewer.browser PROPERTIES LABELS browser SKIP_RETURN_CODE 77 TIMEOUT 300)
 endif()
-# runtime/pipeline: run_simulate end to end
+# runtime/workspace: the grid scans and the bulk pose evaluation on the generated kernels
 flightsim_add_catch_test(workspace_scan_test
-  SOURCES workspace/grid_test.cpp workspace/region_test.cpp
+  SOURCES workspace/grid_test.cpp workspace/region_test.cpp workspace/pose_evaluation_test.cpp
   LIBRARIES flightsim_runtime)
+target_compile_definitions(workspace_scan_test PRIVATE
+  FLIGHTSIM_WORKSPACE_ALL_LIMITS="${CMAKE_CURRENT_SOURCE_DIR}/crosscheck/workspace_limits.json")
+# runtime/pipeline: run_simulate end to end
 flightsim_add_catch_test(pipeline_test
   SOURCES pipeline/simulate_test.cpp
   LIBRARIES flightsim_runtime fmt::fmt)

@@ -3,6 +3,11 @@
 // here. A new function is one new row in kinematics_functions or dynamics_functions.
 #include "generator/model/catalog.h"
 
+#include <algorithm>
+#include <array>
+#include <set>
+#include <string_view>
+
 #include <fmt/format.h>
 
 #include "generator/codegen/arguments.h"
@@ -81,6 +86,45 @@ std::string torque_list(int rings) {
   return list;
 }
 
+/// Rows emitted only when SolverOptions::functions names them: the kernels of `flightsim workspace`'s scans.
+constexpr std::array<std::string_view, 3> kOnRequest{"stroke_margin", "geometric_margin", "inverse_condition"};
+
+bool on_request(const std::string& name) { return std::ranges::find(kOnRequest, name) != kOnRequest.end(); }
+
+/// workspace_margin in the parts a scan asks for separately, so that it pays for the limits its file
+/// states and for kappa only where it needs it: the leg strokes alone, every limit but the condition
+/// number, and 1 / kappa (the condition limit is max_condition * inverse_condition - 1, index 33).
+std::vector<FunctionSpec> scan_functions(sym::Graph& g, const ModelParameters& p, const Coordinates& c,
+                                         const Legs& legs, const Argument& pose_in) {
+  LimitParameters geometric = *p.limits;
+  geometric.max_condition.reset();
+  LimitParameters stroke = geometric;
+  stroke.base_joint_angle.reset();
+  stroke.platform_joint_angle.reset();
+  stroke.leg_diameter.reset();
+  const auto margin_row = [&](std::string name, std::string doc, const LimitParameters& limits) {
+    const WorkspaceMargin m = workspace_margin(g, p, limits, c, legs);
+    return FunctionSpec{std::move(name),
+                        std::move(doc),
+                        {pose_in},
+                        {scalar_output("margin", m.margin, "smallest normalised margin, >= 0 inside", "1"),
+                         scalar_output("limit", m.limit, "its limit index (an exact integer)", "1")}};
+  };
+  return {
+      margin_row("stroke_margin", "workspace_margin over the leg strokes alone (limits 0..5).", stroke),
+      margin_row("geometric_margin",
+                 "workspace_margin over every limit but the condition number (limits 0..32), the same margins\n"
+                 "and the same choice among equal ones.",
+                 geometric),
+      {"inverse_condition",
+       fmt::format("1 / kappa (docs/model.md, Workspace): sigma_min / sigma_max of the scaled leg Jacobian, rows\n"
+                   "(s_i, (R_P a_i x s_i) / l), l the mean |a_i|; in [0, 1], 0 at a singularity. The same {} sweeps\n"
+                   "of one-sided Jacobi as workspace_margin's condition limit.",
+                   sym::kJacobiSweeps),
+       {pose_in},
+       {scalar_output("inverse", inverse_condition(g, p, legs), "sigma_min / sigma_max", "1")}}};
+}
+
 /// The pose-only functions: legs, their rates, the Jacobian, forward kinematics and the assembly mode.
 std::vector<FunctionSpec> kinematics_functions(sym::Graph& g, const ModelParameters& p, const Coordinates& c) {
   const sym::Vector<6> pose = vector_part<6>(c.q), pose_rate = vector_part<6>(c.qd), pose_acc = vector_part<6>(c.qdd);
@@ -140,6 +184,7 @@ std::vector<FunctionSpec> kinematics_functions(sym::Graph& g, const ModelParamet
        {pose_in},
        {scalar_output("margin", margin.margin, "smallest normalised margin, >= 0 inside", "1"),
         scalar_output("limit", margin.limit, "its limit index 0..33 (an exact integer)", "1")}});
+  for (FunctionSpec& f : scan_functions(g, p, c, legs_at_q, pose_in)) rows.push_back(std::move(f));
   return rows;
 }
 
@@ -253,6 +298,29 @@ FunctionSpec leg_force_system_spec(sym::Graph& g, const ModelParameters& p) {
   return spec;
 }
 
+/// The rows of `all` that `names` selects, and the rows they call; every row but the on-request ones
+/// when `names` is empty. Throws codegen::Error naming an unknown function and listing the known ones.
+std::vector<FunctionSpec> selected(std::vector<FunctionSpec> all, const std::vector<std::string>& names) {
+  std::set<std::string> keep;
+  for (const std::string& name : names) {
+    if (std::ranges::none_of(all, [&](const FunctionSpec& f) { return f.name == name; })) {
+      std::string known;
+      for (const FunctionSpec& f : all) known += (known.empty() ? "" : ", ") + f.name;
+      throw codegen::Error(fmt::format("--functions: this solver has no function '{}'; it has {}", name, known));
+    }
+    keep.insert(name);
+  }
+  if (names.empty())
+    for (const FunctionSpec& f : all)
+      if (!on_request(f.name)) keep.insert(f.name);
+  // A callee precedes its callers: one pass from the back collects the callees of callees too.
+  for (auto f = all.rbegin(); f != all.rend(); ++f)
+    if (keep.contains(f->name))
+      for (const codegen::Call& call : f->calls) keep.insert(call.callee);
+  std::erase_if(all, [&](const FunctionSpec& f) { return !keep.contains(f.name); });
+  return all;
+}
+
 }  // namespace
 
 codegen::HeaderFunctions solver_header(const SolverOptions& options) {
@@ -268,7 +336,7 @@ codegen::HeaderFunctions solver_header(const SolverOptions& options) {
   if (options.parameterized) {
     // Params<T> always carries the masses, so the runtime-parameter solver always has the dynamics.
     const SymbolicParameters symbolic = symbolic_parameters(g, rings);
-    header.functions = solver_functions(g, symbolic.values, true);
+    header.functions = selected(solver_functions(g, symbolic.values, true), options.functions);
     codegen::add_struct_input(g, header.functions, symbolic.argument);
     header.file.description =
         fmt::format("{}-DOF flight simulator solver; every parameter is a runtime input (Params<T>).", dof);
@@ -277,7 +345,7 @@ codegen::HeaderFunctions solver_header(const SolverOptions& options) {
   }
   const ModelParameters constants = constant_parameters(g, options.params);
   const bool with_dynamics = options.params.platform.has_value();
-  header.functions = solver_functions(g, constants, with_dynamics);
+  header.functions = selected(solver_functions(g, constants, with_dynamics), options.functions);
   header.file.description =
       fmt::format("{}-DOF flight simulator solver with its parameters baked in as constants{}.", dof,
                   with_dynamics ? "" : " (kinematics only: the parameter file has no platform masses)");
@@ -318,11 +386,24 @@ codegen::HeaderFunctions linear_solve_header() {
 std::vector<codegen::HeaderFunctions> committed_headers() {
   const params::Params defaults = params::default_params();
   std::vector<codegen::HeaderFunctions> headers;
-  headers.push_back(
-      solver_header({"flightsim/default_solver.hpp", "flightsim::gen_default", "", false, defaults,
-                     "generator/model with the default parameters of docs/model.md", kRegenerateCommitted}));
-  headers.push_back(solver_header({"flightsim/solver.hpp", "flightsim::gen", "", true, defaults,
-                                   "generator/model, parameters as a runtime input", kRegenerateCommitted}));
+  headers.push_back(solver_header({"flightsim/default_solver.hpp",
+                                   "flightsim::gen_default",
+                                   "",
+                                   false,
+                                   defaults,
+                                   "generator/model with the default parameters of docs/model.md",
+                                   kRegenerateCommitted,
+                                   codegen::Trig::kernel,
+                                   {}}));
+  headers.push_back(solver_header({"flightsim/solver.hpp",
+                                   "flightsim::gen",
+                                   "",
+                                   true,
+                                   defaults,
+                                   "generator/model, parameters as a runtime input",
+                                   kRegenerateCommitted,
+                                   codegen::Trig::kernel,
+                                   {}}));
   headers.push_back(linear_solve_header());
   return headers;
 }

@@ -51,6 +51,10 @@ sym::Matrix<6, 6> scaled_twist_jacobian(sym::Graph& g, const HingePoints& hinges
 
 }  // namespace
 
+sym::Expr inverse_condition(sym::Graph& g, const ModelParameters& p, const Legs& legs) {
+  return sym::inverse_condition(scaled_twist_jacobian(g, hinge_points(p), legs));
+}
+
 WorkspaceMargin workspace_margin(sym::Graph& g, const ModelParameters& p, const LimitParameters& limits,
                                  const Coordinates& c, const Legs& legs) {
   const Expr one = sym::constant(g, 1.0);
@@ -110,8 +114,7 @@ WorkspaceMargin workspace_margin(sym::Graph& g, const ModelParameters& p, const 
   // Condition number: max_condition / kappa - 1, -1 at a singularity.
   if (limits.max_condition) {
     const Expr limit = *limits.max_condition, weight = stated(limit);
-    const Expr inverse_kappa = sym::inverse_condition(scaled_twist_jacobian(g, hinges, legs));
-    offer(smallest, limit * inverse_kappa - 1.0, kConditionLimit, weight);
+    offer(smallest, limit * inverse_condition(g, p, legs) - 1.0, kConditionLimit, weight);
   }
   return {smallest.value(), smallest.index()};
 }

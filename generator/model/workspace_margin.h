@@ -1,5 +1,6 @@
 // flightsim::model - the smallest normalised margin to the workspace limits of MODEL.md "Workspace"
-// and which limit it is, as branch-free expressions (the generated workspace_margin).
+// and which limit it is, and the homogeneous conditioning they include, as branch-free expressions (the
+// generated workspace_margin and inverse_condition).
 #pragma once
 
 #include "generator/model/coordinates.h"
@@ -17,6 +18,12 @@ struct WorkspaceMargin {
   sym::Expr margin;  ///< >= 0 inside every stated limit
   sym::Expr limit;   ///< index of the smallest margin (an exact integer)
 };
+
+/// 1 / κ, MODEL.md's homogeneous condition number inverted: sigma_min / sigma_max of the scaled twist
+/// Jacobian, rows (s_i, (R_P a_i x s_i) / l) with l the mean |a_i|, after sym::kJacobiSweeps sweeps of
+/// one-sided Jacobi; finite everywhere, 0 at a singularity. The same nodes as workspace_margin's
+/// condition limit (the graph shares them).
+sym::Expr inverse_condition(sym::Graph& g, const ModelParameters& p, const Legs& legs);
 
 /// The smallest margin over the limits `limits` states (a runtime input of 0 leaves its limit out, and
 /// leg pairs with a common hinge point, closer than 1e-9 m, never take part).

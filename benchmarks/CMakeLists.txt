@@ -149,6 +149,17 @@ if(FLIGHTSIM_BUILD_TESTS)
   endforeach()
 endif()
 
+# The workspace scans' bulk evaluation, poses per second: generated kernels against Limits (built with
+# the runtime's own flags, as the CLI is; run by hand or by run_benchmarks.py, smoke-tested by ctest).
+add_executable(workspace_scan_benchmark workspace_scan_benchmark.cpp)
+target_link_libraries(workspace_scan_benchmark PRIVATE flightsim_runtime benchmark::benchmark)
+target_compile_definitions(workspace_scan_benchmark PRIVATE
+  FLIGHTSIM_WORKSPACE_LIMITS_PARAMS="${PROJECT_SOURCE_DIR}/tests/crosscheck/workspace_limits.json")
+flightsim_set_warnings(workspace_scan_benchmark)
+if(FLIGHTSIM_BUILD_TESTS)
+  add_test(NAME benchmark.workspace_scan.smoke COMMAND workspace_scan_benchmark --benchmark_min_time=0.001)
+endif()
+
 # The CLI's engines per call on any parameter file (a chrono loop, run by hand: README "The generated
 # engine for any file"); built with the runtime's own flags, as the CLI is.
 add_executable(engine_per_call engine_per_call.cpp)

@@ -29,6 +29,14 @@ foreach(rings 0 1 2 3)
   list(APPEND flightsim_variant_sources ${CMAKE_CURRENT_BINARY_DIR}/engine_variants/variant_${rings}_rings.cpp)
 endforeach()
 
+# --- The workspace scans' kernels (runtime/workspace/scan_kernels.cpp): the limits of the Stewart
+# platform alone, so one runtime-parameter hexapod solver serves every ring count; only the functions
+# the scans call, which are emitted on request.
+flightsim_generate_solver(flightsim_workspace_scan_kernels
+  CONFIG ${CMAKE_CURRENT_SOURCE_DIR}/engine/variants/rings_0.json
+  NAME workspace_scan_kernels NAMESPACE flightsim::gen_workspace_scan PARAMETERIZED
+  FUNCTIONS stroke_margin geometric_margin inverse_condition)
+
 # --- flightsim_runtime: reference model, engine, motion sources, outputs, the simulate pipeline
 add_library(flightsim_runtime STATIC
   reference/fk_algorithms.cpp
@@ -79,13 +87,15 @@ add_library(flightsim_runtime STATIC
   workspace/limits.cpp
   workspace/pose_evaluation.cpp
   workspace/region.cpp
+  workspace/scan_kernels.cpp
   workspace/segment_distance.cpp
 )
 add_library(flightsim::runtime ALIAS flightsim_runtime)
 target_link_libraries(flightsim_runtime
   PUBLIC flightsim_params Eigen3::Eigen flightsim_generated
   PRIVATE fmt::fmt nlohmann_json::nlohmann_json flightsim_viewer_page
-          flightsim_solver_rings_0 flightsim_solver_rings_1 flightsim_solver_rings_2)
+          flightsim_solver_rings_0 flightsim_solver_rings_1 flightsim_solver_rings_2
+          flightsim_workspace_scan_kernels)
 flightsim_set_warnings(flightsim_runtime)
 
 # --- flightsim: the CLI (a library, so that its tests link what the executable runs)

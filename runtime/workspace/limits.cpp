@@ -65,8 +65,7 @@ double joint_angle(const Vec3& leg, const Vec3& axis) {
 double condition_of(const ref::Mechanism& mechanism, const Vec6& pose, double characteristic_length) {
   params::Mat6 jacobian = ref::leg_line_matrix(mechanism, pose);
   jacobian.rightCols<3>() /= characteristic_length;
-  const double kappa = condition_number(jacobian);
-  return kappa > kSingularCondition ? std::numeric_limits<double>::infinity() : kappa;
+  return condition_or_singular(condition_number(jacobian));
 }
 
 std::string leg_name(int leg) { return "leg " + std::to_string(leg + 1); }
@@ -182,6 +181,10 @@ std::string Limits::describe(const LimitMargin& limit) const {
   }
   if (k == kConditionLimit) return "condition number";
   return "none";
+}
+
+double condition_or_singular(double kappa) {
+  return kappa > kSingularCondition ? std::numeric_limits<double>::infinity() : kappa;
 }
 
 double Limits::condition(const Vec6& pose) const { return condition_of(mechanism_, pose, characteristic_length_); }

@@ -89,4 +89,8 @@ class Limits {
 /// read as ∞ rather than as an arbitrary 1e16.
 double homogeneous_condition(const params::Params& params, const params::Vec6& pose);
 
+/// `kappa` (σ_max / σ_min however computed), or ∞ past kSingularCondition: homogeneous_condition's rule,
+/// shared by the scans that compute 1 / κ with the generated inverse_condition.
+double condition_or_singular(double kappa);
+
 }  // namespace flightsim::workspace

@@ -1,6 +1,7 @@
 // The generated workspace_margin against runtime/workspace's Limits (the CLI's limit checks): the baked
 // solver of a file stating every limit, the committed default solver (leg limits only) and the
-// runtime-parameter solver on random general mechanisms with random hinge axes, in float and double.
+// runtime-parameter solver on random general mechanisms with random hinge axes, in float and double; and
+// the workspace scans' kernels (stroke_margin, geometric_margin, inverse_condition) on such mechanisms.
 #include <cmath>
 #include <iostream>
 #include <limits>
@@ -13,71 +14,19 @@
 #include "flightsim/solver.hpp"
 #include "params/params.h"
 #include "reference/random_mechanism.h"
+#include "runtime/engine/generated_params.h"
 #include "runtime/reference/reference.h"
 #include "runtime/workspace/limits.h"
 #include "support/generated_params.h"
 #include "support/mechanism_params.h"
+#include "support/workspace_tolerances.h"
 #include "workspace_limits_solver.hpp"
+#include "workspace_scan_kernels.hpp"
 
 namespace flightsim {
 namespace {
 
 using workspace::kLimitCount;
-
-/// How far a generated margin may be from the reference one, per limit (units of the margin, 1), for a
-/// solver in T: the propagated rounding of both sides, bounded as follows (u: T's unit roundoff; scale: the
-/// size of the coordinates, |p| + max |a_i| + max |b_i|; L: the shortest leg).
-/// - legs: each coordinate of l_i takes up to ~8 roundings of numbers of size `scale` and the norm 2 more,
-///   |dL| <= 16 u scale, over the stroke.
-/// - joints: the unit vectors move by |dl| / L, the axes by u, the half-angle steps and the series add a
-///   few ulps of pi; the double reference's acos(clamped dot) errs by u_d / sin(theta), at most
-///   sqrt(2 u_d) at 0 and pi. Over the limit angle.
-/// - pairs: the distance is 1-Lipschitz in the segments' end points (64 u scale covers both ends and the
-///   candidates' sums). Over leg_diameter.
-/// - condition: the scaled Jacobian's entries carry ~16 u scale / L relative error, each Jacobi rotation
-///   ~4 u of the two rows it turns (30 rotations per row), so ||dJ|| <= (16 scale / L + 120) u ||J||_F
-///   <= that times sqrt(6) sigma_max; Weyl's bound moves sigma_min / sigma_max by twice that, and the
-///   margin max_condition / kappa - 1 by max_condition times it (plus the reference's own 6 u_d rank
-///   threshold). The reference's kappa is from a double SVD.
-struct Tolerances {
-  std::array<double, kLimitCount> of{};
-};
-template <typename T>
-Tolerances tolerances(const params::Params& p, const params::Vec6& pose, const std::vector<double>& reference) {
-  constexpr double u = std::numeric_limits<T>::epsilon() / 2;
-  constexpr double u_d = std::numeric_limits<double>::epsilon() / 2;
-  const ref::Mechanism mech = ref::mechanism_of(p);
-  double hinges = 0;
-  for (std::size_t i = 0; i < 6; ++i)
-    hinges = std::max(hinges, mech.base_hinges[i].norm() + mech.platform_hinges[i].norm());
-  const double scale = pose.head<3>().norm() + p.h + hinges;
-  const double shortest = ref::leg_lengths(mech, pose).minCoeff();
-  const double dl = 16 * u * scale;
-  Tolerances t;
-  for (int i = 0; i < 6; ++i)
-    t.of[static_cast<std::size_t>(i)] = (dl + 4 * u) / (p.limits->leg_max - p.limits->leg_min);
-  const auto joint = [&](std::optional<double> limit, int first) {
-    if (!limit) return;
-    for (int i = 0; i < 6; ++i) {
-      const double margin = reference[static_cast<std::size_t>(first + i)];
-      const double theta = (1 - margin) * *limit;
-      const double acos_error = std::min(8 * u_d / std::max(std::sin(theta), 1e-300), std::sqrt(16 * u_d));
-      t.of[static_cast<std::size_t>(first + i)] =
-          (2 * dl / shortest + 4 * u + 32 * u * std::numbers::pi + acos_error) / *limit;
-    }
-  };
-  joint(p.limits->base_joint_angle, workspace::kBaseJointLimit);
-  joint(p.limits->platform_joint_angle, workspace::kPlatformJointLimit);
-  if (p.limits->leg_diameter)
-    for (int k = 0; k < 15; ++k)
-      t.of[static_cast<std::size_t>(workspace::kClearanceLimit + k)] = 64 * u * scale / *p.limits->leg_diameter + 8 * u;
-  if (p.limits->max_condition)
-    t.of[workspace::kConditionLimit] =
-        *p.limits->max_condition *
-            (2 * std::sqrt(6.0) * std::sqrt(6.0) * (16 * scale / shortest + 120) * u + 12 * u_d) +
-        4 * u;
-  return t;
-}
 
 /// Counts which limit was the smallest, to show that the sample exercises several kinds.
 using Winners = std::map<int, int>;
@@ -88,18 +37,8 @@ template <typename T>
 void check_pose(const params::Params& p, const workspace::Limits& limits, const params::Vec6& pose, T margin, T limit,
                 Winners& winners) {
   const std::vector<double> reference = limits.margins(pose);
-  const Tolerances tol = tolerances<T>(p, pose, reference);
-  int best = -1, second = -1;
-  for (int k = 0; k < kLimitCount; ++k) {
-    if (!limits.active(k)) continue;
-    const double m = reference[static_cast<std::size_t>(k)];
-    if (best < 0 || m < reference[static_cast<std::size_t>(best)]) {
-      second = best;
-      best = k;
-    } else if (second < 0 || m < reference[static_cast<std::size_t>(second)]) {
-      second = k;
-    }
-  }
+  const test_support::MarginTolerances tol = test_support::margin_tolerances<T>(p, pose, reference);
+  const auto [best, second] = test_support::two_smallest(limits, reference);
   const int index = static_cast<int>(limit);
   INFO("pose " << pose.transpose() << ": generated " << static_cast<double>(margin) << " at " << index << ", reference "
                << reference[static_cast<std::size_t>(best)] << " at " << best);
@@ -208,6 +147,96 @@ TEMPLATE_TEST_CASE("workspace_margin of the runtime-parameter solver agrees on r
   CHECK(winners.size() >= 4);
   CHECK(winners.upper_bound(workspace::kClearanceLimit - 1) != winners.lower_bound(workspace::kConditionLimit));
   CHECK(winners.contains(workspace::kConditionLimit));
+}
+
+/// The generated 1 / κ against the reference's homogeneous_condition (JacobiSVD): the inverse within
+/// inverse_condition_tolerance, and so κ within that times κ relative (first order, checked where it
+/// is below 1/2); a reference singularity (κ = ∞) must come out at most the tolerance.
+template <typename T>
+void check_inverse_condition(const params::Params& p, const params::Vec6& pose, T generated) {
+  const double kappa = workspace::homogeneous_condition(p, pose);
+  const double tol = test_support::inverse_condition_tolerance<T>(p, pose);
+  INFO("pose " << pose.transpose() << ": generated 1/kappa " << static_cast<double>(generated) << ", reference kappa "
+               << kappa << ", tolerance " << tol);
+  REQUIRE(std::isfinite(static_cast<double>(generated)));
+  REQUIRE(std::abs(static_cast<double>(generated) - 1.0 / kappa) <= tol);
+  if (std::isfinite(kappa) && kappa * tol < 0.5) {
+    const double relative = kappa * tol / (1 - kappa * tol);
+    REQUIRE(std::abs(1.0 / static_cast<double>(generated) - kappa) <= relative * kappa);
+  }
+}
+
+/// p as the scan kernels' hexapod Params<T> (their limits ignore the rings).
+template <typename T>
+gen_workspace_scan::Params<T> scan_params(params::Params p) {
+  p.rings.clear();
+  return generated_engine::filled_from(p, gen_workspace_scan::default_params<T>());
+}
+
+/// p with only the limits stroke_margin covers (the stroke) or geometric_margin covers (all but κ).
+params::Params stroke_limits(params::Params p) {
+  p.limits = params::LegLimits{p.limits->leg_min, p.limits->leg_max};
+  return p;
+}
+params::Params geometric_limits(params::Params p) {
+  p.limits->max_condition.reset();
+  return p;
+}
+
+TEMPLATE_TEST_CASE("the workspace scan kernels agree with Limits and homogeneous_condition on random mechanisms", "",
+                   float, double) {
+  ref::testing::RandomMechanisms random(1405);
+  using ref::testing::HingeLayout;
+  Winners stroke_winners, geometric_winners;
+  for (int m = 0; m < 20; ++m) {
+    const HingeLayout layout = std::array{HingeLayout::SixSix, HingeLayout::ThreeThree, HingeLayout::SixThree,
+                                          HingeLayout::ThreeSix}[static_cast<std::size_t>(m % 4)];
+    params::Params p = with_all_limits(test_support::params_of(random.mechanism(layout, 3)));
+    for (std::size_t i = 0; i < 6; ++i) {  // mounting axes tilted up to ~0.3 rad from the defaults
+      params::Vec3 nb(random.uniform(-0.3, 0.3), random.uniform(-0.3, 0.3), 1.0), np(nb.y(), -nb.x(), -1.0);
+      nb.normalize();
+      np.normalize();
+      p.base_hinge_axes[i] = {nb.x(), nb.y(), nb.z()};
+      p.platform_hinge_axes[i] = {np.x(), np.y(), np.z()};
+    }
+    if (m % 3 == 1) p.limits->leg_diameter = 0.5;        // clearances that bind often
+    if (m % 5 == 4) p.limits->base_joint_angle.reset();  // an unstated limit: 0 in Params<T>
+    if constexpr (std::is_same_v<TestType, float>) p = test_support::rounded_to_float(p);
+    const params::Params stroke = stroke_limits(p), geometric = geometric_limits(p);
+    const workspace::Limits stroke_check(stroke), geometric_check(geometric);
+    const gen_workspace_scan::Params<TestType> bound = scan_params<TestType>(p);
+    for (int k = 0; k < 100; ++k) {
+      const params::Vec6 pose = wide_pose(random, 0.3, 0.5).template cast<TestType>().template cast<double>();
+      const Eigen::Matrix<TestType, 6, 1> q = pose.template cast<TestType>();
+      INFO("mechanism " << m << " (" << ref::testing::layout_name(layout) << ")");
+      TestType margin, limit;
+      gen_workspace_scan::stroke_margin<TestType>(bound, q, margin, limit);
+      check_pose<TestType>(stroke, stroke_check, pose, margin, limit, stroke_winners);
+      gen_workspace_scan::geometric_margin<TestType>(bound, q, margin, limit);
+      check_pose<TestType>(geometric, geometric_check, pose, margin, limit, geometric_winners);
+      check_inverse_condition<TestType>(p, pose, gen_workspace_scan::inverse_condition<TestType>(bound, q));
+    }
+  }
+  std::cout << "[scan kernels] smallest limit counts, stroke_margin:" << summary(stroke_winners)
+            << "; geometric_margin:" << summary(geometric_winners) << "\n";
+  CHECK(stroke_winners.size() >= 4);
+  CHECK_FALSE(geometric_winners.contains(workspace::kConditionLimit));
+  CHECK(geometric_winners.upper_bound(workspace::kClearanceLimit - 1) != geometric_winners.end());
+  CHECK(geometric_winners.lower_bound(workspace::kBaseJointLimit) !=
+        geometric_winners.lower_bound(workspace::kClearanceLimit));
+}
+
+TEMPLATE_TEST_CASE("inverse_condition of the scan kernels is 0 within rounding at an exact singularity", "", float,
+                   double) {
+  // The default machine's exact singularity (MODEL.md: a yaw of pi/2 lines the legs up pairwise).
+  const params::Params defaults = params::default_params();
+  params::Vec6 singular = params::Vec6::Zero();
+  singular[5] = std::numbers::pi / 2;
+  CHECK(std::isinf(workspace::homogeneous_condition(defaults, singular)));
+  const params::Vec6 rounded = singular.template cast<TestType>().template cast<double>();
+  check_inverse_condition<TestType>(defaults, rounded,
+                                    gen_workspace_scan::inverse_condition<TestType>(scan_params<TestType>(defaults),
+                                                                                    rounded.template cast<TestType>()));
 }
 
 }  // namespace

@@ -1,0 +1,78 @@
+// Workspace - the generated scan kernels behind ScanKernels (see scan_kernels.h).
+#include "runtime/workspace/scan_kernels.h"
+
+#include <cmath>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "runtime/batch/evaluate_batch.h"
+#include "runtime/batch/packet.h"
+#include "runtime/engine/generated_params.h"
+#include "workspace_scan_kernels.hpp"
+
+namespace flightsim::workspace {
+namespace {
+
+namespace kernels = gen_workspace_scan;
+
+// Lanes per packet. The CLI is built for plain x86-64, whose SSE2 registers hold two doubles: the short
+// stroke kernel gains from more lanes than that, while the long geometric and Jacobi kernels spill
+// their registers with more (measured: RESULTS.md, "Workspace scans").
+constexpr int kStrokeLanes = 4;
+constexpr int kLongKernelLanes = 1;
+
+template <int N>
+using ParamsOf = kernels::Params<batch::Packet<double, N>>;
+
+/// (margin, limit) of one of the margin kernels, read back from its exact-integer index.
+LimitMargin limit_margin(const Eigen::Vector2d& value) {
+  return {value(0), std::isfinite(value(1)) ? static_cast<int>(value(1)) : -1};
+}
+
+}  // namespace
+
+struct ScanKernels::Bound {
+  bool stroke_only;
+  ParamsOf<kStrokeLanes> stroke;
+  ParamsOf<kLongKernelLanes> long_kernels;
+};
+
+ScanKernels::ScanKernels(const params::Params& params) {
+  params::Params hexapod = params;  // the limits are the Stewart platform's: drop the rings
+  hexapod.rings.clear();
+  const kernels::Params<double> values = generated_engine::filled_from(hexapod, kernels::default_params<double>());
+  const params::LegLimits& limits = *params.limits;
+  bound_ = std::make_shared<const Bound>(
+      Bound{!limits.base_joint_angle && !limits.platform_joint_angle && !limits.leg_diameter,
+            batch::broadcast<batch::Packet<double, kStrokeLanes>>(values),
+            batch::broadcast<batch::Packet<double, kLongKernelLanes>>(values)});
+}
+
+void ScanKernels::geometric_margins(std::span<const params::Vec6> poses, std::span<LimitMargin> out,
+                                    const batch::Options& options) const {
+  std::vector<Eigen::Vector2d> values(poses.size());
+  const Bound& b = *bound_;
+  if (b.stroke_only) {
+    batch::evaluate_batch<kStrokeLanes>(
+        batch::inputs(poses), batch::outputs(values), options,
+        [&b](const auto& pose, auto& v) { kernels::stroke_margin(b.stroke, pose, v(0), v(1)); });
+  } else {
+    batch::evaluate_batch<kLongKernelLanes>(
+        batch::inputs(poses), batch::outputs(values), options,
+        [&b](const auto& pose, auto& v) { kernels::geometric_margin(b.long_kernels, pose, v(0), v(1)); });
+  }
+  for (std::size_t k = 0; k < poses.size(); ++k) out[k] = limit_margin(values[k]);
+}
+
+void ScanKernels::inverse_conditions(std::span<const params::Vec6> poses, std::span<double> out,
+                                     const batch::Options& options) const {
+  std::vector<Eigen::Matrix<double, 1, 1>> values(poses.size());
+  const Bound& b = *bound_;
+  batch::evaluate_batch<kLongKernelLanes>(
+      batch::inputs(poses), batch::outputs(values), options,
+      [&b](const auto& pose, auto& v) { v(0) = kernels::inverse_condition(b.long_kernels, pose); });
+  for (std::size_t k = 0; k < poses.size(); ++k) out[k] = values[k](0);
+}
+
+}  // namespace flightsim::workspace

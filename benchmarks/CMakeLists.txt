@@ -150,7 +150,7 @@ if(FLIGHTSIM_BUILD_TESTS)
 endif()
 
 # The workspace scans' bulk evaluation, poses per second: generated kernels against Limits (built with
-# the runtime's own flags, as the CLI is; run by hand or by run_benchmarks.py, smoke-tested by ctest).
+# the runtime's own flags, as the CLI is; run by hand for RESULTS.md "Workspace scans", smoke-tested by ctest).
 add_executable(workspace_scan_benchmark workspace_scan_benchmark.cpp)
 target_link_libraries(workspace_scan_benchmark PRIVATE flightsim_runtime benchmark::benchmark)
 target_compile_definitions(workspace_scan_benchmark PRIVATE

@@ -17,6 +17,8 @@ KEPT_SECTIONS = {
                  "annotate), written after a run; details and generator proposals go to the lead._"),
     "batch": ("Batch evaluation (SIMD lanes and cores)", "_Placeholder: ns per state of benchmarks/"
               "batch_benchmark.cpp (scalar call, lanes, lanes x 2 cores), measured by hand._"),
+    "workspace": ("Workspace scans (poses per second)", "_Placeholder: poses/s of benchmarks/"
+                  "workspace_scan_benchmark.cpp (generated scan kernels against Limits), measured by hand._"),
     "lead-notes": ("What was tried and what it bought", "_Placeholder for the lead: generator changes tried for "
                    "speed, and what each bought (function, before → after ns/call and instructions/call)._"),
 }
@@ -279,6 +281,12 @@ def kept_sections(path):
     return kept
 
 
+def kept_section(name, kept):
+    """The lines of hand-written section `name`: its title and its kept text between the markers."""
+    title, _ = KEPT_SECTIONS[name]
+    return [f"## {title}", "", f"<!-- keep:{name}:begin -->", kept[name], f"<!-- keep:{name}:end -->", ""]
+
+
 def write_results(data, path):
     kept = kept_sections(path)
     lines = ["# Benchmark results", "",
@@ -287,16 +295,12 @@ def write_results(data, path):
              "The machine is shared and oversubscribed: read the medians and the callgrind counts, not single "
              "runs.", ""]
     lines += setup_section(data) + goal_section(data)
-    title, _ = KEPT_SECTIONS["analysis"]
-    lines += [f"## {title}", "", "<!-- keep:analysis:begin -->", kept["analysis"], "<!-- keep:analysis:end -->", ""]
+    lines += kept_section("analysis", kept)
     lines += timing_section(data)
-    title, _ = KEPT_SECTIONS["batch"]
-    lines += [f"## {title}", "", "<!-- keep:batch:begin -->", kept["batch"], "<!-- keep:batch:end -->", ""]
+    lines += kept_section("batch", kept) + kept_section("workspace", kept)
     lines += callgrind_section(data) + ops_section(data) + generation_section(data)
     lines += check_section(data)
-    title, _ = KEPT_SECTIONS["lead-notes"]
-    lines += [f"## {title}", "", "<!-- keep:lead-notes:begin -->", kept["lead-notes"], "<!-- keep:lead-notes:end -->",
-              ""]
+    lines += kept_section("lead-notes", kept)
     with open(path, "w") as f:
         f.write("\n".join(lines))
 

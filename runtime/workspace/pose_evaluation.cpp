@@ -47,10 +47,11 @@ void PoseEvaluator::evaluate(std::span<const params::Vec6> poses, std::span<Pose
     std::vector<double> inverse(poses.size());
     kernels_.inverse_conditions(poses, inverse, options);
     for (std::size_t k = 0; k < poses.size(); ++k) {
-      // The generated workspace_margin's condition limit, offered last: it wins only when smaller.
+      // The generated workspace_margin's condition limit, offered last: it wins when smaller, and a NaN of
+      // either side stays NaN (outside).
       const double condition_margin = *max_condition * inverse[k] - 1.0;
-      const LimitMargin smallest =
-          condition_margin < margins[k].margin ? LimitMargin{condition_margin, kConditionLimit} : margins[k];
+      const bool condition_wins = !std::isnan(margins[k].margin) && !(condition_margin >= margins[k].margin);
+      const LimitMargin smallest = condition_wins ? LimitMargin{condition_margin, kConditionLimit} : margins[k];
       out[k] = {smallest, kOutside};
       if (out[k].inside()) out[k].condition = condition_from_inverse(inverse[k]);
     }

@@ -20,7 +20,7 @@ namespace kernels = gen_workspace_scan;
 // stroke kernel gains from more lanes than that, while the long geometric and Jacobi kernels spill
 // their registers with more (measured: RESULTS.md, "Workspace scans").
 constexpr int kStrokeLanes = 4;
-constexpr int kLongKernelLanes = 1;
+constexpr int kLongKernelLanes = 2;
 
 template <int N>
 using ParamsOf = kernels::Params<batch::Packet<double, N>>;

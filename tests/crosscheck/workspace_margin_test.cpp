@@ -72,6 +72,28 @@ params::Params with_all_limits(params::Params p) {
   return p;
 }
 
+using ref::testing::HingeLayout;
+
+/// The layouts in turn: 6-6, 3-3, 6-3, 3-6.
+HingeLayout layout_of(int m) {
+  return std::array{HingeLayout::SixSix, HingeLayout::ThreeThree, HingeLayout::SixThree,
+                    HingeLayout::ThreeSix}[static_cast<std::size_t>(m % 4)];
+}
+
+/// A random mechanism of `layout` stating every limit, its hinge mounting axes tilted up to ~0.3 rad
+/// from the defaults.
+params::Params tilted_mechanism(ref::testing::RandomMechanisms& random, HingeLayout layout) {
+  params::Params p = with_all_limits(test_support::params_of(random.mechanism(layout, 3)));
+  for (std::size_t i = 0; i < 6; ++i) {
+    params::Vec3 nb(random.uniform(-0.3, 0.3), random.uniform(-0.3, 0.3), 1.0), np(nb.y(), -nb.x(), -1.0);
+    nb.normalize();
+    np.normalize();
+    p.base_hinge_axes[i] = {nb.x(), nb.y(), nb.z()};
+    p.platform_hinge_axes[i] = {np.x(), np.y(), np.z()};
+  }
+  return p;
+}
+
 std::string summary(const Winners& w) {
   std::string out;
   for (const auto& [index, count] : w) out += " " + std::to_string(index) + ":" + std::to_string(count);
@@ -111,19 +133,10 @@ TEMPLATE_TEST_CASE("workspace_margin of the committed default solver checks the 
 TEMPLATE_TEST_CASE("workspace_margin of the runtime-parameter solver agrees on random general mechanisms", "", float,
                    double) {
   ref::testing::RandomMechanisms random(1403);
-  using ref::testing::HingeLayout;
   Winners winners;
   for (int m = 0; m < 40; ++m) {
-    const HingeLayout layout = std::array{HingeLayout::SixSix, HingeLayout::ThreeThree, HingeLayout::SixThree,
-                                          HingeLayout::ThreeSix}[static_cast<std::size_t>(m % 4)];
-    params::Params p = with_all_limits(test_support::params_of(random.mechanism(layout, 3)));
-    for (std::size_t i = 0; i < 6; ++i) {  // mounting axes tilted up to ~0.3 rad from the defaults
-      params::Vec3 nb(random.uniform(-0.3, 0.3), random.uniform(-0.3, 0.3), 1.0), np(nb.y(), -nb.x(), -1.0);
-      nb.normalize();
-      np.normalize();
-      p.base_hinge_axes[i] = {nb.x(), nb.y(), nb.z()};
-      p.platform_hinge_axes[i] = {np.x(), np.y(), np.z()};
-    }
+    const HingeLayout layout = layout_of(m);
+    params::Params p = tilted_mechanism(random, layout);
     if (m % 3 == 1) {  // limits that bind often, so that clearances and the condition number win too
       p.limits->base_joint_angle.reset();
       p.limits->platform_joint_angle.reset();
@@ -186,19 +199,10 @@ params::Params geometric_limits(params::Params p) {
 TEMPLATE_TEST_CASE("the workspace scan kernels agree with Limits and homogeneous_condition on random mechanisms", "",
                    float, double) {
   ref::testing::RandomMechanisms random(1405);
-  using ref::testing::HingeLayout;
   Winners stroke_winners, geometric_winners;
   for (int m = 0; m < 20; ++m) {
-    const HingeLayout layout = std::array{HingeLayout::SixSix, HingeLayout::ThreeThree, HingeLayout::SixThree,
-                                          HingeLayout::ThreeSix}[static_cast<std::size_t>(m % 4)];
-    params::Params p = with_all_limits(test_support::params_of(random.mechanism(layout, 3)));
-    for (std::size_t i = 0; i < 6; ++i) {  // mounting axes tilted up to ~0.3 rad from the defaults
-      params::Vec3 nb(random.uniform(-0.3, 0.3), random.uniform(-0.3, 0.3), 1.0), np(nb.y(), -nb.x(), -1.0);
-      nb.normalize();
-      np.normalize();
-      p.base_hinge_axes[i] = {nb.x(), nb.y(), nb.z()};
-      p.platform_hinge_axes[i] = {np.x(), np.y(), np.z()};
-    }
+    const HingeLayout layout = layout_of(m);
+    params::Params p = tilted_mechanism(random, layout);
     if (m % 3 == 1) p.limits->leg_diameter = 0.5;        // clearances that bind often
     if (m % 5 == 4) p.limits->base_joint_angle.reset();  // an unstated limit: 0 in Params<T>
     if constexpr (std::is_same_v<TestType, float>) p = test_support::rounded_to_float(p);

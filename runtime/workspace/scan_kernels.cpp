@@ -2,6 +2,7 @@
 #include "runtime/workspace/scan_kernels.h"
 
 #include <cmath>
+#include <experimental/simd>
 #include <vector>
 
 #include <Eigen/Core>
@@ -16,11 +17,11 @@ namespace {
 
 namespace kernels = gen_workspace_scan;
 
-// Lanes per packet. The CLI is built for plain x86-64, whose SSE2 registers hold two doubles: the short
-// stroke kernel gains from more lanes than that, while the long geometric and Jacobi kernels spill
-// their registers with more (measured: RESULTS.md, "Workspace scans").
-constexpr int kStrokeLanes = 4;
-constexpr int kLongKernelLanes = 2;
+// Lanes per packet: the long geometric and Jacobi kernels on one vector register per value (two doubles
+// in the CLI's plain x86-64 build: with two registers per value they spill and ran 2 x slower, with one
+// lane 1.6 x), the short stroke kernel on two (measured: RESULTS.md, "Workspace scans").
+constexpr int kLongKernelLanes = static_cast<int>(std::experimental::native_simd<double>::size());
+constexpr int kStrokeLanes = 2 * kLongKernelLanes;
 
 template <int N>
 using ParamsOf = kernels::Params<batch::Packet<double, N>>;

@@ -2,10 +2,10 @@
 #include "runtime/workspace/scan_kernels.h"
 
 #include <cmath>
-#include <experimental/simd>
 #include <vector>
 
 #include <Eigen/Core>
+#include <experimental/simd>
 
 #include "runtime/batch/evaluate_batch.h"
 #include "runtime/batch/packet.h"

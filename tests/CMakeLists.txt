@@ -221,6 +221,7 @@ endif()
 # runtime/workspace: the grid scans and the bulk pose evaluation on the generated kernels
 flightsim_add_catch_test(workspace_scan_test
   SOURCES workspace/grid_test.cpp workspace/region_test.cpp workspace/pose_evaluation_test.cpp
+          workspace/scan_kernels_test.cpp
   LIBRARIES flightsim_runtime)
 target_compile_definitions(workspace_scan_test PRIVATE
   FLIGHTSIM_WORKSPACE_ALL_LIMITS="${CMAKE_CURRENT_SOURCE_DIR}/crosscheck/workspace_limits.json")

@@ -2,6 +2,8 @@
 #include "runtime/workspace/scan_kernels.h"
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -18,8 +20,8 @@ namespace {
 namespace kernels = gen_workspace_scan;
 
 // Lanes per packet: the long geometric and Jacobi kernels on one vector register per value (two doubles
-// in the CLI's plain x86-64 build: with two registers per value they spill and ran 2 x slower, with one
-// lane 1.6 x), the short stroke kernel on two (measured: RESULTS.md, "Workspace scans").
+// in the CLI's plain x86-64 build: with two registers per value they spill and ran about half as fast,
+// with one lane 1.6-1.9 x slower), the short stroke kernel on two (measured: RESULTS.md, "Workspace scans").
 constexpr int kLongKernelLanes = static_cast<int>(std::experimental::native_simd<double>::size());
 constexpr int kStrokeLanes = 2 * kLongKernelLanes;
 
@@ -29,6 +31,10 @@ using ParamsOf = kernels::Params<batch::Packet<double, N>>;
 /// (margin, limit) of one of the margin kernels, read back from its exact-integer index.
 LimitMargin limit_margin(const Eigen::Vector2d& value) {
   return {value(0), std::isfinite(value(1)) ? static_cast<int>(value(1)) : -1};
+}
+
+void check_sizes(std::size_t poses, std::size_t out, const char* function) {
+  if (poses != out) throw std::invalid_argument(std::string("ScanKernels::") + function + ": one result per pose");
 }
 
 }  // namespace
@@ -52,6 +58,7 @@ ScanKernels::ScanKernels(const params::Params& params) {
 
 void ScanKernels::geometric_margins(std::span<const params::Vec6> poses, std::span<LimitMargin> out,
                                     const batch::Options& options) const {
+  check_sizes(poses.size(), out.size(), "geometric_margins");
   std::vector<Eigen::Vector2d> values(poses.size());
   const Bound& b = *bound_;
   if (b.stroke_only) {
@@ -68,6 +75,7 @@ void ScanKernels::geometric_margins(std::span<const params::Vec6> poses, std::sp
 
 void ScanKernels::inverse_conditions(std::span<const params::Vec6> poses, std::span<double> out,
                                      const batch::Options& options) const {
+  check_sizes(poses.size(), out.size(), "inverse_conditions");
   std::vector<Eigen::Matrix<double, 1, 1>> values(poses.size());
   const Bound& b = *bound_;
   batch::evaluate_batch<kLongKernelLanes>(

@@ -26,7 +26,8 @@ class ScanKernels {
   void geometric_margins(std::span<const params::Vec6> poses, std::span<LimitMargin> out,
                          const batch::Options& options) const;
 
-  /// 1 / κ per pose, σ_min / σ_max of the scaled twist Jacobian (0 at a singularity).
+  /// 1 / κ per pose, σ_min / σ_max of the scaled twist Jacobian (0 at a singularity). Both functions
+  /// throw std::invalid_argument unless `out` holds poses.size() values.
   void inverse_conditions(std::span<const params::Vec6> poses, std::span<double> out,
                           const batch::Options& options) const;
 

@@ -91,6 +91,13 @@ add_library(flightsim_runtime STATIC
   workspace/segment_distance.cpp
 )
 add_library(flightsim::runtime ALIAS flightsim_runtime)
+if(FLIGHTSIM_SANITIZE)
+  # The scan kernels on packets are the longest straight-line functions of the project: instrumented,
+  # this one file compiled for more than 24 min (ASan + UBSan, -O1 -g1; more than 4 min with UBSan
+  # alone) against 37 s without. It stays uninstrumented; the code around it is checked, and the same
+  # kernels are instrumented in scalar form in workspace_margin_test.
+  set_source_files_properties(workspace/scan_kernels.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=all)
+endif()
 target_link_libraries(flightsim_runtime
   PUBLIC flightsim_params Eigen3::Eigen flightsim_generated
   PRIVATE fmt::fmt nlohmann_json::nlohmann_json flightsim_viewer_page

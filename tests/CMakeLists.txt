@@ -168,6 +168,7 @@ endforeach()
 flightsim_add_catch_test(crosscheck_test
   SOURCES crosscheck/kinematics_test.cpp crosscheck/dynamics_test.cpp crosscheck/trajectory_test.cpp
           crosscheck/forward_kinematics_test.cpp crosscheck/custom_solver_test.cpp crosscheck/general_mechanism_test.cpp
+          crosscheck/linear_solve_workspace_test.cpp
   LIBRARIES flightsim_runtime crosscheck_offset_solver crosscheck_offset_solver_float ${general_mechanism_solvers})
 target_compile_definitions(crosscheck_test PRIVATE
   FLIGHTSIM_CROSSCHECK_OFFSET_PARAMS="${CMAKE_CURRENT_SOURCE_DIR}/crosscheck/offset_params.json"

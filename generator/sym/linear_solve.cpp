@@ -10,6 +10,17 @@ struct Ops {
   ExprId sub(ExprId a, ExprId b) const { return g.make(Op::Sub, a, b); }
   ExprId mul(ExprId a, ExprId b) const { return g.make(Op::Mul, a, b); }
   ExprId div(ExprId a, ExprId b) const { return g.make(Op::Div, a, b); }
+  /// Sum of `terms` (at least one) as a balanced tree: the additions of a running sum, on a dependency
+  /// chain of ceil(log2 n) instead of n - 1 (the solves are the critical path of the functions that call them).
+  ExprId sum(std::vector<ExprId> terms) const {
+    while (terms.size() > 1) {
+      std::vector<ExprId> halved;
+      for (std::size_t i = 0; i + 1 < terms.size(); i += 2) halved.push_back(add(terms[i], terms[i + 1]));
+      if (terms.size() % 2 == 1) halved.push_back(terms.back());
+      terms = std::move(halved);
+    }
+    return terms.front();
+  }
 };
 
 }  // namespace
@@ -26,16 +37,17 @@ std::vector<ExprId> householder_solve(Graph& graph, int n, std::vector<ExprId> a
     }
     // Reflector H = I - v v^T / beta maps column k below the diagonal onto alpha e_k, with
     // alpha = -sign(x0) |x| so that v0 = x0 - alpha never cancels.
-    ExprId norm_sq = graph.int_pow(at(k, k), 2);
-    for (int i = k + 1; i < n; ++i) norm_sq = op.add(norm_sq, graph.int_pow(at(i, k), 2));
+    std::vector<ExprId> squares;
+    for (int i = k; i < n; ++i) squares.push_back(graph.int_pow(at(i, k), 2));
+    const ExprId norm_sq = op.sum(squares);
     const ExprId alpha = graph.make(Op::Neg, graph.make(Op::CopySign, graph.make(Op::Sqrt, norm_sq), at(k, k)));
     const ExprId v0 = op.sub(at(k, k), alpha);
     const ExprId beta = op.mul(alpha, graph.make(Op::Neg, v0));  // v^T v / 2 = alpha (alpha - x0) >= 0
     const ExprId inv_beta = op.div(graph.constant(1.0), beta);   // one division per reflector
     const auto reflect = [&](auto&& element) {
-      ExprId dot = op.mul(v0, element(k));
-      for (int i = k + 1; i < n; ++i) dot = op.add(dot, op.mul(at(i, k), element(i)));
-      const ExprId w = op.mul(dot, inv_beta);
+      std::vector<ExprId> products{op.mul(v0, element(k))};
+      for (int i = k + 1; i < n; ++i) products.push_back(op.mul(at(i, k), element(i)));
+      const ExprId w = op.mul(op.sum(products), inv_beta);
       element(k) = op.sub(element(k), op.mul(w, v0));
       for (int i = k + 1; i < n; ++i) element(i) = op.sub(element(i), op.mul(w, at(i, k)));
     };
@@ -43,12 +55,16 @@ std::vector<ExprId> householder_solve(Graph& graph, int n, std::vector<ExprId> a
     reflect([&](int r) -> ExprId& { return bt(r); });
     diagonal[static_cast<std::size_t>(k)] = alpha;
   }
-  // Back substitution with R (upper triangle of the reflected matrix, diagonal alphas).
+  // Back substitution with R (upper triangle of the reflected matrix, diagonal alphas). x is found
+  // from the last entry up, so each row subtracts its terms in that order: all but the newest x_j are
+  // subtracted while x_(i+1) is still being computed. The diagonal above the last row is known long
+  // before x, so its reciprocals take the divisions off that chain.
   std::vector<ExprId> x(static_cast<std::size_t>(n));
   for (int i = n - 1; i >= 0; --i) {
     ExprId rhs = bt(i);
-    for (int j = i + 1; j < n; ++j) rhs = op.sub(rhs, op.mul(at(i, j), x[static_cast<std::size_t>(j)]));
-    x[static_cast<std::size_t>(i)] = op.div(rhs, diagonal[static_cast<std::size_t>(i)]);
+    for (int j = n - 1; j > i; --j) rhs = op.sub(rhs, op.mul(at(i, j), x[static_cast<std::size_t>(j)]));
+    const ExprId d = diagonal[static_cast<std::size_t>(i)];
+    x[static_cast<std::size_t>(i)] = i == n - 1 ? op.div(rhs, d) : op.mul(rhs, op.div(graph.constant(1.0), d));
   }
   return x;
 }
@@ -76,8 +92,9 @@ std::vector<ExprId> ldlt_solve(Graph& graph, int n, const std::vector<ExprId>& a
   for (int i = 0; i < n; ++i)
     for (int k = 0; k < i; ++k) b[idx(i)] = op.sub(b[idx(i)], op.mul(l[idx(i * n + k)], b[idx(k)]));
   for (int i = 0; i < n; ++i) b[idx(i)] = op.mul(b[idx(i)], inv_d[idx(i)]);
+  // Each substitution subtracts the entries in the order they are found, the newest last (as above).
   for (int i = n - 1; i >= 0; --i)
-    for (int k = i + 1; k < n; ++k) b[idx(i)] = op.sub(b[idx(i)], op.mul(l[idx(k * n + i)], b[idx(k)]));
+    for (int k = n - 1; k > i; --k) b[idx(i)] = op.sub(b[idx(i)], op.mul(l[idx(k * n + i)], b[idx(k)]));
   return b;
 }
 

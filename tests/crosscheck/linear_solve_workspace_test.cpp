@@ -1,0 +1,116 @@
+// The generated solve_6x6 (Householder QR, flightsim/linear_solve.hpp) on the systems the
+// solvers actually pose: the leg-line matrix that forward kinematics' Newton step solves with and its
+// transpose, the leg wrench matrix of inverse dynamics, at 10^5 poses of the default machine's leg-limit
+// workspace and at poses of random general mechanisms. Each solution is compared with FullPivLU on the
+// same system, within the backward-stability bound of each pose's own condition number.
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <sstream>
+#include <string>
+
+#include <Eigen/LU>
+#include <Eigen/SVD>
+#include <catch2/catch.hpp>
+
+#include "flightsim/linear_solve.hpp"
+#include "params/params.h"
+#include "reference/random_mechanism.h"
+#include "runtime/reference/reference.h"
+#include "support/workspace_poses.h"
+
+namespace flightsim {
+namespace {
+
+using Mat6 = Eigen::Matrix<double, 6, 6>;
+using Vec6 = Eigen::Matrix<double, 6, 1>;
+
+constexpr std::uint64_t kWorkspaceSeed = 20261222;
+constexpr unsigned kMechanismSeed = 20261223;
+constexpr int kWorkspacePoses = 100000;
+constexpr int kMechanisms = 40;  // per layout
+constexpr int kPosesPerMechanism = 500;
+// Householder QR and FullPivLU are backward stable: each solution's relative error is at most
+// ~ cond * n * eps (FullPivLU's times its growth, which stays near 1). A factor of 10 covers the
+// constants and the sum of both errors, as in tests/sym/linear_solve_test.cpp.
+constexpr double kStabilityFactor = 10.0;
+constexpr double kEps = std::numeric_limits<double>::epsilon();
+
+double condition(const Mat6& a) {
+  const Eigen::JacobiSVD<Mat6> svd(a);
+  return svd.singularValues()[0] / svd.singularValues()[5];
+}
+
+/// Largest error relative to its bound over the systems seen, with the worst system for the report.
+struct Worst {
+  double ratio = 0.0;
+  std::string system;
+  int systems = 0;
+  void check(const std::string& what, const Mat6& a, const Vec6& b) {
+    ++systems;
+    const Vec6 x = gen_linear::solve_6x6(a, b);
+    const Vec6 reference = a.fullPivLu().solve(b);
+    const double bound = kStabilityFactor * condition(a) * 6 * kEps;
+    const double measured = (x - reference).norm() / reference.norm() / bound;
+    if (!(measured <= ratio)) {  // NaN too
+      std::ostringstream text;
+      text.precision(17);
+      text << what << "\nA =\n"
+           << a << "\nb = " << b.transpose() << "\ngenerated x = " << x.transpose()
+           << "\nFullPivLU x = " << reference.transpose() << "\nerror / bound " << measured;
+      ratio = std::isnan(measured) ? std::numeric_limits<double>::infinity() : measured;
+      system = text.str();
+    }
+  }
+  void require_within_bound(const std::string& what) const {
+    WARN(what << ": " << systems << " systems, largest error " << ratio << " of its bound");
+    INFO(system);
+    CHECK(ratio <= 1.0);
+  }
+};
+
+Vec6 right_hand_side(test_support::RandomStates& random) {
+  Vec6 b;
+  for (int i = 0; i < 6; ++i) b[i] = random.uniform(-1.0, 1.0);
+  return b;
+}
+
+}  // namespace
+
+TEST_CASE("solve_6x6 on the leg-line and wrench systems of 10^5 poses of the default leg-limit workspace",
+          "[crosscheck]") {
+  const params::Params p = params::default_params();
+  const ref::Mechanism mech = ref::mechanism_of(p);
+  test_support::RandomStates random(kWorkspaceSeed);
+  Worst worst;
+  for (int k = 0; k < kWorkspacePoses; ++k) {
+    const params::Vec6 pose = test_support::workspace_pose(p, random);
+    const Mat6 lines = ref::leg_line_matrix(mech, pose);
+    const std::string where = "pose " + std::to_string(k);
+    worst.check(where + ", leg lines", lines, right_hand_side(random));
+    worst.check(where + ", wrenches (transposed)", lines.transpose(), right_hand_side(random));
+  }
+  worst.require_within_bound("default machine");
+}
+
+TEST_CASE("solve_6x6 on the leg-line and wrench systems of random general mechanisms", "[crosscheck]") {
+  ref::testing::RandomMechanisms mechanisms(kMechanismSeed);
+  test_support::RandomStates random(kWorkspaceSeed + 1);
+  for (const auto layout : {ref::testing::HingeLayout::SixSix, ref::testing::HingeLayout::ThreeThree,
+                            ref::testing::HingeLayout::SixThree, ref::testing::HingeLayout::ThreeSix}) {
+    Worst worst;
+    for (int m = 0; m < kMechanisms; ++m) {
+      const ref::Mechanism mech = mechanisms.mechanism(layout, 0);
+      for (int k = 0; k < kPosesPerMechanism; ++k) {
+        const params::Vec6 pose = mechanisms.state(mech).q.head<6>();
+        const Mat6 lines = ref::leg_line_matrix(mech, pose);
+        const std::string where = "mechanism " + std::to_string(m) + ", pose " + std::to_string(k);
+        worst.check(where + ", leg lines", lines, right_hand_side(random));
+        worst.check(where + ", wrenches (transposed)", lines.transpose(), right_hand_side(random));
+      }
+    }
+    worst.require_within_bound(ref::testing::layout_name(layout) + " mechanisms");
+  }
+}
+
+}  // namespace flightsim

@@ -1,6 +1,8 @@
 // flightsim::sym - unrolled Householder QR and LDL^T over expression nodes.
 #include "generator/sym/linear_solve.h"
 
+#include <utility>
+
 namespace flightsim::sym::detail {
 namespace {
 

@@ -1,8 +1,8 @@
-// The generated solve_6x6 (Householder QR, flightsim/linear_solve.hpp) on the systems the
-// solvers actually pose: the leg-line matrix that forward kinematics' Newton step solves with and its
-// transpose, the leg wrench matrix of inverse dynamics, at 10^5 poses of the default machine's leg-limit
-// workspace and at poses of random general mechanisms. Each solution is compared with FullPivLU on the
-// same system, within the backward-stability bound of each pose's own condition number.
+// The generated solve_6x6 (Householder QR, flightsim/linear_solve.hpp) on the systems the solvers
+// actually pose: the leg Jacobian of forward kinematics' Newton steps and the leg wrench matrix of
+// inverse dynamics (columns s_i ; r_i x s_i, the transposed leg-line matrix), at 10^5 poses of the
+// default machine's leg-limit workspace and at poses of random general mechanisms. Each solution is compared with
+// FullPivLU on the same system, within the backward-stability bound of each pose's own condition number.
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -77,7 +77,7 @@ Vec6 right_hand_side(test_support::RandomStates& random) {
 
 }  // namespace
 
-TEST_CASE("solve_6x6 on the leg-line and wrench systems of 10^5 poses of the default leg-limit workspace",
+TEST_CASE("solve_6x6 on the Jacobian and wrench systems of 10^5 poses of the default leg-limit workspace",
           "[crosscheck]") {
   const params::Params p = params::default_params();
   const ref::Mechanism mech = ref::mechanism_of(p);
@@ -85,15 +85,14 @@ TEST_CASE("solve_6x6 on the leg-line and wrench systems of 10^5 poses of the def
   Worst worst;
   for (int k = 0; k < kWorkspacePoses; ++k) {
     const params::Vec6 pose = test_support::workspace_pose(p, random);
-    const Mat6 lines = ref::leg_line_matrix(mech, pose);
     const std::string where = "pose " + std::to_string(k);
-    worst.check(where + ", leg lines", lines, right_hand_side(random));
-    worst.check(where + ", wrenches (transposed)", lines.transpose(), right_hand_side(random));
+    worst.check(where + ", leg Jacobian", ref::leg_jacobian(mech, pose), right_hand_side(random));
+    worst.check(where + ", wrenches", ref::leg_line_matrix(mech, pose).transpose(), right_hand_side(random));
   }
   worst.require_within_bound("default machine");
 }
 
-TEST_CASE("solve_6x6 on the leg-line and wrench systems of random general mechanisms", "[crosscheck]") {
+TEST_CASE("solve_6x6 on the Jacobian and wrench systems of random general mechanisms", "[crosscheck]") {
   ref::testing::RandomMechanisms mechanisms(kMechanismSeed);
   test_support::RandomStates random(kWorkspaceSeed + 1);
   for (const auto layout : {ref::testing::HingeLayout::SixSix, ref::testing::HingeLayout::ThreeThree,
@@ -103,10 +102,9 @@ TEST_CASE("solve_6x6 on the leg-line and wrench systems of random general mechan
       const ref::Mechanism mech = mechanisms.mechanism(layout, 0);
       for (int k = 0; k < kPosesPerMechanism; ++k) {
         const params::Vec6 pose = mechanisms.state(mech).q.head<6>();
-        const Mat6 lines = ref::leg_line_matrix(mech, pose);
         const std::string where = "mechanism " + std::to_string(m) + ", pose " + std::to_string(k);
-        worst.check(where + ", leg lines", lines, right_hand_side(random));
-        worst.check(where + ", wrenches (transposed)", lines.transpose(), right_hand_side(random));
+        worst.check(where + ", leg Jacobian", ref::leg_jacobian(mech, pose), right_hand_side(random));
+        worst.check(where + ", wrenches", ref::leg_line_matrix(mech, pose).transpose(), right_hand_side(random));
       }
     }
     worst.require_within_bound(ref::testing::layout_name(layout) + " mechanisms");

@@ -174,7 +174,7 @@ void check_inverse_condition(const params::Params& p, const params::Vec6& pose, 
   REQUIRE(std::isfinite(static_cast<double>(generated)));
   REQUIRE(std::abs(static_cast<double>(generated) - 1.0 / kappa) <= tol);
   if (std::isfinite(kappa) && kappa * tol < 0.5) {
-    const double relative = kappa * tol / (1 - kappa * tol);
+    const double relative = test_support::condition_relative_tolerance(kappa, tol);
     REQUIRE(std::abs(1.0 / static_cast<double>(generated) - kappa) <= relative * kappa);
   }
 }

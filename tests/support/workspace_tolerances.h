@@ -39,6 +39,13 @@ double inverse_condition_tolerance(const params::Params& p, const params::Vec6& 
   return 2 * std::sqrt(6.0) * std::sqrt(6.0) * (16 * workspace_scale(p, pose) / shortest + 120) * u + 12 * u_d;
 }
 
+/// How far, relative, κ may be from the reference when its inverse is within `inverse_tol` of 1 / κ:
+/// 1 / (1/κ + d) - κ = -κ² d / (1 + κ d), so |dκ| / κ <= κ tol / (1 - κ tol). Meaningful where κ tol < 1;
+/// the tests check it where κ tol < 1/2.
+inline double condition_relative_tolerance(double kappa, double inverse_tol) {
+  return kappa * inverse_tol / (1 - kappa * inverse_tol);
+}
+
 /// How far a generated margin may be from the reference one, per limit (units of the margin, 1), for a
 /// solver in T: the propagated rounding of both sides, bounded as follows (u: T's unit roundoff; scale: the
 /// size of the coordinates, |p| + max |a_i| + max |b_i|; L: the shortest leg).

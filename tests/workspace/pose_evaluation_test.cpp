@@ -82,7 +82,8 @@ void check_against_limits(const PoseEvaluator& evaluator, const params::Vec6& po
   INFO("kernel kappa " << kernel.condition << ", Limits kappa " << kappa);
   REQUIRE(kernel.condition >= 1);
   if (std::isfinite(kappa) && kappa * inverse_tol < 0.5) {
-    REQUIRE(std::abs(kernel.condition - kappa) <= kappa * inverse_tol / (1 - kappa * inverse_tol) * kappa);
+    REQUIRE(std::abs(kernel.condition - kappa) <=
+            test_support::condition_relative_tolerance(kappa, inverse_tol) * kappa);
     ++agreement.condition_checked;
   }
 }

@@ -75,21 +75,34 @@ Vec6 right_hand_side(test_support::RandomStates& random) {
   return b;
 }
 
-}  // namespace
-
-TEST_CASE("solve_6x6 on the Jacobian and wrench systems of 10^5 poses of the default leg-limit workspace",
-          "[crosscheck]") {
+/// `poses` poses of the default machine's leg-limit workspace drawn from `seed`, each with its leg
+/// Jacobian and wrench system.
+void check_default_workspace(std::uint64_t seed, int poses, const std::string& what) {
   const params::Params p = params::default_params();
   const ref::Mechanism mech = ref::mechanism_of(p);
-  test_support::RandomStates random(kWorkspaceSeed);
+  test_support::RandomStates random(seed);
   Worst worst;
-  for (int k = 0; k < kWorkspacePoses; ++k) {
+  for (int k = 0; k < poses; ++k) {
     const params::Vec6 pose = test_support::workspace_pose(p, random);
-    const std::string where = "pose " + std::to_string(k);
+    const std::string where = "seed " + std::to_string(seed) + ", pose " + std::to_string(k);
     worst.check(where + ", leg Jacobian", ref::leg_jacobian(mech, pose), right_hand_side(random));
     worst.check(where + ", wrenches", ref::leg_line_matrix(mech, pose).transpose(), right_hand_side(random));
   }
-  worst.require_within_bound("default machine");
+  worst.require_within_bound(what);
+}
+
+}  // namespace
+
+// 10^5 poses in two halves from separate seeds, so that ctest -j runs them side by side (the rejection
+// sampling of the leg-limit workspace is most of the time, six minutes under ASan + UBSan in one piece).
+TEST_CASE("solve_6x6 on the Jacobian and wrench systems of the default leg-limit workspace (poses 1 to 50000)",
+          "[crosscheck]") {
+  check_default_workspace(kWorkspaceSeed, kWorkspacePoses / 2, "default machine, first half");
+}
+
+TEST_CASE("solve_6x6 on the Jacobian and wrench systems of the default leg-limit workspace (poses 50001 to 100000)",
+          "[crosscheck]") {
+  check_default_workspace(kWorkspaceSeed + 2, kWorkspacePoses / 2, "default machine, second half");
 }
 
 TEST_CASE("solve_6x6 on the Jacobian and wrench systems of random general mechanisms", "[crosscheck]") {

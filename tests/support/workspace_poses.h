@@ -22,12 +22,13 @@ inline params::Vec6 mirrored(const params::Params& p, const params::Vec6& pose) 
 /// A pose of the machine's workspace: in a box that contains every pose the default leg limits allow
 /// (|q1..q3| <= 0.6 m, |q4..q6| <= 1.2 rad), legs within the limits, inside the assembly mode.
 inline params::Vec6 workspace_pose(const params::Params& p, RandomStates& random) {
+  const ref::Mechanism mech = ref::mechanism_of(p);  // once, not per candidate: most are rejected
   for (;;) {
     params::Vec6 pose;
     for (int j = 0; j < 6; ++j) pose[j] = j < 3 ? random.uniform(-0.6, 0.6) : random.uniform(-1.2, 1.2);
-    const params::Vec6 legs = ref::leg_lengths(ref::mechanism_of(p), pose);
+    const params::Vec6 legs = ref::leg_lengths(mech, pose);
     if (legs.minCoeff() >= p.limits->leg_min && legs.maxCoeff() <= p.limits->leg_max &&
-        ref::assembly_mode_margins(ref::mechanism_of(p), pose).min() > 0) {
+        ref::assembly_mode_margins(mech, pose).min() > 0) {
       return ref::canonical_pose(pose);
     }
   }

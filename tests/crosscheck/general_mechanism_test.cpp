@@ -6,7 +6,6 @@
 #include <cstdint>
 #include <string>
 
-#include <Eigen/SVD>
 #include <catch2/catch.hpp>
 
 #include "flightsim/solver.hpp"
@@ -18,6 +17,7 @@
 #include "reference/random_mechanism.h"
 #include "runtime/reference/reference.h"
 #include "support/compare.h"
+#include "support/condition.h"
 #include "support/generated_params.h"
 #include "support/mechanism_params.h"
 #include "two_axis_cabin_solver.hpp"
@@ -41,14 +41,9 @@ constexpr double kSolvedPerCondition = 1e-13;
 // forward_dynamics ∘ inverse_dynamics: κ(M) κ(wrenches) times the same 1e-13.
 constexpr double kRoundTripPerCondition = 1e-13;
 
-double condition(const Eigen::MatrixXd& a) {
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(a);
-  return svd.singularValues()(0) / svd.singularValues()(svd.singularValues().size() - 1);
-}
-
 /// The leg wrench matrix (columns s_i ; r_i × s_i) at the pose, whose condition bounds the leg-force error.
 double wrench_condition(const ref::Mechanism& mech, const params::Vec6& pose) {
-  return condition(ref::leg_line_matrix(mech, pose));
+  return test_support::condition_number(ref::leg_line_matrix(mech, pose));
 }
 
 /// Every function of a solver with `Rings` rings (and dynamics unless kinematics-only) against the
@@ -77,7 +72,7 @@ void check_against_reference(const Solver& solver, const ref::Mechanism& mech, c
     CHECK(relative_error(mass, ref::mass_matrix(mech, s.q)) <= kDynamicsTermsTolerance);
     CHECK(relative_error(solver.bias_forces(q, qd), ref::bias_forces(mech, s.q, s.qd)) <= kDynamicsTermsTolerance);
     CHECK(relative_error(solver.energy(q, qd), ref::energy(mech, s.q, s.qd)) <= kDynamicsTermsTolerance);
-    const double kappa_mass = condition(mass);
+    const double kappa_mass = test_support::condition_number(mass);
     CAPTURE(kappa_mass);
     CHECK(relative_error(solver.forward_dynamics(q, qd, F, M), qdd) <= kRoundTripPerCondition * kappa_mass * kappa);
   }

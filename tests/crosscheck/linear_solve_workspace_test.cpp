@@ -10,13 +10,13 @@
 #include <string>
 
 #include <Eigen/LU>
-#include <Eigen/SVD>
 #include <catch2/catch.hpp>
 
 #include "flightsim/linear_solve.hpp"
 #include "params/params.h"
 #include "reference/random_mechanism.h"
 #include "runtime/reference/reference.h"
+#include "support/condition.h"
 #include "support/workspace_poses.h"
 
 namespace flightsim {
@@ -36,9 +36,10 @@ constexpr int kPosesPerMechanism = 500;
 constexpr double kStabilityFactor = 10.0;
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 
-double condition(const Mat6& a) {
-  const Eigen::JacobiSVD<Mat6> svd(a);
-  return svd.singularValues()[0] / svd.singularValues()[5];
+Vec6 right_hand_side(test_support::RandomStates& random) {
+  Vec6 b;
+  for (int i = 0; i < 6; ++i) b[i] = random.uniform(-1.0, 1.0);
+  return b;
 }
 
 /// Largest error relative to its bound over the systems seen, with the worst system for the report.
@@ -50,7 +51,7 @@ struct Worst {
     ++systems;
     const Vec6 x = gen_linear::solve_6x6(a, b);
     const Vec6 reference = a.fullPivLu().solve(b);
-    const double bound = kStabilityFactor * condition(a) * 6 * kEps;
+    const double bound = kStabilityFactor * test_support::condition_number(a) * 6 * kEps;
     const double measured = (x - reference).norm() / reference.norm() / bound;
     if (!(measured <= ratio)) {  // NaN too
       std::ostringstream text;
@@ -62,18 +63,18 @@ struct Worst {
       system = text.str();
     }
   }
+  /// The two systems of one pose: the leg Jacobian (FK steps) and the wrench matrix (ID).
+  void check_pose(const std::string& where, const ref::Mechanism& mech, const params::Vec6& pose,
+                  test_support::RandomStates& random) {
+    check(where + ", leg Jacobian", ref::leg_jacobian(mech, pose), right_hand_side(random));
+    check(where + ", wrenches", ref::leg_line_matrix(mech, pose).transpose(), right_hand_side(random));
+  }
   void require_within_bound(const std::string& what) const {
     WARN(what << ": " << systems << " systems, largest error " << ratio << " of its bound");
     INFO(system);
     CHECK(ratio <= 1.0);
   }
 };
-
-Vec6 right_hand_side(test_support::RandomStates& random) {
-  Vec6 b;
-  for (int i = 0; i < 6; ++i) b[i] = random.uniform(-1.0, 1.0);
-  return b;
-}
 
 /// `poses` poses of the default machine's leg-limit workspace drawn from `seed`, each with its leg
 /// Jacobian and wrench system.
@@ -84,9 +85,7 @@ void check_default_workspace(std::uint64_t seed, int poses, const std::string& w
   Worst worst;
   for (int k = 0; k < poses; ++k) {
     const params::Vec6 pose = test_support::workspace_pose(p, random);
-    const std::string where = "seed " + std::to_string(seed) + ", pose " + std::to_string(k);
-    worst.check(where + ", leg Jacobian", ref::leg_jacobian(mech, pose), right_hand_side(random));
-    worst.check(where + ", wrenches", ref::leg_line_matrix(mech, pose).transpose(), right_hand_side(random));
+    worst.check_pose("seed " + std::to_string(seed) + ", pose " + std::to_string(k), mech, pose, random);
   }
   worst.require_within_bound(what);
 }
@@ -115,9 +114,7 @@ TEST_CASE("solve_6x6 on the Jacobian and wrench systems of random general mechan
       const ref::Mechanism mech = mechanisms.mechanism(layout, 0);
       for (int k = 0; k < kPosesPerMechanism; ++k) {
         const params::Vec6 pose = mechanisms.state(mech).q.head<6>();
-        const std::string where = "mechanism " + std::to_string(m) + ", pose " + std::to_string(k);
-        worst.check(where + ", leg Jacobian", ref::leg_jacobian(mech, pose), right_hand_side(random));
-        worst.check(where + ", wrenches", ref::leg_line_matrix(mech, pose).transpose(), right_hand_side(random));
+        worst.check_pose("mechanism " + std::to_string(m) + ", pose " + std::to_string(k), mech, pose, random);
       }
     }
     worst.require_within_bound(ref::testing::layout_name(layout) + " mechanisms");

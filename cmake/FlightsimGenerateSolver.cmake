@@ -17,7 +17,8 @@
 # everything it needs is read from those targets, never from a variable of the scope it was defined in.
 
 # The templates flightsim-codegen reads (its C++ side: load_templates in generator/codegen/output.cpp).
-set(FLIGHTSIM_TEMPLATE_NAMES header.h.tmpl function.h.tmpl struct.h.tmpl sin_cos.h.tmpl sin_cos_scalar.h.tmpl)
+set(FLIGHTSIM_TEMPLATE_NAMES header.h.tmpl function.h.tmpl struct.h.tmpl sin_cos.h.tmpl sin_cos_scalar.h.tmpl
+    sin_cos_lanes.h.tmpl)
 
 # Records on the generator target where its templates are (FLIGHTSIM_TEMPLATE_DIR) and which files
 # they are (FLIGHTSIM_TEMPLATE_FILES), so that generation rules from any scope name and depend on them.

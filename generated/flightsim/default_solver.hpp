@@ -141,6 +141,107 @@ inline SinCos<T> sin_cos(const T& x) noexcept {
   return sin_cos_detail::sin_cos(x, typename sin_cos_detail::RealOf<T>::type());
 }
 
+/// sin and cos of up to four angles, angle[i] belonging to argument i.
+template <typename T, int N>
+struct SinCosEach {
+  SinCos<T> angle[N];
+};
+
+/// sin_cos of each argument (at most four, all of type T). The generated functions pass their input
+/// angles four at a time, so that the float and double overloads below (if any) can evaluate them side
+/// by side in vector lanes.
+template <typename T, typename... More>
+inline SinCosEach<T, 1 + sizeof...(More)> sin_cos_each(const T& first, const More&... more) noexcept {
+  const SinCosEach<T, 1 + sizeof...(More)> each = { {sin_cos(first), sin_cos(more)...} };
+  return each;
+}
+
+#ifdef EIGEN_VECTORIZE
+#ifdef __GNUC__
+namespace sin_cos_detail {
+
+/// Four reals in one vector of the GCC / Clang vector extension, with the + - * the kernel uses: each is
+/// one vector instruction (SSE for float; AVX, or two SSE, for double) at any optimisation level.
+/// Lane i performs exactly the operations of the scalar kernel on angle i.
+typedef double FourDoubles __attribute__((vector_size(32)));
+typedef float FourFloats __attribute__((vector_size(16)));
+template <typename Real>
+struct FourOf;
+template <>
+struct FourOf<double> {
+  typedef FourDoubles type;
+};
+template <>
+struct FourOf<float> {
+  typedef FourFloats type;
+};
+
+template <typename Real>
+struct Lanes4 {
+  typedef typename FourOf<Real>::type Vector;
+  using Scalar = Real;  ///< read by RealOf: the kernel's coefficients are Real
+  Vector lanes;
+  Lanes4() = default;
+  explicit Lanes4(Real value) noexcept : lanes{value, value, value, value} {}
+  explicit Lanes4(const Vector& v) noexcept : lanes(v) {}
+};
+
+template <typename Real>
+inline Lanes4<Real> operator+(const Lanes4<Real>& a, const Lanes4<Real>& b) noexcept {
+  return Lanes4<Real>(a.lanes + b.lanes);
+}
+template <typename Real>
+inline Lanes4<Real> operator-(const Lanes4<Real>& a, const Lanes4<Real>& b) noexcept {
+  return Lanes4<Real>(a.lanes - b.lanes);
+}
+template <typename Real>
+inline Lanes4<Real> operator*(const Lanes4<Real>& a, const Lanes4<Real>& b) noexcept {
+  return Lanes4<Real>(a.lanes * b.lanes);
+}
+template <typename Real>
+inline Lanes4<Real> operator-(const Lanes4<Real>& a) noexcept {
+  return Lanes4<Real>(-a.lanes);
+}
+
+/// sin_cos of four angles in the lanes of one kernel evaluation.
+template <typename Real>
+inline SinCosEach<Real, 4> sin_cos_in_lanes(const Real& a, const Real& b, const Real& c, const Real& d) noexcept {
+  const Lanes4<Real> x(typename Lanes4<Real>::Vector{a, b, c, d});
+  const SinCos<Lanes4<Real>> sc = sin_cos(x, Real());
+  SinCosEach<Real, 4> out;
+  out.angle[0] = SinCos<Real>{sc.sin.lanes[0], sc.cos.lanes[0]};
+  out.angle[1] = SinCos<Real>{sc.sin.lanes[1], sc.cos.lanes[1]};
+  out.angle[2] = SinCos<Real>{sc.sin.lanes[2], sc.cos.lanes[2]};
+  out.angle[3] = SinCos<Real>{sc.sin.lanes[3], sc.cos.lanes[3]};
+  return out;
+}
+
+}  // namespace sin_cos_detail
+
+/// For float and double: two to four angles through one kernel evaluation on vector lanes. Unused lanes
+/// repeat the first angle (a lane of constants would be folded away, and three lanes are not one vector).
+inline SinCosEach<double, 4> sin_cos_each(double a, double b) noexcept {
+  return sin_cos_detail::sin_cos_in_lanes(a, b, a, a);
+}
+inline SinCosEach<double, 4> sin_cos_each(double a, double b, double c) noexcept {
+  return sin_cos_detail::sin_cos_in_lanes(a, b, c, a);
+}
+inline SinCosEach<double, 4> sin_cos_each(double a, double b, double c, double d) noexcept {
+  return sin_cos_detail::sin_cos_in_lanes(a, b, c, d);
+}
+inline SinCosEach<float, 4> sin_cos_each(float a, float b) noexcept {
+  return sin_cos_detail::sin_cos_in_lanes(a, b, a, a);
+}
+inline SinCosEach<float, 4> sin_cos_each(float a, float b, float c) noexcept {
+  return sin_cos_detail::sin_cos_in_lanes(a, b, c, a);
+}
+inline SinCosEach<float, 4> sin_cos_each(float a, float b, float c, float d) noexcept {
+  return sin_cos_detail::sin_cos_in_lanes(a, b, c, d);
+}
+#endif  // __GNUC__
+#endif  // EIGEN_VECTORIZE
+
+
 /// x with A x = b for a general nonsingular 6x6 A: Householder QR, unrolled; the reflector signs are
 /// chosen with copysign, so there is no pivoting branch. Singular A gives non-finite x.
 ///
@@ -693,18 +794,16 @@ inline Vec<T, 6> leg_lengths(const Vec<T, 6>& pose) noexcept {
   const T q4 = pose(3);
   const T q5 = pose(4);
   const T q6 = pose(5);
+  const auto sin_cos_0 = sin_cos_each(q6, q4, q5);
   // Intermediates (116)
   const T t0 = T(1) + q3;
-  const SinCos<T> sc1 = sin_cos(q6);
-  const T t1 = sc1.sin;
-  const T t2 = sc1.cos;
-  const SinCos<T> sc3 = sin_cos(q4);
-  const T t3 = sc3.sin;
-  const T t4 = sc3.cos;
+  const T t1 = sin_cos_0.angle[0].sin;
+  const T t2 = sin_cos_0.angle[0].cos;
+  const T t3 = sin_cos_0.angle[1].sin;
+  const T t4 = sin_cos_0.angle[1].cos;
   const T t5 = t1 * t3;
-  const SinCos<T> sc6 = sin_cos(q5);
-  const T t6 = sc6.sin;
-  const T t7 = sc6.cos;
+  const T t6 = sin_cos_0.angle[2].sin;
+  const T t7 = sin_cos_0.angle[2].cos;
   const T t8 = t4 * t6;
   const T t9 = t8 * t2;
   const T t10 = t5 - t9;
@@ -842,18 +941,16 @@ inline Eigen::Matrix<T, 6, 6> leg_jacobian(const Vec<T, 6>& pose) noexcept {
   const T q4 = pose(3);
   const T q5 = pose(4);
   const T q6 = pose(5);
+  const auto sin_cos_0 = sin_cos_each(q5, q4, q6);
   // Intermediates (318)
   const T t0 = T(0.65) + q2;
-  const SinCos<T> sc1 = sin_cos(q5);
-  const T t1 = sc1.sin;
-  const T t2 = sc1.cos;
-  const SinCos<T> sc3 = sin_cos(q4);
-  const T t3 = sc3.sin;
-  const T t4 = sc3.cos;
+  const T t1 = sin_cos_0.angle[0].sin;
+  const T t2 = sin_cos_0.angle[0].cos;
+  const T t3 = sin_cos_0.angle[1].sin;
+  const T t4 = sin_cos_0.angle[1].cos;
   const T t5 = t1 * t3;
-  const SinCos<T> sc6 = sin_cos(q6);
-  const T t6 = sc6.cos;
-  const T t7 = sc6.sin;
+  const T t6 = sin_cos_0.angle[2].cos;
+  const T t7 = sin_cos_0.angle[2].sin;
   const T t8 = t5 * t6;
   const T t9 = t4 * t7;
   const T t10 = t8 + t9;
@@ -1230,18 +1327,16 @@ inline Vec<T, 6> leg_rates(const Vec<T, 6>& pose, const Vec<T, 6>& pose_rate) no
   const T qd4 = pose_rate(3);
   const T qd5 = pose_rate(4);
   const T qd6 = pose_rate(5);
+  const auto sin_cos_0 = sin_cos_each(q6, q4, q5);
   // Intermediates (252)
   const T t0 = T(1) + q3;
-  const SinCos<T> sc1 = sin_cos(q6);
-  const T t1 = sc1.sin;
-  const T t2 = sc1.cos;
-  const SinCos<T> sc3 = sin_cos(q4);
-  const T t3 = sc3.sin;
-  const T t4 = sc3.cos;
+  const T t1 = sin_cos_0.angle[0].sin;
+  const T t2 = sin_cos_0.angle[0].cos;
+  const T t3 = sin_cos_0.angle[1].sin;
+  const T t4 = sin_cos_0.angle[1].cos;
   const T t5 = t1 * t3;
-  const SinCos<T> sc6 = sin_cos(q5);
-  const T t6 = sc6.sin;
-  const T t7 = sc6.cos;
+  const T t6 = sin_cos_0.angle[2].sin;
+  const T t7 = sin_cos_0.angle[2].cos;
   const T t8 = t4 * t6;
   const T t9 = t8 * t2;
   const T t10 = t5 - t9;
@@ -1529,14 +1624,13 @@ inline Vec<T, 6> leg_accelerations(const Vec<T, 6>& pose, const Vec<T, 6>& pose_
   const T qdd4 = pose_acc(3);
   const T qdd5 = pose_acc(4);
   const T qdd6 = pose_acc(5);
+  const auto sin_cos_0 = sin_cos_each(q6, q4, q5);
   // Intermediates (490)
-  const SinCos<T> sc0 = sin_cos(q6);
-  const T t0 = sc0.cos;
-  const T t1 = sc0.sin;
+  const T t0 = sin_cos_0.angle[0].cos;
+  const T t1 = sin_cos_0.angle[0].sin;
   const T t2 = qd6 * t0;
-  const SinCos<T> sc3 = sin_cos(q4);
-  const T t3 = sc3.cos;
-  const T t4 = sc3.sin;
+  const T t3 = sin_cos_0.angle[1].cos;
+  const T t4 = sin_cos_0.angle[1].sin;
   const T t5 = qd4 * t3;
   const T t6 = t2 * t5;
   const T t7 = t3 * qdd4;
@@ -1552,9 +1646,8 @@ inline Vec<T, 6> leg_accelerations(const Vec<T, 6>& pose, const Vec<T, 6>& pose_
   const T t17 = t4 * t16;
   const T t18 = t17 + t6;
   const T t19 = t12 + t18;
-  const SinCos<T> sc20 = sin_cos(q5);
-  const T t20 = sc20.cos;
-  const T t21 = sc20.sin;
+  const T t20 = sin_cos_0.angle[2].cos;
+  const T t21 = sin_cos_0.angle[2].sin;
   const T t22 = qdd5 * t20;
   const T t23 = qd5 * t21;
   const T t24 = qd5 * t23;
@@ -2176,18 +2269,16 @@ inline T assembly_mode_ok(const Vec<T, 6>& pose) noexcept {
   const T q4 = pose(3);
   const T q5 = pose(4);
   const T q6 = pose(5);
+  const auto sin_cos_0 = sin_cos_each(q6, q4, q5);
   // Intermediates (546)
   const T t0 = T(1) + q3;
-  const SinCos<T> sc1 = sin_cos(q6);
-  const T t1 = sc1.sin;
-  const T t2 = sc1.cos;
-  const SinCos<T> sc3 = sin_cos(q4);
-  const T t3 = sc3.sin;
-  const T t4 = sc3.cos;
+  const T t1 = sin_cos_0.angle[0].sin;
+  const T t2 = sin_cos_0.angle[0].cos;
+  const T t3 = sin_cos_0.angle[1].sin;
+  const T t4 = sin_cos_0.angle[1].cos;
   const T t5 = t1 * t3;
-  const SinCos<T> sc6 = sin_cos(q5);
-  const T t6 = sc6.sin;
-  const T t7 = sc6.cos;
+  const T t6 = sin_cos_0.angle[2].sin;
+  const T t7 = sin_cos_0.angle[2].cos;
   const T t8 = t4 * t6;
   const T t9 = t8 * t2;
   const T t10 = t5 - t9;
@@ -2759,18 +2850,16 @@ inline void workspace_margin(const Vec<T, 6>& pose, T& margin, T& limit) noexcep
   const T q4 = pose(3);
   const T q5 = pose(4);
   const T q6 = pose(5);
+  const auto sin_cos_0 = sin_cos_each(q6, q4, q5);
   // Intermediates (224)
   const T t0 = T(1) + q3;
-  const SinCos<T> sc1 = sin_cos(q6);
-  const T t1 = sc1.sin;
-  const T t2 = sc1.cos;
-  const SinCos<T> sc3 = sin_cos(q4);
-  const T t3 = sc3.sin;
-  const T t4 = sc3.cos;
+  const T t1 = sin_cos_0.angle[0].sin;
+  const T t2 = sin_cos_0.angle[0].cos;
+  const T t3 = sin_cos_0.angle[1].sin;
+  const T t4 = sin_cos_0.angle[1].cos;
   const T t5 = t1 * t3;
-  const SinCos<T> sc6 = sin_cos(q5);
-  const T t6 = sc6.sin;
-  const T t7 = sc6.cos;
+  const T t6 = sin_cos_0.angle[2].sin;
+  const T t7 = sin_cos_0.angle[2].cos;
   const T t8 = t4 * t6;
   const T t9 = t8 * t2;
   const T t10 = t5 - t9;
@@ -3054,27 +3143,24 @@ inline void inverse_dynamics(const Vec<T, 9>& q, const Vec<T, 9>& qd, const Vec<
   const T qdd7 = qdd(6);
   const T qdd8 = qdd(7);
   const T qdd9 = qdd(8);
+  const auto sin_cos_0 = sin_cos_each(q6, q4, q5, q8);
+  const auto sin_cos_1 = sin_cos_each(q7, q9);
   // Intermediates (754)
-  const SinCos<T> sc0 = sin_cos(q6);
-  const T t0 = sc0.sin;
-  const T t1 = sc0.cos;
-  const SinCos<T> sc2 = sin_cos(q4);
-  const T t2 = sc2.sin;
-  const T t3 = sc2.cos;
+  const T t0 = sin_cos_0.angle[0].sin;
+  const T t1 = sin_cos_0.angle[0].cos;
+  const T t2 = sin_cos_0.angle[1].sin;
+  const T t3 = sin_cos_0.angle[1].cos;
   const T t4 = t0 * t2;
-  const SinCos<T> sc5 = sin_cos(q5);
-  const T t5 = sc5.sin;
-  const T t6 = sc5.cos;
+  const T t5 = sin_cos_0.angle[2].sin;
+  const T t6 = sin_cos_0.angle[2].cos;
   const T t7 = t3 * t5;
   const T t8 = t7 * t1;
   const T t9 = t4 - t8;
-  const SinCos<T> sc10 = sin_cos(q8);
-  const T t10 = sc10.sin;
-  const T t11 = sc10.cos;
+  const T t10 = sin_cos_0.angle[3].sin;
+  const T t11 = sin_cos_0.angle[3].cos;
   const T t12 = t9 * t10;
-  const SinCos<T> sc13 = sin_cos(q7);
-  const T t13 = sc13.cos;
-  const T t14 = sc13.sin;
+  const T t13 = sin_cos_1.angle[0].cos;
+  const T t14 = sin_cos_1.angle[0].sin;
   const T t15 = t3 * t6;
   const T t16 = t13 * t15;
   const T t17 = t7 * t0;
@@ -3303,9 +3389,8 @@ inline void inverse_dynamics(const Vec<T, 9>& q, const Vec<T, 9>& qd, const Vec<
   const T t240 = t234 + t239;
   const T t241 = qd9 * t166;
   const T t242 = t240 + t241;
-  const SinCos<T> sc243 = sin_cos(q9);
-  const T t243 = sc243.sin;
-  const T t244 = sc243.cos;
+  const T t243 = sin_cos_1.angle[1].sin;
+  const T t244 = sin_cos_1.angle[1].cos;
   const T t245 = t217 * t243;
   const T t246 = t11 * t156;
   const T t247 = t10 * t164;
@@ -3896,27 +3981,24 @@ inline Eigen::Matrix<T, 9, 9> mass_matrix(const Vec<T, 9>& q) noexcept {
   const T q7 = q(6);
   const T q8 = q(7);
   const T q9 = q(8);
+  const auto sin_cos_0 = sin_cos_each(q6, q4, q5, q8);
+  const auto sin_cos_1 = sin_cos_each(q7, q9);
   // Intermediates (893)
-  const SinCos<T> sc0 = sin_cos(q6);
-  const T t0 = sc0.sin;
-  const T t1 = sc0.cos;
-  const SinCos<T> sc2 = sin_cos(q4);
-  const T t2 = sc2.sin;
-  const T t3 = sc2.cos;
+  const T t0 = sin_cos_0.angle[0].sin;
+  const T t1 = sin_cos_0.angle[0].cos;
+  const T t2 = sin_cos_0.angle[1].sin;
+  const T t3 = sin_cos_0.angle[1].cos;
   const T t4 = t0 * t2;
-  const SinCos<T> sc5 = sin_cos(q5);
-  const T t5 = sc5.sin;
-  const T t6 = sc5.cos;
+  const T t5 = sin_cos_0.angle[2].sin;
+  const T t6 = sin_cos_0.angle[2].cos;
   const T t7 = t3 * t5;
   const T t8 = t7 * t1;
   const T t9 = t4 - t8;
-  const SinCos<T> sc10 = sin_cos(q8);
-  const T t10 = sc10.sin;
-  const T t11 = sc10.cos;
+  const T t10 = sin_cos_0.angle[3].sin;
+  const T t11 = sin_cos_0.angle[3].cos;
   const T t12 = t9 * t10;
-  const SinCos<T> sc13 = sin_cos(q7);
-  const T t13 = sc13.cos;
-  const T t14 = sc13.sin;
+  const T t13 = sin_cos_1.angle[0].cos;
+  const T t14 = sin_cos_1.angle[0].sin;
   const T t15 = t3 * t6;
   const T t16 = t13 * t15;
   const T t17 = t7 * t0;
@@ -3955,9 +4037,8 @@ inline Eigen::Matrix<T, 9, 9> mass_matrix(const Vec<T, 9>& q) noexcept {
   const T t50 = t24 + t49;
   const T t51 = T(10) * t50;
   const T t52 = t23 * t51;
-  const SinCos<T> sc53 = sin_cos(q9);
-  const T t53 = sc53.cos;
-  const T t54 = sc53.sin;
+  const T t53 = sin_cos_1.angle[1].cos;
+  const T t54 = sin_cos_1.angle[1].sin;
   const T t55 = t13 * t43;
   const T t56 = t14 * t39;
   const T t57 = t55 - t56;
@@ -4922,27 +5003,24 @@ inline Vec<T, 9> forward_dynamics(const Vec<T, 9>& q, const Vec<T, 9>& qd, const
   const T M1 = M(0);
   const T M2 = M(1);
   const T M3 = M(2);
+  const auto sin_cos_0 = sin_cos_each(q6, q4, q5, q8);
+  const auto sin_cos_1 = sin_cos_each(q7, q9);
   // Intermediates (1852)
-  const SinCos<T> sc0 = sin_cos(q6);
-  const T t0 = sc0.sin;
-  const T t1 = sc0.cos;
-  const SinCos<T> sc2 = sin_cos(q4);
-  const T t2 = sc2.sin;
-  const T t3 = sc2.cos;
+  const T t0 = sin_cos_0.angle[0].sin;
+  const T t1 = sin_cos_0.angle[0].cos;
+  const T t2 = sin_cos_0.angle[1].sin;
+  const T t3 = sin_cos_0.angle[1].cos;
   const T t4 = t0 * t2;
-  const SinCos<T> sc5 = sin_cos(q5);
-  const T t5 = sc5.sin;
-  const T t6 = sc5.cos;
+  const T t5 = sin_cos_0.angle[2].sin;
+  const T t6 = sin_cos_0.angle[2].cos;
   const T t7 = t3 * t5;
   const T t8 = t7 * t1;
   const T t9 = t4 - t8;
-  const SinCos<T> sc10 = sin_cos(q8);
-  const T t10 = sc10.sin;
-  const T t11 = sc10.cos;
+  const T t10 = sin_cos_0.angle[3].sin;
+  const T t11 = sin_cos_0.angle[3].cos;
   const T t12 = t9 * t10;
-  const SinCos<T> sc13 = sin_cos(q7);
-  const T t13 = sc13.cos;
-  const T t14 = sc13.sin;
+  const T t13 = sin_cos_1.angle[0].cos;
+  const T t14 = sin_cos_1.angle[0].sin;
   const T t15 = t3 * t6;
   const T t16 = t13 * t15;
   const T t17 = t7 * t0;
@@ -4981,9 +5059,8 @@ inline Vec<T, 9> forward_dynamics(const Vec<T, 9>& q, const Vec<T, 9>& qd, const
   const T t50 = t24 + t49;
   const T t51 = T(10) * t50;
   const T t52 = t23 * t51;
-  const SinCos<T> sc53 = sin_cos(q9);
-  const T t53 = sc53.cos;
-  const T t54 = sc53.sin;
+  const T t53 = sin_cos_1.angle[1].cos;
+  const T t54 = sin_cos_1.angle[1].sin;
   const T t55 = t13 * t43;
   const T t56 = t14 * t39;
   const T t57 = t55 - t56;
@@ -6819,27 +6896,24 @@ inline Vec<T, 9> bias_forces(const Vec<T, 9>& q, const Vec<T, 9>& qd) noexcept {
   const T qd7 = qd(6);
   const T qd8 = qd(7);
   const T qd9 = qd(8);
+  const auto sin_cos_0 = sin_cos_each(q6, q4, q5, q8);
+  const auto sin_cos_1 = sin_cos_each(q7, q9);
   // Intermediates (580)
-  const SinCos<T> sc0 = sin_cos(q6);
-  const T t0 = sc0.sin;
-  const T t1 = sc0.cos;
-  const SinCos<T> sc2 = sin_cos(q4);
-  const T t2 = sc2.sin;
-  const T t3 = sc2.cos;
+  const T t0 = sin_cos_0.angle[0].sin;
+  const T t1 = sin_cos_0.angle[0].cos;
+  const T t2 = sin_cos_0.angle[1].sin;
+  const T t3 = sin_cos_0.angle[1].cos;
   const T t4 = t0 * t2;
-  const SinCos<T> sc5 = sin_cos(q5);
-  const T t5 = sc5.sin;
-  const T t6 = sc5.cos;
+  const T t5 = sin_cos_0.angle[2].sin;
+  const T t6 = sin_cos_0.angle[2].cos;
   const T t7 = t3 * t5;
   const T t8 = t7 * t1;
   const T t9 = t4 - t8;
-  const SinCos<T> sc10 = sin_cos(q8);
-  const T t10 = sc10.sin;
-  const T t11 = sc10.cos;
+  const T t10 = sin_cos_0.angle[3].sin;
+  const T t11 = sin_cos_0.angle[3].cos;
   const T t12 = t9 * t10;
-  const SinCos<T> sc13 = sin_cos(q7);
-  const T t13 = sc13.cos;
-  const T t14 = sc13.sin;
+  const T t13 = sin_cos_1.angle[0].cos;
+  const T t14 = sin_cos_1.angle[0].sin;
   const T t15 = t3 * t6;
   const T t16 = t13 * t15;
   const T t17 = t7 * t0;
@@ -7033,9 +7107,8 @@ inline Vec<T, 9> bias_forces(const Vec<T, 9>& q, const Vec<T, 9>& qd) noexcept {
   const T t205 = t199 + t204;
   const T t206 = qd9 * t148;
   const T t207 = t205 + t206;
-  const SinCos<T> sc208 = sin_cos(q9);
-  const T t208 = sc208.sin;
-  const T t209 = sc208.cos;
+  const T t208 = sin_cos_1.angle[1].sin;
+  const T t209 = sin_cos_1.angle[1].cos;
   const T t210 = t198 * t208;
   const T t211 = t11 * t99;
   const T t212 = t10 * t126;
@@ -7448,6 +7521,8 @@ inline Vec<T, 1> energy(const Vec<T, 9>& q, const Vec<T, 9>& qd) noexcept {
   const T qd7 = qd(6);
   const T qd8 = qd(7);
   const T qd9 = qd(8);
+  const auto sin_cos_0 = sin_cos_each(q5, q4, q6, q7);
+  const auto sin_cos_1 = sin_cos_each(q8, q9);
   // Intermediates (224)
   const T t0 = qd2 * qd2;
   const T t1 = qd1 * qd1;
@@ -7455,15 +7530,13 @@ inline Vec<T, 1> energy(const Vec<T, 9>& q, const Vec<T, 9>& qd) noexcept {
   const T t3 = qd3 * qd3;
   const T t4 = t2 + t3;
   const T t5 = T(40) * t4;
-  const SinCos<T> sc6 = sin_cos(q5);
-  const T t6 = sc6.sin;
-  const T t7 = sc6.cos;
+  const T t6 = sin_cos_0.angle[0].sin;
+  const T t7 = sin_cos_0.angle[0].cos;
   const T t8 = qd6 * t6;
   const T t9 = qd4 + t8;
   const T t10 = t6 * t9;
-  const SinCos<T> sc11 = sin_cos(q4);
-  const T t11 = sc11.cos;
-  const T t12 = sc11.sin;
+  const T t11 = sin_cos_0.angle[1].cos;
+  const T t12 = sin_cos_0.angle[1].sin;
   const T t13 = qd5 * t11;
   const T t14 = t12 * t7;
   const T t15 = qd6 * t14;
@@ -7479,9 +7552,8 @@ inline Vec<T, 1> energy(const Vec<T, 9>& q, const Vec<T, 9>& qd) noexcept {
   const T t25 = T(22) * t24;
   const T t26 = t25 * t24;
   const T t27 = t11 * t6;
-  const SinCos<T> sc28 = sin_cos(q6);
-  const T t28 = sc28.sin;
-  const T t29 = sc28.cos;
+  const T t28 = sin_cos_0.angle[2].sin;
+  const T t29 = sin_cos_0.angle[2].cos;
   const T t30 = t27 * t28;
   const T t31 = t29 * t12;
   const T t32 = t30 + t31;
@@ -7536,9 +7608,8 @@ inline Vec<T, 1> energy(const Vec<T, 9>& q, const Vec<T, 9>& qd) noexcept {
   const T t81 = t73 + t80;
   const T t82 = T(9) * t81;
   const T t83 = t81 * t82;
-  const SinCos<T> sc84 = sin_cos(q7);
-  const T t84 = sc84.cos;
-  const T t85 = sc84.sin;
+  const T t84 = sin_cos_0.angle[3].cos;
+  const T t85 = sin_cos_0.angle[3].sin;
   const T t86 = t84 * t37;
   const T t87 = t85 * t14;
   const T t88 = t86 - t87;
@@ -7575,9 +7646,8 @@ inline Vec<T, 1> energy(const Vec<T, 9>& q, const Vec<T, 9>& qd) noexcept {
   const T t119 = t102 + t118;
   const T t120 = T(0.5) * t119;
   const T t121 = t70 + t120;
-  const SinCos<T> sc122 = sin_cos(q8);
-  const T t122 = sc122.sin;
-  const T t123 = sc122.cos;
+  const T t122 = sin_cos_1.angle[0].sin;
+  const T t123 = sin_cos_1.angle[0].cos;
   const T t124 = t47 * t122;
   const T t125 = t114 * t123;
   const T t126 = t124 + t125;
@@ -7629,9 +7699,8 @@ inline Vec<T, 1> energy(const Vec<T, 9>& q, const Vec<T, 9>& qd) noexcept {
   const T t172 = t121 + t171;
   const T t173 = qd9 * t132;
   const T t174 = t134 + t173;
-  const SinCos<T> sc175 = sin_cos(q9);
-  const T t175 = sc175.sin;
-  const T t176 = sc175.cos;
+  const T t175 = sin_cos_1.angle[1].sin;
+  const T t176 = sin_cos_1.angle[1].cos;
   const T t177 = t88 * t175;
   const T t178 = t176 * t148;
   const T t179 = t177 + t178;

@@ -141,6 +141,107 @@ inline SinCos<T> sin_cos(const T& x) noexcept {
   return sin_cos_detail::sin_cos(x, typename sin_cos_detail::RealOf<T>::type());
 }
 
+/// sin and cos of up to four angles, angle[i] belonging to argument i.
+template <typename T, int N>
+struct SinCosEach {
+  SinCos<T> angle[N];
+};
+
+/// sin_cos of each argument (at most four, all of type T). The generated functions pass their input
+/// angles four at a time, so that the float and double overloads below (if any) can evaluate them side
+/// by side in vector lanes.
+template <typename T, typename... More>
+inline SinCosEach<T, 1 + sizeof...(More)> sin_cos_each(const T& first, const More&... more) noexcept {
+  const SinCosEach<T, 1 + sizeof...(More)> each = { {sin_cos(first), sin_cos(more)...} };
+  return each;
+}
+
+#ifdef EIGEN_VECTORIZE
+#ifdef __GNUC__
+namespace sin_cos_detail {
+
+/// Four reals in one vector of the GCC / Clang vector extension, with the + - * the kernel uses: each is
+/// one vector instruction (SSE for float; AVX, or two SSE, for double) at any optimisation level.
+/// Lane i performs exactly the operations of the scalar kernel on angle i.
+typedef double FourDoubles __attribute__((vector_size(32)));
+typedef float FourFloats __attribute__((vector_size(16)));
+template <typename Real>
+struct FourOf;
+template <>
+struct FourOf<double> {
+  typedef FourDoubles type;
+};
+template <>
+struct FourOf<float> {
+  typedef FourFloats type;
+};
+
+template <typename Real>
+struct Lanes4 {
+  typedef typename FourOf<Real>::type Vector;
+  using Scalar = Real;  ///< read by RealOf: the kernel's coefficients are Real
+  Vector lanes;
+  Lanes4() = default;
+  explicit Lanes4(Real value) noexcept : lanes{value, value, value, value} {}
+  explicit Lanes4(const Vector& v) noexcept : lanes(v) {}
+};
+
+template <typename Real>
+inline Lanes4<Real> operator+(const Lanes4<Real>& a, const Lanes4<Real>& b) noexcept {
+  return Lanes4<Real>(a.lanes + b.lanes);
+}
+template <typename Real>
+inline Lanes4<Real> operator-(const Lanes4<Real>& a, const Lanes4<Real>& b) noexcept {
+  return Lanes4<Real>(a.lanes - b.lanes);
+}
+template <typename Real>
+inline Lanes4<Real> operator*(const Lanes4<Real>& a, const Lanes4<Real>& b) noexcept {
+  return Lanes4<Real>(a.lanes * b.lanes);
+}
+template <typename Real>
+inline Lanes4<Real> operator-(const Lanes4<Real>& a) noexcept {
+  return Lanes4<Real>(-a.lanes);
+}
+
+/// sin_cos of four angles in the lanes of one kernel evaluation.
+template <typename Real>
+inline SinCosEach<Real, 4> sin_cos_in_lanes(const Real& a, const Real& b, const Real& c, const Real& d) noexcept {
+  const Lanes4<Real> x(typename Lanes4<Real>::Vector{a, b, c, d});
+  const SinCos<Lanes4<Real>> sc = sin_cos(x, Real());
+  SinCosEach<Real, 4> out;
+  out.angle[0] = SinCos<Real>{sc.sin.lanes[0], sc.cos.lanes[0]};
+  out.angle[1] = SinCos<Real>{sc.sin.lanes[1], sc.cos.lanes[1]};
+  out.angle[2] = SinCos<Real>{sc.sin.lanes[2], sc.cos.lanes[2]};
+  out.angle[3] = SinCos<Real>{sc.sin.lanes[3], sc.cos.lanes[3]};
+  return out;
+}
+
+}  // namespace sin_cos_detail
+
+/// For float and double: two to four angles through one kernel evaluation on vector lanes. Unused lanes
+/// repeat the first angle (a lane of constants would be folded away, and three lanes are not one vector).
+inline SinCosEach<double, 4> sin_cos_each(double a, double b) noexcept {
+  return sin_cos_detail::sin_cos_in_lanes(a, b, a, a);
+}
+inline SinCosEach<double, 4> sin_cos_each(double a, double b, double c) noexcept {
+  return sin_cos_detail::sin_cos_in_lanes(a, b, c, a);
+}
+inline SinCosEach<double, 4> sin_cos_each(double a, double b, double c, double d) noexcept {
+  return sin_cos_detail::sin_cos_in_lanes(a, b, c, d);
+}
+inline SinCosEach<float, 4> sin_cos_each(float a, float b) noexcept {
+  return sin_cos_detail::sin_cos_in_lanes(a, b, a, a);
+}
+inline SinCosEach<float, 4> sin_cos_each(float a, float b, float c) noexcept {
+  return sin_cos_detail::sin_cos_in_lanes(a, b, c, a);
+}
+inline SinCosEach<float, 4> sin_cos_each(float a, float b, float c, float d) noexcept {
+  return sin_cos_detail::sin_cos_in_lanes(a, b, c, d);
+}
+#endif  // __GNUC__
+#endif  // EIGEN_VECTORIZE
+
+
 /// Every value of a parameter file (docs/parameters.md), SI units.
 template <typename T>
 struct Params {
@@ -834,18 +935,16 @@ inline Vec<T, 6> leg_lengths(const Params<T>& params, const Vec<T, 6>& pose) noe
   const T q4 = pose(3);
   const T q5 = pose(4);
   const T q6 = pose(5);
+  const auto sin_cos_0 = sin_cos_each(q4, q6, q5);
   // Intermediates (187)
   const T t0 = q2 - base_hinges_16;
-  const SinCos<T> sc1 = sin_cos(q4);
-  const T t1 = sc1.cos;
-  const T t2 = sc1.sin;
-  const SinCos<T> sc3 = sin_cos(q6);
-  const T t3 = sc3.cos;
-  const T t4 = sc3.sin;
+  const T t1 = sin_cos_0.angle[0].cos;
+  const T t2 = sin_cos_0.angle[0].sin;
+  const T t3 = sin_cos_0.angle[1].cos;
+  const T t4 = sin_cos_0.angle[1].sin;
   const T t5 = t1 * t3;
-  const SinCos<T> sc6 = sin_cos(q5);
-  const T t6 = sc6.sin;
-  const T t7 = sc6.cos;
+  const T t6 = sin_cos_0.angle[2].sin;
+  const T t7 = sin_cos_0.angle[2].cos;
   const T t8 = t6 * t2;
   const T t9 = t8 * t4;
   const T t10 = t5 - t9;
@@ -1092,18 +1191,16 @@ inline Eigen::Matrix<T, 6, 6> leg_jacobian(const Params<T>& params, const Vec<T,
   const T q4 = pose(3);
   const T q5 = pose(4);
   const T q6 = pose(5);
+  const auto sin_cos_0 = sin_cos_each(q4, q6, q5);
   // Intermediates (476)
   const T t0 = q2 - base_hinges_16;
-  const SinCos<T> sc1 = sin_cos(q4);
-  const T t1 = sc1.cos;
-  const T t2 = sc1.sin;
-  const SinCos<T> sc3 = sin_cos(q6);
-  const T t3 = sc3.cos;
-  const T t4 = sc3.sin;
+  const T t1 = sin_cos_0.angle[0].cos;
+  const T t2 = sin_cos_0.angle[0].sin;
+  const T t3 = sin_cos_0.angle[1].cos;
+  const T t4 = sin_cos_0.angle[1].sin;
   const T t5 = t1 * t3;
-  const SinCos<T> sc6 = sin_cos(q5);
-  const T t6 = sc6.sin;
-  const T t7 = sc6.cos;
+  const T t6 = sin_cos_0.angle[2].sin;
+  const T t7 = sin_cos_0.angle[2].cos;
   const T t8 = t6 * t2;
   const T t9 = t8 * t4;
   const T t10 = t5 - t9;
@@ -1676,18 +1773,16 @@ inline Vec<T, 6> leg_rates(const Params<T>& params, const Vec<T, 6>& pose, const
   const T qd4 = pose_rate(3);
   const T qd5 = pose_rate(4);
   const T qd6 = pose_rate(5);
+  const auto sin_cos_0 = sin_cos_each(q4, q6, q5);
   // Intermediates (389)
   const T t0 = q2 - base_hinges_16;
-  const SinCos<T> sc1 = sin_cos(q4);
-  const T t1 = sc1.cos;
-  const T t2 = sc1.sin;
-  const SinCos<T> sc3 = sin_cos(q6);
-  const T t3 = sc3.cos;
-  const T t4 = sc3.sin;
+  const T t1 = sin_cos_0.angle[0].cos;
+  const T t2 = sin_cos_0.angle[0].sin;
+  const T t3 = sin_cos_0.angle[1].cos;
+  const T t4 = sin_cos_0.angle[1].sin;
   const T t5 = t1 * t3;
-  const SinCos<T> sc6 = sin_cos(q5);
-  const T t6 = sc6.sin;
-  const T t7 = sc6.cos;
+  const T t6 = sin_cos_0.angle[2].sin;
+  const T t7 = sin_cos_0.angle[2].cos;
   const T t8 = t6 * t2;
   const T t9 = t8 * t4;
   const T t10 = t5 - t9;
@@ -2150,14 +2245,13 @@ inline Vec<T, 6> leg_accelerations(const Params<T>& params, const Vec<T, 6>& pos
   const T qdd4 = pose_acc(3);
   const T qdd5 = pose_acc(4);
   const T qdd6 = pose_acc(5);
+  const auto sin_cos_0 = sin_cos_each(q4, q5, q6);
   // Intermediates (699)
-  const SinCos<T> sc0 = sin_cos(q4);
-  const T t0 = sc0.cos;
-  const T t1 = sc0.sin;
+  const T t0 = sin_cos_0.angle[0].cos;
+  const T t1 = sin_cos_0.angle[0].sin;
   const T t2 = qd4 * t0;
-  const SinCos<T> sc3 = sin_cos(q5);
-  const T t3 = sc3.cos;
-  const T t4 = sc3.sin;
+  const T t3 = sin_cos_0.angle[1].cos;
+  const T t4 = sin_cos_0.angle[1].sin;
   const T t5 = qd5 * t3;
   const T t6 = t2 * t5;
   const T t7 = qdd5 * t3;
@@ -2173,9 +2267,8 @@ inline Vec<T, 6> leg_accelerations(const Params<T>& params, const Vec<T, 6>& pos
   const T t17 = t4 * t16;
   const T t18 = t17 + t6;
   const T t19 = t12 + t18;
-  const SinCos<T> sc20 = sin_cos(q6);
-  const T t20 = sc20.cos;
-  const T t21 = sc20.sin;
+  const T t20 = sin_cos_0.angle[2].cos;
+  const T t21 = sin_cos_0.angle[2].sin;
   const T t22 = t19 * t20;
   const T t23 = qd6 * t21;
   const T t24 = t5 * t1;
@@ -3046,14 +3139,13 @@ inline T assembly_mode_ok(const Params<T>& params, const Vec<T, 6>& pose) noexce
   const T q4 = pose(3);
   const T q5 = pose(4);
   const T q6 = pose(5);
+  const auto sin_cos_0 = sin_cos_each(q5, q6, q4);
   // Intermediates (1099)
-  const SinCos<T> sc0 = sin_cos(q5);
-  const T t0 = sc0.sin;
-  const T t1 = sc0.cos;
+  const T t0 = sin_cos_0.angle[0].sin;
+  const T t1 = sin_cos_0.angle[0].cos;
   const T t2 = platform_hinges_2 * t0;
-  const SinCos<T> sc3 = sin_cos(q6);
-  const T t3 = sc3.cos;
-  const T t4 = sc3.sin;
+  const T t3 = sin_cos_0.angle[1].cos;
+  const T t4 = sin_cos_0.angle[1].sin;
   const T t5 = t3 * t1;
   const T t6 = t5 * platform_hinges_0;
   const T t7 = t4 * t1;
@@ -3064,9 +3156,8 @@ inline T assembly_mode_ok(const Params<T>& params, const Vec<T, 6>& pose) noexce
   const T t12 = t10 + t11;
   const T t13 = q3 + h;
   const T t14 = t13 - base_hinges_2;
-  const SinCos<T> sc15 = sin_cos(q4);
-  const T t15 = sc15.sin;
-  const T t16 = sc15.cos;
+  const T t15 = sin_cos_0.angle[2].sin;
+  const T t16 = sin_cos_0.angle[2].cos;
   const T t17 = t4 * t15;
   const T t18 = t16 * t0;
   const T t19 = t18 * t3;
@@ -4262,6 +4353,7 @@ inline void workspace_margin(const Params<T>& params, const Vec<T, 6>& pose, T& 
   const T q4 = pose(3);
   const T q5 = pose(4);
   const T q6 = pose(5);
+  const auto sin_cos_0 = sin_cos_each(q5, q6, q4);
   // Intermediates (11574)
   const T t0 = platform_hinges_15 * platform_hinges_15;
   const T t1 = platform_hinges_16 * platform_hinges_16;
@@ -4305,13 +4397,11 @@ inline void workspace_margin(const Params<T>& params, const Vec<T, 6>& pose, T& 
   const T t39 = t11 + t38;
   const T t40 = t5 + t39;
   const T t41 = T(6) / t40;
-  const SinCos<T> sc42 = sin_cos(q5);
-  const T t42 = sc42.sin;
-  const T t43 = sc42.cos;
+  const T t42 = sin_cos_0.angle[0].sin;
+  const T t43 = sin_cos_0.angle[0].cos;
   const T t44 = platform_hinges_2 * t42;
-  const SinCos<T> sc45 = sin_cos(q6);
-  const T t45 = sc45.cos;
-  const T t46 = sc45.sin;
+  const T t45 = sin_cos_0.angle[1].cos;
+  const T t46 = sin_cos_0.angle[1].sin;
   const T t47 = t45 * t43;
   const T t48 = t47 * platform_hinges_0;
   const T t49 = t46 * t43;
@@ -4322,9 +4412,8 @@ inline void workspace_margin(const Params<T>& params, const Vec<T, 6>& pose, T& 
   const T t54 = t52 + t53;
   const T t55 = q3 + h;
   const T t56 = t55 - base_hinges_2;
-  const SinCos<T> sc57 = sin_cos(q4);
-  const T t57 = sc57.sin;
-  const T t58 = sc57.cos;
+  const T t57 = sin_cos_0.angle[2].sin;
+  const T t58 = sin_cos_0.angle[2].cos;
   const T t59 = t46 * t57;
   const T t60 = t58 * t42;
   const T t61 = t60 * t45;
@@ -15870,18 +15959,17 @@ inline T gimbal_determinant(const Params<T>& params, const Vec<T, 9>& q) noexcep
   const T inner_axis_2 = params.inner_axis(2);
   const T q7 = q(6);
   const T q8 = q(7);
+  const auto sin_cos_0 = sin_cos_each(q7, q8);
   // Intermediates (149)
   const T t0 = outer_axis_0 * outer_axis_1;
-  const SinCos<T> sc1 = sin_cos(q7);
-  const T t1 = sc1.cos;
-  const T t2 = sc1.sin;
+  const T t1 = sin_cos_0.angle[0].cos;
+  const T t2 = sin_cos_0.angle[0].sin;
   const T t3 = T(1) - t1;
   const T t4 = t0 * t3;
   const T t5 = outer_axis_2 * t2;
   const T t6 = t4 + t5;
-  const SinCos<T> sc7 = sin_cos(q8);
-  const T t7 = sc7.cos;
-  const T t8 = sc7.sin;
+  const T t7 = sin_cos_0.angle[1].cos;
+  const T t8 = sin_cos_0.angle[1].sin;
   const T t9 = T(1) - t7;
   const T t10 = middle_axis_2 * middle_axis_2;
   const T t11 = middle_axis_1 * middle_axis_1;
@@ -16159,14 +16247,14 @@ inline void inverse_dynamics(const Params<T>& params, const Vec<T, 9>& q, const 
   const T qdd7 = qdd(6);
   const T qdd8 = qdd(7);
   const T qdd9 = qdd(8);
+  const auto sin_cos_0 = sin_cos_each(q4, q5, q6, q9);
+  const auto sin_cos_1 = sin_cos_each(q8, q7);
   // Intermediates (2343)
-  const SinCos<T> sc0 = sin_cos(q4);
-  const T t0 = sc0.cos;
-  const T t1 = sc0.sin;
+  const T t0 = sin_cos_0.angle[0].cos;
+  const T t1 = sin_cos_0.angle[0].sin;
   const T t2 = qd4 * t0;
-  const SinCos<T> sc3 = sin_cos(q5);
-  const T t3 = sc3.cos;
-  const T t4 = sc3.sin;
+  const T t3 = sin_cos_0.angle[1].cos;
+  const T t4 = sin_cos_0.angle[1].sin;
   const T t5 = qd5 * t3;
   const T t6 = t2 * t5;
   const T t7 = qdd5 * t3;
@@ -16182,9 +16270,8 @@ inline void inverse_dynamics(const Params<T>& params, const Vec<T, 9>& q, const 
   const T t17 = t4 * t16;
   const T t18 = t17 + t6;
   const T t19 = t12 + t18;
-  const SinCos<T> sc20 = sin_cos(q6);
-  const T t20 = sc20.cos;
-  const T t21 = sc20.sin;
+  const T t20 = sin_cos_0.angle[2].cos;
+  const T t21 = sin_cos_0.angle[2].sin;
   const T t22 = t19 * t20;
   const T t23 = qd6 * t21;
   const T t24 = t5 * t1;
@@ -16288,17 +16375,15 @@ inline void inverse_dynamics(const Params<T>& params, const Vec<T, 9>& q, const 
   const T t122 = t120 - t121;
   const T t123 = t4 * center_offset_2;
   const T t124 = t122 + t123;
-  const SinCos<T> sc125 = sin_cos(q9);
-  const T t125 = sc125.sin;
-  const T t126 = sc125.cos;
+  const T t125 = sin_cos_0.angle[3].sin;
+  const T t126 = sin_cos_0.angle[3].cos;
   const T t127 = inner_axis_0 * t125;
   const T t128 = T(1) - t126;
   const T t129 = inner_axis_1 * inner_axis_2;
   const T t130 = t128 * t129;
   const T t131 = t127 + t130;
-  const SinCos<T> sc132 = sin_cos(q8);
-  const T t132 = sc132.cos;
-  const T t133 = sc132.sin;
+  const T t132 = sin_cos_1.angle[0].cos;
+  const T t133 = sin_cos_1.angle[0].sin;
   const T t134 = T(1) - t132;
   const T t135 = middle_axis_1 * middle_axis_1;
   const T t136 = middle_axis_0 * middle_axis_0;
@@ -16308,9 +16393,8 @@ inline void inverse_dynamics(const Params<T>& params, const Vec<T, 9>& q, const 
   const T t140 = outer_axis_0 * outer_axis_0;
   const T t141 = outer_axis_1 * outer_axis_1;
   const T t142 = t140 + t141;
-  const SinCos<T> sc143 = sin_cos(q7);
-  const T t143 = sc143.cos;
-  const T t144 = sc143.sin;
+  const T t143 = sin_cos_1.angle[1].cos;
+  const T t144 = sin_cos_1.angle[1].sin;
   const T t145 = T(1) - t143;
   const T t146 = t142 * t145;
   const T t147 = T(1) - t146;
@@ -18643,17 +18727,17 @@ inline Eigen::Matrix<T, 9, 9> mass_matrix(const Params<T>& params, const Vec<T, 
   const T q7 = q(6);
   const T q8 = q(7);
   const T q9 = q(8);
+  const auto sin_cos_0 = sin_cos_each(q9, q8, q7, q5);
+  const auto sin_cos_1 = sin_cos_each(q4, q6);
   // Intermediates (2828)
-  const SinCos<T> sc0 = sin_cos(q9);
-  const T t0 = sc0.sin;
-  const T t1 = sc0.cos;
+  const T t0 = sin_cos_0.angle[0].sin;
+  const T t1 = sin_cos_0.angle[0].cos;
   const T t2 = inner_axis_1 * inner_axis_0;
   const T t3 = t0 * t2;
   const T t4 = t1 * inner_axis_2;
   const T t5 = t3 + t4;
-  const SinCos<T> sc6 = sin_cos(q8);
-  const T t6 = sc6.cos;
-  const T t7 = sc6.sin;
+  const T t6 = sin_cos_0.angle[1].cos;
+  const T t7 = sin_cos_0.angle[1].sin;
   const T t8 = T(1) - t6;
   const T t9 = middle_axis_0 * middle_axis_1;
   const T t10 = t8 * t9;
@@ -18662,22 +18746,18 @@ inline Eigen::Matrix<T, 9, 9> mass_matrix(const Params<T>& params, const Vec<T, 
   const T t13 = outer_axis_1 * outer_axis_1;
   const T t14 = outer_axis_2 * outer_axis_2;
   const T t15 = t13 + t14;
-  const SinCos<T> sc16 = sin_cos(q7);
-  const T t16 = sc16.cos;
-  const T t17 = sc16.sin;
+  const T t16 = sin_cos_0.angle[2].cos;
+  const T t17 = sin_cos_0.angle[2].sin;
   const T t18 = T(1) - t16;
   const T t19 = t15 * t18;
   const T t20 = T(1) - t19;
-  const SinCos<T> sc21 = sin_cos(q5);
-  const T t21 = sc21.sin;
-  const T t22 = sc21.cos;
-  const SinCos<T> sc23 = sin_cos(q4);
-  const T t23 = sc23.sin;
-  const T t24 = sc23.cos;
+  const T t21 = sin_cos_0.angle[3].sin;
+  const T t22 = sin_cos_0.angle[3].cos;
+  const T t23 = sin_cos_1.angle[0].sin;
+  const T t24 = sin_cos_1.angle[0].cos;
   const T t25 = t21 * t23;
-  const SinCos<T> sc26 = sin_cos(q6);
-  const T t26 = sc26.cos;
-  const T t27 = sc26.sin;
+  const T t26 = sin_cos_1.angle[1].cos;
+  const T t27 = sin_cos_1.angle[1].sin;
   const T t28 = t25 * t26;
   const T t29 = t24 * t27;
   const T t30 = t28 + t29;
@@ -21695,19 +21775,19 @@ inline Vec<T, 9> forward_dynamics(const Params<T>& params, const Vec<T, 9>& q, c
   const T M1 = M(0);
   const T M2 = M(1);
   const T M3 = M(2);
+  const auto sin_cos_0 = sin_cos_each(q9, q8, q7, q5);
+  const auto sin_cos_1 = sin_cos_each(q6, q4);
   // Intermediates (5237)
-  const SinCos<T> sc0 = sin_cos(q9);
-  const T t0 = sc0.cos;
-  const T t1 = sc0.sin;
+  const T t0 = sin_cos_0.angle[0].cos;
+  const T t1 = sin_cos_0.angle[0].sin;
   const T t2 = T(1) - t0;
   const T t3 = inner_axis_0 * inner_axis_0;
   const T t4 = inner_axis_1 * inner_axis_1;
   const T t5 = t3 + t4;
   const T t6 = t2 * t5;
   const T t7 = T(1) - t6;
-  const SinCos<T> sc8 = sin_cos(q8);
-  const T t8 = sc8.cos;
-  const T t9 = sc8.sin;
+  const T t8 = sin_cos_0.angle[1].cos;
+  const T t9 = sin_cos_0.angle[1].sin;
   const T t10 = T(1) - t8;
   const T t11 = middle_axis_1 * middle_axis_1;
   const T t12 = middle_axis_0 * middle_axis_0;
@@ -21717,23 +21797,20 @@ inline Vec<T, 9> forward_dynamics(const Params<T>& params, const Vec<T, 9>& q, c
   const T t16 = outer_axis_0 * outer_axis_0;
   const T t17 = outer_axis_1 * outer_axis_1;
   const T t18 = t16 + t17;
-  const SinCos<T> sc19 = sin_cos(q7);
-  const T t19 = sc19.cos;
-  const T t20 = sc19.sin;
+  const T t19 = sin_cos_0.angle[2].cos;
+  const T t20 = sin_cos_0.angle[2].sin;
   const T t21 = T(1) - t19;
   const T t22 = t18 * t21;
   const T t23 = T(1) - t22;
-  const SinCos<T> sc24 = sin_cos(q5);
-  const T t24 = sc24.sin;
-  const T t25 = sc24.cos;
+  const T t24 = sin_cos_0.angle[3].sin;
+  const T t25 = sin_cos_0.angle[3].cos;
   const T t26 = t23 * t24;
   const T t27 = outer_axis_0 * outer_axis_2;
   const T t28 = t27 * t21;
   const T t29 = outer_axis_1 * t20;
   const T t30 = t28 + t29;
-  const SinCos<T> sc31 = sin_cos(q6);
-  const T t31 = sc31.cos;
-  const T t32 = sc31.sin;
+  const T t31 = sin_cos_1.angle[0].cos;
+  const T t32 = sin_cos_1.angle[0].sin;
   const T t33 = t31 * t25;
   const T t34 = t30 * t33;
   const T t35 = outer_axis_2 * outer_axis_1;
@@ -21842,9 +21919,8 @@ inline Vec<T, 9> forward_dynamics(const Params<T>& params, const Vec<T, 9>& q, c
   const T t138 = qd9 * t137;
   const T t139 = t132 + t138;
   const T t140 = t116 * t139;
-  const SinCos<T> sc141 = sin_cos(q4);
-  const T t141 = sc141.sin;
-  const T t142 = sc141.cos;
+  const T t141 = sin_cos_1.angle[1].sin;
+  const T t142 = sin_cos_1.angle[1].cos;
   const T t143 = t24 * t141;
   const T t144 = t143 * t31;
   const T t145 = t142 * t32;
@@ -27031,19 +27107,19 @@ inline Vec<T, 9> bias_forces(const Params<T>& params, const Vec<T, 9>& q, const 
   const T qd7 = qd(6);
   const T qd8 = qd(7);
   const T qd9 = qd(8);
+  const auto sin_cos_0 = sin_cos_each(q9, q8, q7, q5);
+  const auto sin_cos_1 = sin_cos_each(q6, q4);
   // Intermediates (2922)
-  const SinCos<T> sc0 = sin_cos(q9);
-  const T t0 = sc0.cos;
-  const T t1 = sc0.sin;
+  const T t0 = sin_cos_0.angle[0].cos;
+  const T t1 = sin_cos_0.angle[0].sin;
   const T t2 = T(1) - t0;
   const T t3 = inner_axis_0 * inner_axis_0;
   const T t4 = inner_axis_1 * inner_axis_1;
   const T t5 = t3 + t4;
   const T t6 = t2 * t5;
   const T t7 = T(1) - t6;
-  const SinCos<T> sc8 = sin_cos(q8);
-  const T t8 = sc8.cos;
-  const T t9 = sc8.sin;
+  const T t8 = sin_cos_0.angle[1].cos;
+  const T t9 = sin_cos_0.angle[1].sin;
   const T t10 = T(1) - t8;
   const T t11 = middle_axis_1 * middle_axis_1;
   const T t12 = middle_axis_0 * middle_axis_0;
@@ -27053,23 +27129,20 @@ inline Vec<T, 9> bias_forces(const Params<T>& params, const Vec<T, 9>& q, const 
   const T t16 = outer_axis_0 * outer_axis_0;
   const T t17 = outer_axis_1 * outer_axis_1;
   const T t18 = t16 + t17;
-  const SinCos<T> sc19 = sin_cos(q7);
-  const T t19 = sc19.cos;
-  const T t20 = sc19.sin;
+  const T t19 = sin_cos_0.angle[2].cos;
+  const T t20 = sin_cos_0.angle[2].sin;
   const T t21 = T(1) - t19;
   const T t22 = t18 * t21;
   const T t23 = T(1) - t22;
-  const SinCos<T> sc24 = sin_cos(q5);
-  const T t24 = sc24.sin;
-  const T t25 = sc24.cos;
+  const T t24 = sin_cos_0.angle[3].sin;
+  const T t25 = sin_cos_0.angle[3].cos;
   const T t26 = t23 * t24;
   const T t27 = outer_axis_0 * outer_axis_2;
   const T t28 = t27 * t21;
   const T t29 = outer_axis_1 * t20;
   const T t30 = t28 + t29;
-  const SinCos<T> sc31 = sin_cos(q6);
-  const T t31 = sc31.cos;
-  const T t32 = sc31.sin;
+  const T t31 = sin_cos_1.angle[0].cos;
+  const T t32 = sin_cos_1.angle[0].sin;
   const T t33 = t31 * t25;
   const T t34 = t30 * t33;
   const T t35 = outer_axis_2 * outer_axis_1;
@@ -27178,9 +27251,8 @@ inline Vec<T, 9> bias_forces(const Params<T>& params, const Vec<T, 9>& q, const 
   const T t138 = qd9 * t137;
   const T t139 = t132 + t138;
   const T t140 = t116 * t139;
-  const SinCos<T> sc141 = sin_cos(q4);
-  const T t141 = sc141.sin;
-  const T t142 = sc141.cos;
+  const T t141 = sin_cos_1.angle[1].sin;
+  const T t142 = sin_cos_1.angle[1].cos;
   const T t143 = t24 * t141;
   const T t144 = t143 * t31;
   const T t145 = t142 * t32;
@@ -30057,41 +30129,37 @@ inline Vec<T, 1> energy(const Params<T>& params, const Vec<T, 9>& q, const Vec<T
   const T qd7 = qd(6);
   const T qd8 = qd(7);
   const T qd9 = qd(8);
+  const auto sin_cos_0 = sin_cos_each(q9, q8, q7, q5);
+  const auto sin_cos_1 = sin_cos_each(q4, q6);
   // Intermediates (1029)
-  const SinCos<T> sc0 = sin_cos(q9);
-  const T t0 = sc0.sin;
-  const T t1 = sc0.cos;
+  const T t0 = sin_cos_0.angle[0].sin;
+  const T t1 = sin_cos_0.angle[0].cos;
   const T t2 = inner_axis_0 * t0;
   const T t3 = T(1) - t1;
   const T t4 = inner_axis_1 * inner_axis_2;
   const T t5 = t3 * t4;
   const T t6 = t2 + t5;
-  const SinCos<T> sc7 = sin_cos(q8);
-  const T t7 = sc7.cos;
-  const T t8 = sc7.sin;
+  const T t7 = sin_cos_0.angle[1].cos;
+  const T t8 = sin_cos_0.angle[1].sin;
   const T t9 = T(1) - t7;
   const T t10 = middle_axis_1 * middle_axis_2;
   const T t11 = t9 * t10;
   const T t12 = t8 * middle_axis_0;
   const T t13 = t11 - t12;
   const T t14 = outer_axis_0 * outer_axis_1;
-  const SinCos<T> sc15 = sin_cos(q7);
-  const T t15 = sc15.cos;
-  const T t16 = sc15.sin;
+  const T t15 = sin_cos_0.angle[2].cos;
+  const T t16 = sin_cos_0.angle[2].sin;
   const T t17 = T(1) - t15;
   const T t18 = t14 * t17;
   const T t19 = outer_axis_2 * t16;
   const T t20 = t18 - t19;
-  const SinCos<T> sc21 = sin_cos(q5);
-  const T t21 = sc21.sin;
-  const T t22 = sc21.cos;
-  const SinCos<T> sc23 = sin_cos(q4);
-  const T t23 = sc23.sin;
-  const T t24 = sc23.cos;
+  const T t21 = sin_cos_0.angle[3].sin;
+  const T t22 = sin_cos_0.angle[3].cos;
+  const T t23 = sin_cos_1.angle[0].sin;
+  const T t24 = sin_cos_1.angle[0].cos;
   const T t25 = t21 * t23;
-  const SinCos<T> sc26 = sin_cos(q6);
-  const T t26 = sc26.cos;
-  const T t27 = sc26.sin;
+  const T t26 = sin_cos_1.angle[1].cos;
+  const T t27 = sin_cos_1.angle[1].sin;
   const T t28 = t25 * t26;
   const T t29 = t24 * t27;
   const T t30 = t28 + t29;

@@ -1,6 +1,7 @@
 // flightsim::codegen - assembling function bodies, doc comments and structs into a header.
 #include "generator/codegen/emit.h"
 
+#include <algorithm>
 #include <iterator>
 #include <utility>
 
@@ -86,6 +87,37 @@ std::size_t append_sin_cos(std::string& out, const Program& program, std::size_t
   return 1;
 }
 
+/// The input angles that the program takes sin or cos of, each once, in order of first use.
+std::vector<int> trig_input_angles(const Program& program) {
+  std::vector<int> angles;
+  for (const Instruction& in : program.instructions)
+    if (is_sin_or_cos(in.op) && in.a.kind == Operand::Kind::Input &&
+        std::find(angles.begin(), angles.end(), in.a.index) == angles.end())
+      angles.push_back(in.a.index);
+  return angles;
+}
+
+constexpr std::size_t kAnglesPerCall = 4;  // what sin_cos_each takes (templates/sin_cos.h.tmpl)
+
+/// Where sin_cos_each put the sin or cos of input angle number `slot` of trig_input_angles.
+std::string sin_cos_each_result(std::size_t slot, sym::Op op) {
+  return fmt::format("sin_cos_{}.angle[{}].{}", slot / kAnglesPerCall, slot % kAnglesPerCall,
+                     op == sym::Op::Sin ? "sin" : "cos");
+}
+
+/// sin_cos_each calls for all the input angles, four at a time, ahead of the intermediates: the kernel
+/// can run each four side by side in vector lanes, and the compiler can overlap them with the
+/// arithmetic that follows, whatever order the scheduler chose.
+void append_sin_cos_each(std::string& out, const Program& program, const std::vector<int>& angles) {
+  for (std::size_t first = 0; first < angles.size(); first += kAnglesPerCall) {
+    std::vector<std::string> names;
+    for (std::size_t i = first; i < std::min(angles.size(), first + kAnglesPerCall); ++i)
+      names.push_back(operand_text(program, {Operand::Kind::Input, angles[i], 0.0}));
+    fmt::format_to(std::back_inserter(out), "const auto sin_cos_{} = sin_cos_each({});\n", first / kAnglesPerCall,
+                   join(names, ", "));
+  }
+}
+
 std::string body_text(const FunctionSpec& spec, const Program& program, bool through_sin_cos) {
   std::string out;
   out.reserve(64 * (program.instructions.size() + program.inputs.size() + program.outputs.size()));
@@ -95,6 +127,9 @@ std::string body_text(const FunctionSpec& spec, const Program& program, bool thr
   fmt::format_to(line, "// Inputs ({})\n", program.inputs.size());
   for (const InputSlot& in : program.inputs)
     fmt::format_to(line, "const T {} = {};\n", in.local_name, element_text(in.element));
+  const std::vector<int> angles = through_sin_cos ? trig_input_angles(program) : std::vector<int>{};
+  const bool each_at_once = angles.size() >= 2;
+  if (each_at_once) append_sin_cos_each(out, program, angles);
   fmt::format_to(line, "// Intermediates ({})\n", program.instructions.size());
   std::size_t next_call = 0;
   const auto calls_before = [&](std::size_t position) {
@@ -103,7 +138,14 @@ std::string body_text(const FunctionSpec& spec, const Program& program, bool thr
   };
   for (std::size_t i = 0; i < program.instructions.size(); ++i) {
     calls_before(i);
-    if (through_sin_cos && is_sin_or_cos(program.instructions[i].op)) {
+    const Instruction& instruction = program.instructions[i];
+    if (each_at_once && is_sin_or_cos(instruction.op) && instruction.a.kind == Operand::Kind::Input) {
+      const auto slot = std::find(angles.begin(), angles.end(), instruction.a.index) - angles.begin();
+      fmt::format_to(line, "const T {} = {};\n", operand_text(program, {Operand::Kind::Temp, instruction.temp, 0.0}),
+                     sin_cos_each_result(static_cast<std::size_t>(slot), instruction.op));
+      continue;
+    }
+    if (through_sin_cos && is_sin_or_cos(instruction.op)) {
       const bool call_between = next_call < program.calls.size() && program.calls[next_call].position == i + 1;
       i += append_sin_cos(out, program, i, !call_between) - 1;
       continue;
@@ -193,11 +235,15 @@ bool uses_trig(const std::vector<Program>& programs) {
 }
 
 /// The sin_cos kernel, with the float and double overloads that call the standard library under
-/// Trig::automatic.
+/// Trig::automatic, or those that evaluate many angles on vector lanes under Trig::kernel.
 std::string sin_cos_text(Trig trig, const Templates& templates) {
   const std::string scalar_overloads =
       trig == Trig::automatic ? "\n" + render(kSinCosScalarTemplate, templates.sin_cos_scalar, {}) : "";
-  return render(kSinCosTemplate, templates.sin_cos, {{"scalar_overloads", scalar_overloads}}) + "\n";
+  const std::string lane_overloads =
+      trig == Trig::kernel ? "\n\n" + render(kSinCosLanesTemplate, templates.sin_cos_lanes, {}) : "";
+  return render(kSinCosTemplate, templates.sin_cos,
+                {{"scalar_overloads", scalar_overloads}, {"lane_overloads", lane_overloads}}) +
+         "\n";
 }
 
 }  // namespace

@@ -62,8 +62,9 @@ inline constexpr const char* kFunctionTemplate = "function.h.tmpl";
 inline constexpr const char* kStructTemplate = "struct.h.tmpl";
 inline constexpr const char* kSinCosTemplate = "sin_cos.h.tmpl";
 inline constexpr const char* kSinCosScalarTemplate = "sin_cos_scalar.h.tmpl";
-inline constexpr std::array<const char*, 5> kTemplateFiles = {kHeaderTemplate, kFunctionTemplate, kStructTemplate,
-                                                              kSinCosTemplate, kSinCosScalarTemplate};
+inline constexpr const char* kSinCosLanesTemplate = "sin_cos_lanes.h.tmpl";
+inline constexpr std::array<const char*, 6> kTemplateFiles = {
+    kHeaderTemplate, kFunctionTemplate, kStructTemplate, kSinCosTemplate, kSinCosScalarTemplate, kSinCosLanesTemplate};
 
 /// The texts of the templates in templates/ (see load_templates in output.h).
 struct Templates {
@@ -72,6 +73,7 @@ struct Templates {
   std::string params_struct;   ///< struct.h.tmpl
   std::string sin_cos;         ///< sin_cos.h.tmpl
   std::string sin_cos_scalar;  ///< sin_cos_scalar.h.tmpl
+  std::string sin_cos_lanes;   ///< sin_cos_lanes.h.tmpl
 };
 
 struct GeneratedFile {

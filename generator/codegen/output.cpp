@@ -69,8 +69,8 @@ Templates load_templates(const std::string& directory) {
       throw Error(fmt::format("cannot read template {} in {}", name, directory));
     return text;
   };
-  return {load(kHeaderTemplate), load(kFunctionTemplate), load(kStructTemplate), load(kSinCosTemplate),
-          load(kSinCosScalarTemplate)};
+  return {load(kHeaderTemplate), load(kFunctionTemplate),     load(kStructTemplate),
+          load(kSinCosTemplate), load(kSinCosScalarTemplate), load(kSinCosLanesTemplate)};
 }
 
 void write_if_changed(const std::string& directory, const std::vector<GeneratedFile>& files) {

@@ -42,8 +42,9 @@ std::string emit(const Graph& g, const codegen::FileSpec& file, const std::vecto
       .text;
 }
 
-/// Three templated functions: a by-value vector result with a sin/cos pair, every scalar op kind
-/// with literals, and out-parameters with an unused input, a bare-input and a constant output.
+/// Four templated functions: a by-value vector result with a sin/cos pair, every scalar op kind
+/// with literals, out-parameters with an unused input, a bare-input and a constant output, and sin and
+/// cos of five input angles (sin_cos_each four at a time, then one).
 /// `trig`: how sin and cos are spelled (flightsim-codegen --trig; the golden file has the default).
 std::string templated_functions(codegen::Trig trig = codegen::Trig::kernel) {
   Graph g;
@@ -53,6 +54,13 @@ std::string templated_functions(codegen::Trig trig = codegen::Trig::kernel) {
   const Expr mixed =
       sym::copysign(u, v) / (w * w + 0.1) - sym::pow(u, -3) * 2.5 + sym::sqrt(v * v + 1.0) - sym::pow(w, 5);
   const Expr a0 = sym::symbol(g, "a0"), a1 = sym::symbol(g, "a1"), ignored = sym::symbol(g, "ignored");
+  std::vector<Expr> turns;
+  Expr sines = sym::constant(g, 0.0), cosines = sym::constant(g, 0.0);
+  for (const char* name : {"turn1", "turn2", "turn3", "turn4", "turn5"}) {
+    turns.push_back(sym::symbol(g, name));
+    sines = sines + sym::sin(turns.back());
+    cosines = cosines + sym::cos(turns.back());
+  }
   const std::vector<codegen::FunctionSpec> specs{
       {"rotate_2d",
        "Rotates v by angle (counter-clockwise).",
@@ -68,6 +76,10 @@ std::string templated_functions(codegen::Trig trig = codegen::Trig::kernel) {
        {codegen::eigen_argument("sum_and_difference", 2, 1, ids_of({a0 + a1, a0 - a1}), "a0 + a1, a0 - a1", "-"),
         codegen::eigen_argument("outer", 2, 2, ids_of({a0, a0 * a1, a1 * a0, sym::constant(g, 0.1)}),
                                 "a0, a0 a1; a1 a0, 0.1", "-")}},
+      {"sum_of_turns",
+       "Sums of the sines and of the cosines of five angles.",
+       {vector_input("turns", turns, "five angles", "rad")},
+       {codegen::eigen_argument("sums", 2, 1, ids_of({sines, cosines}), "sum of sines, sum of cosines", "-")}},
   };
   const codegen::FileSpec file{"templated_functions.h",
                                "flightsim::golden::templated",

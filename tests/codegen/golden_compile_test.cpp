@@ -37,6 +37,19 @@ TEST_CASE("The golden rotate_2d and mixed_ops compute their specs", "[golden]") 
   check_close("mixed_ops(-0.75, 1.5, 0.5)", golden::mixed_ops(Eigen::Vector3d(u, v, w))[0], expected, kTolerance);
 }
 
+TEST_CASE("The golden sum_of_turns takes sin and cos of each of its five angles", "[golden]") {
+  Eigen::Matrix<double, 5, 1> turns;
+  turns << 0.3, -1.2, 2.5, 40.0, -7.75;
+  const Eigen::Vector2d sums = golden::sum_of_turns(turns);
+  double sines = 0.0, cosines = 0.0;
+  for (const double turn : turns) {
+    sines += std::sin(turn);
+    cosines += std::cos(turn);
+  }
+  check_close("sum of sines", sums[0], sines, kTolerance);
+  check_close("sum of cosines", sums[1], cosines, kTolerance);
+}
+
 TEST_CASE("The golden out-parameter function and the fixed-float struct header compute their specs", "[golden]") {
   Eigen::Vector2d sum_and_difference;
   Eigen::Matrix2d outer;

@@ -1,6 +1,8 @@
 // Accuracy of the branch-free sin_cos kernel of the generated solvers (templates/sin_cos.h.tmpl, here
 // through flightsim/default_solver.hpp), in ulp against a higher-precision reference: long double
-// sinl/cosl for the double kernel, double std::sin/std::cos for the float kernel.
+// sinl/cosl for the double kernel, double std::sin/std::cos for the float kernel. It is called one
+// angle at a time and, as the generated functions call it, several angles per sin_cos_each call (on a
+// vector unit, lanes of one evaluation: templates/sin_cos_lanes.h.tmpl).
 //
 // The asserted bound is derived, not fitted (generator/codegen/sin_cos_minimax.py prints each term):
 // - range reduction: k pi/2 is subtracted with pi/2 split so that every k * part is exact and the
@@ -18,10 +20,13 @@
 // second-order terms. It holds with or without FMA contraction; it needs IEEE round-to-nearest and no
 // -ffast-math (reassociation would fold the exact-sum steps away).
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <random>
 #include <sstream>
+#include <string>
+#include <type_traits>
 #include <vector>
 
 #include <catch2/catch.hpp>
@@ -61,8 +66,7 @@ struct WorstError {
   const char* which = "";
   long samples = 0;
 
-  void add(F x) {
-    const gen::SinCos<F> sc = gen::sin_cos(x);
+  void add(F x, const gen::SinCos<F>& sc) {
     check(x, sc.sin, reference_sin(x), "sin");
     check(x, sc.cos, reference_cos(x), "cos");
     ++samples;
@@ -84,58 +88,113 @@ struct WorstError {
   }
 };
 
+/// How the test calls the kernel: sin_cos per angle, or sin_cos_each with three or four angles (what the
+/// generated functions call; on a vector unit, the lanes overloads of sin_cos_lanes.h.tmpl).
+enum class Calls { one_at_a_time, three_at_once, four_at_once };
+
+const char* name(Calls calls) {
+  return calls == Calls::one_at_a_time   ? "sin_cos"
+         : calls == Calls::three_at_once ? "sin_cos_each of 3"
+                                         : "sin_cos_each of 4";
+}
+
+template <typename F>
+WorstError<F> worst_error(const std::vector<F>& arguments, Calls calls) {
+  WorstError<F> worst;
+  std::size_t i = 0;
+  if (calls == Calls::three_at_once)
+    for (; i + 3 <= arguments.size(); i += 3) {
+      const auto each = gen::sin_cos_each(arguments[i], arguments[i + 1], arguments[i + 2]);
+      for (std::size_t k = 0; k < 3; ++k) worst.add(arguments[i + k], each.angle[k]);
+    }
+  if (calls == Calls::four_at_once)
+    for (; i + 4 <= arguments.size(); i += 4) {
+      const auto each = gen::sin_cos_each(arguments[i], arguments[i + 1], arguments[i + 2], arguments[i + 3]);
+      for (std::size_t k = 0; k < 4; ++k) worst.add(arguments[i + k], each.angle[k]);
+    }
+  for (; i < arguments.size(); ++i) worst.add(arguments[i], gen::sin_cos(arguments[i]));
+  return worst;
+}
+
 /// x and its `steps` neighbours on each side.
 template <typename F>
-void add_with_neighbours(WorstError<F>& worst, F x, int steps) {
+void add_with_neighbours(std::vector<F>& arguments, F x, int steps) {
   F below = x, above = x;
-  worst.add(x);
+  arguments.push_back(x);
   for (int i = 0; i < steps; ++i) {
     below = std::nextafter(below, -std::numeric_limits<F>::infinity());
     above = std::nextafter(above, std::numeric_limits<F>::infinity());
-    worst.add(below);
-    worst.add(above);
+    arguments.push_back(below);
+    arguments.push_back(above);
   }
 }
 
 template <typename F>
-WorstError<F> sample_range(F range, long dense_samples) {
-  WorstError<F> worst;
+std::vector<F> sample_range(F range, long dense_samples) {
+  std::vector<F> arguments;
   // Dense: an even grid over [-1e4, 1e4] and random arguments over the whole claimed range.
   for (long i = 0; i <= dense_samples; ++i)
-    worst.add(
+    arguments.push_back(
         static_cast<F>(-kDenseRange + 2.0 * kDenseRange * static_cast<double>(i) / static_cast<double>(dense_samples)));
   std::mt19937_64 rng(20261217);
   std::uniform_real_distribution<double> anywhere(-static_cast<double>(range), static_cast<double>(range));
-  for (long i = 0; i < dense_samples; ++i) worst.add(static_cast<F>(anywhere(rng)));
+  for (long i = 0; i < dense_samples; ++i) arguments.push_back(static_cast<F>(anywhere(rng)));
   // Near every multiple of pi/2 (sin or cos near 0, where a weak reduction shows) and near every odd
   // multiple of pi/4 (where the quadrant switches and |r| is largest).
   const long k_max = static_cast<long>(static_cast<long double>(range) / kHalfPi);
   for (long k = -k_max; k <= k_max; ++k) {
-    add_with_neighbours(worst, static_cast<F>(static_cast<long double>(k) * kHalfPi), 3);
-    add_with_neighbours(worst, static_cast<F>((static_cast<long double>(k) + 0.5L) * kHalfPi), 2);
+    add_with_neighbours(arguments, static_cast<F>(static_cast<long double>(k) * kHalfPi), 3);
+    add_with_neighbours(arguments, static_cast<F>((static_cast<long double>(k) + 0.5L) * kHalfPi), 2);
   }
   // Zero, subnormals, the smallest normals and small arguments.
   for (const F x : {F(0), std::numeric_limits<F>::denorm_min(), std::numeric_limits<F>::min() / F(3),
                     std::numeric_limits<F>::min(), F(1e-20), F(1e-8), F(1e-4)}) {
-    add_with_neighbours(worst, x, 2);
-    add_with_neighbours(worst, -x, 2);
+    add_with_neighbours(arguments, x, 2);
+    add_with_neighbours(arguments, -x, 2);
   }
-  for (const F x : {range, -range}) add_with_neighbours(worst, x, 2);
-  return worst;
+  for (const F x : {range, -range}) add_with_neighbours(arguments, x, 2);
+  return arguments;
 }
 
 }  // namespace
 
 TEST_CASE("sin_cos (double) is within its derived ulp bound over the whole range") {
-  const WorstError<double> worst = sample_range(kDoubleClaimedRange, 1000000);
-  WARN("double: " << worst.describe());
-  CHECK(worst.ulp <= kBoundUlp);
+  const std::vector<double> arguments = sample_range(kDoubleClaimedRange, 1000000);
+  for (const Calls calls : {Calls::one_at_a_time, Calls::three_at_once, Calls::four_at_once}) {
+    const WorstError<double> worst = worst_error(arguments, calls);
+    WARN("double, " << name(calls) << ": " << worst.describe());
+    CHECK(worst.ulp <= kBoundUlp);
+  }
 }
 
 TEST_CASE("sin_cos (float) is within its derived ulp bound over the whole range") {
-  const WorstError<float> worst = sample_range(kFloatClaimedRange, 1000000);
-  WARN("float: " << worst.describe());
-  CHECK(worst.ulp <= kBoundUlp);
+  const std::vector<float> arguments = sample_range(kFloatClaimedRange, 1000000);
+  for (const Calls calls : {Calls::one_at_a_time, Calls::three_at_once, Calls::four_at_once}) {
+    const WorstError<float> worst = worst_error(arguments, calls);
+    WARN("float, " << name(calls) << ": " << worst.describe());
+    CHECK(worst.ulp <= kBoundUlp);
+  }
+}
+
+#ifdef EIGEN_VECTORIZE
+// On this vector unit the tests above measure the lanes overloads, not the per-angle fallback.
+static_assert(std::is_same<decltype(gen::sin_cos_each(1.0, 2.0, 3.0)), gen::SinCosEach<double, 4>>::value,
+              "sin_cos_each of doubles runs on lanes");
+static_assert(std::is_same<decltype(gen::sin_cos_each(1.0f, 2.0f)), gen::SinCosEach<float, 4>>::value,
+              "sin_cos_each of floats runs on lanes");
+#endif
+
+TEST_CASE("sin_cos_each gives each angle its sin_cos; on lanes, the unused ones repeat the first") {
+  const auto each = gen::sin_cos_each(0.5, -2.0, 7.0);
+  const double angles[] = {0.5, -2.0, 7.0};
+  for (std::size_t k = 0; k < 3; ++k) {
+    CHECK(each.angle[k].sin == gen::sin_cos(angles[k]).sin);
+    CHECK(each.angle[k].cos == gen::sin_cos(angles[k]).cos);
+  }
+#ifdef EIGEN_VECTORIZE
+  CHECK(each.angle[3].sin == each.angle[0].sin);
+  CHECK(each.angle[3].cos == each.angle[0].cos);
+#endif
 }
 
 TEST_CASE("sin_cos keeps sin and cos consistent with the identities it relies on") {

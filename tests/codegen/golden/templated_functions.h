@@ -141,6 +141,107 @@ inline SinCos<T> sin_cos(const T& x) noexcept {
   return sin_cos_detail::sin_cos(x, typename sin_cos_detail::RealOf<T>::type());
 }
 
+/// sin and cos of up to four angles, angle[i] belonging to argument i.
+template <typename T, int N>
+struct SinCosEach {
+  SinCos<T> angle[N];
+};
+
+/// sin_cos of each argument (at most four, all of type T). The generated functions pass their input
+/// angles four at a time, so that the float and double overloads below (if any) can evaluate them side
+/// by side in vector lanes.
+template <typename T, typename... More>
+inline SinCosEach<T, 1 + sizeof...(More)> sin_cos_each(const T& first, const More&... more) noexcept {
+  const SinCosEach<T, 1 + sizeof...(More)> each = { {sin_cos(first), sin_cos(more)...} };
+  return each;
+}
+
+#ifdef EIGEN_VECTORIZE
+#ifdef __GNUC__
+namespace sin_cos_detail {
+
+/// Four reals in one vector of the GCC / Clang vector extension, with the + - * the kernel uses: each is
+/// one vector instruction (SSE for float; AVX, or two SSE, for double) at any optimisation level.
+/// Lane i performs exactly the operations of the scalar kernel on angle i.
+typedef double FourDoubles __attribute__((vector_size(32)));
+typedef float FourFloats __attribute__((vector_size(16)));
+template <typename Real>
+struct FourOf;
+template <>
+struct FourOf<double> {
+  typedef FourDoubles type;
+};
+template <>
+struct FourOf<float> {
+  typedef FourFloats type;
+};
+
+template <typename Real>
+struct Lanes4 {
+  typedef typename FourOf<Real>::type Vector;
+  using Scalar = Real;  ///< read by RealOf: the kernel's coefficients are Real
+  Vector lanes;
+  Lanes4() = default;
+  explicit Lanes4(Real value) noexcept : lanes{value, value, value, value} {}
+  explicit Lanes4(const Vector& v) noexcept : lanes(v) {}
+};
+
+template <typename Real>
+inline Lanes4<Real> operator+(const Lanes4<Real>& a, const Lanes4<Real>& b) noexcept {
+  return Lanes4<Real>(a.lanes + b.lanes);
+}
+template <typename Real>
+inline Lanes4<Real> operator-(const Lanes4<Real>& a, const Lanes4<Real>& b) noexcept {
+  return Lanes4<Real>(a.lanes - b.lanes);
+}
+template <typename Real>
+inline Lanes4<Real> operator*(const Lanes4<Real>& a, const Lanes4<Real>& b) noexcept {
+  return Lanes4<Real>(a.lanes * b.lanes);
+}
+template <typename Real>
+inline Lanes4<Real> operator-(const Lanes4<Real>& a) noexcept {
+  return Lanes4<Real>(-a.lanes);
+}
+
+/// sin_cos of four angles in the lanes of one kernel evaluation.
+template <typename Real>
+inline SinCosEach<Real, 4> sin_cos_in_lanes(const Real& a, const Real& b, const Real& c, const Real& d) noexcept {
+  const Lanes4<Real> x(typename Lanes4<Real>::Vector{a, b, c, d});
+  const SinCos<Lanes4<Real>> sc = sin_cos(x, Real());
+  SinCosEach<Real, 4> out;
+  out.angle[0] = SinCos<Real>{sc.sin.lanes[0], sc.cos.lanes[0]};
+  out.angle[1] = SinCos<Real>{sc.sin.lanes[1], sc.cos.lanes[1]};
+  out.angle[2] = SinCos<Real>{sc.sin.lanes[2], sc.cos.lanes[2]};
+  out.angle[3] = SinCos<Real>{sc.sin.lanes[3], sc.cos.lanes[3]};
+  return out;
+}
+
+}  // namespace sin_cos_detail
+
+/// For float and double: two to four angles through one kernel evaluation on vector lanes. Unused lanes
+/// repeat the first angle (a lane of constants would be folded away, and three lanes are not one vector).
+inline SinCosEach<double, 4> sin_cos_each(double a, double b) noexcept {
+  return sin_cos_detail::sin_cos_in_lanes(a, b, a, a);
+}
+inline SinCosEach<double, 4> sin_cos_each(double a, double b, double c) noexcept {
+  return sin_cos_detail::sin_cos_in_lanes(a, b, c, a);
+}
+inline SinCosEach<double, 4> sin_cos_each(double a, double b, double c, double d) noexcept {
+  return sin_cos_detail::sin_cos_in_lanes(a, b, c, d);
+}
+inline SinCosEach<float, 4> sin_cos_each(float a, float b) noexcept {
+  return sin_cos_detail::sin_cos_in_lanes(a, b, a, a);
+}
+inline SinCosEach<float, 4> sin_cos_each(float a, float b, float c) noexcept {
+  return sin_cos_detail::sin_cos_in_lanes(a, b, c, a);
+}
+inline SinCosEach<float, 4> sin_cos_each(float a, float b, float c, float d) noexcept {
+  return sin_cos_detail::sin_cos_in_lanes(a, b, c, d);
+}
+#endif  // __GNUC__
+#endif  // EIGEN_VECTORIZE
+
+
 /// Rotates v by angle (counter-clockwise).
 ///
 /// Inputs:
@@ -236,6 +337,50 @@ inline void split_outputs(const Vec<T, 2>& a, const Vec<T, 1>& unused, Vec<T, 2>
   outer(0, 1) = t0;
   outer(1, 0) = t0;
   outer(1, 1) = T(0.1);
+}
+
+
+/// Sums of the sines and of the cosines of five angles.
+///
+/// Inputs:
+///   turns [rad]: five angles
+/// Returns:
+///   sums [-]: sum of sines, sum of cosines
+/// Operations after CSE: 18 (add/sub 8, mul 0, div 0, sqrt 0, sin/cos 10, neg/copysign 0).
+template <typename T>
+inline Vec<T, 2> sum_of_turns(const Vec<T, 5>& turns) noexcept {
+  // Inputs (5)
+  const T turn1 = turns(0);
+  const T turn2 = turns(1);
+  const T turn3 = turns(2);
+  const T turn4 = turns(3);
+  const T turn5 = turns(4);
+  const auto sin_cos_0 = sin_cos_each(turn5, turn3, turn2, turn1);
+  const auto sin_cos_1 = sin_cos_each(turn4);
+  // Intermediates (18)
+  const T t0 = sin_cos_0.angle[0].cos;
+  const T t1 = sin_cos_0.angle[0].sin;
+  const T t2 = sin_cos_0.angle[1].cos;
+  const T t3 = sin_cos_0.angle[1].sin;
+  const T t4 = sin_cos_0.angle[2].cos;
+  const T t5 = sin_cos_0.angle[2].sin;
+  const T t6 = sin_cos_0.angle[3].cos;
+  const T t7 = sin_cos_0.angle[3].sin;
+  const T t8 = t4 + t6;
+  const T t9 = t2 + t8;
+  const T t10 = sin_cos_1.angle[0].cos;
+  const T t11 = sin_cos_1.angle[0].sin;
+  const T t12 = t9 + t10;
+  const T t13 = t0 + t12;
+  const T t14 = t5 + t7;
+  const T t15 = t14 + t3;
+  const T t16 = t11 + t15;
+  const T t17 = t16 + t1;
+  // Outputs
+  Vec<T, 2> sums;
+  sums(0) = t17;
+  sums(1) = t13;
+  return sums;
 }
 
 }  // namespace templated

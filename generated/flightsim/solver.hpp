@@ -70,7 +70,7 @@ inline void reduce(const T& x, T& k, T& r, T& r_lo, double) {
   T r2, e2, r3, e3;
   two_sum<T>(r1, -(k * T(2.5633441515839558e-12)), r2, e2);
   two_sum<T>(r2, -(k * T(1.0562999066944068e-23)), r3, e3);
-  two_sum<T>(r3, (e2 + e3) - k * T(4.3359050650618903e-35), r, r_lo);
+  two_sum<T>(r3, (e2 - k * T(4.3359050650618903e-35)) + e3, r, r_lo);  // e3, the last one ready, last
 }
 
 /// As above for float: four 11-bit parts (k * part exact for |k| < 2^13, |x| < 12867) and a fifth.
@@ -82,18 +82,27 @@ inline void reduce(const T& x, T& k, T& r, T& r_lo, float) {
   two_sum<T>(r1, -(k * T(0.0004837513f)), r2, e2);
   two_sum<T>(r2, -(k * T(7.5495336e-08f)), r3, e3);
   two_sum<T>(r3, -(k * T(2.563283e-12f)), r4, e4);
-  two_sum<T>(r4, ((e2 + e3) + e4) - k * T(6.123234e-17f), r, r_lo);
+  two_sum<T>(r4, ((e2 + e3) - k * T(6.123234e-17f)) + e4, r, r_lo);
 }
 
 /// Minimax polynomials in z = r^2 on |r| <= pi/4 (plus the margin of reduce):
-/// sin r = r + r^3 sin_tail(z), cos r = 1 - z/2 + z^2 cos_tail(z).
+/// sin r = r + r^3 sin_tail(z), cos r = 1 - z/2 + z^2 cos_tail(z). The double ones as c0 + z Q(z), Q
+/// by Estrin's scheme (pairs, then Horner in z^2): 4 dependent steps instead of Horner's 5, and the
+/// largest term, c0, is still added once, last (so the error bound stays Horner's). The float ones,
+/// of degree 2, by Horner's.
 template <typename T>
 inline T sin_tail(const T& z, double) {
-  return T(-0.1666666666666663) + z * (T(0.008333333333322118) + z * (T(-0.00019841269829589544) + z * (T(2.755731362138769e-06) + z * (T(-2.5050747763147912e-08) + z * T(1.5896230173630036e-10)))));
+  const T z2 = z * z;
+  const T c12 = T(0.008333333333322118) + z * T(-0.00019841269829589544);
+  const T c34 = T(2.755731362138769e-06) + z * T(-2.5050747763147912e-08);
+  return T(-0.1666666666666663) + z * (c12 + z2 * (c34 + z2 * T(1.5896230173630036e-10)));
 }
 template <typename T>
 inline T cos_tail(const T& z, double) {
-  return T(0.041666666666666595) + z * (T(-0.0013888888888873056) + z * (T(2.480158728885172e-05) + z * (T(-2.755731417930166e-07) + z * (T(2.0875700842632504e-09) + z * T(-1.1358536554891502e-11)))));
+  const T z2 = z * z;
+  const T c12 = T(-0.0013888888888873056) + z * T(2.480158728885172e-05);
+  const T c34 = T(-2.755731417930166e-07) + z * T(2.0875700842632504e-09);
+  return T(0.041666666666666595) + z * (c12 + z2 * (c34 + z2 * T(-1.1358536554891502e-11)));
 }
 template <typename T>
 inline T sin_tail(const T& z, float) {
@@ -113,9 +122,10 @@ inline SinCos<T> place_in_quadrant(const T& k, const T& s, const T& c, const T& 
   const T k_floor_half = k_half - odd;                             // floor(k / 2)
   const T k_quarter = round_to_integer<T>(k_floor_half * T(0.5) + T(0.25), magic);
   const T high = k_quarter + k_quarter - k_floor_half;  // bit 1 of k
-  const T even = T(1) - odd;
   const T sign = T(1) - (high + high);
-  return SinCos<T>{sign * (s * even + c * odd), sign * (c * even - s * odd)};
+  const T sign_odd = sign * odd;  // the signed multipliers are ready long before s and c
+  const T sign_even = sign - sign_odd;
+  return SinCos<T>{s * sign_even + c * sign_odd, c * sign_even - s * sign_odd};
 }
 
 template <typename T, typename Real>
@@ -141,14 +151,14 @@ inline SinCos<T> sin_cos(const T& x) noexcept {
   return sin_cos_detail::sin_cos(x, typename sin_cos_detail::RealOf<T>::type());
 }
 
-/// sin and cos of up to four angles, angle[i] belonging to argument i.
+/// sin and cos of up to eight angles, angle[i] belonging to argument i.
 template <typename T, int N>
 struct SinCosEach {
   SinCos<T> angle[N];
 };
 
-/// sin_cos of each argument (at most four, all of type T). The generated functions pass their input
-/// angles four at a time, so that the float and double overloads below (if any) can evaluate them side
+/// sin_cos of each argument (at most eight, all of type T). The generated functions pass their input
+/// angles eight at a time, so that the float and double overloads below (if any) can evaluate them side
 /// by side in vector lanes.
 template <typename T, typename... More>
 inline SinCosEach<T, 1 + sizeof...(More)> sin_cos_each(const T& first, const More&... more) noexcept {
@@ -160,83 +170,141 @@ inline SinCosEach<T, 1 + sizeof...(More)> sin_cos_each(const T& first, const Mor
 #ifdef __GNUC__
 namespace sin_cos_detail {
 
-/// Four reals in one vector of the GCC / Clang vector extension, with the + - * the kernel uses: each is
-/// one vector instruction (SSE for float; AVX, or two SSE, for double) at any optimisation level.
-/// Lane i performs exactly the operations of the scalar kernel on angle i.
+/// N = 4 or 8 reals in one vector of the GCC / Clang vector extension. The compiler maps it onto the
+/// machine's registers (eight doubles: one AVX-512 register, two AVX or four SSE ones) at any
+/// optimisation level.
 typedef double FourDoubles __attribute__((vector_size(32)));
+typedef double EightDoubles __attribute__((vector_size(64)));
 typedef float FourFloats __attribute__((vector_size(16)));
-template <typename Real>
-struct FourOf;
+typedef float EightFloats __attribute__((vector_size(32)));
+template <typename Real, int N>
+struct VectorOf;
 template <>
-struct FourOf<double> {
+struct VectorOf<double, 4> {
   typedef FourDoubles type;
 };
 template <>
-struct FourOf<float> {
+struct VectorOf<double, 8> {
+  typedef EightDoubles type;
+};
+template <>
+struct VectorOf<float, 4> {
   typedef FourFloats type;
 };
-
-template <typename Real>
-struct Lanes4 {
-  typedef typename FourOf<Real>::type Vector;
-  using Scalar = Real;  ///< read by RealOf: the kernel's coefficients are Real
-  Vector lanes;
-  Lanes4() = default;
-  explicit Lanes4(Real value) noexcept : lanes{value, value, value, value} {}
-  explicit Lanes4(const Vector& v) noexcept : lanes(v) {}
+template <>
+struct VectorOf<float, 8> {
+  typedef EightFloats type;
 };
 
-template <typename Real>
-inline Lanes4<Real> operator+(const Lanes4<Real>& a, const Lanes4<Real>& b) noexcept {
-  return Lanes4<Real>(a.lanes + b.lanes);
+/// The kernel's scalar type for N angles at once: the + - * it uses, each one vector operation. Lane i
+/// performs exactly the operations of the scalar kernel on angle i.
+template <typename Real, int N>
+struct Lanes {
+  typedef typename VectorOf<Real, N>::type Vector;
+  using Scalar = Real;  ///< read by RealOf: the kernel's coefficients are Real
+  Vector lanes;
+  Lanes() = default;
+  explicit Lanes(Real value) noexcept : lanes(value - Vector{}) {}  // every lane; value - 0 keeps -0
+  explicit Lanes(const Vector& v) noexcept : lanes(v) {}
+};
+
+template <typename Real, int N>
+inline Lanes<Real, N> operator+(const Lanes<Real, N>& a, const Lanes<Real, N>& b) noexcept {
+  return Lanes<Real, N>(a.lanes + b.lanes);
 }
-template <typename Real>
-inline Lanes4<Real> operator-(const Lanes4<Real>& a, const Lanes4<Real>& b) noexcept {
-  return Lanes4<Real>(a.lanes - b.lanes);
+template <typename Real, int N>
+inline Lanes<Real, N> operator-(const Lanes<Real, N>& a, const Lanes<Real, N>& b) noexcept {
+  return Lanes<Real, N>(a.lanes - b.lanes);
 }
-template <typename Real>
-inline Lanes4<Real> operator*(const Lanes4<Real>& a, const Lanes4<Real>& b) noexcept {
-  return Lanes4<Real>(a.lanes * b.lanes);
+template <typename Real, int N>
+inline Lanes<Real, N> operator*(const Lanes<Real, N>& a, const Lanes<Real, N>& b) noexcept {
+  return Lanes<Real, N>(a.lanes * b.lanes);
 }
-template <typename Real>
-inline Lanes4<Real> operator-(const Lanes4<Real>& a) noexcept {
-  return Lanes4<Real>(-a.lanes);
+template <typename Real, int N>
+inline Lanes<Real, N> operator-(const Lanes<Real, N>& a) noexcept {
+  return Lanes<Real, N>(-a.lanes);
+}
+
+/// Lane i of sc as angle[i] of the result (the sin and cos of one lane kept together).
+template <typename Real, int N>
+inline SinCos<Real> lane(const SinCos<Lanes<Real, N>>& sc, int i) noexcept {
+  return SinCos<Real>{sc.sin.lanes[i], sc.cos.lanes[i]};
 }
 
 /// sin_cos of four angles in the lanes of one kernel evaluation.
 template <typename Real>
-inline SinCosEach<Real, 4> sin_cos_in_lanes(const Real& a, const Real& b, const Real& c, const Real& d) noexcept {
-  const Lanes4<Real> x(typename Lanes4<Real>::Vector{a, b, c, d});
-  const SinCos<Lanes4<Real>> sc = sin_cos(x, Real());
-  SinCosEach<Real, 4> out;
-  out.angle[0] = SinCos<Real>{sc.sin.lanes[0], sc.cos.lanes[0]};
-  out.angle[1] = SinCos<Real>{sc.sin.lanes[1], sc.cos.lanes[1]};
-  out.angle[2] = SinCos<Real>{sc.sin.lanes[2], sc.cos.lanes[2]};
-  out.angle[3] = SinCos<Real>{sc.sin.lanes[3], sc.cos.lanes[3]};
+inline SinCosEach<Real, 4> in_lanes(const Real& a, const Real& b, const Real& c, const Real& d) noexcept {
+  typedef Lanes<Real, 4> Four;
+  const SinCos<Four> sc = sin_cos(Four(typename Four::Vector{a, b, c, d}), Real());
+  const SinCosEach<Real, 4> out = { {lane(sc, 0), lane(sc, 1), lane(sc, 2), lane(sc, 3)} };
   return out;
 }
 
+/// sin_cos of eight angles in the lanes of one kernel evaluation.
+template <typename Real>
+inline SinCosEach<Real, 8> in_lanes(const Real& a, const Real& b, const Real& c, const Real& d, const Real& e,
+                                    const Real& f, const Real& g, const Real& h) noexcept {
+  typedef Lanes<Real, 8> Eight;
+  const SinCos<Eight> sc = sin_cos(Eight(typename Eight::Vector{a, b, c, d, e, f, g, h}), Real());
+  const SinCosEach<Real, 8> out = {
+      {lane(sc, 0), lane(sc, 1), lane(sc, 2), lane(sc, 3), lane(sc, 4), lane(sc, 5), lane(sc, 6), lane(sc, 7)} };
+  return out;
+}
+
+/// Defines `type` (the result of sin_cos_each) for the reals that have lanes: the overloads below drop
+/// out for any other scalar type (packets), which keeps the per-angle sin_cos_each.
+template <typename Real, int N>
+struct LanesResult {};
+template <int N>
+struct LanesResult<double, N> {
+  typedef SinCosEach<double, N> type;
+};
+template <int N>
+struct LanesResult<float, N> {
+  typedef SinCosEach<float, N> type;
+};
+
 }  // namespace sin_cos_detail
 
-/// For float and double: two to four angles through one kernel evaluation on vector lanes. Unused lanes
-/// repeat the first angle (a lane of constants would be folded away, and three lanes are not one vector).
-inline SinCosEach<double, 4> sin_cos_each(double a, double b) noexcept {
-  return sin_cos_detail::sin_cos_in_lanes(a, b, a, a);
+/// For float and double: two to eight angles through one kernel evaluation on 4 or 8 vector lanes.
+/// Unused lanes repeat the first angle (a lane of constants would be folded away, and the rest would
+/// no longer fill one vector), so angle[i] for i >= the number of arguments is angle[0].
+template <typename Real>
+inline typename sin_cos_detail::LanesResult<Real, 4>::type sin_cos_each(const Real& a, const Real& b) noexcept {
+  return sin_cos_detail::in_lanes(a, b, a, a);
 }
-inline SinCosEach<double, 4> sin_cos_each(double a, double b, double c) noexcept {
-  return sin_cos_detail::sin_cos_in_lanes(a, b, c, a);
+template <typename Real>
+inline typename sin_cos_detail::LanesResult<Real, 4>::type sin_cos_each(const Real& a, const Real& b,
+                                                                        const Real& c) noexcept {
+  return sin_cos_detail::in_lanes(a, b, c, a);
 }
-inline SinCosEach<double, 4> sin_cos_each(double a, double b, double c, double d) noexcept {
-  return sin_cos_detail::sin_cos_in_lanes(a, b, c, d);
+template <typename Real>
+inline typename sin_cos_detail::LanesResult<Real, 4>::type sin_cos_each(const Real& a, const Real& b, const Real& c,
+                                                                        const Real& d) noexcept {
+  return sin_cos_detail::in_lanes(a, b, c, d);
 }
-inline SinCosEach<float, 4> sin_cos_each(float a, float b) noexcept {
-  return sin_cos_detail::sin_cos_in_lanes(a, b, a, a);
+template <typename Real>
+inline typename sin_cos_detail::LanesResult<Real, 8>::type sin_cos_each(const Real& a, const Real& b, const Real& c,
+                                                                        const Real& d, const Real& e) noexcept {
+  return sin_cos_detail::in_lanes(a, b, c, d, e, a, a, a);
 }
-inline SinCosEach<float, 4> sin_cos_each(float a, float b, float c) noexcept {
-  return sin_cos_detail::sin_cos_in_lanes(a, b, c, a);
+template <typename Real>
+inline typename sin_cos_detail::LanesResult<Real, 8>::type sin_cos_each(const Real& a, const Real& b, const Real& c,
+                                                                        const Real& d, const Real& e,
+                                                                        const Real& f) noexcept {
+  return sin_cos_detail::in_lanes(a, b, c, d, e, f, a, a);
 }
-inline SinCosEach<float, 4> sin_cos_each(float a, float b, float c, float d) noexcept {
-  return sin_cos_detail::sin_cos_in_lanes(a, b, c, d);
+template <typename Real>
+inline typename sin_cos_detail::LanesResult<Real, 8>::type sin_cos_each(const Real& a, const Real& b, const Real& c,
+                                                                        const Real& d, const Real& e, const Real& f,
+                                                                        const Real& g) noexcept {
+  return sin_cos_detail::in_lanes(a, b, c, d, e, f, g, a);
+}
+template <typename Real>
+inline typename sin_cos_detail::LanesResult<Real, 8>::type sin_cos_each(const Real& a, const Real& b, const Real& c,
+                                                                        const Real& d, const Real& e, const Real& f,
+                                                                        const Real& g, const Real& h) noexcept {
+  return sin_cos_detail::in_lanes(a, b, c, d, e, f, g, h);
 }
 #endif  // __GNUC__
 #endif  // EIGEN_VECTORIZE
@@ -16247,8 +16315,7 @@ inline void inverse_dynamics(const Params<T>& params, const Vec<T, 9>& q, const 
   const T qdd7 = qdd(6);
   const T qdd8 = qdd(7);
   const T qdd9 = qdd(8);
-  const auto sin_cos_0 = sin_cos_each(q4, q5, q6, q9);
-  const auto sin_cos_1 = sin_cos_each(q8, q7);
+  const auto sin_cos_0 = sin_cos_each(q4, q5, q6, q9, q8, q7);
   // Intermediates (2343)
   const T t0 = sin_cos_0.angle[0].cos;
   const T t1 = sin_cos_0.angle[0].sin;
@@ -16382,8 +16449,8 @@ inline void inverse_dynamics(const Params<T>& params, const Vec<T, 9>& q, const 
   const T t129 = inner_axis_1 * inner_axis_2;
   const T t130 = t128 * t129;
   const T t131 = t127 + t130;
-  const T t132 = sin_cos_1.angle[0].cos;
-  const T t133 = sin_cos_1.angle[0].sin;
+  const T t132 = sin_cos_0.angle[4].cos;
+  const T t133 = sin_cos_0.angle[4].sin;
   const T t134 = T(1) - t132;
   const T t135 = middle_axis_1 * middle_axis_1;
   const T t136 = middle_axis_0 * middle_axis_0;
@@ -16393,8 +16460,8 @@ inline void inverse_dynamics(const Params<T>& params, const Vec<T, 9>& q, const 
   const T t140 = outer_axis_0 * outer_axis_0;
   const T t141 = outer_axis_1 * outer_axis_1;
   const T t142 = t140 + t141;
-  const T t143 = sin_cos_1.angle[1].cos;
-  const T t144 = sin_cos_1.angle[1].sin;
+  const T t143 = sin_cos_0.angle[5].cos;
+  const T t144 = sin_cos_0.angle[5].sin;
   const T t145 = T(1) - t143;
   const T t146 = t142 * t145;
   const T t147 = T(1) - t146;
@@ -18727,8 +18794,7 @@ inline Eigen::Matrix<T, 9, 9> mass_matrix(const Params<T>& params, const Vec<T, 
   const T q7 = q(6);
   const T q8 = q(7);
   const T q9 = q(8);
-  const auto sin_cos_0 = sin_cos_each(q9, q8, q7, q5);
-  const auto sin_cos_1 = sin_cos_each(q4, q6);
+  const auto sin_cos_0 = sin_cos_each(q9, q8, q7, q5, q4, q6);
   // Intermediates (2828)
   const T t0 = sin_cos_0.angle[0].sin;
   const T t1 = sin_cos_0.angle[0].cos;
@@ -18753,11 +18819,11 @@ inline Eigen::Matrix<T, 9, 9> mass_matrix(const Params<T>& params, const Vec<T, 
   const T t20 = T(1) - t19;
   const T t21 = sin_cos_0.angle[3].sin;
   const T t22 = sin_cos_0.angle[3].cos;
-  const T t23 = sin_cos_1.angle[0].sin;
-  const T t24 = sin_cos_1.angle[0].cos;
+  const T t23 = sin_cos_0.angle[4].sin;
+  const T t24 = sin_cos_0.angle[4].cos;
   const T t25 = t21 * t23;
-  const T t26 = sin_cos_1.angle[1].cos;
-  const T t27 = sin_cos_1.angle[1].sin;
+  const T t26 = sin_cos_0.angle[5].cos;
+  const T t27 = sin_cos_0.angle[5].sin;
   const T t28 = t25 * t26;
   const T t29 = t24 * t27;
   const T t30 = t28 + t29;
@@ -21775,8 +21841,7 @@ inline Vec<T, 9> forward_dynamics(const Params<T>& params, const Vec<T, 9>& q, c
   const T M1 = M(0);
   const T M2 = M(1);
   const T M3 = M(2);
-  const auto sin_cos_0 = sin_cos_each(q9, q8, q7, q5);
-  const auto sin_cos_1 = sin_cos_each(q6, q4);
+  const auto sin_cos_0 = sin_cos_each(q9, q8, q7, q5, q6, q4);
   // Intermediates (5237)
   const T t0 = sin_cos_0.angle[0].cos;
   const T t1 = sin_cos_0.angle[0].sin;
@@ -21809,8 +21874,8 @@ inline Vec<T, 9> forward_dynamics(const Params<T>& params, const Vec<T, 9>& q, c
   const T t28 = t27 * t21;
   const T t29 = outer_axis_1 * t20;
   const T t30 = t28 + t29;
-  const T t31 = sin_cos_1.angle[0].cos;
-  const T t32 = sin_cos_1.angle[0].sin;
+  const T t31 = sin_cos_0.angle[4].cos;
+  const T t32 = sin_cos_0.angle[4].sin;
   const T t33 = t31 * t25;
   const T t34 = t30 * t33;
   const T t35 = outer_axis_2 * outer_axis_1;
@@ -21919,8 +21984,8 @@ inline Vec<T, 9> forward_dynamics(const Params<T>& params, const Vec<T, 9>& q, c
   const T t138 = qd9 * t137;
   const T t139 = t132 + t138;
   const T t140 = t116 * t139;
-  const T t141 = sin_cos_1.angle[1].sin;
-  const T t142 = sin_cos_1.angle[1].cos;
+  const T t141 = sin_cos_0.angle[5].sin;
+  const T t142 = sin_cos_0.angle[5].cos;
   const T t143 = t24 * t141;
   const T t144 = t143 * t31;
   const T t145 = t142 * t32;
@@ -27107,8 +27172,7 @@ inline Vec<T, 9> bias_forces(const Params<T>& params, const Vec<T, 9>& q, const 
   const T qd7 = qd(6);
   const T qd8 = qd(7);
   const T qd9 = qd(8);
-  const auto sin_cos_0 = sin_cos_each(q9, q8, q7, q5);
-  const auto sin_cos_1 = sin_cos_each(q6, q4);
+  const auto sin_cos_0 = sin_cos_each(q9, q8, q7, q5, q6, q4);
   // Intermediates (2922)
   const T t0 = sin_cos_0.angle[0].cos;
   const T t1 = sin_cos_0.angle[0].sin;
@@ -27141,8 +27205,8 @@ inline Vec<T, 9> bias_forces(const Params<T>& params, const Vec<T, 9>& q, const 
   const T t28 = t27 * t21;
   const T t29 = outer_axis_1 * t20;
   const T t30 = t28 + t29;
-  const T t31 = sin_cos_1.angle[0].cos;
-  const T t32 = sin_cos_1.angle[0].sin;
+  const T t31 = sin_cos_0.angle[4].cos;
+  const T t32 = sin_cos_0.angle[4].sin;
   const T t33 = t31 * t25;
   const T t34 = t30 * t33;
   const T t35 = outer_axis_2 * outer_axis_1;
@@ -27251,8 +27315,8 @@ inline Vec<T, 9> bias_forces(const Params<T>& params, const Vec<T, 9>& q, const 
   const T t138 = qd9 * t137;
   const T t139 = t132 + t138;
   const T t140 = t116 * t139;
-  const T t141 = sin_cos_1.angle[1].sin;
-  const T t142 = sin_cos_1.angle[1].cos;
+  const T t141 = sin_cos_0.angle[5].sin;
+  const T t142 = sin_cos_0.angle[5].cos;
   const T t143 = t24 * t141;
   const T t144 = t143 * t31;
   const T t145 = t142 * t32;
@@ -30129,8 +30193,7 @@ inline Vec<T, 1> energy(const Params<T>& params, const Vec<T, 9>& q, const Vec<T
   const T qd7 = qd(6);
   const T qd8 = qd(7);
   const T qd9 = qd(8);
-  const auto sin_cos_0 = sin_cos_each(q9, q8, q7, q5);
-  const auto sin_cos_1 = sin_cos_each(q4, q6);
+  const auto sin_cos_0 = sin_cos_each(q9, q8, q7, q5, q4, q6);
   // Intermediates (1029)
   const T t0 = sin_cos_0.angle[0].sin;
   const T t1 = sin_cos_0.angle[0].cos;
@@ -30155,11 +30218,11 @@ inline Vec<T, 1> energy(const Params<T>& params, const Vec<T, 9>& q, const Vec<T
   const T t20 = t18 - t19;
   const T t21 = sin_cos_0.angle[3].sin;
   const T t22 = sin_cos_0.angle[3].cos;
-  const T t23 = sin_cos_1.angle[0].sin;
-  const T t24 = sin_cos_1.angle[0].cos;
+  const T t23 = sin_cos_0.angle[4].sin;
+  const T t24 = sin_cos_0.angle[4].cos;
   const T t25 = t21 * t23;
-  const T t26 = sin_cos_1.angle[1].cos;
-  const T t27 = sin_cos_1.angle[1].sin;
+  const T t26 = sin_cos_0.angle[5].cos;
+  const T t27 = sin_cos_0.angle[5].sin;
   const T t28 = t25 * t26;
   const T t29 = t24 * t27;
   const T t30 = t28 + t29;

@@ -97,7 +97,7 @@ std::vector<int> trig_input_angles(const Program& program) {
   return angles;
 }
 
-constexpr std::size_t kAnglesPerCall = 4;  // what sin_cos_each takes (templates/sin_cos.h.tmpl)
+constexpr std::size_t kAnglesPerCall = 8;  // what sin_cos_each takes (templates/sin_cos.h.tmpl)
 
 /// Where sin_cos_each put the sin or cos of input angle number `slot` of trig_input_angles.
 std::string sin_cos_each_result(std::size_t slot, sym::Op op) {
@@ -105,8 +105,8 @@ std::string sin_cos_each_result(std::size_t slot, sym::Op op) {
                      op == sym::Op::Sin ? "sin" : "cos");
 }
 
-/// sin_cos_each calls for all the input angles, four at a time, ahead of the intermediates: the kernel
-/// can run each four side by side in vector lanes, and the compiler can overlap them with the
+/// sin_cos_each calls for all the input angles, eight at a time, ahead of the intermediates: the kernel
+/// can run them side by side in vector lanes, and the compiler can overlap them with the
 /// arithmetic that follows, whatever order the scheduler chose.
 void append_sin_cos_each(std::string& out, const Program& program, const std::vector<int>& angles) {
   for (std::size_t first = 0; first < angles.size(); first += kAnglesPerCall) {

@@ -9,7 +9,8 @@ Prints, for double and float:
     relative error on |r| <= pi/4 (1 + margin), rounded to the target precision, and the relative
     error of the rounded polynomials;
   - a first-order running error bound of the kernel's evaluation (every rounding of sin_cos.h.tmpl's
-    sin_cos), pointwise over r, in ulp, on top of the final rounding's 0.5 ulp.
+    sin_cos, with the polynomials evaluated as there: Estrin's scheme for double, Horner's for float),
+    pointwise over r, in ulp, on top of the final rounding's 0.5 ulp.
 Run: python3 generator/codegen/sin_cos_minimax.py   (about two minutes)
 """
 import struct
@@ -95,8 +96,11 @@ def rounded_minimax(p, degree, R):
     return S, C, err_s, err_c
 
 
-def evaluation_bound(p, S, C, R, approx_s, approx_c, n=4000):
-    """max over r of (error of sin_cos's evaluation except the final rounding) / (u |result|)."""
+def evaluation_bound(p, S, C, R, approx_s, approx_c, scheme, n=4000):
+    """max over r of (error of sin_cos's evaluation except the final rounding) / (u |result|).
+
+    scheme: how sin_tail and cos_tail evaluate their polynomial, 'horner' (float) or 'estrin' (double:
+    c0 + z Q, Q from pairs c[2i-1] + c[2i] z by Horner in z^2 over the pairs)."""
     u = mp.mpf(2) ** -p
     worst_s = worst_c = mp.mpf(0)
 
@@ -109,12 +113,43 @@ def evaluation_bound(p, S, C, R, approx_s, approx_c, n=4000):
             e = em + u * abs(q)
         return q, e
 
+    def pairs_then_horner(coefs, z, ez):
+        """Q = (c0 + c1 z) + z^2 ((c2 + c3 z) + z^2 (...)), a last odd coefficient on its own."""
+        z2 = z * z
+        ez2 = 2 * z * ez + u * z2
+        pairs = []
+        for i in range(0, len(coefs), 2):
+            if i + 1 == len(coefs):
+                pairs.append((mp.mpf(coefs[i]), mp.mpf(0)))
+                continue
+            m = mp.mpf(coefs[i + 1]) * z
+            em = abs(coefs[i + 1]) * ez + u * abs(m)
+            v = coefs[i] + m
+            pairs.append((v, em + u * abs(v)))
+        q, e = pairs[-1]
+        for v, ev in reversed(pairs[:-1]):
+            m = q * z2
+            em = z2 * e + abs(q) * ez2 + u * abs(m)
+            q = v + m
+            e = ev + em + u * abs(q)
+        return q, e
+
+    def estrin(coefs, z, ez):
+        """c0 + z Q(z) with Q by pairs_then_horner: the largest term, c0, is added once, last."""
+        Q, eQ = pairs_then_horner(coefs[1:], z, ez)
+        m = z * Q
+        em = z * eQ + abs(Q) * ez + u * abs(m)
+        q = coefs[0] + m
+        return q, em + u * abs(q)
+
+    polynomial = estrin if scheme == 'estrin' else horner
+
     for i in range(1, n + 1):
         r = R * i / n
         r_lo = u * r  # |r_lo| <= half an ulp of r
         z = r * r
         ez = u * z
-        P, eP = horner(S, z, ez)
+        P, eP = polynomial(S, z, ez)
         A, eA = r * z, r * ez + u * r * z
         B = A * P
         eB = abs(P) * eA + A * eP + u * abs(B)
@@ -123,7 +158,7 @@ def evaluation_bound(p, S, C, R, approx_s, approx_c, n=4000):
         tau = B + L
         e_sin = eB + eL + u * abs(tau) + approx_s * mp.sin(r) + r_lo ** 2
         worst_s = max(worst_s, e_sin / (u * mp.sin(r)))
-        Q, eQ = horner(C, z, ez)
+        Q, eQ = polynomial(C, z, ez)
         zz = z * z
         D = zz * Q
         eD = abs(Q) * (2 * z * ez + u * zz) + zz * eQ + u * abs(D)
@@ -137,8 +172,8 @@ def evaluation_bound(p, S, C, R, approx_s, approx_c, n=4000):
     return worst_s, worst_c
 
 
-for name, p, kbits, exact_parts, degree, margin in (('double', 53, 16, 3, 5, mp.mpf(2) ** -30),
-                                                     ('float', 24, 13, 4, 2, mp.mpf(2) ** -8)):
+for name, p, kbits, exact_parts, degree, margin, scheme in (('double', 53, 16, 3, 5, mp.mpf(2) ** -30, 'estrin'),
+                                                             ('float', 24, 13, 4, 2, mp.mpf(2) ** -8, 'horner')):
     print(f'== {name}: |k| < 2^{kbits}, |x| < {float((2 ** kbits - 0.5) * mp.pi / 2):.0f}')
     parts, rest = split_half_pi(p, kbits, exact_parts)
     print('  pi/2 parts:', [repr(to_precision(x, p)) for x in parts], ' remainder 2^%.1f' % mp.log(abs(rest), 2))
@@ -147,6 +182,6 @@ for name, p, kbits, exact_parts, degree, margin in (('double', 53, 16, 3, 5, mp.
     S, C, err_s, err_c = rounded_minimax(p, degree, R)
     print('  sin coefficients:', [repr(x) for x in S], ' relative error', mp.nstr(err_s, 4))
     print('  cos coefficients:', [repr(x) for x in C], ' relative error', mp.nstr(err_c, 4))
-    ws, wc = evaluation_bound(p, S, C, R, err_s, err_c)
-    print('  evaluation incl. approximation: sin %s ulp, cos %s ulp (+ 0.5 ulp final rounding)' %
-          (mp.nstr(ws, 3), mp.nstr(wc, 3)))
+    ws, wc = evaluation_bound(p, S, C, R, err_s, err_c, scheme)
+    print('  evaluation (%s) incl. approximation: sin %s ulp, cos %s ulp (+ 0.5 ulp final rounding)' %
+          (scheme, mp.nstr(ws, 3), mp.nstr(wc, 3)))

@@ -12,9 +12,10 @@
 //   relative error of the reduced argument stays below 0.01 ulp;
 // - the minimax polynomials with rounded coefficients: relative error 1.1e-17 / 1.1e-18 (double sin /
 //   cos) and 7.3e-9 / 3.4e-10 (float), i.e. <= 0.13 ulp;
-// - evaluation: a first-order running error bound of every rounding in the evaluation, taken
-//   pointwise over |r| <= pi/4 (plus the margin of the reduction), including the approximation error:
-//   <= 0.68 / 0.70 ulp (double sin / cos) and 0.71 / 0.70 ulp (float);
+// - evaluation: a first-order running error bound of every rounding in the evaluation (the double
+//   polynomials by Estrin's scheme with the leading coefficient added last, the float ones by
+//   Horner's), taken pointwise over |r| <= pi/4 (plus the margin of the reduction), including the
+//   approximation error: <= 0.69 / 0.70 ulp (double sin / cos) and 0.71 / 0.70 ulp (float);
 // - the final addition rounds to nearest: 0.5 ulp; the quadrant fix-up multiplies by 0 and +-1 only.
 // Sum: < 1.21 ulp (double), < 1.22 ulp (float); asserted: 1.25 ulp, which leaves 0.03 ulp for the
 // second-order terms. It holds with or without FMA contraction; it needs IEEE round-to-nearest and no
@@ -90,28 +91,41 @@ struct WorstError {
 
 /// How the test calls the kernel: sin_cos per angle, or sin_cos_each with three or four angles (what the
 /// generated functions call; on a vector unit, the lanes overloads of sin_cos_lanes.h.tmpl).
-enum class Calls { one_at_a_time, three_at_once, four_at_once };
+enum class Calls { one_at_a_time, three_at_once, four_at_once, six_at_once, eight_at_once };
+constexpr Calls kAllCalls[] = {Calls::one_at_a_time, Calls::three_at_once, Calls::four_at_once, Calls::six_at_once,
+                               Calls::eight_at_once};
 
-const char* name(Calls calls) {
-  return calls == Calls::one_at_a_time   ? "sin_cos"
-         : calls == Calls::three_at_once ? "sin_cos_each of 3"
-                                         : "sin_cos_each of 4";
+/// Angles per call.
+std::size_t angles_per_call(Calls calls) {
+  switch (calls) {
+    case Calls::one_at_a_time: return 1;
+    case Calls::three_at_once: return 3;
+    case Calls::four_at_once: return 4;
+    case Calls::six_at_once: return 6;
+    case Calls::eight_at_once: return 8;
+  }
+  return 1;
+}
+
+/// arguments[i .. i + n - 1] through one sin_cos_each call of n = 3, 4, 6 or 8 angles.
+template <typename F>
+void add_each(WorstError<F>& worst, const std::vector<F>& a, std::size_t i, std::size_t n) {
+  const auto check = [&](const auto& each) {
+    for (std::size_t k = 0; k < n; ++k) worst.add(a[i + k], each.angle[k]);
+  };
+  if (n == 3) check(gen::sin_cos_each(a[i], a[i + 1], a[i + 2]));
+  if (n == 4) check(gen::sin_cos_each(a[i], a[i + 1], a[i + 2], a[i + 3]));
+  if (n == 6) check(gen::sin_cos_each(a[i], a[i + 1], a[i + 2], a[i + 3], a[i + 4], a[i + 5]));
+  if (n == 8) check(gen::sin_cos_each(a[i], a[i + 1], a[i + 2], a[i + 3], a[i + 4], a[i + 5], a[i + 6], a[i + 7]));
 }
 
 template <typename F>
 WorstError<F> worst_error(const std::vector<F>& arguments, Calls calls) {
+  const std::size_t per_call = angles_per_call(calls);
   WorstError<F> worst;
   std::size_t i = 0;
-  if (calls == Calls::three_at_once)
-    for (; i + 3 <= arguments.size(); i += 3) {
-      const auto each = gen::sin_cos_each(arguments[i], arguments[i + 1], arguments[i + 2]);
-      for (std::size_t k = 0; k < 3; ++k) worst.add(arguments[i + k], each.angle[k]);
-    }
-  if (calls == Calls::four_at_once)
-    for (; i + 4 <= arguments.size(); i += 4) {
-      const auto each = gen::sin_cos_each(arguments[i], arguments[i + 1], arguments[i + 2], arguments[i + 3]);
-      for (std::size_t k = 0; k < 4; ++k) worst.add(arguments[i + k], each.angle[k]);
-    }
+  if (per_call > 1)
+    for (; i + per_call <= arguments.size(); i += per_call) add_each(worst, arguments, i, per_call);
   for (; i < arguments.size(); ++i) worst.add(arguments[i], gen::sin_cos(arguments[i]));
   return worst;
 }
@@ -160,18 +174,18 @@ std::vector<F> sample_range(F range, long dense_samples) {
 
 TEST_CASE("sin_cos (double) is within its derived ulp bound over the whole range") {
   const std::vector<double> arguments = sample_range(kDoubleClaimedRange, 1000000);
-  for (const Calls calls : {Calls::one_at_a_time, Calls::three_at_once, Calls::four_at_once}) {
+  for (const Calls calls : kAllCalls) {
     const WorstError<double> worst = worst_error(arguments, calls);
-    WARN("double, " << name(calls) << ": " << worst.describe());
+    WARN("double, " << angles_per_call(calls) << " per call: " << worst.describe());
     CHECK(worst.ulp <= kBoundUlp);
   }
 }
 
 TEST_CASE("sin_cos (float) is within its derived ulp bound over the whole range") {
   const std::vector<float> arguments = sample_range(kFloatClaimedRange, 1000000);
-  for (const Calls calls : {Calls::one_at_a_time, Calls::three_at_once, Calls::four_at_once}) {
+  for (const Calls calls : kAllCalls) {
     const WorstError<float> worst = worst_error(arguments, calls);
-    WARN("float, " << name(calls) << ": " << worst.describe());
+    WARN("float, " << angles_per_call(calls) << " per call: " << worst.describe());
     CHECK(worst.ulp <= kBoundUlp);
   }
 }
@@ -182,6 +196,8 @@ static_assert(std::is_same<decltype(gen::sin_cos_each(1.0, 2.0, 3.0)), gen::SinC
               "sin_cos_each of doubles runs on lanes");
 static_assert(std::is_same<decltype(gen::sin_cos_each(1.0f, 2.0f)), gen::SinCosEach<float, 4>>::value,
               "sin_cos_each of floats runs on lanes");
+static_assert(std::is_same<decltype(gen::sin_cos_each(1.0, 2.0, 3.0, 4.0, 5.0)), gen::SinCosEach<double, 8>>::value,
+              "sin_cos_each of five to eight doubles runs on eight lanes");
 #endif
 
 TEST_CASE("sin_cos_each gives each angle its sin_cos; on lanes, the unused ones repeat the first") {

@@ -70,7 +70,7 @@ inline void reduce(const T& x, T& k, T& r, T& r_lo, double) {
   T r2, e2, r3, e3;
   two_sum<T>(r1, -(k * T(2.5633441515839558e-12)), r2, e2);
   two_sum<T>(r2, -(k * T(1.0562999066944068e-23)), r3, e3);
-  two_sum<T>(r3, (e2 + e3) - k * T(4.3359050650618903e-35), r, r_lo);
+  two_sum<T>(r3, (e2 - k * T(4.3359050650618903e-35)) + e3, r, r_lo);  // e3, the last one ready, last
 }
 
 /// As above for float: four 11-bit parts (k * part exact for |k| < 2^13, |x| < 12867) and a fifth.
@@ -82,18 +82,27 @@ inline void reduce(const T& x, T& k, T& r, T& r_lo, float) {
   two_sum<T>(r1, -(k * T(0.0004837513f)), r2, e2);
   two_sum<T>(r2, -(k * T(7.5495336e-08f)), r3, e3);
   two_sum<T>(r3, -(k * T(2.563283e-12f)), r4, e4);
-  two_sum<T>(r4, ((e2 + e3) + e4) - k * T(6.123234e-17f), r, r_lo);
+  two_sum<T>(r4, ((e2 + e3) - k * T(6.123234e-17f)) + e4, r, r_lo);
 }
 
 /// Minimax polynomials in z = r^2 on |r| <= pi/4 (plus the margin of reduce):
-/// sin r = r + r^3 sin_tail(z), cos r = 1 - z/2 + z^2 cos_tail(z).
+/// sin r = r + r^3 sin_tail(z), cos r = 1 - z/2 + z^2 cos_tail(z). The double ones as c0 + z Q(z), Q
+/// by Estrin's scheme (pairs, then Horner in z^2): 4 dependent steps instead of Horner's 5, and the
+/// largest term, c0, is still added once, last (so the error bound stays Horner's). The float ones,
+/// of degree 2, by Horner's.
 template <typename T>
 inline T sin_tail(const T& z, double) {
-  return T(-0.1666666666666663) + z * (T(0.008333333333322118) + z * (T(-0.00019841269829589544) + z * (T(2.755731362138769e-06) + z * (T(-2.5050747763147912e-08) + z * T(1.5896230173630036e-10)))));
+  const T z2 = z * z;
+  const T c12 = T(0.008333333333322118) + z * T(-0.00019841269829589544);
+  const T c34 = T(2.755731362138769e-06) + z * T(-2.5050747763147912e-08);
+  return T(-0.1666666666666663) + z * (c12 + z2 * (c34 + z2 * T(1.5896230173630036e-10)));
 }
 template <typename T>
 inline T cos_tail(const T& z, double) {
-  return T(0.041666666666666595) + z * (T(-0.0013888888888873056) + z * (T(2.480158728885172e-05) + z * (T(-2.755731417930166e-07) + z * (T(2.0875700842632504e-09) + z * T(-1.1358536554891502e-11)))));
+  const T z2 = z * z;
+  const T c12 = T(-0.0013888888888873056) + z * T(2.480158728885172e-05);
+  const T c34 = T(-2.755731417930166e-07) + z * T(2.0875700842632504e-09);
+  return T(0.041666666666666595) + z * (c12 + z2 * (c34 + z2 * T(-1.1358536554891502e-11)));
 }
 template <typename T>
 inline T sin_tail(const T& z, float) {
@@ -113,9 +122,10 @@ inline SinCos<T> place_in_quadrant(const T& k, const T& s, const T& c, const T& 
   const T k_floor_half = k_half - odd;                             // floor(k / 2)
   const T k_quarter = round_to_integer<T>(k_floor_half * T(0.5) + T(0.25), magic);
   const T high = k_quarter + k_quarter - k_floor_half;  // bit 1 of k
-  const T even = T(1) - odd;
   const T sign = T(1) - (high + high);
-  return SinCos<T>{sign * (s * even + c * odd), sign * (c * even - s * odd)};
+  const T sign_odd = sign * odd;  // the signed multipliers are ready long before s and c
+  const T sign_even = sign - sign_odd;
+  return SinCos<T>{s * sign_even + c * sign_odd, c * sign_even - s * sign_odd};
 }
 
 template <typename T, typename Real>
@@ -141,14 +151,14 @@ inline SinCos<T> sin_cos(const T& x) noexcept {
   return sin_cos_detail::sin_cos(x, typename sin_cos_detail::RealOf<T>::type());
 }
 
-/// sin and cos of up to four angles, angle[i] belonging to argument i.
+/// sin and cos of up to eight angles, angle[i] belonging to argument i.
 template <typename T, int N>
 struct SinCosEach {
   SinCos<T> angle[N];
 };
 
-/// sin_cos of each argument (at most four, all of type T). The generated functions pass their input
-/// angles four at a time, so that the float and double overloads below (if any) can evaluate them side
+/// sin_cos of each argument (at most eight, all of type T). The generated functions pass their input
+/// angles eight at a time, so that the float and double overloads below (if any) can evaluate them side
 /// by side in vector lanes.
 template <typename T, typename... More>
 inline SinCosEach<T, 1 + sizeof...(More)> sin_cos_each(const T& first, const More&... more) noexcept {
@@ -160,83 +170,141 @@ inline SinCosEach<T, 1 + sizeof...(More)> sin_cos_each(const T& first, const Mor
 #ifdef __GNUC__
 namespace sin_cos_detail {
 
-/// Four reals in one vector of the GCC / Clang vector extension, with the + - * the kernel uses: each is
-/// one vector instruction (SSE for float; AVX, or two SSE, for double) at any optimisation level.
-/// Lane i performs exactly the operations of the scalar kernel on angle i.
+/// N = 4 or 8 reals in one vector of the GCC / Clang vector extension. The compiler maps it onto the
+/// machine's registers (eight doubles: one AVX-512 register, two AVX or four SSE ones) at any
+/// optimisation level.
 typedef double FourDoubles __attribute__((vector_size(32)));
+typedef double EightDoubles __attribute__((vector_size(64)));
 typedef float FourFloats __attribute__((vector_size(16)));
-template <typename Real>
-struct FourOf;
+typedef float EightFloats __attribute__((vector_size(32)));
+template <typename Real, int N>
+struct VectorOf;
 template <>
-struct FourOf<double> {
+struct VectorOf<double, 4> {
   typedef FourDoubles type;
 };
 template <>
-struct FourOf<float> {
+struct VectorOf<double, 8> {
+  typedef EightDoubles type;
+};
+template <>
+struct VectorOf<float, 4> {
   typedef FourFloats type;
 };
-
-template <typename Real>
-struct Lanes4 {
-  typedef typename FourOf<Real>::type Vector;
-  using Scalar = Real;  ///< read by RealOf: the kernel's coefficients are Real
-  Vector lanes;
-  Lanes4() = default;
-  explicit Lanes4(Real value) noexcept : lanes{value, value, value, value} {}
-  explicit Lanes4(const Vector& v) noexcept : lanes(v) {}
+template <>
+struct VectorOf<float, 8> {
+  typedef EightFloats type;
 };
 
-template <typename Real>
-inline Lanes4<Real> operator+(const Lanes4<Real>& a, const Lanes4<Real>& b) noexcept {
-  return Lanes4<Real>(a.lanes + b.lanes);
+/// The kernel's scalar type for N angles at once: the + - * it uses, each one vector operation. Lane i
+/// performs exactly the operations of the scalar kernel on angle i.
+template <typename Real, int N>
+struct Lanes {
+  typedef typename VectorOf<Real, N>::type Vector;
+  using Scalar = Real;  ///< read by RealOf: the kernel's coefficients are Real
+  Vector lanes;
+  Lanes() = default;
+  explicit Lanes(Real value) noexcept : lanes(value - Vector{}) {}  // every lane; value - 0 keeps -0
+  explicit Lanes(const Vector& v) noexcept : lanes(v) {}
+};
+
+template <typename Real, int N>
+inline Lanes<Real, N> operator+(const Lanes<Real, N>& a, const Lanes<Real, N>& b) noexcept {
+  return Lanes<Real, N>(a.lanes + b.lanes);
 }
-template <typename Real>
-inline Lanes4<Real> operator-(const Lanes4<Real>& a, const Lanes4<Real>& b) noexcept {
-  return Lanes4<Real>(a.lanes - b.lanes);
+template <typename Real, int N>
+inline Lanes<Real, N> operator-(const Lanes<Real, N>& a, const Lanes<Real, N>& b) noexcept {
+  return Lanes<Real, N>(a.lanes - b.lanes);
 }
-template <typename Real>
-inline Lanes4<Real> operator*(const Lanes4<Real>& a, const Lanes4<Real>& b) noexcept {
-  return Lanes4<Real>(a.lanes * b.lanes);
+template <typename Real, int N>
+inline Lanes<Real, N> operator*(const Lanes<Real, N>& a, const Lanes<Real, N>& b) noexcept {
+  return Lanes<Real, N>(a.lanes * b.lanes);
 }
-template <typename Real>
-inline Lanes4<Real> operator-(const Lanes4<Real>& a) noexcept {
-  return Lanes4<Real>(-a.lanes);
+template <typename Real, int N>
+inline Lanes<Real, N> operator-(const Lanes<Real, N>& a) noexcept {
+  return Lanes<Real, N>(-a.lanes);
+}
+
+/// Lane i of sc as angle[i] of the result (the sin and cos of one lane kept together).
+template <typename Real, int N>
+inline SinCos<Real> lane(const SinCos<Lanes<Real, N>>& sc, int i) noexcept {
+  return SinCos<Real>{sc.sin.lanes[i], sc.cos.lanes[i]};
 }
 
 /// sin_cos of four angles in the lanes of one kernel evaluation.
 template <typename Real>
-inline SinCosEach<Real, 4> sin_cos_in_lanes(const Real& a, const Real& b, const Real& c, const Real& d) noexcept {
-  const Lanes4<Real> x(typename Lanes4<Real>::Vector{a, b, c, d});
-  const SinCos<Lanes4<Real>> sc = sin_cos(x, Real());
-  SinCosEach<Real, 4> out;
-  out.angle[0] = SinCos<Real>{sc.sin.lanes[0], sc.cos.lanes[0]};
-  out.angle[1] = SinCos<Real>{sc.sin.lanes[1], sc.cos.lanes[1]};
-  out.angle[2] = SinCos<Real>{sc.sin.lanes[2], sc.cos.lanes[2]};
-  out.angle[3] = SinCos<Real>{sc.sin.lanes[3], sc.cos.lanes[3]};
+inline SinCosEach<Real, 4> in_lanes(const Real& a, const Real& b, const Real& c, const Real& d) noexcept {
+  typedef Lanes<Real, 4> Four;
+  const SinCos<Four> sc = sin_cos(Four(typename Four::Vector{a, b, c, d}), Real());
+  const SinCosEach<Real, 4> out = { {lane(sc, 0), lane(sc, 1), lane(sc, 2), lane(sc, 3)} };
   return out;
 }
 
+/// sin_cos of eight angles in the lanes of one kernel evaluation.
+template <typename Real>
+inline SinCosEach<Real, 8> in_lanes(const Real& a, const Real& b, const Real& c, const Real& d, const Real& e,
+                                    const Real& f, const Real& g, const Real& h) noexcept {
+  typedef Lanes<Real, 8> Eight;
+  const SinCos<Eight> sc = sin_cos(Eight(typename Eight::Vector{a, b, c, d, e, f, g, h}), Real());
+  const SinCosEach<Real, 8> out = {
+      {lane(sc, 0), lane(sc, 1), lane(sc, 2), lane(sc, 3), lane(sc, 4), lane(sc, 5), lane(sc, 6), lane(sc, 7)} };
+  return out;
+}
+
+/// Defines `type` (the result of sin_cos_each) for the reals that have lanes: the overloads below drop
+/// out for any other scalar type (packets), which keeps the per-angle sin_cos_each.
+template <typename Real, int N>
+struct LanesResult {};
+template <int N>
+struct LanesResult<double, N> {
+  typedef SinCosEach<double, N> type;
+};
+template <int N>
+struct LanesResult<float, N> {
+  typedef SinCosEach<float, N> type;
+};
+
 }  // namespace sin_cos_detail
 
-/// For float and double: two to four angles through one kernel evaluation on vector lanes. Unused lanes
-/// repeat the first angle (a lane of constants would be folded away, and three lanes are not one vector).
-inline SinCosEach<double, 4> sin_cos_each(double a, double b) noexcept {
-  return sin_cos_detail::sin_cos_in_lanes(a, b, a, a);
+/// For float and double: two to eight angles through one kernel evaluation on 4 or 8 vector lanes.
+/// Unused lanes repeat the first angle (a lane of constants would be folded away, and the rest would
+/// no longer fill one vector), so angle[i] for i >= the number of arguments is angle[0].
+template <typename Real>
+inline typename sin_cos_detail::LanesResult<Real, 4>::type sin_cos_each(const Real& a, const Real& b) noexcept {
+  return sin_cos_detail::in_lanes(a, b, a, a);
 }
-inline SinCosEach<double, 4> sin_cos_each(double a, double b, double c) noexcept {
-  return sin_cos_detail::sin_cos_in_lanes(a, b, c, a);
+template <typename Real>
+inline typename sin_cos_detail::LanesResult<Real, 4>::type sin_cos_each(const Real& a, const Real& b,
+                                                                        const Real& c) noexcept {
+  return sin_cos_detail::in_lanes(a, b, c, a);
 }
-inline SinCosEach<double, 4> sin_cos_each(double a, double b, double c, double d) noexcept {
-  return sin_cos_detail::sin_cos_in_lanes(a, b, c, d);
+template <typename Real>
+inline typename sin_cos_detail::LanesResult<Real, 4>::type sin_cos_each(const Real& a, const Real& b, const Real& c,
+                                                                        const Real& d) noexcept {
+  return sin_cos_detail::in_lanes(a, b, c, d);
 }
-inline SinCosEach<float, 4> sin_cos_each(float a, float b) noexcept {
-  return sin_cos_detail::sin_cos_in_lanes(a, b, a, a);
+template <typename Real>
+inline typename sin_cos_detail::LanesResult<Real, 8>::type sin_cos_each(const Real& a, const Real& b, const Real& c,
+                                                                        const Real& d, const Real& e) noexcept {
+  return sin_cos_detail::in_lanes(a, b, c, d, e, a, a, a);
 }
-inline SinCosEach<float, 4> sin_cos_each(float a, float b, float c) noexcept {
-  return sin_cos_detail::sin_cos_in_lanes(a, b, c, a);
+template <typename Real>
+inline typename sin_cos_detail::LanesResult<Real, 8>::type sin_cos_each(const Real& a, const Real& b, const Real& c,
+                                                                        const Real& d, const Real& e,
+                                                                        const Real& f) noexcept {
+  return sin_cos_detail::in_lanes(a, b, c, d, e, f, a, a);
 }
-inline SinCosEach<float, 4> sin_cos_each(float a, float b, float c, float d) noexcept {
-  return sin_cos_detail::sin_cos_in_lanes(a, b, c, d);
+template <typename Real>
+inline typename sin_cos_detail::LanesResult<Real, 8>::type sin_cos_each(const Real& a, const Real& b, const Real& c,
+                                                                        const Real& d, const Real& e, const Real& f,
+                                                                        const Real& g) noexcept {
+  return sin_cos_detail::in_lanes(a, b, c, d, e, f, g, a);
+}
+template <typename Real>
+inline typename sin_cos_detail::LanesResult<Real, 8>::type sin_cos_each(const Real& a, const Real& b, const Real& c,
+                                                                        const Real& d, const Real& e, const Real& f,
+                                                                        const Real& g, const Real& h) noexcept {
+  return sin_cos_detail::in_lanes(a, b, c, d, e, f, g, h);
 }
 #endif  // __GNUC__
 #endif  // EIGEN_VECTORIZE
@@ -355,8 +423,7 @@ inline Vec<T, 2> sum_of_turns(const Vec<T, 5>& turns) noexcept {
   const T turn3 = turns(2);
   const T turn4 = turns(3);
   const T turn5 = turns(4);
-  const auto sin_cos_0 = sin_cos_each(turn5, turn3, turn2, turn1);
-  const auto sin_cos_1 = sin_cos_each(turn4);
+  const auto sin_cos_0 = sin_cos_each(turn5, turn3, turn2, turn1, turn4);
   // Intermediates (18)
   const T t0 = sin_cos_0.angle[0].cos;
   const T t1 = sin_cos_0.angle[0].sin;
@@ -368,8 +435,8 @@ inline Vec<T, 2> sum_of_turns(const Vec<T, 5>& turns) noexcept {
   const T t7 = sin_cos_0.angle[3].sin;
   const T t8 = t4 + t6;
   const T t9 = t2 + t8;
-  const T t10 = sin_cos_1.angle[0].cos;
-  const T t11 = sin_cos_1.angle[0].sin;
+  const T t10 = sin_cos_0.angle[4].cos;
+  const T t11 = sin_cos_0.angle[4].sin;
   const T t12 = t9 + t10;
   const T t13 = t0 + t12;
   const T t14 = t5 + t7;

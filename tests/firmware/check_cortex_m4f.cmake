@@ -245,8 +245,8 @@ endforeach()
 # --- every function of the header must be instantiated
 set(expected_functions "")
 if(DEFINED HEADER)
-  # The inline sin_cos kernel (templates/sin_cos.h.tmpl: sin_cos and its sin_cos_detail helpers) is
-  # not a solver function: the functions that need it instantiate it.
+  # The inline sin_cos kernel (templates/sin_cos.h.tmpl: sin_cos, sin_cos_each and the sin_cos_detail
+  # helpers) is not a solver function: the functions that need it instantiate it.
   file(STRINGS "${HEADER}" header_functions REGEX "^inline |^namespace sin_cos_detail |^}  // namespace sin_cos_detail")
   set(in_kernel FALSE)
   foreach(line IN LISTS header_functions)
@@ -254,8 +254,11 @@ if(DEFINED HEADER)
       set(in_kernel TRUE)
     elseif(line MATCHES "^}  // namespace sin_cos_detail")
       set(in_kernel FALSE)
-    elseif(NOT in_kernel AND line MATCHES "^inline [^(]* ([a-z_0-9]+)\\(" AND NOT CMAKE_MATCH_1 STREQUAL "sin_cos")
-      list(APPEND expected_functions "${CMAKE_MATCH_1}")
+    elseif(NOT in_kernel AND line MATCHES "^inline [^(]* ([a-z_0-9]+)\\(")
+      set(name "${CMAKE_MATCH_1}")
+      if(NOT name STREQUAL "sin_cos" AND NOT name STREQUAL "sin_cos_each")
+        list(APPEND expected_functions "${name}")
+      endif()
     endif()
   endforeach()
   if(NOT expected_functions)

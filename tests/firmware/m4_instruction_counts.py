@@ -31,8 +31,9 @@ import sys
 TOLERANCES = {"leg_lengths": 2e-5, "inverse_dynamics": 2e-4, "inverse_dynamics_torques": 2e-4}
 TRACE_PC = re.compile(rb"^Trace \d+: \S+ \[[0-9a-f]+/([0-9a-f]+)/")
 FUNCTION_NAME = re.compile(r"flightsim::gen_default::(\w+)<float>\(")
-# The inline sin_cos kernel and its helpers: part of the solver's code, but not called by the probe.
-KERNEL_NAME = re.compile(r"flightsim::gen_default::sin_cos(_detail::\w+)?<")
+# The inline sin_cos kernel, sin_cos_each and their helpers: part of the solver's code, but not called
+# by the probe.
+KERNEL_NAME = re.compile(r"flightsim::gen_default::sin_cos(_each|_detail::\w+)?<")
 
 
 class Image:

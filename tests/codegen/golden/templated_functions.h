@@ -157,12 +157,47 @@ struct SinCosEach {
   SinCos<T> angle[N];
 };
 
-/// sin_cos of each argument (at most eight, all of type T). The generated functions pass their input
-/// angles eight at a time, so that the float and double overloads below (if any) can evaluate them side
-/// by side in vector lanes.
-template <typename T, typename... More>
-inline SinCosEach<T, 1 + sizeof...(More)> sin_cos_each(const T& first, const More&... more) noexcept {
-  const SinCosEach<T, 1 + sizeof...(More)> each = { {sin_cos(first), sin_cos(more)...} };
+/// sin_cos of each of one to eight angles. The generated functions pass their input angles eight at a
+/// time, so that the float and double overloads below (if any) can evaluate them side by side in
+/// vector lanes. (Fixed arities, not a parameter pack: -fstack-usage and debuggers name them plainly.)
+template <typename T>
+inline SinCosEach<T, 1> sin_cos_each(const T& a) noexcept {
+  const SinCosEach<T, 1> each = { {sin_cos(a)} };
+  return each;
+}
+template <typename T>
+inline SinCosEach<T, 2> sin_cos_each(const T& a, const T& b) noexcept {
+  const SinCosEach<T, 2> each = { {sin_cos(a), sin_cos(b)} };
+  return each;
+}
+template <typename T>
+inline SinCosEach<T, 3> sin_cos_each(const T& a, const T& b, const T& c) noexcept {
+  const SinCosEach<T, 3> each = { {sin_cos(a), sin_cos(b), sin_cos(c)} };
+  return each;
+}
+template <typename T>
+inline SinCosEach<T, 4> sin_cos_each(const T& a, const T& b, const T& c, const T& d) noexcept {
+  const SinCosEach<T, 4> each = { {sin_cos(a), sin_cos(b), sin_cos(c), sin_cos(d)} };
+  return each;
+}
+template <typename T>
+inline SinCosEach<T, 5> sin_cos_each(const T& a, const T& b, const T& c, const T& d, const T& e) noexcept {
+  const SinCosEach<T, 5> each = { {sin_cos(a), sin_cos(b), sin_cos(c), sin_cos(d), sin_cos(e)} };
+  return each;
+}
+template <typename T>
+inline SinCosEach<T, 6> sin_cos_each(const T& a, const T& b, const T& c, const T& d, const T& e, const T& f) noexcept {
+  const SinCosEach<T, 6> each = { {sin_cos(a), sin_cos(b), sin_cos(c), sin_cos(d), sin_cos(e), sin_cos(f)} };
+  return each;
+}
+template <typename T>
+inline SinCosEach<T, 7> sin_cos_each(const T& a, const T& b, const T& c, const T& d, const T& e, const T& f, const T& g) noexcept {
+  const SinCosEach<T, 7> each = { {sin_cos(a), sin_cos(b), sin_cos(c), sin_cos(d), sin_cos(e), sin_cos(f), sin_cos(g)} };
+  return each;
+}
+template <typename T>
+inline SinCosEach<T, 8> sin_cos_each(const T& a, const T& b, const T& c, const T& d, const T& e, const T& f, const T& g, const T& h) noexcept {
+  const SinCosEach<T, 8> each = { {sin_cos(a), sin_cos(b), sin_cos(c), sin_cos(d), sin_cos(e), sin_cos(f), sin_cos(g), sin_cos(h)} };
   return each;
 }
 
@@ -251,59 +286,52 @@ inline SinCosEach<Real, 8> in_lanes(const Real& a, const Real& b, const Real& c,
   return out;
 }
 
-/// Defines `type` (the result of sin_cos_each) for the reals that have lanes: the overloads below drop
-/// out for any other scalar type (packets), which keeps the per-angle sin_cos_each.
-template <typename Real, int N>
-struct LanesResult {};
-template <int N>
-struct LanesResult<double, N> {
-  typedef SinCosEach<double, N> type;
-};
-template <int N>
-struct LanesResult<float, N> {
-  typedef SinCosEach<float, N> type;
-};
-
 }  // namespace sin_cos_detail
 
-/// For float and double: two to eight angles through one kernel evaluation on 4 or 8 vector lanes.
-/// Unused lanes repeat the first angle (a lane of constants would be folded away, and the rest would
-/// no longer fill one vector), so angle[i] for i >= the number of arguments is angle[0].
-template <typename Real>
-inline typename sin_cos_detail::LanesResult<Real, 4>::type sin_cos_each(const Real& a, const Real& b) noexcept {
+/// For float and double: two to eight angles through one kernel evaluation on 4 or 8 vector lanes (these
+/// exact matches win over the per-angle templates above). Unused lanes repeat the first angle (a lane
+/// of constants would be folded away, and the rest would no longer fill one vector), so angle[i] for
+/// i >= the number of arguments is angle[0].
+inline SinCosEach<double, 4> sin_cos_each(const double& a, const double& b) noexcept {
   return sin_cos_detail::in_lanes(a, b, a, a);
 }
-template <typename Real>
-inline typename sin_cos_detail::LanesResult<Real, 4>::type sin_cos_each(const Real& a, const Real& b,
-                                                                        const Real& c) noexcept {
+inline SinCosEach<double, 4> sin_cos_each(const double& a, const double& b, const double& c) noexcept {
   return sin_cos_detail::in_lanes(a, b, c, a);
 }
-template <typename Real>
-inline typename sin_cos_detail::LanesResult<Real, 4>::type sin_cos_each(const Real& a, const Real& b, const Real& c,
-                                                                        const Real& d) noexcept {
+inline SinCosEach<double, 4> sin_cos_each(const double& a, const double& b, const double& c, const double& d) noexcept {
   return sin_cos_detail::in_lanes(a, b, c, d);
 }
-template <typename Real>
-inline typename sin_cos_detail::LanesResult<Real, 8>::type sin_cos_each(const Real& a, const Real& b, const Real& c,
-                                                                        const Real& d, const Real& e) noexcept {
+inline SinCosEach<double, 8> sin_cos_each(const double& a, const double& b, const double& c, const double& d, const double& e) noexcept {
   return sin_cos_detail::in_lanes(a, b, c, d, e, a, a, a);
 }
-template <typename Real>
-inline typename sin_cos_detail::LanesResult<Real, 8>::type sin_cos_each(const Real& a, const Real& b, const Real& c,
-                                                                        const Real& d, const Real& e,
-                                                                        const Real& f) noexcept {
+inline SinCosEach<double, 8> sin_cos_each(const double& a, const double& b, const double& c, const double& d, const double& e, const double& f) noexcept {
   return sin_cos_detail::in_lanes(a, b, c, d, e, f, a, a);
 }
-template <typename Real>
-inline typename sin_cos_detail::LanesResult<Real, 8>::type sin_cos_each(const Real& a, const Real& b, const Real& c,
-                                                                        const Real& d, const Real& e, const Real& f,
-                                                                        const Real& g) noexcept {
+inline SinCosEach<double, 8> sin_cos_each(const double& a, const double& b, const double& c, const double& d, const double& e, const double& f, const double& g) noexcept {
   return sin_cos_detail::in_lanes(a, b, c, d, e, f, g, a);
 }
-template <typename Real>
-inline typename sin_cos_detail::LanesResult<Real, 8>::type sin_cos_each(const Real& a, const Real& b, const Real& c,
-                                                                        const Real& d, const Real& e, const Real& f,
-                                                                        const Real& g, const Real& h) noexcept {
+inline SinCosEach<double, 8> sin_cos_each(const double& a, const double& b, const double& c, const double& d, const double& e, const double& f, const double& g, const double& h) noexcept {
+  return sin_cos_detail::in_lanes(a, b, c, d, e, f, g, h);
+}
+inline SinCosEach<float, 4> sin_cos_each(const float& a, const float& b) noexcept {
+  return sin_cos_detail::in_lanes(a, b, a, a);
+}
+inline SinCosEach<float, 4> sin_cos_each(const float& a, const float& b, const float& c) noexcept {
+  return sin_cos_detail::in_lanes(a, b, c, a);
+}
+inline SinCosEach<float, 4> sin_cos_each(const float& a, const float& b, const float& c, const float& d) noexcept {
+  return sin_cos_detail::in_lanes(a, b, c, d);
+}
+inline SinCosEach<float, 8> sin_cos_each(const float& a, const float& b, const float& c, const float& d, const float& e) noexcept {
+  return sin_cos_detail::in_lanes(a, b, c, d, e, a, a, a);
+}
+inline SinCosEach<float, 8> sin_cos_each(const float& a, const float& b, const float& c, const float& d, const float& e, const float& f) noexcept {
+  return sin_cos_detail::in_lanes(a, b, c, d, e, f, a, a);
+}
+inline SinCosEach<float, 8> sin_cos_each(const float& a, const float& b, const float& c, const float& d, const float& e, const float& f, const float& g) noexcept {
+  return sin_cos_detail::in_lanes(a, b, c, d, e, f, g, a);
+}
+inline SinCosEach<float, 8> sin_cos_each(const float& a, const float& b, const float& c, const float& d, const float& e, const float& f, const float& g, const float& h) noexcept {
   return sin_cos_detail::in_lanes(a, b, c, d, e, f, g, h);
 }
 #endif  // __GNUC__

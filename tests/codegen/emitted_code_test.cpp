@@ -70,6 +70,7 @@ Values call_emitted(const std::string& name, const std::vector<Values>& in) {
     return flat(gen::householder_solve(to_eigen<T, n, n>(in[0]), to_eigen<T, n, 1>(in[1])));
   if (name == "scaled") return flat(gen::scaled(to_eigen<T, 3, 1>(in[0])));
   if (name == "composed") return flat(gen::composed(to_eigen<T, 3, 1>(in[0]), to_eigen<T, 3, 1>(in[1])));
+  if (name == "mixed_angles") return flat(gen::mixed_angles(to_eigen<T, 3, 1>(in[0])));
   FAIL("no caller for emitted function " << name);
   return {};
 }
@@ -160,7 +161,7 @@ TEMPLATE_TEST_CASE("Every emitted test function equals the interpreter at random
                    double) {
   sym::Graph g;
   const std::vector<codegen::FunctionSpec> specs = flightsim::codegen_test::test_function_specs(g);
-  REQUIRE(specs.size() == 9);
+  REQUIRE(specs.size() == 10);
   std::mt19937 rng(kSeed);
   for (const codegen::FunctionSpec& spec : specs) {
     REQUIRE(spec.outputs.size() == 1);  // every test function returns its result by value

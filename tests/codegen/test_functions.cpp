@@ -80,6 +80,9 @@ std::vector<codegen::FunctionSpec> test_function_specs(sym::Graph& g) {
   const sym::Vector<1> called_norm = result_symbols<1>(g, "called_norm");
   const sym::Vector3 built = first + sym::constant(g, 0.5) * second - v;
   const sym::Vector<1> composed(g, {called_norm[0] + first[0] * second[1]});
+  // Two input angles (one sin_cos_each call) beside two computed ones (a sin_cos call each).
+  const sym::Vector<1> mixed_angles(g, {sym::sin(angles[0]) * sym::cos(angles[1]) + sym::sin(angles[0] + angles[2]) +
+                                        sym::cos(angles[1] * angles[2])});
   const std::vector<codegen::Call> calls{
       {"scaled", {input("v", v, "", "")}, result_argument("first", first)},
       {"scaled", {result_argument("first", first)}, result_argument("second", second)},
@@ -119,6 +122,10 @@ std::vector<codegen::FunctionSpec> test_function_specs(sym::Graph& g) {
        "(2 v0, 3 v1 + v2, v0 - v2).",
        {input("v", v, "vector", "-")},
        {output("scaled_v", sym::Vector3(g, {v[0] * 2.0, v[1] * 3.0 + v[2], v[0] - v[2]}), "three values", "-")}},
+      {"mixed_angles",
+       "sin a cos b + sin(a + c) + cos(b c): sin and cos of inputs and of computed angles.",
+       {input("angles", angles, "a, b, c", "rad")},
+       {output("value", mixed_angles, "one value", "-")}},
       {"composed",
        "Calls of scaled and rotated_norm: |R w| + s1[0] s2[1], w = s1 + s2 / 2 - v, s2 = scaled(s1 = scaled(v)).",
        {input("angles", angles, "a, b, c", "rad"), input("v", v, "vector", "m")},

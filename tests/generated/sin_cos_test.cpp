@@ -89,23 +89,9 @@ struct WorstError {
   }
 };
 
-/// How the test calls the kernel: sin_cos per angle, or sin_cos_each with three or four angles (what the
-/// generated functions call; on a vector unit, the lanes overloads of sin_cos_lanes.h.tmpl).
-enum class Calls { one_at_a_time, three_at_once, four_at_once, six_at_once, eight_at_once };
-constexpr Calls kAllCalls[] = {Calls::one_at_a_time, Calls::three_at_once, Calls::four_at_once, Calls::six_at_once,
-                               Calls::eight_at_once};
-
-/// Angles per call.
-std::size_t angles_per_call(Calls calls) {
-  switch (calls) {
-    case Calls::one_at_a_time: return 1;
-    case Calls::three_at_once: return 3;
-    case Calls::four_at_once: return 4;
-    case Calls::six_at_once: return 6;
-    case Calls::eight_at_once: return 8;
-  }
-  return 1;
-}
+/// Angles per call: 1 is sin_cos per angle, the others sin_cos_each (what the generated functions
+/// call; on a vector unit, the 4- and 8-lane overloads of sin_cos_lanes.h.tmpl).
+constexpr std::size_t kAnglesPerCall[] = {1, 3, 4, 6, 8};
 
 /// arguments[i .. i + n - 1] through one sin_cos_each call of n = 3, 4, 6 or 8 angles.
 template <typename F>
@@ -120,8 +106,7 @@ void add_each(WorstError<F>& worst, const std::vector<F>& a, std::size_t i, std:
 }
 
 template <typename F>
-WorstError<F> worst_error(const std::vector<F>& arguments, Calls calls) {
-  const std::size_t per_call = angles_per_call(calls);
+WorstError<F> worst_error(const std::vector<F>& arguments, std::size_t per_call) {
   WorstError<F> worst;
   std::size_t i = 0;
   if (per_call > 1)
@@ -174,18 +159,18 @@ std::vector<F> sample_range(F range, long dense_samples) {
 
 TEST_CASE("sin_cos (double) is within its derived ulp bound over the whole range") {
   const std::vector<double> arguments = sample_range(kDoubleClaimedRange, 1000000);
-  for (const Calls calls : kAllCalls) {
-    const WorstError<double> worst = worst_error(arguments, calls);
-    WARN("double, " << angles_per_call(calls) << " per call: " << worst.describe());
+  for (const std::size_t per_call : kAnglesPerCall) {
+    const WorstError<double> worst = worst_error(arguments, per_call);
+    WARN("double, " << per_call << " per call: " << worst.describe());
     CHECK(worst.ulp <= kBoundUlp);
   }
 }
 
 TEST_CASE("sin_cos (float) is within its derived ulp bound over the whole range") {
   const std::vector<float> arguments = sample_range(kFloatClaimedRange, 1000000);
-  for (const Calls calls : kAllCalls) {
-    const WorstError<float> worst = worst_error(arguments, calls);
-    WARN("float, " << angles_per_call(calls) << " per call: " << worst.describe());
+  for (const std::size_t per_call : kAnglesPerCall) {
+    const WorstError<float> worst = worst_error(arguments, per_call);
+    WARN("float, " << per_call << " per call: " << worst.describe());
     CHECK(worst.ulp <= kBoundUlp);
   }
 }

@@ -37,10 +37,13 @@ inline unsigned requested_threads(const Options& options) {
 }
 
 /// Calls body(first, valid) for consecutive packets of N states covering 0 .. count - 1 (valid = N
-/// but for a shorter last packet). The threads - the calling one, those of options.workers or threads
-/// started for this call - take runs of consecutive packets from a shared counter until none is left,
-/// so a thread on a busier core simply takes fewer; which thread computes a state never changes its
-/// value. `body` must be safe to call concurrently on different states and must not throw (an exception
+/// but for a shorter last packet). Each thread - the calling one, those of options.workers or threads
+/// started for this call - owns an equal contiguous slice of the packets and works through it in runs
+/// taken from the slice's counter; a thread that has finished its own slice takes runs from the
+/// others' until none is left, so a thread on a busier core simply takes fewer. The slices are the same
+/// from call to call, so a thread finds the states of its slice in its own core's caches when a
+/// caller evaluates the same arrays again. Which thread computes a state never changes its value.
+/// `body` must be safe to call concurrently on different states and must not throw (an exception
 /// escaping a thread ends the program).
 template <int N, typename Body>
 void for_each_packet(std::size_t count, const Options& options, Body&& body) {
@@ -48,15 +51,28 @@ void for_each_packet(std::size_t count, const Options& options, Body&& body) {
   const std::size_t packets = (count + N - 1) / N;
   if (packets == 0) return;
   const std::size_t threads = std::min<std::size_t>(requested_threads(options), packets);
-  // About 8 runs per thread: few enough that the counter costs nothing, enough to even out the cores.
-  const std::size_t run_length = std::max<std::size_t>(1, packets / (8 * threads));
-  std::atomic<std::size_t> next_packet{0};
-  const auto take_runs = [&body, &next_packet, count, packets, run_length](std::size_t) {
-    for (std::size_t begin = next_packet.fetch_add(run_length); begin < packets;
-         begin = next_packet.fetch_add(run_length)) {
-      for (std::size_t p = begin; p < std::min(packets, begin + run_length); ++p) {
-        const std::size_t first = p * N;
-        body(first, static_cast<int>(std::min<std::size_t>(N, count - first)));
+  // About 64 runs per slice: a thread takes runs from its own slice's counter (a cache line no other
+  // core touches until it steals), so small runs cost little, and the threads finish at most one small
+  // run apart.
+  const std::size_t run_length = std::max<std::size_t>(1, packets / (64 * threads));
+  struct alignas(64) Slice {  // a cache line each: threads take runs from their own counter
+    std::atomic<std::size_t> next;
+    std::size_t end;
+  };
+  std::vector<Slice> slices(threads);
+  for (std::size_t t = 0; t < threads; ++t) {
+    slices[t].next.store(packets * t / threads);
+    slices[t].end = packets * (t + 1) / threads;
+  }
+  const auto take_runs = [&body, &slices, count, threads, run_length](std::size_t part) {
+    for (std::size_t k = 0; k < threads; ++k) {
+      Slice& slice = slices[(part + k) % threads];
+      for (std::size_t begin = slice.next.fetch_add(run_length); begin < slice.end;
+           begin = slice.next.fetch_add(run_length)) {
+        for (std::size_t p = begin; p < std::min(slice.end, begin + run_length); ++p) {
+          const std::size_t first = p * N;
+          body(first, static_cast<int>(std::min<std::size_t>(N, count - first)));
+        }
       }
     }
   };

@@ -20,17 +20,19 @@ using Vec6 = Eigen::Matrix<double, 6, 1>;
 using Vec9 = Eigen::Matrix<double, 9, 1>;
 
 TEST_CASE("for_each_packet visits every state once, in packets of N but for a shorter last one", "[batch]") {
-  const std::size_t count = GENERATE(0u, 1u, 7u, 8u, 9u, 61u);
+  // 3077 states: 385 packets, so that the threads' slices differ in length and are taken in runs of
+  // several packets.
+  const std::size_t count = GENERATE(0u, 1u, 7u, 8u, 9u, 61u, 3077u);
   const unsigned threads = GENERATE(1u, 2u, 5u);
   INFO(count << " states on " << threads << " threads");
   std::vector<std::atomic<int>> visits(count);
-  std::atomic<int> packets = 0;
+  std::atomic<int> packets = 0, misshapen = 0;  // counted here, checked on this thread (Catch2's are not thread-safe)
   batch::for_each_packet<8>(count, {threads}, [&](std::size_t first, int valid) {
     ++packets;
-    REQUIRE(first % 8 == 0);
-    REQUIRE(valid == static_cast<int>(std::min<std::size_t>(8, count - first)));
+    if (first % 8 != 0 || valid != static_cast<int>(std::min<std::size_t>(8, count - first))) ++misshapen;
     for (int lane = 0; lane < valid; ++lane) ++visits[first + static_cast<std::size_t>(lane)];
   });
+  CHECK(misshapen == 0);
   CHECK(packets == static_cast<int>((count + 7) / 8));
   for (std::size_t k = 0; k < count; ++k) CHECK(visits[k] == 1);
 }

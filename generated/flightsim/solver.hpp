@@ -60,29 +60,39 @@ inline void two_sum(const T& a, const T& b, T& sum, T& error) {
 inline double round_magic(double) { return 6755399441055744.0; }
 inline float round_magic(float) { return 12582912.0f; }
 
+/// 1/6 and 1/24 rounded to the precision: Taylor coefficients of sin r and cos r for the r_lo terms.
+inline double one_sixth(double) { return 0.16666666666666666; }
+inline float one_sixth(float) { return 0.16666667f; }
+inline double one_twenty_fourth(double) { return 0.041666666666666664; }
+inline float one_twenty_fourth(float) { return 0.041666668f; }
+
 /// x = k pi/2 + (r + r_lo) with k an integer and |r| <= pi/4 (1 + 2^-30): Cody-Waite with pi/2 split
 /// into three 37-bit parts, so that k * part is exact for |k| < 2^16 (|x| < 102900), and a fourth
-/// rounded part; the partial remainders are carried as exact sums (two_sum).
+/// rounded part; the partial remainders are carried as exact sums (two_sum). r is the last partial
+/// remainder and r_lo collects the sums' errors and the fourth part: |r_lo| <= 2 u |r| + tiny
+/// (sin_cos_minimax.py), not normalised to half an ulp of r, so that the polynomials can start from
+/// r while r_lo is still being summed.
 template <typename T>
 inline void reduce(const T& x, T& k, T& r, T& r_lo, double) {
   k = round_to_integer<T>(x * T(0.6366197723675814), T(round_magic(0.0)));
   const T r1 = x - k * T(1.5707963267923333);  // exact: k * part is exact and Sterbenz applies
-  T r2, e2, r3, e3;
+  T r2, e2, e3;
   two_sum<T>(r1, -(k * T(2.5633441515839558e-12)), r2, e2);
-  two_sum<T>(r2, -(k * T(1.0562999066944068e-23)), r3, e3);
-  two_sum<T>(r3, (e2 - k * T(4.3359050650618903e-35)) + e3, r, r_lo);  // e3, the last one ready, last
+  two_sum<T>(r2, -(k * T(1.0562999066944068e-23)), r, e3);
+  r_lo = (e2 - k * T(4.3359050650618903e-35)) + e3;  // e3, the last one ready, last
 }
 
-/// As above for float: four 11-bit parts (k * part exact for |k| < 2^13, |x| < 12867) and a fifth.
+/// As above for float: four 11-bit parts (k * part exact for |k| < 2^13, |x| < 12867) and a fifth;
+/// |r_lo| <= 3 u |r| + tiny.
 template <typename T>
 inline void reduce(const T& x, T& k, T& r, T& r_lo, float) {
   k = round_to_integer<T>(x * T(0.63661975f), T(round_magic(0.0f)));
   const T r1 = x - k * T(1.5703125f);
-  T r2, e2, r3, e3, r4, e4;
+  T r2, e2, r3, e3, e4;
   two_sum<T>(r1, -(k * T(0.0004837513f)), r2, e2);
   two_sum<T>(r2, -(k * T(7.5495336e-08f)), r3, e3);
-  two_sum<T>(r3, -(k * T(2.563283e-12f)), r4, e4);
-  two_sum<T>(r4, ((e2 + e3) - k * T(6.123234e-17f)) + e4, r, r_lo);
+  two_sum<T>(r3, -(k * T(2.563283e-12f)), r, e4);
+  r_lo = ((e2 + e3) - k * T(6.123234e-17f)) + e4;
 }
 
 /// Minimax polynomials in z = r^2 on |r| <= pi/4 (plus the margin of reduce):
@@ -134,11 +144,17 @@ inline SinCos<T> sin_cos(const T& x, Real precision) {
   reduce(x, k, r, r_lo, precision);
   const T z = r * r;
   const T half_z = T(0.5) * z;
-  // sin(r + r_lo) = sin r + r_lo cos r, with cos r = 1 - z/2 to the accuracy r_lo needs.
-  const T s = r + ((r * z) * sin_tail(z, precision) + (r_lo - half_z * r_lo));
+  const T zz = z * z;
+  const T r_z = r * z;
+  // sin(r + r_lo) = sin r + r_lo cos r and cos(r + r_lo) = cos r - r_lo sin r, with cos r = 1 - z/2 +
+  // z^2/24 and sin r = r - r z/6 in the r_lo terms: r_lo may reach 2-3 u |r| (reduce), where the
+  // shorter 1 - z/2 and r would cost up to 0.05 and 0.2 ulp. These factors are ready before r_lo is.
+  const T one_minus_cos = half_z - zz * T(one_twenty_fourth(precision));
+  const T r_lo_sin = r_lo * (r - r_z * T(one_sixth(precision)));
+  const T s = r + (r_z * sin_tail(z, precision) + (r_lo - one_minus_cos * r_lo));
   // 1 - z/2 is rounded; its rounding error (1 - w) - z/2 is exact and added back.
   const T w = T(1) - half_z;
-  const T c = w + (((T(1) - w) - half_z) + ((z * z) * cos_tail(z, precision) - r * r_lo));
+  const T c = w + (((T(1) - w) - half_z) + (zz * cos_tail(z, precision) - r_lo_sin));
   return place_in_quadrant(k, s, c, T(round_magic(precision)));
 }
 

@@ -96,11 +96,28 @@ def rounded_minimax(p, degree, R):
     return S, C, err_s, err_c
 
 
-def evaluation_bound(p, S, C, R, approx_s, approx_c, scheme, n=4000):
+def tail_bound(p, parts, kbits):
+    """(a, b) with |r_lo| <= a u |r| + b for reduce's r (the last partial remainder) and r_lo (the sum
+    of the two_sum errors e_j and of -k times the rounded last part), for |k| < 2^kbits.
+
+    With m exact parts, r_1 = x - k P_1 is exact and r_j + e_j = r_(j-1) - k P_j exactly for
+    j = 2 .. m, r = r_m. |e_j| <= u |r_j| and |r_j| <= |r| + sum_(i > j) |k P_i| (to first order), so
+    sum |e_j| <= (m - 1) u |r| + u sum_j sum_(i > j) |k P_i|; add |k P_(m+1)|, and the roundings of the
+    sum (a factor (1 + u)^m)."""
+    u = mp.mpf(2) ** -p
+    m = len(parts) - 1
+    k = mp.mpf(2) ** kbits
+    grown = (1 + u) ** (2 * m)
+    nested = sum(k * abs(parts[i]) for j in range(1, m) for i in range(j + 1, m))
+    return (m - 1) * grown, grown * (u * nested + k * abs(parts[m]))
+
+
+def evaluation_bound(p, S, C, R, approx_s, approx_c, scheme, tail, n=4000):
     """max over r of (error of sin_cos's evaluation except the final rounding) / (u |result|).
 
     scheme: how sin_tail and cos_tail evaluate their polynomial, 'horner' (float) or 'estrin' (double:
-    c0 + z Q, Q from pairs c[2i-1] + c[2i] z by Horner in z^2 over the pairs)."""
+    c0 + z Q, Q from pairs c[2i-1] + c[2i] z by Horner in z^2 over the pairs). tail: tail_bound's
+    (a, b), the largest |r_lo| at r."""
     u = mp.mpf(2) ** -p
     worst_s = worst_c = mp.mpf(0)
 
@@ -146,15 +163,20 @@ def evaluation_bound(p, S, C, R, approx_s, approx_c, scheme, n=4000):
 
     for i in range(1, n + 1):
         r = R * i / n
-        r_lo = u * r  # |r_lo| <= half an ulp of r
+        r_lo = tail[0] * u * r + tail[1]
         z = r * r
         ez = u * z
         P, eP = polynomial(S, z, ez)
         A, eA = r * z, r * ez + u * r * z
         B = A * P
         eB = abs(P) * eA + A * eP + u * abs(B)
-        L = r_lo - z / 2 * r_lo
-        eL = r_lo * 2 * u + u * abs(L) + r_lo * z * z / 24  # roundings; r_lo (1 - z/2) vs r_lo cos r
+        # L = r_lo - h r_lo, h = z/2 - (z z) c24 (c24 = 1/24 rounded): h's error (z's, z z's, the
+        # roundings, c24's), the product's and the difference's roundings, and 1 - h against cos r.
+        h = z / 2 - z * z / 24
+        c24 = mp.mpf(to_precision(mp.mpf(1) / 24, p))
+        eh = ez / 2 + (2 * z * ez + u * z * z) * c24 + u * z * z * c24 + u * h + z * z * abs(c24 - mp.mpf(1) / 24)
+        L = r_lo - h * r_lo
+        eL = r_lo * eh + u * h * r_lo + u * abs(L) + r_lo * z ** 3 / 720 * mp.mpf('1.01')
         tau = B + L
         e_sin = eB + eL + u * abs(tau) + approx_s * mp.sin(r) + r_lo ** 2
         worst_s = max(worst_s, e_sin / (u * mp.sin(r)))
@@ -162,8 +184,11 @@ def evaluation_bound(p, S, C, R, approx_s, approx_c, scheme, n=4000):
         zz = z * z
         D = zz * Q
         eD = abs(Q) * (2 * z * ez + u * zz) + zz * eQ + u * abs(D)
-        G = r * r_lo
-        eG = u * G + r_lo * r * z / 6 * mp.mpf('1.01')  # rounding; r r_lo vs r_lo sin r
+        # G = (r - (r z) c6) r_lo with c6 = 1/6 rounded: its roundings (each times r_lo), c6's, and
+        # r - r z / 6 against sin r.
+        G = (r - r * z / 6) * r_lo
+        eG = (r_lo * (eA / 6 + u * r * z / 6 + u * r + r * z * abs(mp.mpf(to_precision(mp.mpf(1) / 6, p)) - mp.mpf(1) / 6)) +
+              u * G + r_lo * r * z * z / 120 * mp.mpf('1.01'))
         corr = D - G
         # corr and its sum with the exact rounding error of w = 1 - z/2 are rounded; z's own error
         # moves z/2 by ez/2.
@@ -182,6 +207,8 @@ for name, p, kbits, exact_parts, degree, margin, scheme in (('double', 53, 16, 3
     S, C, err_s, err_c = rounded_minimax(p, degree, R)
     print('  sin coefficients:', [repr(x) for x in S], ' relative error', mp.nstr(err_s, 4))
     print('  cos coefficients:', [repr(x) for x in C], ' relative error', mp.nstr(err_c, 4))
-    ws, wc = evaluation_bound(p, S, C, R, err_s, err_c, scheme)
+    tail = tail_bound(p, parts, kbits)
+    print('  |r_lo| <= %s u |r| + %s' % (mp.nstr(tail[0], 6), mp.nstr(tail[1], 3)))
+    ws, wc = evaluation_bound(p, S, C, R, err_s, err_c, scheme, tail)
     print('  evaluation (%s) incl. approximation: sin %s ulp, cos %s ulp (+ 0.5 ulp final rounding)' %
           (scheme, mp.nstr(ws, 3), mp.nstr(wc, 3)))

@@ -9,15 +9,17 @@
 //   partial remainders are exact sums, so the only errors are the roundings of the small tail terms
 //   and of the last part; over the whole claimed range (|x| < 102900 double, < 12867 float) the
 //   remainder closest to 0 is 2^-60.5 (double) / 2^-27.8 (float) (found by scanning every k), and the
-//   relative error of the reduced argument stays below 0.01 ulp;
+//   relative error of the reduced argument stays below 0.01 ulp. The low part r_lo is left
+//   unnormalised: |r_lo| <= 2 u |r| + 2.8e-30 (double), 3 u |r| + 3.7e-11 (float);
 // - the minimax polynomials with rounded coefficients: relative error 1.1e-17 / 1.1e-18 (double sin /
 //   cos) and 7.3e-9 / 3.4e-10 (float), i.e. <= 0.13 ulp;
 // - evaluation: a first-order running error bound of every rounding in the evaluation (the double
 //   polynomials by Estrin's scheme with the leading coefficient added last, the float ones by
-//   Horner's), taken pointwise over |r| <= pi/4 (plus the margin of the reduction), including the
-//   approximation error: <= 0.69 / 0.70 ulp (double sin / cos) and 0.71 / 0.70 ulp (float);
+//   Horner's, the r_lo terms with cos r = 1 - z/2 + z^2/24 and sin r = r - r z/6), taken pointwise over
+//   |r| <= pi/4 (plus the margin of the reduction) and that |r_lo|, including the approximation
+//   error: <= 0.67 / 0.61 ulp (double sin / cos) and 0.70 / 0.62 ulp (float);
 // - the final addition rounds to nearest: 0.5 ulp; the quadrant fix-up multiplies by 0 and +-1 only.
-// Sum: < 1.21 ulp (double), < 1.22 ulp (float); asserted: 1.25 ulp, which leaves 0.03 ulp for the
+// Sum: < 1.18 ulp (double), < 1.21 ulp (float); asserted: 1.25 ulp, which leaves 0.04 ulp for the
 // second-order terms. It holds with or without FMA contraction; it needs IEEE round-to-nearest and no
 // -ffast-math (reassociation would fold the exact-sum steps away).
 #include <cmath>

@@ -39,8 +39,8 @@ def ratio(a, b):
     return a / b if a is not None and b else None
 
 
-def fmt_ratio(r):
-    return "–" if r is None else f"{r:.2f}"
+def fmt_ratio(r, digits=2):
+    return "–" if r is None else f"{r:.{digits}f}"
 
 
 def fmt_ns(s):
@@ -97,14 +97,15 @@ def goal_section(data):
     lines = ["## Goals of the issue (reported, not asserted)", "",
              "Ratios are generated (gen_default, double) over the peer, medians of the same run; `hand` is the "
              "hand-written fixed-size Eigen peer.", "",
-             "| goal | native time | portable time | native instr. | portable instr. | verdict (time) |",
-             "|---|---|---|---|---|---|"]
+             "The goals are set on the native build (the issue's rule); the portable verdict is shown beside it.", "",
+             "| goal | native time | portable time | native instr. | portable instr. | verdict (native time) | portable time |",
+             "|---|---|---|---|---|---|---|"]
     for function, versus, limit in TIME_GOALS:
         t = [ratio(median(data, c, function, "generated"), median(data, c, function, versus)) for c in CONFIGS]
         i = [ratio(instructions(data, c, function, "generated"), instructions(data, c, function, versus))
              for c in CONFIGS]
-        lines.append(f"| `{function}` ≤ {limit} × {versus} | " + " | ".join(fmt_ratio(x) for x in t + i) +
-                     f" | {verdict(t, limit)} |")
+        lines.append(f"| `{function}` ≤ {limit} × {versus} | " + " | ".join(fmt_ratio(x, 3) for x in t + i) +
+                     f" | {verdict(t[:1], limit)} | {verdict(t[1:], limit).strip('*')} |")
     lines += ["", "| goal | measured | verdict |", "|---|---|---|"]
     uniform = data["ops"]["uniform"]
     reported = data["ops"]["reported"]

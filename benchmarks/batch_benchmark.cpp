@@ -1,10 +1,10 @@
 // Benchmarks - batch evaluation (runtime/batch/): ns per state of the default solver's leg_lengths and
 // inverse_dynamics, in double and float, as one scalar call per state, as packets of kDefaultLanes
 // states on one thread, and as packets on two threads, side by side in one run. Two threads come either
-// started by each call (small and large batches: what a thread costs to start shows) or kept in a
-// batch::Workers across calls. Each iteration evaluates the same states (array of structures in, array
-// of structures out, so the batch rows include the transposition to and from lanes that evaluate_batch
-// does).
+// started by each call or kept in a batch::Workers across calls, each on batches of 16384 and 262144
+// states (what a thread costs to start shows in the small ones). Each iteration evaluates the same
+// states (array of structures in, array of structures out, so the batch rows include the transposition
+// to and from lanes that evaluate_batch does).
 #include <cstddef>
 #include <random>
 #include <vector>
@@ -124,17 +124,18 @@ void packets(benchmark::State& state) {
   per_state(state, states);
 }
 
-// The same on state.range(0) threads kept in a batch::Workers across calls, batches of kPoolStates.
+// The same on state.range(0) threads kept in a batch::Workers across calls.
 template <typename Function, typename T>
 void packets_on_workers(benchmark::State& state) {
-  Pool<T>& p = pool<T>(kPoolStates);
+  const auto states = static_cast<std::size_t>(state.range(1));
+  Pool<T>& p = pool<T>(states);
   batch::Workers workers(static_cast<unsigned>(state.range(0)));
   const batch::Options options{0, &workers};
   for (auto _ : state) {
     batch::evaluate_batch<batch::kDefaultLanes<T>>(Function::inputs(p), Function::outputs(p), options, Function{});
     benchmark::ClobberMemory();
   }
-  per_state(state, kPoolStates);
+  per_state(state, states);
 }
 
 void batch_shapes(benchmark::internal::Benchmark* b) {
@@ -147,7 +148,7 @@ void batch_shapes(benchmark::internal::Benchmark* b) {
 #define FLIGHTSIM_BATCH_ROWS(Function, T)                        \
   BENCHMARK_TEMPLATE(scalar_calls, Function, T)->UseRealTime();  \
   BENCHMARK_TEMPLATE(packets, Function, T)->Apply(batch_shapes); \
-  BENCHMARK_TEMPLATE(packets_on_workers, Function, T)->ArgName("threads")->Arg(1)->Arg(2)->UseRealTime()
+  BENCHMARK_TEMPLATE(packets_on_workers, Function, T)->Apply(batch_shapes)
 
 FLIGHTSIM_BATCH_ROWS(LegLengths, double);
 FLIGHTSIM_BATCH_ROWS(LegLengths, float);

@@ -53,7 +53,8 @@ void for_each_packet(std::size_t count, const Options& options, Body&& body) {
   const std::size_t threads = std::min<std::size_t>(requested_threads(options), packets);
   // About 64 runs per slice: a thread takes runs from its own slice's counter (a cache line no other
   // core touches until it steals), so small runs cost little, and the threads finish at most one small
-  // run apart.
+  // run apart. Runs this small from one shared counter would move the states between the cores from
+  // call to call (two cores gave 1.4-1.6 x one instead of 1.7-1.95 x: benchmarks/RESULTS.md, "Batch").
   const std::size_t run_length = std::max<std::size_t>(1, packets / (64 * threads));
   struct alignas(64) Slice {  // a cache line each: threads take runs from their own counter
     std::atomic<std::size_t> next;

@@ -102,8 +102,8 @@ def tail_bound(p, parts, kbits):
 
     With m exact parts, r_1 = x - k P_1 is exact and r_j + e_j = r_(j-1) - k P_j exactly for
     j = 2 .. m, r = r_m. |e_j| <= u |r_j| and |r_j| <= |r| + sum_(i > j) |k P_i| (to first order), so
-    sum |e_j| <= (m - 1) u |r| + u sum_j sum_(i > j) |k P_i|; add |k P_(m+1)|, and the roundings of the
-    sum (a factor (1 + u)^m)."""
+    sum |e_j| <= (m - 1) u |r| + u sum_j sum_(i > j) |k P_i|; add |k P_(m+1)|. The factor (1 + u)^(2m)
+    covers the roundings of the sum and the second-order terms left out."""
     u = mp.mpf(2) ** -p
     m = len(parts) - 1
     k = mp.mpf(2) ** kbits

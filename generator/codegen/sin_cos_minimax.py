@@ -161,6 +161,8 @@ def evaluation_bound(p, S, C, R, approx_s, approx_c, scheme, tail, n=4000):
 
     polynomial = estrin if scheme == 'estrin' else horner
 
+    c6 = mp.mpf(to_precision(mp.mpf(1) / 6, p))  # the kernel's one_sixth and one_twenty_fourth
+    c24 = mp.mpf(to_precision(mp.mpf(1) / 24, p))
     for i in range(1, n + 1):
         r = R * i / n
         r_lo = tail[0] * u * r + tail[1]
@@ -173,7 +175,6 @@ def evaluation_bound(p, S, C, R, approx_s, approx_c, scheme, tail, n=4000):
         # L = r_lo - h r_lo, h = z/2 - (z z) c24 (c24 = 1/24 rounded): h's error (z's, z z's, the
         # roundings, c24's), the product's and the difference's roundings, and 1 - h against cos r.
         h = z / 2 - z * z / 24
-        c24 = mp.mpf(to_precision(mp.mpf(1) / 24, p))
         eh = ez / 2 + (2 * z * ez + u * z * z) * c24 + u * z * z * c24 + u * h + z * z * abs(c24 - mp.mpf(1) / 24)
         L = r_lo - h * r_lo
         eL = r_lo * eh + u * h * r_lo + u * abs(L) + r_lo * z ** 3 / 720 * mp.mpf('1.01')
@@ -187,7 +188,7 @@ def evaluation_bound(p, S, C, R, approx_s, approx_c, scheme, tail, n=4000):
         # G = (r - (r z) c6) r_lo with c6 = 1/6 rounded: its roundings (each times r_lo), c6's, and
         # r - r z / 6 against sin r.
         G = (r - r * z / 6) * r_lo
-        eG = (r_lo * (eA / 6 + u * r * z / 6 + u * r + r * z * abs(mp.mpf(to_precision(mp.mpf(1) / 6, p)) - mp.mpf(1) / 6)) +
+        eG = (r_lo * (eA / 6 + u * r * z / 6 + u * r + r * z * abs(c6 - mp.mpf(1) / 6)) +
               u * G + r_lo * r * z * z / 120 * mp.mpf('1.01'))
         corr = D - G
         # corr and its sum with the exact rounding error of w = 1 - z/2 are rounded; z's own error

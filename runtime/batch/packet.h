@@ -79,15 +79,16 @@ using PacketMatrix = Eigen::Matrix<Packet<T, N>, R, C>;
 template <int N, typename T, int R, int C>
 PacketMatrix<T, N, R, C> load(std::span<const Eigen::Matrix<T, R, C>> states, std::size_t first, int valid) {
   PacketMatrix<T, N, R, C> packets;
-  if (valid == N) {  // every packet but a batch's last: lane indices known at compile time (measured: 12.6
-                     // -> 7.2 ns for 8 six-vectors of double)
+  const auto fill = [&packets, states](auto state_of_lane) {
     for (int i = 0; i < R * C; ++i)
-      packets(i % R, i / R) = Packet<T, N>([&](auto lane) { return states[first + lane](i % R, i / R); });
-    return packets;
-  }
-  for (int i = 0; i < R * C; ++i)
-    packets(i % R, i / R) = Packet<T, N>([&](auto lane) {
-      return states[first + static_cast<std::size_t>(std::min(static_cast<int>(lane), valid - 1))](i % R, i / R);
+      packets(i % R, i / R) = Packet<T, N>([&](auto lane) { return states[state_of_lane(lane)](i % R, i / R); });
+  };
+  if (valid == N)  // every packet but a batch's last: lane indices known at compile time (measured: 12.6
+                   // -> 7.2 ns for 8 six-vectors of double)
+    fill([first](auto lane) { return first + lane; });
+  else
+    fill([first, valid](auto lane) {
+      return first + static_cast<std::size_t>(std::min(static_cast<int>(lane), valid - 1));
     });
   return packets;
 }

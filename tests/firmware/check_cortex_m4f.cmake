@@ -255,7 +255,7 @@ if(DEFINED HEADER)
     elseif(line MATCHES "^}  // namespace sin_cos_detail")
       set(in_kernel FALSE)
     elseif(NOT in_kernel AND line MATCHES "^inline [^(]* ([a-z_0-9]+)\\(")
-      set(name "${CMAKE_MATCH_1}")
+      set(name "${CMAKE_MATCH_1}")  # kept: a second MATCHES in the condition would overwrite CMAKE_MATCH_1
       if(NOT name STREQUAL "sin_cos" AND NOT name STREQUAL "sin_cos_each")
         list(APPEND expected_functions "${name}")
       endif()

@@ -152,6 +152,22 @@ flightsim_add_catch_test(batch_test
   SOURCES batch/packet_test.cpp batch/evaluate_batch_test.cpp batch/trig_auto_test.cpp batch/workers_test.cpp
   LIBRARIES flightsim_runtime flightsim_generated batch_auto_trig_solver)
 target_compile_options(batch_test PRIVATE -ffp-contract=off)
+# The same for the AVX-512 register paths (runtime/batch/lane_transpose.h), built where this machine can run
+# them: the flags above do not target AVX-512, so batch_test takes the lane-by-lane copies.
+include(CheckCXXSourceRuns)
+set(CMAKE_REQUIRED_FLAGS "-mavx512f -mfma")
+check_cxx_source_runs([[int main() { return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("fma") ? 0 : 1; }]] FLIGHTSIM_HOST_HAS_AVX512F)
+unset(CMAKE_REQUIRED_FLAGS)
+if(FLIGHTSIM_HOST_HAS_AVX512F)
+  flightsim_add_catch_test(batch_avx512_test
+    SOURCES batch/lane_transpose_test.cpp batch/evaluate_batch_test.cpp
+    LIBRARIES flightsim_runtime flightsim_generated)
+  # Eigen needs -mfma beside AVX-512. -Wno-uninitialized: GCC 12 warns inside its own AVX-512 sqrt intrinsic
+  # (GCC bug 105593, as in benchmarks/CMakeLists.txt).
+  target_compile_options(batch_avx512_test PRIVATE -mavx512f -mfma -ffp-contract=off -Wno-uninitialized)
+else()
+  message(STATUS "batch_avx512_test not built: this machine cannot run AVX-512F code")
+endif()
 # Generated vs reference vs physics; two solvers generated at build time from a committed parameter file.
 flightsim_generate_solver(crosscheck_offset_solver CONFIG crosscheck/offset_params.json NAME offset_solver
                           NAMESPACE flightsim::gen_offset)

@@ -13,7 +13,9 @@
 // the scalar code's IEEE operations, so the results are identical bit for bit wherever the compiler
 // fuses multiply-adds alike in both (always when it fuses none).
 //
-// Needs Eigen and the C++20 standard library (GCC's libstdc++: <experimental/simd>) only.
+// Full packets move between states and lanes through lane_transpose.h's register network where the
+// compiler targets AVX-512. Needs Eigen and the C++20 standard library (GCC's libstdc++:
+// <experimental/simd>) only, and the compiler's <immintrin.h> for AVX-512.
 #pragma once
 
 #include <algorithm>
@@ -26,6 +28,8 @@
 
 #include <Eigen/Core>
 #include <experimental/simd>
+
+#include "runtime/batch/lane_transpose.h"
 
 namespace flightsim::batch {
 
@@ -73,18 +77,36 @@ inline constexpr int kDefaultLanes = static_cast<int>(64 / sizeof(T));
 template <typename T, int N, int R, int C>
 using PacketMatrix = Eigen::Matrix<Packet<T, N>, R, C>;
 
+/// Whether full packets of R x C matrices of T move through lane_transpose.h's register network: where
+/// the compiler targets AVX-512, a packet is one register, and the states lie one after the other. Up to
+/// six values per state (poses, leg lengths, forces, torques) only: with the nine of a joint vector the
+/// network measured slower than lane copies (inverse_dynamics, ns per state: double 41 -> 46, where
+/// each of a vector's 8 lanes comes from another input register; float 22.6 -> 26.7 on 262144 states).
+template <typename T, int N, int R, int C>
+constexpr bool transposes_in_registers() {
+  constexpr int values = R * C;
+  return kLaneTransposeInRegisters<T, N> && sizeof(Eigen::Matrix<T, R, C>) == sizeof(T) * values && values <= 6;
+}
+
 /// States first .. first + valid - 1 as one packet matrix, lane k holding states[first + k]. Lanes from
 /// `valid` on repeat the last of them, so every lane computes a value of a real state (no spurious
 /// NaN or overflow in the unused lanes). Precondition: 1 <= valid <= N, first + valid <= states.size().
 template <int N, typename T, int R, int C>
 PacketMatrix<T, N, R, C> load(std::span<const Eigen::Matrix<T, R, C>> states, std::size_t first, int valid) {
   PacketMatrix<T, N, R, C> packets;
+  if constexpr (transposes_in_registers<T, N, R, C>())
+    if (valid == N) {
+      alignas(64) T lanes[R * C][N];
+      to_lanes<T, N, R * C>(states[first].data(), lanes);
+      for (int i = 0; i < R * C; ++i) packets(i % R, i / R).copy_from(lanes[i], std::experimental::vector_aligned);
+      return packets;
+    }
   const auto fill = [&packets, states](auto state_of_lane) {
     for (int i = 0; i < R * C; ++i)
       packets(i % R, i / R) = Packet<T, N>([&](auto lane) { return states[state_of_lane(lane)](i % R, i / R); });
   };
-  if (valid == N)  // every packet but a batch's last: lane indices known at compile time (measured: 12.6
-                   // -> 7.2 ns for 8 six-vectors of double)
+  if (valid == N)  // full packets without the register network: lane indices known at compile time
+                   // (measured: 12.6 -> 7.2 ns for 8 six-vectors of double)
     fill([first](auto lane) { return first + lane; });
   else
     fill([first, valid](auto lane) {
@@ -97,6 +119,13 @@ PacketMatrix<T, N, R, C> load(std::span<const Eigen::Matrix<T, R, C>> states, st
 template <int N, typename T, int R, int C>
 void store(const PacketMatrix<T, N, R, C>& packets, std::span<Eigen::Matrix<T, R, C>> out, std::size_t first,
            int valid) {
+  if constexpr (transposes_in_registers<T, N, R, C>())
+    if (valid == N) {
+      alignas(64) T lanes[R * C][N];
+      for (int i = 0; i < R * C; ++i) packets(i % R, i / R).copy_to(lanes[i], std::experimental::vector_aligned);
+      to_states<T, N, R * C>(lanes, out[first].data());
+      return;
+    }
   for (int lane = 0; lane < valid; ++lane) {
     Eigen::Matrix<T, R, C>& state = out[first + static_cast<std::size_t>(lane)];
     for (int i = 0; i < R * C; ++i) state(i % R, i / R) = packets(i % R, i / R)[lane];

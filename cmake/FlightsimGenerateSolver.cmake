@@ -1,6 +1,6 @@
 # flightsim_generate_solver(<target> CONFIG <file.json> [NAME <header>] [NAMESPACE <ns>]
 #                           [SCALAR template|float|double] [PARAMETERIZED] [TRIG auto|inline|std]
-#                           [FUNCTIONS <name>...])
+#                           [SCHEDULE latency|size] [FUNCTIONS <name>...])
 #
 # Generates a solver from your own parameter file at build time and exposes it as the INTERFACE
 # target <target> (include "<header>.hpp"; depends on Eigen only). It is regenerated when the
@@ -9,7 +9,9 @@
 # parameters a runtime Params<T> input whose defaults come from the file. TRIG (flightsim-codegen --trig):
 # inline (default) computes sin and cos with the header's branch-free kernel for every scalar type,
 # auto with the standard library for float and double and the kernel for SIMD packets (faster for
-# scalar calls), std with std::sin / std::cos only. FUNCTIONS (flightsim-codegen --functions) emits only
+# scalar calls), std with std::sin / std::cos only. SCHEDULE (flightsim-codegen --schedule): latency
+# (default) orders each function's statements for out-of-order cores (PCs), size for in-order ones
+# (Cortex-M: less flash, fewer instructions). FUNCTIONS (flightsim-codegen --functions) emits only
 # the functions named and those they call; it also names the on-request workspace scan kernels.
 #
 # Works from any directory of a project that has the targets flightsim::flightsim-codegen and
@@ -28,7 +30,7 @@ function(flightsim_set_templates generator directory)
 endfunction()
 
 function(flightsim_generate_solver target)
-  cmake_parse_arguments(ARG "PARAMETERIZED" "CONFIG;NAME;NAMESPACE;SCALAR;TRIG" "FUNCTIONS" ${ARGN})
+  cmake_parse_arguments(ARG "PARAMETERIZED" "CONFIG;NAME;NAMESPACE;SCALAR;TRIG;SCHEDULE" "FUNCTIONS" ${ARGN})
   if(NOT ARG_CONFIG)
     message(FATAL_ERROR "flightsim_generate_solver(${target}): CONFIG <parameter file> is required")
   endif()
@@ -54,6 +56,9 @@ function(flightsim_generate_solver target)
   endif()
   if(ARG_TRIG)
     list(APPEND extra --trig ${ARG_TRIG})
+  endif()
+  if(ARG_SCHEDULE)
+    list(APPEND extra --schedule ${ARG_SCHEDULE})
   endif()
   if(ARG_FUNCTIONS)
     list(JOIN ARG_FUNCTIONS "," functions)

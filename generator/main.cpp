@@ -31,7 +31,7 @@ constexpr int kInternalErrorExit = 3;
 struct Options {
   std::string out_dir, check_dir, templates_dir = flightsim::generator::default_templates_dir(), config,
                                   name = "solver", namespace_name = "flightsim::gen_custom", scalar = "template",
-                                  trig = "inline";
+                                  trig = "inline", schedule = "latency";
   std::vector<std::string> functions;
   bool report = false, prune = false, parameterized = false;
 };
@@ -53,12 +53,14 @@ Generated schedule_and_emit(const std::vector<codegen::HeaderFunctions>& headers
   Generated out;
   for (const codegen::HeaderFunctions& header : headers) {
     const std::string& file = header.file.relative_path;
-    const std::vector<codegen::Program> programs = codegen::build_programs(header.graph, header.functions);
+    const std::vector<codegen::Program> programs =
+        codegen::build_programs(header.graph, header.functions, header.file.schedule);
     for (std::size_t i = 0; i < programs.size(); ++i)
       out.report.push_back({file, header.functions[i].name, programs[i].stats});
     out.files.push_back(codegen::emit_header(header.file, header.functions, programs, templates));
     for (const codegen::FunctionSpec& spec : header.report_only)
-      out.report.push_back({file + " (not emitted)", spec.name, codegen::build_program(header.graph, spec).stats});
+      out.report.push_back({file + " (not emitted)", spec.name,
+                            codegen::build_program(header.graph, spec, {}, header.file.schedule).stats});
   }
   return out;
 }
@@ -110,15 +112,15 @@ std::vector<codegen::HeaderFunctions> headers_for(const Options& o) {
   const std::string regenerate = fmt::format(
       "To regenerate, edit {} and rebuild (flightsim_generate_solver() reruns the\n"
       "// generator), or run\n"
-      "//   flightsim-codegen --config {} --name {} --namespace {} --scalar {}{}{}{} --out <dir>",
+      "//   flightsim-codegen --config {} --name {} --namespace {} --scalar {}{}{}{}{} --out <dir>",
       file_name, file_name, o.name, o.namespace_name, o.scalar, o.parameterized ? " --parameterized" : "",
-      o.trig == "inline" ? "" : " --trig " + o.trig,
+      o.trig == "inline" ? "" : " --trig " + o.trig, o.schedule == "latency" ? "" : " --schedule " + o.schedule,
       o.functions.empty() ? "" : fmt::format(" --functions {}", fmt::join(o.functions, ",")));
   std::vector<codegen::HeaderFunctions> headers;
   headers.push_back(flightsim::model::solver_header(
       {o.name + ".hpp", o.namespace_name, o.scalar == "template" ? "" : o.scalar, o.parameterized, params,
        fmt::format("generator/model with the parameters of {}", file_name), regenerate, trig_mode(o.trig),
-       o.functions}));
+       o.schedule == "size" ? codegen::Schedule::size : codegen::Schedule::latency, o.functions}));
   return headers;
 }
 
@@ -173,6 +175,14 @@ int main(int argc, char** argv) {
                  "call's bits); auto: the standard library's for float and double (faster for one call at a "
                  "time), the kernel for other types such as packets; std: std::sin and std::cos only")
       ->check(CLI::IsMember({"auto", "inline", "std"}));
+  app.add_option("--schedule", o.schedule,
+                 "With --config: the order of each function's statements. latency (default): the longest "
+                 "remaining chain of dependent operations first, for out-of-order cores such as a PC's (they "
+                 "overlap the chains; inverse_dynamics 194 -> 175 ns on the project's x86 machine); size: "
+                 "depth first from the outputs, so fewer values are live at once, for in-order cores such as "
+                 "a Cortex-M (with latency its inverse_dynamics takes 30 % more flash and 14 % more "
+                 "instructions). The values are the same up to the compiler's multiply-add fusion")
+      ->check(CLI::IsMember({"latency", "size"}));
   app.add_flag("--parameterized", o.parameterized,
                "With --config: keep parameters a runtime Params<T> input (its defaults from the file)");
   app.add_option("--functions", o.functions,

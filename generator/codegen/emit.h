@@ -45,6 +45,7 @@ struct FileSpec {
   std::vector<StructSpec> structs;
   std::string regenerate;  ///< how to regenerate this header: comment text after "Do not edit."
   Trig trig = Trig::kernel;
+  Schedule schedule = Schedule::latency;  ///< the statements' order (flightsim-codegen --schedule)
 };
 
 /// Everything one header is generated from: the functions, in emission order (a callee before its

@@ -1,9 +1,12 @@
 // flightsim::codegen - reachability, sincos pairing, temp numbering and op counting.
 #include "generator/codegen/schedule.h"
 
+#include <algorithm>
 #include <bit>
 #include <cstdlib>
 #include <map>
+#include <set>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -57,9 +60,9 @@ void add_roots(LabelledRoots& values, const Argument& argument, const std::strin
   }
 }
 
-/// Order of emission: `reachable` (a segment's nodes in post-order), with each sin/cos pair of one
+/// Schedule::size's order: `reachable` (a segment's nodes in post-order), with each sin/cos pair of one
 /// argument made adjacent.
-std::vector<ExprId> emission_order(const sym::Graph& graph, const std::vector<ExprId>& reachable) {
+std::vector<ExprId> depth_first_order(const sym::Graph& graph, const std::vector<ExprId>& reachable) {
   std::map<ExprId, ExprId> sin_of, cos_of;  // argument -> node
   for (const ExprId id : reachable) {
     const sym::Node& n = graph.node(id);
@@ -81,6 +84,81 @@ std::vector<ExprId> emission_order(const sym::Graph& graph, const std::vector<Ex
     }
   }
   return order;
+}
+
+/// Cycles until a node's value is ready on a typical out-of-order core (the figures of the
+/// critical-path counts in benchmarks/RESULTS.md), for Schedule::latency's priorities.
+int latency(const sym::Node& node) {
+  switch (sym::traits(node.op).cost) {
+    case sym::Cost::AddSub:
+    case sym::Cost::Mul:
+    case sym::Cost::Other: return 3;
+    case sym::Cost::Div: return 13;
+    case sym::Cost::Sqrt: return 20;
+    case sym::Cost::Trig: return 60;
+    case sym::Cost::Power: {
+      const int n = static_cast<int>(node.payload);
+      return 3 * multiplications_for_power(std::abs(n)) + (n < 0 ? 13 : 0);
+    }
+    case sym::Cost::None: return 0;
+  }
+  return 0;
+}
+
+/// Schedule::latency's order: `nodes` (a segment in post-order) list-scheduled. Of the nodes whose
+/// operands are computed, the next is the one with the longest chain of latencies from it to the end
+/// of the segment (ties: the earlier in post-order), so that long chains start first and the short
+/// work fills the gaps; a sin or cos is followed by its partner, as in depth_first_order.
+std::vector<ExprId> latency_order(const sym::Graph& graph, const std::vector<ExprId>& nodes) {
+  std::vector<std::size_t> position(graph.size(), nodes.size());  // nodes.size(): not in this segment
+  for (std::size_t k = 0; k < nodes.size(); ++k) position[nodes[k].value] = k;
+  std::vector<std::vector<std::size_t>> users(nodes.size());
+  std::vector<int> waiting(nodes.size(), 0);     // operands in the segment not yet ordered
+  std::map<ExprId, std::size_t> sin_of, cos_of;  // argument -> position
+  for (std::size_t k = 0; k < nodes.size(); ++k) {
+    const sym::Node& n = graph.node(nodes[k]);
+    const ExprId operands[2] = {n.a, n.b};
+    for (int i = 0; i < sym::traits(n.op).arity; ++i) {
+      const std::size_t operand = position[operands[i].value];
+      if (operand == nodes.size()) continue;
+      users[operand].push_back(k);
+      ++waiting[k];
+    }
+    if (n.op == Op::Sin) sin_of[n.a] = k;
+    if (n.op == Op::Cos) cos_of[n.a] = k;
+  }
+  std::vector<int> chain(nodes.size(), 0);  // users come after their operands in post-order
+  for (std::size_t k = nodes.size(); k-- > 0;) {
+    int longest = 0;
+    for (const std::size_t user : users[k]) longest = std::max(longest, chain[user]);
+    chain[k] = latency(graph.node(nodes[k])) + longest;
+  }
+  std::set<std::pair<int, std::size_t>> ready;  // (-chain, position): longest chain, then earliest
+  for (std::size_t k = 0; k < nodes.size(); ++k)
+    if (waiting[k] == 0) ready.insert({-chain[k], k});
+  std::vector<ExprId> order;
+  std::vector<bool> ordered(nodes.size(), false);
+  const auto take = [&](std::size_t k) {
+    ready.erase({-chain[k], k});
+    order.push_back(nodes[k]);
+    ordered[k] = true;
+    for (const std::size_t user : users[k])
+      if (--waiting[user] == 0) ready.insert({-chain[user], user});
+  };
+  while (!ready.empty()) {
+    const std::size_t k = ready.begin()->second;
+    take(k);
+    const sym::Node& n = graph.node(nodes[k]);
+    if (n.op != Op::Sin && n.op != Op::Cos) continue;
+    const auto& partners = n.op == Op::Sin ? cos_of : sin_of;
+    if (const auto partner = partners.find(n.a); partner != partners.end() && !ordered[partner->second])
+      take(partner->second);  // ready: its only operand is that of `n`
+  }
+  return order;
+}
+
+std::vector<ExprId> emission_order(const sym::Graph& graph, const std::vector<ExprId>& nodes, Schedule schedule) {
+  return schedule == Schedule::latency ? latency_order(graph, nodes) : depth_first_order(graph, nodes);
 }
 
 bool is_temp_name(const std::string& name) {
@@ -261,10 +339,11 @@ void unpack_call_results(const FunctionSpec& spec, const std::vector<bool>& used
 }
 
 /// Literals for the constants of one segment, then one numbered temporary per computed node.
-void compute_segment(const sym::Graph& graph, const std::vector<ExprId>& nodes, Operands& operands, Program& program) {
+void compute_segment(const sym::Graph& graph, const std::vector<ExprId>& nodes, Schedule schedule, Operands& operands,
+                     Program& program) {
   for (const ExprId id : nodes)
     if (graph.node(id).op == Op::Constant) operands.set(id, {Operand::Kind::Literal, 0, graph.node(id).payload});
-  for (const ExprId id : emission_order(graph, nodes)) {
+  for (const ExprId id : emission_order(graph, nodes, schedule)) {
     const sym::Node& n = graph.node(id);
     if (n.op == Op::Constant || n.op == Op::Symbol) continue;
     Instruction instruction;
@@ -310,7 +389,8 @@ int multiplications_for_power(int exponent) {
   return (std::bit_width(n) - 1) + (std::popcount(n) - 1);  // squarings + extra multiplications
 }
 
-Program build_program(const sym::Graph& graph, const FunctionSpec& spec, const CalleeStats& callees) {
+Program build_program(const sym::Graph& graph, const FunctionSpec& spec, const CalleeStats& callees,
+                      Schedule schedule) {
   Program program;
   program.function_name = spec.name;
   const InputIndex input_of = index_inputs(graph, spec);
@@ -320,7 +400,7 @@ Program build_program(const sym::Graph& graph, const FunctionSpec& spec, const C
   unpack_inputs(spec, input_of, segments.used, operands, program);
   unpack_call_results(spec, segments.used, operands, program);
   for (std::size_t s = 0; s < segments.nodes.size(); ++s) {
-    compute_segment(graph, segments.nodes[s], operands, program);
+    compute_segment(graph, segments.nodes[s], schedule, operands, program);
     if (s < spec.calls.size()) place_call(spec, s, callees, operands, program);
   }
   check_names(spec, program);
@@ -330,11 +410,12 @@ Program build_program(const sym::Graph& graph, const FunctionSpec& spec, const C
   return program;
 }
 
-std::vector<Program> build_programs(const sym::Graph& graph, const std::vector<FunctionSpec>& specs) {
+std::vector<Program> build_programs(const sym::Graph& graph, const std::vector<FunctionSpec>& specs,
+                                    Schedule schedule) {
   std::vector<Program> programs;
   CalleeStats earlier;
   for (const FunctionSpec& spec : specs) {
-    programs.push_back(build_program(graph, spec, earlier));
+    programs.push_back(build_program(graph, spec, earlier, schedule));
     earlier.emplace(spec.name, programs.back().stats);
   }
   return programs;

@@ -4,11 +4,12 @@
 // - It contains exactly the nodes reachable from the spec's outputs (dead nodes are dropped), each
 //   once: a node shared by several outputs or several parents is one temporary (this is where the
 //   graph's structural CSE becomes CSE of the emitted code, across all outputs of the function).
-// - Instructions (of each segment, see calls below) are in depth-first post-order from the roots
-//   (the last root first, operand a before operand b), which is topological, except that cos(x) is
-//   moved right after sin(x) (or vice versa) so the compiler can fuse them into one sincos call. The
-//   order follows the DAG's structure only, never ExprIds, which depend on the (compiler-dependent)
-//   order model code built nodes in.
+// - Instructions (of each segment, see calls below) are in a topological order chosen by Schedule:
+//   Schedule::size keeps the depth-first post-order from the roots (the last root first, operand a
+//   before operand b); Schedule::latency list-schedules the same nodes, the one with the longest
+//   chain of latencies still ahead of it first. In both, cos(x) comes right after sin(x) (or vice
+//   versa) so the compiler can fuse them into one sincos call. The order follows the DAG's structure
+//   only, never ExprIds, which depend on the (compiler-dependent) order model code built nodes in.
 // - Temporaries are numbered t0, t1, ... by position in this function only: no global counter, so
 //   output is deterministic and independent of what was generated before.
 // - Leaves are never temporaries: inputs are read from unpacked locals, constants printed as literals.
@@ -26,6 +27,14 @@
 #include "generator/sym/graph.h"
 
 namespace flightsim::codegen {
+
+/// The order of a function's statements (flightsim-codegen --schedule). The compiler keeps much of it:
+/// an out-of-order core sees only a window of the instruction stream, and an in-order one runs it as
+/// written.
+enum class Schedule {
+  latency,  ///< longest remaining chain first, so long chains (solves, square roots) start early: PCs
+  size,     ///< depth-first from the outputs, so fewer values are live at once: in-order cores (Cortex-M)
+};
 
 struct Operand {
   enum class Kind { Temp, Input, Literal, CallResult };
@@ -122,10 +131,12 @@ using CalleeStats = std::map<std::string, OpStats>;
 /// Schedules `spec`. Throws Error naming the function, the output element (or call argument) and
 /// the symbol when a value depends on a symbol that is neither a declared input nor the result of an
 /// earlier call, and when a callee is not in `callees` (it must be generated before its callers).
-Program build_program(const sym::Graph& graph, const FunctionSpec& spec, const CalleeStats& callees = {});
+Program build_program(const sym::Graph& graph, const FunctionSpec& spec, const CalleeStats& callees = {},
+                      Schedule schedule = Schedule::latency);
 
 /// Schedules the functions of one file in order, each able to call those before it.
-std::vector<Program> build_programs(const sym::Graph& graph, const std::vector<FunctionSpec>& specs);
+std::vector<Program> build_programs(const sym::Graph& graph, const std::vector<FunctionSpec>& specs,
+                                    Schedule schedule = Schedule::latency);
 
 /// Multiplications square-and-multiply needs for x^n (n >= 2).
 int multiplications_for_power(int exponent);

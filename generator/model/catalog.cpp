@@ -330,6 +330,7 @@ codegen::HeaderFunctions solver_header(const SolverOptions& options) {
       {},
       {}};
   header.file.trig = options.trig;
+  header.file.schedule = options.schedule;
   sym::Graph& g = header.graph;
   const std::size_t rings = options.params.rings.size();
   const int dof = 6 + static_cast<int>(rings);
@@ -394,6 +395,7 @@ std::vector<codegen::HeaderFunctions> committed_headers() {
                                    "generator/model with the default parameters of docs/model.md",
                                    kRegenerateCommitted,
                                    codegen::Trig::kernel,
+                                   codegen::Schedule::latency,
                                    {}}));
   headers.push_back(solver_header({"flightsim/solver.hpp",
                                    "flightsim::gen",
@@ -403,6 +405,7 @@ std::vector<codegen::HeaderFunctions> committed_headers() {
                                    "generator/model, parameters as a runtime input",
                                    kRegenerateCommitted,
                                    codegen::Trig::kernel,
+                                   codegen::Schedule::latency,
                                    {}}));
   headers.push_back(linear_solve_header());
   return headers;

@@ -25,6 +25,7 @@ struct SolverOptions {
   std::string source;                          ///< provenance line for the preamble (no absolute paths)
   std::string regenerate;                      ///< how to regenerate the header (comment text; no absolute paths)
   codegen::Trig trig = codegen::Trig::kernel;  ///< how sin and cos are computed (--trig)
+  codegen::Schedule schedule = codegen::Schedule::latency;  ///< the statements' order (--schedule)
   /// --functions: only these rows and the rows they call; empty: every row but the workspace scan
   /// kernels (stroke_margin, geometric_margin, inverse_condition), which are emitted only when named.
   std::vector<std::string> functions;

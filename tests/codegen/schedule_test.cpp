@@ -1,6 +1,6 @@
 // codegen::build_program: topological SSA order, each reachable non-leaf once, dead code dropped,
-// sin/cos pairs adjacent, deterministic temp numbering, op counts after CSE, and the error for an
-// output that needs a symbol which is not an input.
+// sin/cos pairs adjacent, deterministic temp numbering (under both schedules), what each schedule puts
+// first, op counts after CSE, and the error for an output that needs a symbol which is not an input.
 #include "generator/codegen/schedule.h"
 
 #include <set>
@@ -123,9 +123,11 @@ struct Example {
 }  // namespace
 
 TEST_CASE("Instructions are in topological order and each reachable non-leaf appears exactly once", "[schedule]") {
+  const codegen::Schedule schedule = GENERATE(codegen::Schedule::latency, codegen::Schedule::size);
+  INFO("schedule " << (schedule == codegen::Schedule::latency ? "latency" : "size"));
   Example e;
   const std::vector<Expr> outputs = e.outputs();
-  const Program p = codegen::build_program(e.g, spec_of("example", {e.a, e.b, e.c}, outputs));
+  const Program p = codegen::build_program(e.g, spec_of("example", {e.a, e.b, e.c}, outputs), {}, schedule);
   check_program("temps are numbered by position and defined before use", p, temps_defined_before_use(p));
   check_program("no node is scheduled twice", p, no_duplicate_instructions(p));
   INFO("reachable non-leaves " << reachable_non_leaves(e.g, outputs) << ", instructions " << p.instructions.size());
@@ -136,16 +138,18 @@ TEST_CASE("Instructions are in topological order and each reachable non-leaf app
 }
 
 TEST_CASE("Nodes the outputs do not need are dropped, and so are unused inputs", "[schedule]") {
+  const codegen::Schedule schedule = GENERATE(codegen::Schedule::latency, codegen::Schedule::size);
+  INFO("schedule " << (schedule == codegen::Schedule::latency ? "latency" : "size"));
   Example e;
   const std::vector<Expr> outputs = e.outputs();
-  const Program clean = codegen::build_program(e.g, spec_of("clean", {e.a, e.b, e.c}, outputs));
+  const Program clean = codegen::build_program(e.g, spec_of("clean", {e.a, e.b, e.c}, outputs), {}, schedule);
   const std::size_t size_before = e.g.size();
   const Expr unused = sym::symbol(e.g, "unused");
   const Expr dead = sym::sin(e.a * unused) + sym::cos(e.b) * 1000.0 + sym::pow(e.c, -7);  // never output
   CHECK(dead.id().value >= size_before);  // new nodes exist in the graph
   codegen::FunctionSpec spec = spec_of("with_dead_code", {e.a, e.b, e.c}, outputs);
   spec.inputs.push_back(codegen::eigen_argument("extra", 1, 1, {unused.id()}, "unused input", "-", {"unused"}));
-  const Program p = codegen::build_program(e.g, spec);
+  const Program p = codegen::build_program(e.g, spec, {}, schedule);
   check_program("dead nodes add no instruction", p, p.instructions.size() == clean.instructions.size());
   CHECK(p.inputs.size() == 3);
   REQUIRE(p.unused_arguments.size() == 1);
@@ -153,8 +157,10 @@ TEST_CASE("Nodes the outputs do not need are dropped, and so are unused inputs",
 }
 
 TEST_CASE("sin and cos of one argument are scheduled next to each other", "[schedule]") {
+  const codegen::Schedule schedule = GENERATE(codegen::Schedule::latency, codegen::Schedule::size);
+  INFO("schedule " << (schedule == codegen::Schedule::latency ? "latency" : "size"));
   Example e;
-  const Program p = codegen::build_program(e.g, spec_of("example", {e.a, e.b, e.c}, e.outputs()));
+  const Program p = codegen::build_program(e.g, spec_of("example", {e.a, e.b, e.c}, e.outputs()), {}, schedule);
   int pairs = 0;
   for (std::size_t i = 0; i < p.instructions.size(); ++i) {
     const Instruction& ins = p.instructions[i];
@@ -171,21 +177,45 @@ TEST_CASE("sin and cos of one argument are scheduled next to each other", "[sche
 }
 
 TEST_CASE("Temp numbering is deterministic: two builds give the same program", "[schedule]") {
+  const codegen::Schedule schedule = GENERATE(codegen::Schedule::latency, codegen::Schedule::size);
+  INFO("schedule " << (schedule == codegen::Schedule::latency ? "latency" : "size"));
   Example first, second;
-  const Program p1 = codegen::build_program(first.g, spec_of("example", {first.a, first.b, first.c}, first.outputs()));
+  const Program p1 =
+      codegen::build_program(first.g, spec_of("example", {first.a, first.b, first.c}, first.outputs()), {}, schedule);
   const Program again =
-      codegen::build_program(first.g, spec_of("example", {first.a, first.b, first.c}, first.outputs()));
+      codegen::build_program(first.g, spec_of("example", {first.a, first.b, first.c}, first.outputs()), {}, schedule);
   // The second graph first builds unrelated nodes: temps are per function, not global.
   Expr noise = second.c;
   for (int k = 0; k < 50; ++k) noise = sym::sin(noise) + second.b;
-  const Program unrelated = codegen::build_program(second.g, spec_of("noise", {second.b, second.c}, {noise}));
+  const Program unrelated =
+      codegen::build_program(second.g, spec_of("noise", {second.b, second.c}, {noise}), {}, schedule);
   CHECK(unrelated.instructions.size() > 50);
   Example third;
-  const Program p3 = codegen::build_program(third.g, spec_of("example", {third.a, third.b, third.c}, third.outputs()));
+  const Program p3 =
+      codegen::build_program(third.g, spec_of("example", {third.a, third.b, third.c}, third.outputs()), {}, schedule);
   check_program("same graph, built twice", again, same_program(p1, again));
   check_program("fresh graph", p3, same_program(p1, p3));
   REQUIRE_FALSE(p1.instructions.empty());
   CHECK(p1.instructions.front().temp == 0);
+}
+
+TEST_CASE("Schedule::latency starts the longest chain first, Schedule::size follows the outputs depth first",
+          "[schedule]") {
+  Graph g;
+  const Expr a = sym::symbol(g, "a"), b = sym::symbol(g, "b");
+  // Depth first from the last output: a + b, then the chain sqrt(a) / b. By latency the chain comes
+  // first (sqrt 20 + division 13 cycles against the sum's 3), and the division's 13 still before it.
+  const std::vector<Expr> outputs{sym::sqrt(a) / b, a + b};
+  const Program size = codegen::build_program(g, spec_of("size", {a, b}, outputs), {}, codegen::Schedule::size);
+  const Program latency =
+      codegen::build_program(g, spec_of("latency", {a, b}, outputs), {}, codegen::Schedule::latency);
+  const auto ops = [](const Program& p) {
+    std::vector<Op> out;
+    for (const Instruction& ins : p.instructions) out.push_back(ins.op);
+    return out;
+  };
+  check_program("depth first from the last output", size, ops(size) == std::vector{Op::Add, Op::Sqrt, Op::Div});
+  check_program("longest chain first", latency, ops(latency) == std::vector{Op::Sqrt, Op::Div, Op::Add});
 }
 
 TEST_CASE("Op counts of (a+b)*(a+b) + sin(a+b) are 4 after CSE against 6 as a tree", "[schedule]") {

@@ -23,12 +23,22 @@ set(firmware_flags
   -DEIGEN_NO_MALLOC -DEIGEN_DONT_VECTORIZE -Wall -Wextra)
 list(JOIN firmware_flags "|" firmware_flags_arg)
 
-# The solver the rest of the build uses: the fresh build-tree copy, or the committed one.
-if(FLIGHTSIM_REGENERATE)
-  set(firmware_generated_dir ${PROJECT_BINARY_DIR}/generated)
-else()
-  set(firmware_generated_dir ${PROJECT_SOURCE_DIR}/generated)
-endif()
+# The default machine as firmware generates it: --schedule size (statements depth first, fewer values
+# live at once, for an in-order core). The committed header is ordered for PCs (--schedule latency),
+# which on the M4 costs inverse_dynamics 30 % more flash and 14 % more instructions. Copied to
+# flightsim/default_solver.hpp, the path the firmware sources include.
+flightsim_generate_solver(firmware_default_solver CONFIG ${PROJECT_SOURCE_DIR}/params/default_params.json
+                          NAME default_solver NAMESPACE flightsim::gen_default SCHEDULE size)
+set(firmware_generated_dir ${CMAKE_CURRENT_BINARY_DIR}/firmware_default_solver_include)
+add_custom_command(
+  OUTPUT ${firmware_generated_dir}/flightsim/default_solver.hpp
+  COMMAND ${CMAKE_COMMAND} -E copy_if_different
+          ${CMAKE_CURRENT_BINARY_DIR}/firmware_default_solver_generated/default_solver.hpp
+          ${firmware_generated_dir}/flightsim/default_solver.hpp
+  DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/firmware_default_solver_generated/default_solver.hpp
+  COMMENT "Copying the Cortex-M4F default solver to flightsim/default_solver.hpp"
+  VERBATIM)
+add_custom_target(firmware_default_solver_include DEPENDS ${firmware_generated_dir}/flightsim/default_solver.hpp)
 get_target_property(firmware_eigen_dirs Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
 list(JOIN firmware_eigen_dirs "|" firmware_eigen_arg)
 
@@ -40,7 +50,9 @@ find_program(FLIGHTSIM_PYTHON3 NAMES python3)
 set(firmware_count_args "")
 if(FLIGHTSIM_QEMU_ARM AND FLIGHTSIM_PYTHON3)
   add_executable(m4_probe_host m4_probe.cpp m4_probe_host.cpp cortex_m4f.cpp)
-  target_link_libraries(m4_probe_host PRIVATE flightsim_generated)
+  target_include_directories(m4_probe_host PRIVATE ${firmware_generated_dir})
+  target_link_libraries(m4_probe_host PRIVATE Eigen3::Eigen)
+  add_dependencies(m4_probe_host firmware_default_solver_include)
   target_compile_features(m4_probe_host PRIVATE cxx_std_14)
   flightsim_set_warnings(m4_probe_host)
   set(firmware_count_args -DQEMU=${FLIGHTSIM_QEMU_ARM} -DPYTHON=${FLIGHTSIM_PYTHON3}
@@ -53,7 +65,7 @@ endif()
 # The default machine generated with --trig std: its instruction counts are the table's column without
 # the inline sin_cos kernel.
 flightsim_generate_solver(firmware_std_trig_solver CONFIG ${PROJECT_SOURCE_DIR}/params/default_params.json
-                          NAME default_solver NAMESPACE flightsim::gen_default TRIG std)
+                          NAME default_solver NAMESPACE flightsim::gen_default TRIG std SCHEDULE size)
 if(FLIGHTSIM_QEMU_ARM AND FLIGHTSIM_PYTHON3)
   list(APPEND firmware_count_args
        -DCOMPARE_HEADER=${CMAKE_CURRENT_BINARY_DIR}/firmware_std_trig_solver_generated/default_solver.hpp)
@@ -83,7 +95,7 @@ foreach(entry IN LISTS firmware_user_machines)
   list(GET entry 0 machine)
   list(GET entry 1 config)
   flightsim_generate_solver(firmware_${machine}_solver CONFIG ${PROJECT_SOURCE_DIR}/tests/crosscheck/mechanisms/${config}.json
-                            NAME ${machine}_solver NAMESPACE flightsim::gen_${machine})
+                            NAME ${machine}_solver NAMESPACE flightsim::gen_${machine} SCHEDULE size)
   list(APPEND firmware_user_targets firmware_${machine}_solver_generate)
   set(user_dir ${CMAKE_CURRENT_BINARY_DIR}/firmware_${machine}_solver_generated)
   add_test(NAME firmware.cortex_m4f_user_${machine}_solver
@@ -99,7 +111,7 @@ endforeach()
 # The full workspace_margin (every limit stated): a kinematics-only solver of the default machine; its
 # Jacobi sweeps alone are about 15 KiB, hence the larger flash budget.
 flightsim_generate_solver(firmware_workspace_limits_solver CONFIG ${PROJECT_SOURCE_DIR}/tests/crosscheck/workspace_limits.json
-                          NAME workspace_limits_solver NAMESPACE flightsim::gen_workspace_limits)
+                          NAME workspace_limits_solver NAMESPACE flightsim::gen_workspace_limits SCHEDULE size)
 list(APPEND firmware_user_targets firmware_workspace_limits_solver_generate)
 set(user_dir ${CMAKE_CURRENT_BINARY_DIR}/firmware_workspace_limits_solver_generated)
 add_test(NAME firmware.cortex_m4f_user_workspace_limits_solver
@@ -112,7 +124,8 @@ add_test(NAME firmware.cortex_m4f_user_workspace_limits_solver
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_cortex_m4f.cmake)
 set_tests_properties(firmware.cortex_m4f_user_workspace_limits_solver PROPERTIES LABELS firmware TIMEOUT 300)
 # The headers must exist when ctest runs the checks.
-add_custom_target(firmware_user_solvers ALL DEPENDS ${firmware_user_targets} firmware_std_trig_solver_generate)
+add_custom_target(firmware_user_solvers ALL DEPENDS ${firmware_user_targets} firmware_std_trig_solver_generate
+                                                   firmware_default_solver_include)
 
 # The checker's self-test: the canary's planted defects must each be reported.
 add_test(NAME firmware.check_reports_double_and_heap_use

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <map>
 #include <set>
+#include <tuple>
 #include <utility>
 
 #include <fmt/format.h>
@@ -105,48 +106,86 @@ int latency(const sym::Node& node) {
   return 0;
 }
 
+/// Values Schedule::latency keeps live at most before it turns to the ready node that frees the most:
+/// an x86-64 core has 16 vector registers without AVX-512, an Arm Cortex-A's NEON 32.
+constexpr int kLiveValues = 16;
+
 /// Schedule::latency's order: `nodes` (a segment in post-order) list-scheduled. Of the nodes whose
 /// operands are computed, the next is the one with the longest chain of latencies from it to the end
 /// of the segment (ties: the earlier in post-order), so that long chains start first and the short
-/// work fills the gaps; a sin or cos is followed by its partner, as in depth_first_order.
+/// work fills the gaps; once kLiveValues values are live, the one that frees the most of them (then
+/// the longest chain), so that the compiler need not spill. A sin or cos is followed by its partner,
+/// as in depth_first_order.
 std::vector<ExprId> latency_order(const sym::Graph& graph, const std::vector<ExprId>& nodes) {
-  std::vector<std::size_t> position(graph.size(), nodes.size());  // nodes.size(): not in this segment
-  for (std::size_t k = 0; k < nodes.size(); ++k) position[nodes[k].value] = k;
-  std::vector<std::vector<std::size_t>> users(nodes.size());
-  std::vector<int> waiting(nodes.size(), 0);     // operands in the segment not yet ordered
-  std::map<ExprId, std::size_t> sin_of, cos_of;  // argument -> position
-  for (std::size_t k = 0; k < nodes.size(); ++k) {
+  const std::size_t count = nodes.size();
+  std::vector<std::size_t> position(graph.size(), count);  // count: not in this segment
+  for (std::size_t k = 0; k < count; ++k) position[nodes[k].value] = k;
+  const auto is_leaf = [&](std::size_t k) { return sym::traits(graph.node(nodes[k]).op).arity == 0; };
+  std::vector<std::vector<std::size_t>> users(count), operands(count);  // within the segment, distinct
+  std::vector<int> waiting(count, 0);                                   // operands not yet ordered
+  std::map<ExprId, std::size_t> sin_of, cos_of;                         // argument -> position
+  for (std::size_t k = 0; k < count; ++k) {
     const sym::Node& n = graph.node(nodes[k]);
-    const ExprId operands[2] = {n.a, n.b};
+    const ExprId ids[2] = {n.a, n.b};
     for (int i = 0; i < sym::traits(n.op).arity; ++i) {
-      const std::size_t operand = position[operands[i].value];
-      if (operand == nodes.size()) continue;
+      const std::size_t operand = position[ids[i].value];
+      if (operand == count || (i == 1 && ids[1] == ids[0])) continue;
       users[operand].push_back(k);
+      operands[k].push_back(operand);
       ++waiting[k];
     }
     if (n.op == Op::Sin) sin_of[n.a] = k;
     if (n.op == Op::Cos) cos_of[n.a] = k;
   }
-  std::vector<int> chain(nodes.size(), 0);  // users come after their operands in post-order
-  for (std::size_t k = nodes.size(); k-- > 0;) {
+  std::vector<int> chain(count, 0);  // users come after their operands in post-order
+  for (std::size_t k = count; k-- > 0;) {
     int longest = 0;
     for (const std::size_t user : users[k]) longest = std::max(longest, chain[user]);
     chain[k] = latency(graph.node(nodes[k])) + longest;
   }
-  std::set<std::pair<int, std::size_t>> ready;  // (-chain, position): longest chain, then earliest
-  for (std::size_t k = 0; k < nodes.size(); ++k)
-    if (waiting[k] == 0) ready.insert({-chain[k], k});
+  // Live values: computed non-leaves with users not yet ordered (inputs are re-read, constants are
+  // literals). gain[k]: how many fewer are live once ready node k is ordered.
+  std::vector<int> unordered_users(count);
+  for (std::size_t k = 0; k < count; ++k) unordered_users[k] = static_cast<int>(users[k].size());
+  std::vector<int> gain(count, 0);
+  const auto gain_of = [&](std::size_t k) {
+    int freed = 0;
+    for (const std::size_t operand : operands[k]) freed += !is_leaf(operand) && unordered_users[operand] == 1;
+    return freed - (is_leaf(k) ? 0 : 1);
+  };
+  std::set<std::pair<int, std::size_t>> by_chain;       // (-chain, position)
+  std::set<std::tuple<int, int, std::size_t>> by_gain;  // (-gain, -chain, position)
+  const auto make_ready = [&](std::size_t k) {
+    gain[k] = gain_of(k);
+    by_chain.insert({-chain[k], k});
+    by_gain.insert({-gain[k], -chain[k], k});
+  };
+  for (std::size_t k = 0; k < count; ++k)
+    if (waiting[k] == 0) make_ready(k);
   std::vector<ExprId> order;
-  std::vector<bool> ordered(nodes.size(), false);
+  std::vector<bool> ordered(count, false);
+  int live = 0;
   const auto take = [&](std::size_t k) {
-    ready.erase({-chain[k], k});
+    by_chain.erase({-chain[k], k});
+    by_gain.erase({-gain[k], -chain[k], k});
     order.push_back(nodes[k]);
     ordered[k] = true;
+    live += is_leaf(k) || users[k].empty() ? 0 : 1;
+    for (const std::size_t operand : operands[k]) {
+      if (--unordered_users[operand] == 0 && !is_leaf(operand)) --live;
+      if (unordered_users[operand] != 1 || is_leaf(operand)) continue;
+      for (const std::size_t last : users[operand]) {  // its last user now frees it
+        if (ordered[last] || waiting[last] != 0) continue;
+        by_gain.erase({-gain[last], -chain[last], last});
+        gain[last] = gain_of(last);
+        by_gain.insert({-gain[last], -chain[last], last});
+      }
+    }
     for (const std::size_t user : users[k])
-      if (--waiting[user] == 0) ready.insert({-chain[user], user});
+      if (--waiting[user] == 0) make_ready(user);
   };
-  while (!ready.empty()) {
-    const std::size_t k = ready.begin()->second;
+  while (!by_chain.empty()) {
+    const std::size_t k = live < kLiveValues ? by_chain.begin()->second : std::get<2>(*by_gain.begin());
     take(k);
     const sym::Node& n = graph.node(nodes[k]);
     if (n.op != Op::Sin && n.op != Op::Cos) continue;

@@ -106,16 +106,21 @@ int latency(const sym::Node& node) {
   return 0;
 }
 
-/// Values Schedule::latency keeps live at most before it turns to the ready node that frees the most:
-/// an x86-64 core has 16 vector registers without AVX-512, an Arm Cortex-A's NEON 32.
+/// Live values from which Schedule::latency prefers the ready node that frees the most (an x86-64
+/// core has 16 vector registers without AVX-512), and 4 x that, from which it also stops starting new
+/// chains and goes depth first. Measured on the committed solvers (native, ns per call, against the
+/// depth-first order): with no second limit the parameterized solver's mass_matrix went 307 -> 1375
+/// and its forward_dynamics 682 -> 877 (spills; at 8 x: 691 -> 1104); at 2 x inverse_dynamics kept
+/// only 196 -> 191 of the 196 -> 172 it gains at 8 x (its 6x6 solve wants its 42 values at once); at
+/// 4 x it gains 194 -> 184, and the parameterized solver loses nothing beyond the noise.
 constexpr int kLiveValues = 16;
 
 /// Schedule::latency's order: `nodes` (a segment in post-order) list-scheduled. Of the nodes whose
 /// operands are computed, the next is the one with the longest chain of latencies from it to the end
 /// of the segment (ties: the earlier in post-order), so that long chains start first and the short
-/// work fills the gaps; once kLiveValues values are live, the one that frees the most of them (then
-/// the longest chain), so that the compiler need not spill. A sin or cos is followed by its partner,
-/// as in depth_first_order.
+/// work fills the gaps. From kLiveValues live values on, the one that frees the most of them (then
+/// the longest chain); from 4 kLiveValues on, the one that frees the most, then the earliest in
+/// post-order (depth first). A sin or cos is followed by its partner, as in depth_first_order.
 std::vector<ExprId> latency_order(const sym::Graph& graph, const std::vector<ExprId>& nodes) {
   const std::size_t count = nodes.size();
   std::vector<std::size_t> position(graph.size(), count);  // count: not in this segment
@@ -155,10 +160,12 @@ std::vector<ExprId> latency_order(const sym::Graph& graph, const std::vector<Exp
   };
   std::set<std::pair<int, std::size_t>> by_chain;       // (-chain, position)
   std::set<std::tuple<int, int, std::size_t>> by_gain;  // (-gain, -chain, position)
+  std::set<std::pair<int, std::size_t>> by_depth;       // (-gain, position): frees the most, then depth first
   const auto make_ready = [&](std::size_t k) {
     gain[k] = gain_of(k);
     by_chain.insert({-chain[k], k});
     by_gain.insert({-gain[k], -chain[k], k});
+    by_depth.insert({-gain[k], k});
   };
   for (std::size_t k = 0; k < count; ++k)
     if (waiting[k] == 0) make_ready(k);
@@ -168,6 +175,7 @@ std::vector<ExprId> latency_order(const sym::Graph& graph, const std::vector<Exp
   const auto take = [&](std::size_t k) {
     by_chain.erase({-chain[k], k});
     by_gain.erase({-gain[k], -chain[k], k});
+    by_depth.erase({-gain[k], k});
     order.push_back(nodes[k]);
     ordered[k] = true;
     live += is_leaf(k) || users[k].empty() ? 0 : 1;
@@ -177,15 +185,19 @@ std::vector<ExprId> latency_order(const sym::Graph& graph, const std::vector<Exp
       for (const std::size_t last : users[operand]) {  // its last user now frees it
         if (ordered[last] || waiting[last] != 0) continue;
         by_gain.erase({-gain[last], -chain[last], last});
+        by_depth.erase({-gain[last], last});
         gain[last] = gain_of(last);
         by_gain.insert({-gain[last], -chain[last], last});
+        by_depth.insert({-gain[last], last});
       }
     }
     for (const std::size_t user : users[k])
       if (--waiting[user] == 0) make_ready(user);
   };
   while (!by_chain.empty()) {
-    const std::size_t k = live < kLiveValues ? by_chain.begin()->second : std::get<2>(*by_gain.begin());
+    const std::size_t k = live < kLiveValues       ? by_chain.begin()->second
+                          : live < 4 * kLiveValues ? std::get<2>(*by_gain.begin())
+                                                   : by_depth.begin()->second;
     take(k);
     const sym::Node& n = graph.node(nodes[k]);
     if (n.op != Op::Sin && n.op != Op::Cos) continue;

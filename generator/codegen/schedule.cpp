@@ -208,8 +208,18 @@ std::vector<ExprId> latency_order(const sym::Graph& graph, const std::vector<Exp
   return order;
 }
 
+/// Segments of at most this many operations keep the depth-first order under Schedule::latency too: an
+/// out-of-order core reorders within its window of instructions in flight (320 on AMD's Zen 4, 448 on
+/// Zen 5), so a segment that fits in it gains nothing from reordering and depth first keeps fewer
+/// values live (measured, native, ns per call, list-scheduled against depth first: leg_rates, 252
+/// operations, 42.5 -> 45.9; leg_jacobian 53.5 -> 57.1).
+constexpr std::size_t kReorderWindow = 320;
+
 std::vector<ExprId> emission_order(const sym::Graph& graph, const std::vector<ExprId>& nodes, Schedule schedule) {
-  return schedule == Schedule::latency ? latency_order(graph, nodes) : depth_first_order(graph, nodes);
+  const auto operations = static_cast<std::size_t>(std::count_if(
+      nodes.begin(), nodes.end(), [&graph](ExprId id) { return sym::traits(graph.node(id).op).arity > 0; }));
+  return schedule == Schedule::latency && operations > kReorderWindow ? latency_order(graph, nodes)
+                                                                      : depth_first_order(graph, nodes);
 }
 
 bool is_temp_name(const std::string& name) {

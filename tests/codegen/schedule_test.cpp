@@ -199,23 +199,30 @@ TEST_CASE("Temp numbering is deterministic: two builds give the same program", "
   CHECK(p1.instructions.front().temp == 0);
 }
 
-TEST_CASE("Schedule::latency starts the longest chain first, Schedule::size follows the outputs depth first",
-          "[schedule]") {
+TEST_CASE("Schedule::latency starts the longest chain first where a function exceeds a reorder window", "[schedule]") {
   Graph g;
   const Expr a = sym::symbol(g, "a"), b = sym::symbol(g, "b");
-  // Depth first from the last output: a + b, then the chain sqrt(a) / b. By latency the chain comes
-  // first (sqrt 20 + division 13 cycles against the sum's 3), and the division's 13 still before it.
-  const std::vector<Expr> outputs{sym::sqrt(a) / b, a + b};
+  // The chain sqrt(a) / b (sqrt 20 + division 13 cycles) and 400 short sums a k + b (6 cycles each):
+  // 802 operations, more than an out-of-order core's window.
+  std::vector<Expr> outputs{sym::sqrt(a) / b};
+  for (int k = 2; k < 402; ++k) outputs.push_back(a * static_cast<double>(k) + b);
   const Program size = codegen::build_program(g, spec_of("size", {a, b}, outputs), {}, codegen::Schedule::size);
   const Program latency =
       codegen::build_program(g, spec_of("latency", {a, b}, outputs), {}, codegen::Schedule::latency);
-  const auto ops = [](const Program& p) {
-    std::vector<Op> out;
-    for (const Instruction& ins : p.instructions) out.push_back(ins.op);
-    return out;
-  };
-  check_program("depth first from the last output", size, ops(size) == std::vector{Op::Add, Op::Sqrt, Op::Div});
-  check_program("longest chain first", latency, ops(latency) == std::vector{Op::Sqrt, Op::Div, Op::Add});
+  REQUIRE(latency.instructions.size() == 802);
+  check_program("longest chain first", latency,
+                latency.instructions[0].op == Op::Sqrt && latency.instructions[1].op == Op::Div);
+  check_program("depth first from the last output", size,
+                size.instructions[0].op == Op::Mul && size.instructions[800].op == Op::Sqrt);
+}
+
+TEST_CASE("Under Schedule::latency a function within the reorder window keeps the depth-first order", "[schedule]") {
+  Example e;
+  const Program size =
+      codegen::build_program(e.g, spec_of("f", {e.a, e.b, e.c}, e.outputs()), {}, codegen::Schedule::size);
+  const Program latency =
+      codegen::build_program(e.g, spec_of("f", {e.a, e.b, e.c}, e.outputs()), {}, codegen::Schedule::latency);
+  check_program("the same program", latency, same_program(size, latency));
 }
 
 TEST_CASE("Op counts of (a+b)*(a+b) + sin(a+b) are 4 after CSE against 6 as a tree", "[schedule]") {

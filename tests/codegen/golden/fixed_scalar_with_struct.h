@@ -61,13 +61,13 @@ inline Vec<T, 2> apply_gain(const Gains<T>& params, const Vec<T, 2>& x) noexcept
   const T x1 = x(1);
   // Intermediates (4)
   const T t0 = gain * x1;
-  const T t1 = x0 * gain;
-  const T t2 = offsets_1 + t0;
-  const T t3 = t1 + offsets_0;
+  const T t1 = offsets_1 + t0;
+  const T t2 = x0 * gain;
+  const T t3 = t2 + offsets_0;
   // Outputs
   Vec<T, 2> y;
   y(0) = t3;
-  y(1) = t2;
+  y(1) = t1;
   return y;
 }
 

@@ -374,14 +374,14 @@ inline Vec<T, 2> rotate_2d(const Vec<T, 1>& angle, const Vec<T, 2>& v) noexcept 
   const T t1 = sc0.sin;
   const T t2 = y * t0;
   const T t3 = x * t1;
-  const T t4 = x * t0;
-  const T t5 = y * t1;
-  const T t6 = t2 + t3;
-  const T t7 = t4 - t5;
+  const T t4 = t2 + t3;
+  const T t5 = x * t0;
+  const T t6 = y * t1;
+  const T t7 = t5 - t6;
   // Outputs
   Vec<T, 2> rotated;
   rotated(0) = t7;
-  rotated(1) = t6;
+  rotated(1) = t4;
   return rotated;
 }
 
@@ -403,18 +403,18 @@ inline Vec<T, 1> mixed_ops(const Vec<T, 3>& in) noexcept {
   const T w = in(2);
   // Intermediates (13)
   const T t0 = v * v;
-  const T t1 = T(1) / ((u * u) * u);
-  const T t2 = T(1) + t0;
-  const T t3 = w * w;
-  const T t4 = sqrt(t2);
-  const T t5 = copysign(u, v);
-  const T t6 = T(0.1) + t3;
-  const T t7 = t5 / t6;
-  const T t8 = T(2.5) * t1;
-  const T t9 = ((w * w) * (w * w)) * w;
-  const T t10 = t7 - t8;
-  const T t11 = t4 + t10;
-  const T t12 = t11 - t9;
+  const T t1 = T(1) + t0;
+  const T t2 = sqrt(t1);
+  const T t3 = copysign(u, v);
+  const T t4 = w * w;
+  const T t5 = T(0.1) + t4;
+  const T t6 = t3 / t5;
+  const T t7 = T(1) / ((u * u) * u);
+  const T t8 = T(2.5) * t7;
+  const T t9 = t6 - t8;
+  const T t10 = t2 + t9;
+  const T t11 = ((w * w) * (w * w)) * w;
+  const T t12 = t10 - t11;
   // Outputs
   Vec<T, 1> value;
   value(0) = t12;
@@ -467,7 +467,7 @@ inline Vec<T, 2> sum_of_turns(const Vec<T, 5>& turns) noexcept {
   const T turn3 = turns(2);
   const T turn4 = turns(3);
   const T turn5 = turns(4);
-  const auto sin_cos_0 = sin_cos_each(turn2, turn1, turn3, turn4, turn5);
+  const auto sin_cos_0 = sin_cos_each(turn5, turn3, turn2, turn1, turn4);
   // Intermediates (18)
   const T t0 = sin_cos_0.angle[0].cos;
   const T t1 = sin_cos_0.angle[0].sin;
@@ -477,20 +477,20 @@ inline Vec<T, 2> sum_of_turns(const Vec<T, 5>& turns) noexcept {
   const T t5 = sin_cos_0.angle[2].sin;
   const T t6 = sin_cos_0.angle[3].cos;
   const T t7 = sin_cos_0.angle[3].sin;
-  const T t8 = sin_cos_0.angle[4].cos;
-  const T t9 = sin_cos_0.angle[4].sin;
-  const T t10 = t0 + t2;
-  const T t11 = t1 + t3;
-  const T t12 = t4 + t10;
-  const T t13 = t11 + t5;
-  const T t14 = t12 + t6;
-  const T t15 = t7 + t13;
-  const T t16 = t8 + t14;
-  const T t17 = t15 + t9;
+  const T t8 = t4 + t6;
+  const T t9 = t2 + t8;
+  const T t10 = sin_cos_0.angle[4].cos;
+  const T t11 = sin_cos_0.angle[4].sin;
+  const T t12 = t9 + t10;
+  const T t13 = t0 + t12;
+  const T t14 = t5 + t7;
+  const T t15 = t14 + t3;
+  const T t16 = t11 + t15;
+  const T t17 = t16 + t1;
   // Outputs
   Vec<T, 2> sums;
   sums(0) = t17;
-  sums(1) = t16;
+  sums(1) = t13;
   return sums;
 }
 

@@ -176,12 +176,12 @@ int main(int argc, char** argv) {
                  "time), the kernel for other types such as packets; std: std::sin and std::cos only")
       ->check(CLI::IsMember({"auto", "inline", "std"}));
   app.add_option("--schedule", o.schedule,
-                 "With --config: the order of each function's statements. latency (default): the longest "
-                 "remaining chain of dependent operations first, for out-of-order cores such as a PC's (they "
-                 "overlap the chains; inverse_dynamics 194 -> 175 ns on the project's x86 machine); size: "
-                 "depth first from the outputs, so fewer values are live at once, for in-order cores such as "
-                 "a Cortex-M (with latency its inverse_dynamics takes 30 % more flash and 14 % more "
-                 "instructions). The values are the same up to the compiler's multiply-add fusion")
+                 "With --config: the order of each function's statements. latency (default): where a function "
+                 "has more operations than an out-of-order core's window (320), the longest remaining chain of "
+                 "dependent operations first, for PCs (inverse_dynamics 192 -> 180 ns and forward_kinematics "
+                 "1038 -> 991 ns on the project's x86 machine); size: depth first from the outputs, fewer values "
+                 "live at once, for in-order cores such as a Cortex-M (the float solver takes 582 bytes less "
+                 "flash on the M4F). The values are the same up to the compiler's multiply-add fusion")
       ->check(CLI::IsMember({"latency", "size"}));
   app.add_flag("--parameterized", o.parameterized,
                "With --config: keep parameters a runtime Params<T> input (its defaults from the file)");

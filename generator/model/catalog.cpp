@@ -405,7 +405,9 @@ std::vector<codegen::HeaderFunctions> committed_headers() {
                                    "generator/model, parameters as a runtime input",
                                    kRegenerateCommitted,
                                    codegen::Trig::kernel,
-                                   codegen::Schedule::latency,
+                                   // Depth first: list-scheduled, its inverse_dynamics went 333 -> 423 ns
+                                   // and forward_dynamics 1143 -> 1389 ns (-O2), benchmarks/RESULTS.md.
+                                   codegen::Schedule::size,
                                    {}}));
   headers.push_back(linear_solve_header());
   return headers;

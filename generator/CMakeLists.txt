@@ -27,6 +27,7 @@ add_library(flightsim_codegen STATIC
   codegen/arguments.cpp
   codegen/linear_solve_specs.cpp
   codegen/struct_input.cpp
+  codegen/list_schedule.cpp
   codegen/schedule.cpp
   codegen/cpp_printer.cpp
   codegen/template.cpp

@@ -178,8 +178,8 @@ int main(int argc, char** argv) {
   app.add_option("--schedule", o.schedule,
                  "With --config: the order of each function's statements. latency (default): where a function "
                  "has more operations than an out-of-order core's window (320), the longest remaining chain of "
-                 "dependent operations first, for PCs (inverse_dynamics 192 -> 180 ns and forward_kinematics "
-                 "1038 -> 991 ns on the project's x86 machine); size: depth first from the outputs, fewer values "
+                 "dependent operations first, for PCs (inverse_dynamics 192 -> 182 ns and forward_kinematics "
+                 "1038 -> 1001 ns on the project's x86 machine); size: depth first from the outputs, fewer values "
                  "live at once, for in-order cores such as a Cortex-M (the float solver takes 582 bytes less "
                  "flash on the M4F). The values are the same up to the compiler's multiply-add fusion")
       ->check(CLI::IsMember({"latency", "size"}));

@@ -93,6 +93,9 @@ flightsim_add_codegen_cli_test("--functions naming an unknown function exits 2 l
   STDERR "no function 'frobnicate'.*leg_jacobian")
 flightsim_add_codegen_cli_test("--functions without --config exits 2" 2
   ARGS --functions leg_lengths --report STDERR "needs --config")
+flightsim_add_codegen_cli_test("an unknown --schedule exits 2 naming the choices" 2
+  ARGS --config ${PROJECT_SOURCE_DIR}/params/default_params.json --schedule fast --report
+  STDERR "--schedule: fast not in .latency,size.")
 add_test(NAME "codegen_cli: --report prints one row per function with consistent counts"
   COMMAND ${CMAKE_COMMAND} -DGENERATOR=$<TARGET_FILE:flightsim-codegen> -DWORK_DIR=${codegen_cli_dir}/report
           -DMIN_ROWS=22 -P ${CMAKE_CURRENT_SOURCE_DIR}/codegen/codegen_report_case.cmake)

@@ -25,8 +25,9 @@ list(JOIN firmware_flags "|" firmware_flags_arg)
 
 # The default machine as firmware generates it: --schedule size (statements depth first, fewer values
 # live at once, for an in-order core). The committed header is ordered for PCs (--schedule latency),
-# which on the M4 costs inverse_dynamics 30 % more flash and 14 % more instructions. Copied to
-# flightsim/default_solver.hpp, the path the firmware sources include.
+# which on the M4 measured 36,352 instead of 35,770 bytes of flash (mass_matrix 1,549 -> 1,735
+# instructions, solve_6x6 674 -> 629). Copied to flightsim/default_solver.hpp, the path the firmware
+# sources include.
 flightsim_generate_solver(firmware_default_solver CONFIG ${PROJECT_SOURCE_DIR}/params/default_params.json
                           NAME default_solver NAMESPACE flightsim::gen_default SCHEDULE size)
 set(firmware_generated_dir ${CMAKE_CURRENT_BINARY_DIR}/firmware_default_solver_include)

@@ -86,11 +86,18 @@ std::vector<ExprId> latency_order(const sym::Graph& graph, const std::vector<Exp
   std::set<std::pair<int, std::size_t>> by_chain;       // (-chain, position)
   std::set<std::tuple<int, int, std::size_t>> by_gain;  // (-gain, -chain, position)
   std::set<std::pair<int, std::size_t>> by_depth;       // (-gain, position): frees the most, then depth first
+  const auto file_by_gain = [&](std::size_t k) {
+    by_gain.insert({-gain[k], -chain[k], k});
+    by_depth.insert({-gain[k], k});
+  };
+  const auto unfile_by_gain = [&](std::size_t k) {
+    by_gain.erase({-gain[k], -chain[k], k});
+    by_depth.erase({-gain[k], k});
+  };
   const auto make_ready = [&](std::size_t k) {
     gain[k] = gain_of(k);
     by_chain.insert({-chain[k], k});
-    by_gain.insert({-gain[k], -chain[k], k});
-    by_depth.insert({-gain[k], k});
+    file_by_gain(k);
   };
   for (std::size_t k = 0; k < count; ++k)
     if (waiting[k] == 0) make_ready(k);
@@ -99,8 +106,7 @@ std::vector<ExprId> latency_order(const sym::Graph& graph, const std::vector<Exp
   int live = 0;
   const auto take = [&](std::size_t k) {
     by_chain.erase({-chain[k], k});
-    by_gain.erase({-gain[k], -chain[k], k});
-    by_depth.erase({-gain[k], k});
+    unfile_by_gain(k);
     order.push_back(nodes[k]);
     ordered[k] = true;
     live += is_leaf(k) || users[k].empty() ? 0 : 1;
@@ -109,11 +115,9 @@ std::vector<ExprId> latency_order(const sym::Graph& graph, const std::vector<Exp
       if (unordered_users[operand] != 1 || is_leaf(operand)) continue;
       for (const std::size_t last : users[operand]) {  // its last user now frees it
         if (ordered[last] || waiting[last] != 0) continue;
-        by_gain.erase({-gain[last], -chain[last], last});
-        by_depth.erase({-gain[last], last});
+        unfile_by_gain(last);
         gain[last] = gain_of(last);
-        by_gain.insert({-gain[last], -chain[last], last});
-        by_depth.insert({-gain[last], last});
+        file_by_gain(last);
       }
     }
     for (const std::size_t user : users[k])

@@ -26,13 +26,15 @@ inline constexpr bool kLaneTransposeInRegisters =
 #endif
 
 /// lanes[k][l] = states[l K + k] for the N states of K values at `states`. Only where
-/// kLaneTransposeInRegisters<T, N>.
+/// kLaneTransposeInRegisters<T, N>. Both directions are always inlined: the compiler then keeps the
+/// lanes in registers instead of storing them to `lanes` and loading them back into the packets
+/// (packets of leg_lengths, ns per state: double 8.7 -> 8.3, float 4.3 -> 4.1).
 template <typename T, int N, int K>
-void to_lanes(const T* states, T (&lanes)[K][N]);
+inline void to_lanes(const T* states, T (&lanes)[K][N]);
 
 /// states[l K + k] = lanes[k][l]: the inverse of to_lanes.
 template <typename T, int N, int K>
-void to_states(const T (&lanes)[K][N], T* states);
+inline void to_states(const T (&lanes)[K][N], T* states);
 
 }  // namespace flightsim::batch
 
@@ -166,13 +168,13 @@ template <typename T, int K, const auto& network>
 }  // namespace lane_transpose_detail
 
 template <typename T, int N, int K>
-void to_lanes(const T* states, T (&lanes)[K][N]) {
+[[gnu::always_inline]] inline void to_lanes(const T* states, T (&lanes)[K][N]) {
   static_assert(kLaneTransposeInRegisters<T, N>);
   lane_transpose_detail::transpose<T, K, lane_transpose_detail::kToLanes<T, N, K>>(states, &lanes[0][0]);
 }
 
 template <typename T, int N, int K>
-void to_states(const T (&lanes)[K][N], T* states) {
+[[gnu::always_inline]] inline void to_states(const T (&lanes)[K][N], T* states) {
   static_assert(kLaneTransposeInRegisters<T, N>);
   lane_transpose_detail::transpose<T, K, lane_transpose_detail::kToStates<T, N, K>>(&lanes[0][0], states);
 }

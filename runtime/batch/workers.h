@@ -6,7 +6,9 @@
 // A caller that evaluates batch after batch (a simulation loop, a workspace scan in chunks) keeps one
 // Workers and passes it in batch::Options. Between calls each worker spins for a short while before it
 // sleeps (the wait policy of OpenMP runtimes), so back-to-back calls find it already running on its
-// core; a worker that has slept is woken by C++20 atomic notify.
+// core; a worker that has slept is woken by C++20 atomic notify. The spin starts with the CPU's pause
+// hint and turns to yielding the core after kPauseSpin: a pause loop sees the next call sooner (an
+// empty run on two threads 1.4-1.7 -> 0.7-1.1 us), yielding lets a thread that shares the core run.
 //
 // Needs the C++20 standard library only.
 #pragma once
@@ -25,8 +27,9 @@ namespace flightsim::batch {
 
 class Workers {
  public:
-  /// How long an idle worker spins before it sleeps.
+  /// How long an idle worker spins before it sleeps, and for how much of that with the pause hint only.
   static constexpr std::chrono::microseconds kSpin{2000};
+  static constexpr std::chrono::microseconds kPauseSpin{50};
 
   /// `threads` threads in all, the caller of run() included (0: std::thread::hardware_concurrency(), at
   /// least 1), so threads - 1 are started here.
@@ -65,12 +68,26 @@ class Workers {
  private:
   template <typename Integer>
   static bool spin_while(const std::atomic<Integer>& value, Integer current) {
-    const auto until = std::chrono::steady_clock::now() + kSpin;
-    while (value.load() == current) {
-      if (std::chrono::steady_clock::now() > until) return false;
+    const auto start = std::chrono::steady_clock::now();
+    bool yielding = false;
+    for (unsigned round = 1; value.load() == current; ++round) {
+      if (!yielding) {
+        pause();
+        if (round % 64 == 0)  // the clock read every 64th round only
+          yielding = std::chrono::steady_clock::now() - start > kPauseSpin;
+        continue;
+      }
+      if (std::chrono::steady_clock::now() - start > kSpin) return false;
       std::this_thread::yield();  // lets a thread that shares this core (a loaded machine) finish its part
     }
     return true;
+  }
+
+  /// The CPU's spin-wait hint (x86 pause: fewer wasted cycles and no memory-order stall on exit).
+  static void pause() {
+#if defined(__x86_64__) || defined(__i386__)
+    __builtin_ia32_pause();
+#endif
   }
 
   // Returns when `value` reads `wanted`, spinning first, then sleeping on atomic wait.

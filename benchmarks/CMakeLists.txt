@@ -107,7 +107,7 @@ foreach(cfg IN LISTS FLIGHTSIM_BENCHMARK_CONFIGS)
   flightsim_bench_configure(batch_benchmark_${cfg} ${cfg})
   if(cfg STREQUAL "native")
     # GCC 12 warns inside its own AVX-512 sqrt intrinsic (_mm512_undefined_pd seen as uninitialised,
-    # GCC bug 105593, fixed in GCC 13) wherever std::experimental::simd's sqrt is inlined.
+    # GCC bug 105593, fixed in GCC 13) wherever runtime/batch/packet.h's sqrt is inlined.
     target_compile_options(batch_benchmark_${cfg} PRIVATE -Wno-uninitialized)
   endif()
 

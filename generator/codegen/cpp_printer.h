@@ -4,7 +4,7 @@
 // every platform, and cast so that no double arithmetic leaks into float code. Integer powers are
 // written as products; math functions are called unqualified after a `using std::f;` in the function
 // body: the std:: overloads for float and double (float stays float), and overloads found by
-// argument-dependent lookup for a SIMD packet scalar (std::experimental::simd, runtime/batch/).
+// argument-dependent lookup for a SIMD packet scalar (runtime/batch/packet.h).
 #pragma once
 
 #include <string>

@@ -7,7 +7,6 @@
 #include <vector>
 
 #include <Eigen/Core>
-#include <experimental/simd>
 
 #include "runtime/batch/evaluate_batch.h"
 #include "runtime/batch/packet.h"
@@ -22,7 +21,7 @@ namespace kernels = gen_workspace_scan;
 // Lanes per packet: the long geometric and Jacobi kernels on one vector register per value (two doubles
 // in the CLI's plain x86-64 build: with two registers per value they spill and ran about half as fast,
 // with one lane 1.6-1.9 x slower), the short stroke kernel on two (measured: RESULTS.md, "Workspace scans").
-constexpr int kLongKernelLanes = static_cast<int>(std::experimental::native_simd<double>::size());
+constexpr int kLongKernelLanes = batch::kRegisterLanes<double>;
 constexpr int kStrokeLanes = 2 * kLongKernelLanes;
 
 template <int N>

@@ -4,7 +4,12 @@
 // so that neither path fuses multiply-adds where the other does not.
 #include "runtime/batch/packet.h"
 
+#include <bit>
+#include <cmath>
 #include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <type_traits>
 #include <vector>
 
 #include <catch2/catch.hpp>
@@ -115,6 +120,64 @@ TEST_CASE("The parameterized solver on packets uses its Params broadcast to ever
   require_lanes_equal<N>(
       kStates, [&](const auto&... a) { return efforts(params, a...); },
       [&](const auto&... a) { return efforts(packet_params, a...); }, s.q, s.qd, s.qdd);
+}
+
+// The packet's own functions against the standard library's, lane by lane and bit for bit, at the
+// values where they are easiest to get wrong: signed zeros, infinities, NaN, subnormals. Widths of
+// one SSE register, one AVX-512 register and four of them (sqrt works in register-sized chunks).
+template <typename T>
+std::vector<T> edge_values() {
+  const T inf = std::numeric_limits<T>::infinity();
+  return {T(0),
+          -T(0),
+          T(1),
+          -T(2.5),
+          T(0.25),
+          inf,
+          -inf,
+          std::numeric_limits<T>::quiet_NaN(),
+          -std::numeric_limits<T>::quiet_NaN(),
+          std::numeric_limits<T>::denorm_min(),
+          std::numeric_limits<T>::max(),
+          -std::numeric_limits<T>::min(),
+          T(1e-3),
+          T(7),
+          T(-1e30f),
+          T(3)};
+}
+
+template <typename T>
+auto bits(T value) {
+  return std::bit_cast<std::conditional_t<sizeof(T) == 8, std::uint64_t, std::uint32_t>>(value);
+}
+
+template <typename T, int N>
+void require_lane_functions_match_std() {
+  using P = batch::Packet<T, N>;
+  const std::vector<T> values = edge_values<T>();
+  for (std::size_t shift = 0; shift < values.size(); ++shift) {
+    const auto value = [&](std::size_t lane) { return values[(lane + shift) % values.size()]; };
+    const P x([&](auto lane) { return value(lane); });
+    const P y([&](auto lane) { return value(lane + 5); });
+    const P root = sqrt(x), signed_x = copysign(x, y), negated = -x;
+    for (std::size_t lane = 0; lane < static_cast<std::size_t>(N); ++lane) {
+      INFO(N << " lanes, lane " << lane << ": x = " << value(lane) << ", y = " << value(lane + 5));
+      REQUIRE(bits(root[lane]) == bits(std::sqrt(value(lane))));
+      REQUIRE(bits(signed_x[lane]) == bits(std::copysign(value(lane), value(lane + 5))));
+      REQUIRE(bits(negated[lane]) == bits(-value(lane)));
+    }
+  }
+  P written(T(-0.0));
+  REQUIRE(bits(written[0]) == bits(-T(0)));  // the broadcast keeps the sign of zero
+  written[N - 1] = T(4);
+  REQUIRE(written[N - 1] == T(4));
+  REQUIRE(bits(written[0]) == bits(-T(0)));
+}
+
+TEMPLATE_TEST_CASE("A packet's sqrt, copysign and negation give std's bits in every lane", "[batch]", float, double) {
+  require_lane_functions_match_std<TestType, 16 / sizeof(TestType)>();
+  require_lane_functions_match_std<TestType, 64 / sizeof(TestType)>();
+  require_lane_functions_match_std<TestType, 256 / sizeof(TestType)>();
 }
 
 TEST_CASE("Unused lanes of a partial packet repeat its last state", "[batch]") {

@@ -123,17 +123,23 @@ inline T cos_tail(const T& z, float) {
   return T(0.041666646f) + z * (T(-0.0013887291f) + z * T(2.4430246e-05f));
 }
 
-/// (sin, cos) of k pi/2 + r from those of r: bit 0 of k swaps them, bit 1 negates both. The bits are
-/// found by rounding (k + 1/2) / 2, and turned into exact 0/1 multipliers, so there is no branch.
-template <typename T>
-inline SinCos<T> place_in_quadrant(const T& k, const T& s, const T& c, const T& magic) {
-  const T k_half = round_to_integer<T>(k * T(0.5) + T(0.25), magic);  // ceil(k / 2)
-  const T odd = k_half + k_half - k;                               // k mod 2
-  const T k_floor_half = k_half - odd;                             // floor(k / 2)
-  const T k_quarter = round_to_integer<T>(k_floor_half * T(0.5) + T(0.25), magic);
-  const T high = k_quarter + k_quarter - k_floor_half;  // bit 1 of k
-  const T sign = T(1) - (high + high);
-  const T sign_odd = sign * odd;  // the signed multipliers are ready long before s and c
+/// Magic numbers whose ulp is 2 and 4 (1.5 * 2^(digits - 1) times 2 and 4): adding one to an integer v
+/// and subtracting it again rounds v to the nearest multiple of 2 or 4.
+inline double round_magic_2(double) { return 13510798882111488.0; }
+inline float round_magic_2(float) { return 25165824.0f; }
+inline double round_magic_4(double) { return 27021597764222976.0; }
+inline float round_magic_4(float) { return 50331648.0f; }
+
+/// (sin, cos) of k pi/2 + r from those of r: bit 0 of k swaps them, bit 1 negates both. k - 1/2 and
+/// k - 3/2 are never halfway between two multiples of 2 or 4, so rounding them to the nearest one gives
+/// 2 floor(k / 2) and 4 floor(k / 4) exactly. Only additions find the bits (the multiplier pipes are
+/// the busy ones), and the exact 0 / +-1 multipliers they give leave no branch.
+template <typename T, typename Real>
+inline SinCos<T> place_in_quadrant(const T& k, const T& s, const T& c, Real precision) {
+  const T odd = k - round_to_integer<T>(k - T(0.5), T(round_magic_2(precision)));      // k mod 2
+  const T k_mod_4 = k - round_to_integer<T>(k - T(1.5), T(round_magic_4(precision)));  // 0 to 3
+  const T sign = (T(1) + odd) - k_mod_4;  // 1 for k mod 4 = 0 or 1, -1 for 2 or 3
+  const T sign_odd = sign * odd;          // the signed multipliers are ready long before s and c
   const T sign_even = sign - sign_odd;
   return SinCos<T>{s * sign_even + c * sign_odd, c * sign_even - s * sign_odd};
 }
@@ -155,7 +161,7 @@ inline SinCos<T> sin_cos(const T& x, Real precision) {
   // 1 - z/2 is rounded; its rounding error (1 - w) - z/2 is exact and added back.
   const T w = T(1) - half_z;
   const T c = w + (((T(1) - w) - half_z) + (zz * cos_tail(z, precision) - r_lo_sin));
-  return place_in_quadrant(k, s, c, T(round_magic(precision)));
+  return place_in_quadrant(k, s, c, precision);
 }
 
 }  // namespace sin_cos_detail

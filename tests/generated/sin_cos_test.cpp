@@ -205,13 +205,27 @@ TEST_CASE("sin_cos keeps sin and cos consistent with the identities it relies on
   const gen::SinCos<double> zero = gen::sin_cos(0.0);
   CHECK(zero.sin == 0.0);
   CHECK(zero.cos == 1.0);
-  for (int k = -8; k <= 8; ++k) {
-    const double x = static_cast<double>(static_cast<long double>(k) * kHalfPi);
-    const gen::SinCos<double> sc = gen::sin_cos(x);
+  // Every k of the kernel's range (|k| < 2^16 in double, 2^13 in float), negative ones included: the
+  // quadrant comes from k mod 2 and k mod 4, found by rounding to multiples of 2 and 4.
+  const auto quadrant_pattern_holds = [](auto x, int k) {
+    const auto sc = gen::sin_cos(x);
     const int quadrant = ((k % 4) + 4) % 4;
-    CHECK(std::lround(sc.sin) == (quadrant == 1 ? 1 : quadrant == 3 ? -1 : 0));
-    CHECK(std::lround(sc.cos) == (quadrant == 0 ? 1 : quadrant == 2 ? -1 : 0));
+    return std::lround(sc.sin) == (quadrant == 1   ? 1
+                                   : quadrant == 3 ? -1
+                                                   : 0) &&
+           std::lround(sc.cos) == (quadrant == 0   ? 1
+                                   : quadrant == 2 ? -1
+                                                   : 0);
+  };
+  int wrong_double = 0;
+  int wrong_float = 0;
+  for (int k = -65535; k <= 65535; ++k) {
+    const long double x = static_cast<long double>(k) * kHalfPi;
+    wrong_double += quadrant_pattern_holds(static_cast<double>(x), k) ? 0 : 1;
+    if (k > -8192 && k < 8192) wrong_float += quadrant_pattern_holds(static_cast<float>(x), k) ? 0 : 1;
   }
+  CHECK(wrong_double == 0);
+  CHECK(wrong_float == 0);
 }
 
 TEST_CASE("sin_cos propagates NaN and gives NaN for infinite arguments, like std::sin") {

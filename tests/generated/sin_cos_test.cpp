@@ -208,14 +208,11 @@ TEST_CASE("sin_cos keeps sin and cos consistent with the identities it relies on
   // Every k of the kernel's range (|k| < 2^16 in double, 2^13 in float), negative ones included: the
   // quadrant comes from k mod 2 and k mod 4, found by rounding to multiples of 2 and 4.
   const auto quadrant_pattern_holds = [](auto x, int k) {
+    constexpr long kRoundedSin[4] = {0, 1, 0, -1};  // sin and cos of k pi/2 for k mod 4 = 0 .. 3
+    constexpr long kRoundedCos[4] = {1, 0, -1, 0};
     const auto sc = gen::sin_cos(x);
     const int quadrant = ((k % 4) + 4) % 4;
-    return std::lround(sc.sin) == (quadrant == 1   ? 1
-                                   : quadrant == 3 ? -1
-                                                   : 0) &&
-           std::lround(sc.cos) == (quadrant == 0   ? 1
-                                   : quadrant == 2 ? -1
-                                                   : 0);
+    return std::lround(sc.sin) == kRoundedSin[quadrant] && std::lround(sc.cos) == kRoundedCos[quadrant];
   };
   int wrong_double = 0;
   int wrong_float = 0;

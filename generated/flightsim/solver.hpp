@@ -123,21 +123,15 @@ inline T cos_tail(const T& z, float) {
   return T(0.041666646f) + z * (T(-0.0013887291f) + z * T(2.4430246e-05f));
 }
 
-/// Magic numbers whose ulp is 2 and 4 (1.5 * 2^(digits - 1) times 2 and 4): adding one to an integer v
-/// and subtracting it again rounds v to the nearest multiple of 2 or 4.
-inline double round_magic_2(double) { return 13510798882111488.0; }
-inline float round_magic_2(float) { return 25165824.0f; }
-inline double round_magic_4(double) { return 27021597764222976.0; }
-inline float round_magic_4(float) { return 50331648.0f; }
-
-/// (sin, cos) of k pi/2 + r from those of r: bit 0 of k swaps them, bit 1 negates both. k - 1/2 and
-/// k - 3/2 are never halfway between two multiples of 2 or 4, so rounding them to the nearest one gives
+/// (sin, cos) of k pi/2 + r from those of r: bit 0 of k swaps them, bit 1 negates both. Twice and four
+/// times round_magic have an ulp of 2 and 4, so adding one and subtracting it again rounds to the
+/// nearest multiple of 2 or 4; k - 1/2 and k - 3/2 are never halfway between two, so this gives
 /// 2 floor(k / 2) and 4 floor(k / 4) exactly. Only additions find the bits (the multiplier pipes are
 /// the busy ones), and the exact 0 / +-1 multipliers they give leave no branch.
 template <typename T, typename Real>
 inline SinCos<T> place_in_quadrant(const T& k, const T& s, const T& c, Real precision) {
-  const T odd = k - round_to_integer<T>(k - T(0.5), T(round_magic_2(precision)));      // k mod 2
-  const T k_mod_4 = k - round_to_integer<T>(k - T(1.5), T(round_magic_4(precision)));  // 0 to 3
+  const T odd = k - round_to_integer<T>(k - T(0.5), T(round_magic(precision) * Real(2)));      // k mod 2
+  const T k_mod_4 = k - round_to_integer<T>(k - T(1.5), T(round_magic(precision) * Real(4)));  // 0 to 3
   const T sign = (T(1) + odd) - k_mod_4;  // 1 for k mod 4 = 0 or 1, -1 for 2 or 3
   const T sign_odd = sign * odd;          // the signed multipliers are ready long before s and c
   const T sign_even = sign - sign_odd;

@@ -1,6 +1,8 @@
 // flightsim::sym - the differentiation rules (one switch over Op) and the memoized JVP.
 #include "generator/sym/differentiate.h"
 
+#include <unordered_map>
+
 #include "generator/sym/check.h"
 #include "generator/sym/traversal.h"
 
@@ -46,24 +48,31 @@ std::vector<ExprId> directional_derivative(Graph& graph, std::span<const ExprId>
                                            const std::map<ExprId, ExprId>& seeds) {
   const ExprId zero = graph.constant(0.0);
   const std::vector<ExprId> order = reachable_nodes(graph, roots);
-  std::vector<ExprId> tangent(graph.size(), zero);  // memo indexed by ExprId; sized before the pass appends
+  // The nonzero tangents by node. Sparse: a Jacobian calls this once per column, and a table the size
+  // of the whole graph each time cost more than the rules (callgrind).
+  std::unordered_map<std::uint32_t, ExprId> tangent;
+  tangent.reserve(order.size());
+  const auto tangent_of = [&tangent, zero](ExprId id) {
+    const auto found = tangent.find(id.value);
+    return found == tangent.end() ? zero : found->second;
+  };
   for (const ExprId id : order) {
     const Node node = graph.node(id);
     if (node.op == Op::Constant) continue;
     if (node.op == Op::Symbol) {
       const auto seed = seeds.find(id);
-      if (seed != seeds.end()) tangent[id.value] = seed->second;
+      if (seed != seeds.end()) tangent.emplace(id.value, seed->second);
       continue;
     }
     const int arity = traits(node.op).arity;
-    const ExprId da = tangent[node.a.value];
-    const ExprId db = arity == 2 ? tangent[node.b.value] : zero;
+    const ExprId da = tangent_of(node.a);
+    const ExprId db = arity == 2 ? tangent_of(node.b) : zero;
     if (da == zero && db == zero) continue;  // constant along this direction
-    tangent[id.value] = tangent_rule(graph, id, da, db);
+    tangent.emplace(id.value, tangent_rule(graph, id, da, db));
   }
   std::vector<ExprId> result;
   result.reserve(roots.size());
-  for (const ExprId root : roots) result.push_back(tangent[root.value]);
+  for (const ExprId root : roots) result.push_back(tangent_of(root));
   return result;
 }
 

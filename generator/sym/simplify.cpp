@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <optional>
+#include <unordered_map>
 #include <utility>
 
 #include "generator/sym/traversal.h"
@@ -57,10 +58,14 @@ void add_term(Polynomial& p, const Monomial& m, double coefficient) {
   if (sum == 0.0) p.erase(m);
 }
 
-Polynomial times(const Graph& graph, const Polynomial& a, const Polynomial& b) {
+/// a b, or nullopt as soon as the product has more than `max_terms` monomials: a form past the
+/// limit is dropped anyway, and finishing a product of two large forms was most of the pass's time.
+std::optional<Polynomial> times(const Graph& graph, const Polynomial& a, const Polynomial& b, std::size_t max_terms) {
   Polynomial out(a.key_comp());
-  for (const auto& [ma, ca] : a)
+  for (const auto& [ma, ca] : a) {
     for (const auto& [mb, cb] : b) add_term(out, multiply(graph, ma, mb), ca * cb);
+    if (out.size() > max_terms) return std::nullopt;
+  }
   return out;
 }
 
@@ -77,38 +82,47 @@ Polynomial monomial(const Graph& graph, Monomial m, double coefficient) {
 
 Polynomial atom(const Graph& graph, ExprId id) { return monomial(graph, Monomial{{id, 1}}, 1.0); }
 
-/// Normal forms of every node reachable from `root`, computed children-first (post-order)
-/// (no recursion, so a deep graph cannot overflow the stack); nullopt marks a node whose form grew
-/// past the term limit or has such a node below it.
-std::optional<Polynomial> normalize(const Graph& graph, ExprId root, std::size_t max_terms) {
-  std::vector<std::optional<Polynomial>> form(graph.size());
-  for (const ExprId id : reachable_nodes(graph, std::span(&root, 1))) {
+/// Normal forms of every node reachable from `roots`, computed children-first (post-order)
+/// (no recursion, so a deep graph cannot overflow the stack), each once however many roots share it;
+/// nullopt marks a node whose form grew past the term limit or has such a node below it. Keyed by
+/// node: a table the size of the graph would cost more to clear than the few nodes below the roots.
+using NormalForms = std::unordered_map<std::uint32_t, std::optional<Polynomial>>;
+
+NormalForms normalize(const Graph& graph, std::span<const ExprId> roots, std::size_t max_terms) {
+  const std::vector<ExprId> order = reachable_nodes(graph, roots);
+  NormalForms form;
+  form.reserve(order.size());
+  const auto form_of = [&form](ExprId id) -> const std::optional<Polynomial>& { return form.at(id.value); };
+  for (const ExprId id : order) {
     const Node& n = graph.node(id);
-    const auto& a = form[n.a.value];
-    const auto& b = form[n.b.value];
     std::optional<Polynomial> out;
     switch (n.op) {
       case Op::Constant: out = monomial(graph, Monomial{}, n.payload); break;
       case Op::Add:
-      case Op::Sub:
+      case Op::Sub: {
+        const auto& a = form_of(n.a);
+        const auto& b = form_of(n.b);
         if (!a || !b) break;
         out = *a;
         for (const auto& [m, c] : *b) add_term(*out, m, n.op == Op::Add ? c : -c);
         break;
+      }
       case Op::Neg:
-        if (a) out = scaled(*a, -1.0);
+        if (const auto& a = form_of(n.a)) out = scaled(*a, -1.0);
         break;
-      case Op::Mul:
-        if (a && b) out = times(graph, *a, *b);
+      case Op::Mul: {
+        const auto& a = form_of(n.a);
+        const auto& b = form_of(n.b);
+        if (a && b) out = times(graph, *a, *b, max_terms);
         break;
+      }
       case Op::IntPow: {
         const int exponent = static_cast<int>(n.payload);
         if (exponent < 0 || exponent > 4) {
           out = atom(graph, id);
-        } else if (a) {
-          Polynomial power = monomial(graph, Monomial{}, 1.0);
-          for (int i = 0; i < exponent; ++i) power = times(graph, power, *a);
-          out = std::move(power);
+        } else if (const auto& a = form_of(n.a)) {
+          out = monomial(graph, Monomial{}, 1.0);
+          for (int i = 0; i < exponent && out; ++i) out = times(graph, *out, *a, max_terms);
         }
         break;
       }
@@ -120,9 +134,9 @@ std::optional<Polynomial> normalize(const Graph& graph, ExprId root, std::size_t
       case Op::CopySign: out = atom(graph, id); break;
     }
     if (out && out->size() > max_terms) out.reset();
-    form[id.value] = std::move(out);
+    form.emplace(id.value, std::move(out));
   }
-  return form[root.value];
+  return form;
 }
 
 /// Replaces cos(x)^k (k >= 2) by cos(x)^(k-2) (1 - sin(x)^2) wherever sin(x) also occurs, until no
@@ -170,10 +184,12 @@ ExprId rebuild(Graph& graph, const Polynomial& p) {
 }  // namespace
 
 std::vector<ExprId> simplify_trig(Graph& graph, std::span<const ExprId> roots, int max_terms) {
+  // The forms are taken before any rewrite adds nodes, and the rewrites run root by root.
+  const NormalForms form = normalize(graph, roots, static_cast<std::size_t>(max_terms));
   std::vector<ExprId> out;
   out.reserve(roots.size());
   for (const ExprId root : roots) {
-    const auto normal = normalize(graph, root, static_cast<std::size_t>(max_terms));
+    const auto& normal = form.at(root.value);
     out.push_back(normal ? rebuild(graph, apply_pythagoras(graph, *normal)) : root);
   }
   return out;

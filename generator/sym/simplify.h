@@ -16,9 +16,9 @@
 namespace flightsim::sym {
 
 /// Roots rewritten with sin(x)^2 + cos(x)^2 = 1 applied wherever sin(x) and cos(x)^2 meet in a
-/// polynomial (cos(x)^2 is eliminated in favour of 1 - sin(x)^2). Expressions whose normal form
-/// would exceed `max_terms` monomials are returned unchanged. The result equals the input for all
-/// real values of the symbols.
+/// polynomial (cos(x)^2 is eliminated in favour of 1 - sin(x)^2). Expressions whose normal form,
+/// or a product on the way to it, would exceed `max_terms` monomials are returned unchanged. The
+/// result equals the input for all real values of the symbols.
 std::vector<ExprId> simplify_trig(Graph& graph, std::span<const ExprId> roots, int max_terms = 256);
 
 template <int R, int C>

@@ -91,6 +91,22 @@ flightsim_add_codegen_cli_test("--functions emits a named scan kernel" 0
 flightsim_add_codegen_cli_test("--functions naming an unknown function exits 2 listing the known ones" 2
   ARGS --config ${codegen_cli_limits} --functions leg_lengths,frobnicate --report
   STDERR "no function 'frobnicate'.*leg_jacobian")
+# A selection emits its functions as the full solver does: baked, parameterized, float.
+foreach(case
+    "baked|leg_rates,inverse_dynamics|solve_6x6,leg_rates,inverse_dynamics|leg_lengths,mass_matrix,energy,workspace_margin|"
+    "parameterized|forward_dynamics,energy|forward_dynamics,energy|inverse_dynamics,leg_lengths,mass_matrix|--parameterized"
+    "float|workspace_margin,gimbal_determinant|workspace_margin,gimbal_determinant|leg_rates,stroke_margin|--scalar,float")
+  string(REPLACE "|" ";" fields "${case}")
+  list(GET fields 0 label)
+  list(GET fields 1 selection)
+  list(GET fields 2 expected)
+  list(GET fields 3 absent)
+  list(GET fields 4 extra)
+  add_test(NAME "codegen_cli: --functions ${selection} (${label}) emits each function as the full solver does"
+    COMMAND ${CMAKE_COMMAND} -DGENERATOR=$<TARGET_FILE:flightsim-codegen> -DWORK_DIR=${codegen_cli_dir}/selection_${label}
+            -DCONFIG=${codegen_cli_limits} -DSELECTION=${selection} -DEXPECTED=${expected} -DABSENT=${absent}
+            -DEXTRA_ARGS=${extra} -P ${CMAKE_CURRENT_SOURCE_DIR}/codegen/codegen_selection_case.cmake)
+endforeach()
 flightsim_add_codegen_cli_test("--functions without --config exits 2" 2
   ARGS --functions leg_lengths --report STDERR "needs --config")
 flightsim_add_codegen_cli_test("an unknown --schedule exits 2 naming the choices" 2

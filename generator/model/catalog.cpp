@@ -1,10 +1,12 @@
 // flightsim::model - the catalog as a table: each row is one generated function (name, doc, inputs,
 // outputs, calls) whose values come from kinematics, assembly_mode and dynamics; nothing is derived
-// here. A new function is one new row in kinematics_functions or dynamics_functions.
+// here. A new function is one new row in kinematics_rows or dynamics_rows. Rows are built only when
+// selected, and the model pieces they share (SharedPiece) only when a built row reads them.
 #include "generator/model/catalog.h"
 
 #include <algorithm>
 #include <array>
+#include <functional>
 #include <set>
 #include <string_view>
 
@@ -17,7 +19,9 @@
 #include "generator/model/assembly_mode.h"
 #include "generator/model/dynamics.h"
 #include "generator/model/kinematics.h"
+#include "generator/model/shared_piece.h"
 #include "generator/model/workspace_margin.h"
+#include "generator/sym/check.h"
 #include "generator/sym/geometry_branch_free.h"
 
 namespace flightsim::model {
@@ -30,6 +34,36 @@ using codegen::input;
 using codegen::output;
 using codegen::scalar_output;
 using codegen::vector_of;
+
+/// What a row derives when it is built: its outputs, and the calls they read.
+struct Body {
+  std::vector<Argument> outputs;
+  std::vector<codegen::Call> calls = {};
+};
+
+/// One catalog row: a function's name, doc and inputs, how to derive its body, and the functions the
+/// body calls (known before it is derived, so that a selection keeps its callees; checked after).
+struct Row {
+  std::string name;
+  std::string doc;
+  std::vector<Argument> inputs;
+  std::function<Body()> body;
+  std::vector<std::string> callees = {};
+};
+
+/// A row whose spec is cheap to build up front (its values are calls' results): its callees are its calls'.
+Row prebuilt(FunctionSpec spec) {
+  std::vector<std::string> callees;
+  for (const codegen::Call& call : spec.calls) callees.push_back(call.callee);
+  return {std::move(spec.name), std::move(spec.doc), std::move(spec.inputs),
+          [body = Body{std::move(spec.outputs), std::move(spec.calls)}] { return body; }, std::move(callees)};
+}
+
+/// The leg pieces the kinematic and dynamic rows share.
+struct LegPieces {
+  SharedPiece<Legs> legs;
+  SharedPiece<sym::Matrix<6, 6>> jacobian;
+};
 
 /// One Newton-Raphson step pose <- pose - J(pose)^-1 (L(pose) - legs), written as calls of leg_lengths,
 /// leg_jacobian and solve_6x6: one copy of each in firmware, shared with inverse_dynamics' solve.
@@ -94,8 +128,8 @@ bool on_request(const std::string& name) { return std::ranges::find(kOnRequest, 
 /// workspace_margin in the parts a scan asks for separately, so that it pays for the limits its file
 /// states and for kappa only where it needs it: the leg strokes alone, every limit but the condition
 /// number, and 1 / kappa (the condition limit is max_condition * inverse_condition - 1, index 33).
-std::vector<FunctionSpec> scan_functions(sym::Graph& g, const ModelParameters& p, const Coordinates& c,
-                                         const Legs& legs, const Argument& pose_in) {
+std::vector<Row> scan_rows(sym::Graph& g, const ModelParameters& p, const Coordinates& c,
+                           const SharedPiece<Legs>& legs_at_q, const Argument& pose_in) {
   LimitParameters geometric = *p.limits;
   geometric.max_condition.reset();
   LimitParameters stroke = geometric;
@@ -103,12 +137,11 @@ std::vector<FunctionSpec> scan_functions(sym::Graph& g, const ModelParameters& p
   stroke.platform_joint_angle.reset();
   stroke.leg_diameter.reset();
   const auto margin_row = [&](std::string name, std::string doc, const LimitParameters& limits) {
-    const WorkspaceMargin m = workspace_margin(g, p, limits, c, legs);
-    return FunctionSpec{std::move(name),
-                        std::move(doc),
-                        {pose_in},
-                        {scalar_output("margin", m.margin, "smallest normalised margin, >= 0 inside", "1"),
-                         scalar_output("limit", m.limit, "its limit index (an exact integer)", "1")}};
+    return Row{std::move(name), std::move(doc), {pose_in}, [&g, &p, &c, legs_at_q, limits] {
+                 const WorkspaceMargin m = workspace_margin(g, p, limits, c, *legs_at_q);
+                 return Body{{scalar_output("margin", m.margin, "smallest normalised margin, >= 0 inside", "1"),
+                              scalar_output("limit", m.limit, "its limit index (an exact integer)", "1")}};
+               }};
   };
   return {
       margin_row("stroke_margin", "workspace_margin over the leg strokes alone (limits 0..5).", stroke),
@@ -122,40 +155,43 @@ std::vector<FunctionSpec> scan_functions(sym::Graph& g, const ModelParameters& p
                    "of one-sided Jacobi as workspace_margin's condition limit.",
                    sym::kJacobiSweeps),
        {pose_in},
-       {scalar_output("inverse", inverse_condition(g, p, legs), "sigma_min / sigma_max", "1")}}};
+       [&g, &p, legs_at_q] {
+         return Body{{scalar_output("inverse", inverse_condition(g, p, *legs_at_q), "sigma_min / sigma_max", "1")}};
+       }}};
 }
 
 /// The pose-only functions: legs, their rates, the Jacobian, forward kinematics and the assembly mode.
-std::vector<FunctionSpec> kinematics_functions(sym::Graph& g, const ModelParameters& p, const Coordinates& c) {
+std::vector<Row> kinematics_rows(sym::Graph& g, const ModelParameters& p, const Coordinates& c,
+                                 const LegPieces& leg_pieces) {
   const sym::Vector<6> pose = vector_part<6>(c.q), pose_rate = vector_part<6>(c.qd), pose_acc = vector_part<6>(c.qdd);
-  const Legs legs_at_q = legs(g, p, c);
-  const sym::Matrix<6, 6> jacobian = leg_jacobian(legs_at_q, c);
-  const LegRates rates = leg_rates(legs_at_q, c);
+  const SharedPiece<Legs>& legs_at_q = leg_pieces.legs;
+  const SharedPiece<sym::Matrix<6, 6>>& jacobian = leg_pieces.jacobian;
+  const SharedPiece<LegRates> rates([legs_at_q, &c] { return leg_rates(*legs_at_q, c); });
   const sym::Vector<6> measured = sym::symbol_vector<6>(g, "L"), guess = sym::symbol_vector<6>(g, "guess");
   const Argument pose_in =
       input("pose", pose, "platform pose q1..q6 (position of A in B, then X-Y-Z angles)", "m, rad");
   const Argument rate_in = input("pose_rate", pose_rate, "pose rates qd1..qd6", "m/s, rad/s");
   const Argument acc_in = input("pose_acc", pose_acc, "pose accelerations qdd1..qdd6", "m/s^2, rad/s^2");
   const Argument legs_in = input("legs", measured, "measured leg lengths L1..L6", "m");
-  std::vector<FunctionSpec> rows{
+  std::vector<Row> rows{
       {"leg_lengths",
        "Leg lengths L_i = |p + R_P a_i - b_i| (docs/model.md, Kinematics).",
        {pose_in},
-       {output("lengths", legs_at_q.length, "leg lengths L1..L6", "m")}},
+       [legs_at_q] { return Body{{output("lengths", legs_at_q->length, "leg lengths L1..L6", "m")}}; }},
       {"leg_jacobian",
        "Leg Jacobian dL/d(q1..q6), derived symbolically.",
        {pose_in},
-       {output("jacobian", jacobian, "row i: gradient of L_i", "m/m, m/rad")}},
+       [jacobian] { return Body{{output("jacobian", *jacobian, "row i: gradient of L_i", "m/m, m/rad")}}; }},
       {"leg_rates",
        "Leg rates dL/dt, the time derivative of leg_lengths.",
        {pose_in, rate_in},
-       {output("rates", rates.rate, "leg rates Ld1..Ld6", "m/s")}},
+       [rates] { return Body{{output("rates", rates->rate, "leg rates Ld1..Ld6", "m/s")}}; }},
       {"leg_accelerations",
        "Leg accelerations d2L/dt2, the second time derivative of leg_lengths.",
        {pose_in, rate_in, acc_in},
-       {output("accelerations", rates.acceleration, "Ldd1..Ldd6", "m/s^2")}},
-      forward_kinematics_step(g, pose, measured, legs_in, pose_in),
-      forward_kinematics(g, legs_in, input("guess", guess, "starting pose", "m, rad")),
+       [rates] { return Body{{output("accelerations", rates->acceleration, "Ldd1..Ldd6", "m/s^2")}}; }},
+      prebuilt(forward_kinematics_step(g, pose, measured, legs_in, pose_in)),
+      prebuilt(forward_kinematics(g, legs_in, input("guess", guess, "starting pose", "m, rad"))),
       {"assembly_mode_ok",
        "Signed margin of the machine's own assembly mode at `pose`: > 0 inside it, 1 at home. The smallest of\n"
        "det N(pose) / det N(home) (N: the leg lines' Pluecker rows (s_i, R_P a_i x s_i); its sign changes only\n"
@@ -163,10 +199,12 @@ std::vector<FunctionSpec> kinematics_functions(sym::Graph& g, const ModelParamet
        "plane) and (R_P e_z).e_z (platform not turned over). Check it on every forward_kinematics result.\n"
        "The min is branch-free; within a few ulps of the border it may give 0, never the wrong sign.",
        {pose_in},
-       {scalar_output("margin", assembly_mode_margin(g, p, c, legs_at_q), "assembly-mode margin, > 0 inside", "1")}},
+       [&g, &p, &c, legs_at_q] {
+         return Body{{scalar_output("margin", assembly_mode_margin(g, p, c, *legs_at_q),
+                                    "assembly-mode margin, > 0 inside", "1")}};
+       }},
   };
   if (!p.limits) return rows;  // a baked file without leg limits has no workspace
-  const WorkspaceMargin margin = workspace_margin(g, p, *p.limits, c, legs_at_q);
   rows.push_back(
       {"workspace_margin",
        fmt::format("Smallest normalised margin to the workspace limits (docs/model.md, Workspace), >= 0 inside all of\n"
@@ -182,40 +220,37 @@ std::vector<FunctionSpec> kinematics_functions(sym::Graph& g, const ModelParamet
                        : "those of the parameter file this solver was generated from",
                    sym::kJacobiSweeps),
        {pose_in},
-       {scalar_output("margin", margin.margin, "smallest normalised margin, >= 0 inside", "1"),
-        scalar_output("limit", margin.limit, "its limit index 0..33 (an exact integer)", "1")}});
-  for (FunctionSpec& f : scan_functions(g, p, c, legs_at_q, pose_in)) rows.push_back(std::move(f));
+       [&g, &p, &c, legs_at_q] {
+         const WorkspaceMargin margin = workspace_margin(g, p, *p.limits, c, *legs_at_q);
+         return Body{{scalar_output("margin", margin.margin, "smallest normalised margin, >= 0 inside", "1"),
+                      scalar_output("limit", margin.limit, "its limit index 0..33 (an exact integer)", "1")}};
+       }});
+  for (Row& row : scan_rows(g, p, c, legs_at_q, pose_in)) rows.push_back(std::move(row));
   return rows;
 }
 
 /// The functions of the equations of motion for a machine with `Rings` rings (N = 6 + Rings coordinates).
 template <int Rings>
-std::vector<FunctionSpec> dynamics_functions(sym::Graph& g, const ModelParameters& p, const Coordinates& c) {
-  constexpr int N = 6 + Rings;
+std::vector<Row> dynamics_rows(sym::Graph& g, const ModelParameters& p, const Coordinates& c,
+                               const LegPieces& leg_pieces) {
+  static constexpr int N = 6 + Rings;  // static: the rows' builders read it without capturing it
   const sym::Vector<N> q = vector_part<N>(c.q), qd = vector_part<N>(c.qd), qdd = vector_part<N>(c.qdd);
-  const Legs legs_at_q = legs(g, p, c);
-  const BodyMotion motion = body_motion(p, c);
-  const LegForceSystem system = leg_force_system(p, legs_at_q, motion);
-  const EquationsOfMotion<N> eom = equations_of_motion<N>(p, c, motion, leg_jacobian(legs_at_q, c));
+  const SharedPiece<Legs>& legs_at_q = leg_pieces.legs;
+  const SharedPiece<BodyMotion> motion([&p, &c] { return body_motion(p, c); });
+  const SharedPiece<EquationsOfMotion<N>> eom(
+      [&p, &c, motion, jacobian = leg_pieces.jacobian] { return equations_of_motion<N>(p, c, *motion, *jacobian); });
   const sym::Vector<6> leg_force_in = sym::symbol_vector<6>(g, "F");
   std::vector<sym::Expr> ring_torque_in;
   for (int k = 0; k < Rings; ++k) ring_torque_in.push_back(sym::symbol(g, fmt::format("M{}", k + 1)));
-  const sym::Vector<N> qdd_under_efforts = accelerations(eom, efforts<N>(leg_force_in, ring_torque_in));
-  const sym::Vector<1> e(g, {energy(p, motion)});
   const Argument forces = call_result<6>(g, "leg_forces", "force");
-  const codegen::Call solve_forces{
-      "solve_6x6", {output("A", system.matrix, "", ""), output("b", system.rhs, "", "")}, forces};
 
   const std::string q_doc = coordinates_doc(Rings);
   const Argument q_in = input("q", q, q_doc, "m, rad");
   const Argument qd_in = input("qd", qd, fmt::format("rates qd1..qd{}", N), "m/s, rad/s");
   const Argument qdd_in = input("qdd", qdd, fmt::format("accelerations qdd1..qdd{}", N), "m/s^2, rad/s^2");
   const Argument f_in = input("F", leg_force_in, "leg forces F1..F6, > 0 pushes the platform away", "N");
-  std::vector<Argument> id_outputs{output("F", vector_of<6>(g, forces), "leg forces F1..F6", "N")};
   std::vector<Argument> fd_inputs{q_in, qd_in, f_in};
   if constexpr (Rings > 0) {
-    const sym::Vector<Rings> torques = vector_part<Rings>(ring_torques(p, motion));
-    id_outputs.push_back(output("M", torques, fmt::format("ring torques M1..M{}", Rings), "N m"));
     fd_inputs.push_back(
         input("M", vector_part<Rings>(ring_torque_in), fmt::format("ring motor torques M1..M{}", Rings), "N m"));
   }
@@ -225,58 +260,109 @@ std::vector<FunctionSpec> dynamics_functions(sym::Graph& g, const ModelParameter
        "the\n"
        "rings' reaction (branch-free Householder solve), and ring torques carrying the outboard rings.",
        {q_in, qd_in, qdd_in},
-       std::move(id_outputs),
-       {solve_forces}},
+       [&g, &p, legs_at_q, motion, forces] {
+         const LegForceSystem system = leg_force_system(p, *legs_at_q, *motion);
+         Body body{{output("F", vector_of<6>(g, forces), "leg forces F1..F6", "N")},
+                   {{"solve_6x6", {output("A", system.matrix, "", ""), output("b", system.rhs, "", "")}, forces}}};
+         if constexpr (Rings > 0) {
+           const sym::Vector<Rings> torques = vector_part<Rings>(ring_torques(p, *motion));
+           body.outputs.push_back(output("M", torques, fmt::format("ring torques M1..M{}", Rings), "N m"));
+         }
+         return body;
+       },
+       {"solve_6x6"}},
       {"mass_matrix",
        "Mass matrix M(q) = dQ/dqdd of the generalised forces (symmetric positive definite).",
        {q_in},
-       {output("mass", eom.mass, fmt::format("{0}x{0} mass matrix in q coordinates", N), "kg, kg m, kg m^2")}},
+       [eom] {
+         return Body{
+             {output("mass", eom->mass, fmt::format("{0}x{0} mass matrix in q coordinates", N), "kg, kg m, kg m^2")}};
+       }},
       {"forward_dynamics",
        fmt::format("Accelerations qdd from M(q) qdd + h(q, qd) = (J_L^T F{}) (docs/model.md, Dynamics),\n"
                    "solved by a branch-free LDL^T factorisation of the mass matrix.",
                    torque_list(Rings)),
        std::move(fd_inputs),
-       {output("qdd", qdd_under_efforts, fmt::format("accelerations qdd1..qdd{}", N), "m/s^2, rad/s^2")}},
+       [eom, leg_force_in, ring_torque_in] {
+         const sym::Vector<N> qdd_under_efforts = accelerations(*eom, efforts<N>(leg_force_in, ring_torque_in));
+         return Body{{output("qdd", qdd_under_efforts, fmt::format("accelerations qdd1..qdd{}", N), "m/s^2, rad/s^2")}};
+       }},
       {"bias_forces",
        "Velocity and gravity terms h(q, qd) = Q(q, qd, 0).",
        {q_in, qd_in},
-       {output("bias", eom.bias, fmt::format("h1..h{}", N), "N, N m")}},
+       [eom] { return Body{{output("bias", eom->bias, fmt::format("h1..h{}", N), "N, N m")}}; }},
       {"energy",
        "Total energy E (kinetic + potential, docs/model.md power balance).",
        {q_in, qd_in},
-       {output("energy", e, "E", "J")}},
+       [&g, &p, motion] { return Body{{output("energy", sym::Vector<1>(g, {energy(p, *motion)}), "E", "J")}}; }},
   };
 }
 
 /// The gimbal singularity measure of a three-ring turntable.
-FunctionSpec gimbal_determinant_function(const ModelParameters& p, const Coordinates& c) {
+Row gimbal_determinant_row(const ModelParameters& p, const Coordinates& c) {
   return {"gimbal_determinant",
           "Gimbal singularity measure det W, W = [R_P u_1, R_1 u_2, R_2 u_3] (the rings' joint axes in B as\n"
           "columns, docs/model.md): 0 where the ring-rate map loses rank, |det W| <= 1 (unit axes). For the\n"
           "default axes x, y, z it equals cos q8.",
           {input("q", vector_part<9>(c.q), coordinates_doc(3), "m, rad")},
-          {scalar_output("det", gimbal_determinant(p, c), "det W", "1")}};
+          [&p, &c] { return Body{{scalar_output("det", gimbal_determinant(p, c), "det W", "1")}}; }};
 }
 
-/// Every solver function for `Rings` rings, built in `g` from parameters `p` (symbols or constants);
-/// the dynamics only when the parameters have a platform body.
-template <int Rings>
-std::vector<FunctionSpec> solver_functions(sym::Graph& g, const ModelParameters& p, bool with_dynamics) {
-  const Coordinates c = make_coordinates(g, Rings);
-  std::vector<FunctionSpec> specs{codegen::solve_6x6_spec(g)};
-  for (FunctionSpec& f : kinematics_functions(g, p, c)) specs.push_back(std::move(f));
-  if constexpr (Rings == 3) specs.push_back(gimbal_determinant_function(p, c));
-  if (with_dynamics)
-    for (FunctionSpec& f : dynamics_functions<Rings>(g, p, c)) specs.push_back(std::move(f));
+/// The specs of the rows that `names` selects, and of the rows they call; every row but the
+/// on-request ones when `names` is empty. Throws codegen::Error naming an unknown function and listing
+/// the known ones. Only these rows are built.
+std::vector<FunctionSpec> build_selected(const std::vector<Row>& rows, const std::vector<std::string>& names) {
+  std::set<std::string> keep;
+  for (const std::string& name : names) {
+    if (std::ranges::none_of(rows, [&](const Row& row) { return row.name == name; })) {
+      std::string known;
+      for (const Row& row : rows) known += (known.empty() ? "" : ", ") + row.name;
+      throw codegen::Error(fmt::format("--functions: this solver has no function '{}'; it has {}", name, known));
+    }
+    keep.insert(name);
+  }
+  if (names.empty())
+    for (const Row& row : rows)
+      if (!on_request(row.name)) keep.insert(row.name);
+  // A callee precedes its callers: one pass from the back collects the callees of callees too.
+  for (auto row = rows.rbegin(); row != rows.rend(); ++row)
+    if (keep.contains(row->name)) keep.insert(row->callees.begin(), row->callees.end());
+  std::vector<FunctionSpec> specs;
+  for (const Row& row : rows) {
+    if (!keep.contains(row.name)) continue;
+    Body body = row.body();
+    for (const codegen::Call& call : body.calls)
+      FLIGHTSIM_CHECK(std::ranges::find(row.callees, call.callee) != row.callees.end(),
+                      "catalog: a row calls a function it does not list among its callees");
+    specs.push_back({row.name, row.doc, row.inputs, std::move(body.outputs), std::move(body.calls)});
+  }
   return specs;
 }
 
-std::vector<FunctionSpec> solver_functions(sym::Graph& g, const ModelParameters& p, bool with_dynamics) {
+/// The selected solver functions for `Rings` rings, built in `g` from parameters `p` (symbols or
+/// constants); the dynamics only when the parameters have a platform body.
+template <int Rings>
+std::vector<FunctionSpec> solver_functions(sym::Graph& g, const ModelParameters& p, bool with_dynamics,
+                                           const std::vector<std::string>& names) {
+  const Coordinates c = make_coordinates(g, Rings);
+  const SharedPiece<Legs> legs_at_q([&g, &p, &c] { return legs(g, p, c); });
+  const LegPieces leg_pieces{legs_at_q,
+                             SharedPiece<sym::Matrix<6, 6>>([legs_at_q, &c] { return leg_jacobian(*legs_at_q, c); })};
+  std::vector<Row> rows{prebuilt(codegen::solve_6x6_spec(g))};
+  for (Row& row : kinematics_rows(g, p, c, leg_pieces)) rows.push_back(std::move(row));
+  if constexpr (Rings == 3) rows.push_back(gimbal_determinant_row(p, c));
+  if (with_dynamics)
+    for (Row& row : dynamics_rows<Rings>(g, p, c, leg_pieces)) rows.push_back(std::move(row));
+  return build_selected(rows, names);
+}
+
+std::vector<FunctionSpec> solver_functions(sym::Graph& g, const ModelParameters& p, bool with_dynamics,
+                                           const std::vector<std::string>& names) {
   switch (p.rings.size()) {
-    case 0: return solver_functions<0>(g, p, with_dynamics);
-    case 1: return solver_functions<1>(g, p, with_dynamics);
-    case 2: return solver_functions<2>(g, p, with_dynamics);
-    case 3: return solver_functions<3>(g, p, with_dynamics);
+    case 0: return solver_functions<0>(g, p, with_dynamics, names);
+    case 1: return solver_functions<1>(g, p, with_dynamics, names);
+    case 2: return solver_functions<2>(g, p, with_dynamics, names);
+    case 3: return solver_functions<3>(g, p, with_dynamics, names);
     default: throw codegen::Error(fmt::format("{} rings: a turntable has at most 3", p.rings.size()));
   }
 }
@@ -298,29 +384,6 @@ FunctionSpec leg_force_system_spec(sym::Graph& g, const ModelParameters& p) {
   return spec;
 }
 
-/// The rows of `all` that `names` selects, and the rows they call; every row but the on-request ones
-/// when `names` is empty. Throws codegen::Error naming an unknown function and listing the known ones.
-std::vector<FunctionSpec> selected(std::vector<FunctionSpec> all, const std::vector<std::string>& names) {
-  std::set<std::string> keep;
-  for (const std::string& name : names) {
-    if (std::ranges::none_of(all, [&](const FunctionSpec& f) { return f.name == name; })) {
-      std::string known;
-      for (const FunctionSpec& f : all) known += (known.empty() ? "" : ", ") + f.name;
-      throw codegen::Error(fmt::format("--functions: this solver has no function '{}'; it has {}", name, known));
-    }
-    keep.insert(name);
-  }
-  if (names.empty())
-    for (const FunctionSpec& f : all)
-      if (!on_request(f.name)) keep.insert(f.name);
-  // A callee precedes its callers: one pass from the back collects the callees of callees too.
-  for (auto f = all.rbegin(); f != all.rend(); ++f)
-    if (keep.contains(f->name))
-      for (const codegen::Call& call : f->calls) keep.insert(call.callee);
-  std::erase_if(all, [&](const FunctionSpec& f) { return !keep.contains(f.name); });
-  return all;
-}
-
 }  // namespace
 
 codegen::HeaderFunctions solver_header(const SolverOptions& options) {
@@ -337,7 +400,7 @@ codegen::HeaderFunctions solver_header(const SolverOptions& options) {
   if (options.parameterized) {
     // Params<T> always carries the masses, so the runtime-parameter solver always has the dynamics.
     const SymbolicParameters symbolic = symbolic_parameters(g, rings);
-    header.functions = selected(solver_functions(g, symbolic.values, true), options.functions);
+    header.functions = solver_functions(g, symbolic.values, true, options.functions);
     codegen::add_struct_input(g, header.functions, symbolic.argument);
     header.file.description =
         fmt::format("{}-DOF flight simulator solver; every parameter is a runtime input (Params<T>).", dof);
@@ -346,11 +409,14 @@ codegen::HeaderFunctions solver_header(const SolverOptions& options) {
   }
   const ModelParameters constants = constant_parameters(g, options.params);
   const bool with_dynamics = options.params.platform.has_value();
-  header.functions = selected(solver_functions(g, constants, with_dynamics), options.functions);
+  header.functions = solver_functions(g, constants, with_dynamics, options.functions);
   header.file.description =
       fmt::format("{}-DOF flight simulator solver with its parameters baked in as constants{}.", dof,
                   with_dynamics ? "" : " (kinematics only: the parameter file has no platform masses)");
-  if (with_dynamics) {
+  // The report's like-for-like row for inverse_dynamics (its system before the solve), when it is emitted.
+  const bool with_inverse_dynamics =
+      std::ranges::any_of(header.functions, [](const FunctionSpec& f) { return f.name == "inverse_dynamics"; });
+  if (with_inverse_dynamics) {
     header.report_only.push_back(rings == 0   ? leg_force_system_spec<0>(g, constants)
                                  : rings == 1 ? leg_force_system_spec<1>(g, constants)
                                  : rings == 2 ? leg_force_system_spec<2>(g, constants)

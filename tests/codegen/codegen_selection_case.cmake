@@ -1,0 +1,55 @@
+# `--functions`: a selection emits each of its functions with the same text as the solver of every
+# function does (the generator builds only the selected rows and the model pieces they read, and that
+# must not change what those rows emit), and leaves out the rest.
+#   -DGENERATOR=<flightsim-codegen>  -DWORK_DIR=<scratch folder>  -DCONFIG=<parameter file>
+#   -DSELECTION=<functions>  -DEXPECTED=<the functions the selection emits>  -DABSENT=<functions it
+#   must leave out>  [-DEXTRA_ARGS=<further generator options>], each comma-separated.
+foreach(list EXPECTED ABSENT EXTRA_ARGS)
+  string(REPLACE "," ";" ${list} "${${list}}")
+endforeach()
+file(REMOVE_RECURSE "${WORK_DIR}")
+foreach(run all selection)
+  set(args --config "${CONFIG}" ${EXTRA_ARGS} --out "${WORK_DIR}/${run}")
+  if(run STREQUAL "selection")
+    list(APPEND args --functions "${SELECTION}")
+  endif()
+  execute_process(COMMAND "${GENERATOR}" ${args} RESULT_VARIABLE status ERROR_VARIABLE err)
+  if(NOT status EQUAL 0)
+    message(FATAL_ERROR "flightsim-codegen ${args} exited ${status}\n${err}")
+  endif()
+  file(READ "${WORK_DIR}/${run}/solver.hpp" header_${run})
+endforeach()
+
+# The text of `function` in `header`: from its signature line to the first line that is a lone "}".
+function(function_text header function out)
+  string(REGEX MATCH "\ninline [^\n]* ${function}\\([^\n]*\n" signature "${header}")
+  if(NOT signature)
+    set(${out} "" PARENT_SCOPE)
+    return()
+  endif()
+  string(FIND "${header}" "${signature}" begin)
+  string(SUBSTRING "${header}" ${begin} -1 rest)
+  string(FIND "${rest}" "\n}\n" length)
+  string(SUBSTRING "${rest}" 0 ${length} text)
+  set(${out} "${text}" PARENT_SCOPE)
+endfunction()
+
+foreach(function IN LISTS EXPECTED)
+  function_text("${header_selection}" ${function} selected)
+  function_text("${header_all}" ${function} full)
+  if(selected STREQUAL "")
+    message(FATAL_ERROR "--functions ${SELECTION}: ${function} is missing from the selection's header")
+  endif()
+  if(NOT selected STREQUAL full)
+    message(FATAL_ERROR "--functions ${SELECTION}: ${function} differs from the full solver's\n"
+                        "--- selection:\n${selected}\n--- full solver:\n${full}")
+  endif()
+endforeach()
+foreach(function IN LISTS ABSENT)
+  function_text("${header_selection}" ${function} selected)
+  if(NOT selected STREQUAL "")
+    message(FATAL_ERROR "--functions ${SELECTION}: ${function} was emitted but not selected")
+  endif()
+endforeach()
+list(LENGTH EXPECTED count)
+message(STATUS "--functions ${SELECTION}: ${count} functions, each as the full solver emits it")

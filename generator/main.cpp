@@ -48,8 +48,10 @@ struct Generated {
   std::vector<ReportRow> report;
 };
 
-/// Schedules every function of every header and renders the headers.
-Generated schedule_and_emit(const std::vector<codegen::HeaderFunctions>& headers, const codegen::Templates& templates) {
+/// Schedules every function of every header and renders the headers; with `report`, also the
+/// report-only functions (scheduled for their operation counts alone).
+Generated schedule_and_emit(const std::vector<codegen::HeaderFunctions>& headers, const codegen::Templates& templates,
+                            bool report) {
   Generated out;
   for (const codegen::HeaderFunctions& header : headers) {
     const std::string& file = header.file.relative_path;
@@ -58,6 +60,7 @@ Generated schedule_and_emit(const std::vector<codegen::HeaderFunctions>& headers
     for (std::size_t i = 0; i < programs.size(); ++i)
       out.report.push_back({file, header.functions[i].name, programs[i].stats});
     out.files.push_back(codegen::emit_header(header.file, header.functions, programs, templates));
+    if (!report) continue;
     for (const codegen::FunctionSpec& spec : header.report_only)
       out.report.push_back({file + " (not emitted)", spec.name,
                             codegen::build_program(header.graph, spec, {}, header.file.schedule).stats});
@@ -127,7 +130,7 @@ std::vector<codegen::HeaderFunctions> headers_for(const Options& o) {
 int run(const Options& o) {
   check_names(o);
   const codegen::Templates templates = codegen::load_templates(o.templates_dir);
-  const Generated output = schedule_and_emit(headers_for(o), templates);
+  const Generated output = schedule_and_emit(headers_for(o), templates, o.report);
   if (o.report) print_report(output);
   if (!o.out_dir.empty()) {
     codegen::write_if_changed(o.out_dir, output.files);

@@ -23,7 +23,8 @@ REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 HERE = os.path.join(REPO, "benchmarks")
 sys.path.insert(0, HERE)
 sys.dont_write_bytecode = True  # no __pycache__ in the source tree
-from run_benchmarks_report import AREAS, CONFIGS, write_plot, write_results  # noqa: E402
+from run_benchmarks_report import (AREAS, CONFIGS, PEER_GENERATED, SAME_FUNCTIONS_RUN, write_plot,  # noqa: E402
+                                   write_results)
 
 
 def log(message):
@@ -272,7 +273,11 @@ def op_counts(build_dir):
 def generation_commands(build_dir, out):
     params = os.path.join(REPO, "params/default_params.json")
     params_args = ["--params", params] if os.path.exists(params) else []
-    commands = {"flightsim-codegen": [os.path.join(build_dir, "bin", "flightsim-codegen"), "--out", out]}
+    codegen = os.path.join(build_dir, "bin", "flightsim-codegen")
+    commands = {"flightsim-codegen": [codegen, "--out", out],
+                # Like for like: the functions the peers generate, for the same parameter file.
+                SAME_FUNCTIONS_RUN: [codegen, "--config", params, "--scalar", "double",
+                                     "--functions", ",".join(PEER_GENERATED), "--out", out]}
     sympy_script = os.path.join(HERE, "peers/sympy/generate_sympy_solver.py")
     if os.path.exists(sympy_script):
         commands["sympy"] = ["/usr/bin/python3", sympy_script, "--out", out, *params_args]

@@ -10,6 +10,10 @@ VARIANTS = ("generated", "generated_float", "generated_param", "reference", "sym
 FUNCTIONS = ("leg_lengths", "leg_jacobian", "leg_rates", "forward_kinematics",
              "inverse_dynamics", "forward_dynamics", "mass_matrix")
 PEER_FUNCTIONS = ("leg_lengths", "leg_jacobian", "leg_rates", "inverse_dynamics")
+# What the SymPy and GiNaC generators write (their forward_kinematics is a fixed Newton loop around
+# their leg_lengths and leg_jacobian), and the generation run that asks flightsim-codegen for the same.
+PEER_GENERATED = PEER_FUNCTIONS + ("forward_kinematics",)
+SAME_FUNCTIONS_RUN = "flightsim-codegen, the peers' functions"
 # Hand-written sections of RESULTS.md: the script rewrites everything else and keeps what lies between
 # `<!-- keep:NAME:begin -->` and `<!-- keep:NAME:end -->`, or writes the placeholder when there is none.
 KEPT_SECTIONS = {
@@ -115,10 +119,13 @@ def goal_section(data):
         lines.append(f"| op count of `{function}` ≤ {OPS_GOAL} × SymPy's | {fmt_ratio(u)} same ruler; "
                      f"{fmt_ratio(r)} as each tool reports | {verdict([u], OPS_GOAL)} |")
     gen = data["generation"]
-    g = ratio(gen.get("flightsim-codegen", {}).get("wall", {}).get("median"),
-              gen.get("ginac", {}).get("wall", {}).get("median"))
-    lines += [f"| generation wall time ≤ {GENERATION_GOAL} × GiNaC's | {fmt_ratio(g)} | "
-              f"{verdict([g], GENERATION_GOAL)} |", ""]
+    wall = {name: gen.get(name, {}).get("wall", {}).get("median") for name in gen}
+    same = ratio(wall.get(SAME_FUNCTIONS_RUN), wall.get("ginac"))
+    whole = ratio(wall.get("flightsim-codegen"), wall.get("ginac"))
+    # The verdict compares like with like: the same functions from the same parameter file.
+    lines += [f"| generation wall time ≤ {GENERATION_GOAL} × GiNaC's | {fmt_ratio(same)} for the functions GiNaC "
+              f"writes; {fmt_ratio(whole)} for the whole model (three headers) | "
+              f"{verdict([same], GENERATION_GOAL)} |", ""]
     return lines
 
 
@@ -234,6 +241,8 @@ def generation_section(data):
     files = data["ops"].get("codegen_files", {})
     what = {"flightsim-codegen": "the whole model: " + ", ".join(f"{os.path.basename(f)} ({n} functions)"
                                                                for f, n in files.items()),
+            SAME_FUNCTIONS_RUN: "solver.hpp: " + ", ".join(PEER_GENERATED) + " (`--config default_params.json "
+                                "--scalar double --functions`) and the solve_6x6 they call",
             "sympy": "leg_lengths, leg_jacobian, leg_rates, inverse_dynamics (+ FK wrapper)",
             "ginac": "leg_lengths, leg_jacobian, leg_rates, inverse_dynamics (+ FK wrapper)"}
     base = gen.get("ginac", {}).get("wall", {}).get("median")

@@ -242,7 +242,7 @@ std::vector<Row> dynamics_rows(sym::Graph& g, const ModelParameters& p, const Co
   const sym::Vector<6> leg_force_in = sym::symbol_vector<6>(g, "F");
   std::vector<sym::Expr> ring_torque_in;
   for (int k = 0; k < Rings; ++k) ring_torque_in.push_back(sym::symbol(g, fmt::format("M{}", k + 1)));
-  const Argument forces = call_result<6>(g, "leg_forces", "force");
+  const Argument forces_per_length = call_result<6>(g, "forces_per_length", "force_per_length");  // F_i / L_i
 
   const std::string q_doc = coordinates_doc(Rings);
   const Argument q_in = input("q", q, q_doc, "m, rad");
@@ -258,12 +258,14 @@ std::vector<Row> dynamics_rows(sym::Graph& g, const ModelParameters& p, const Co
       {"inverse_dynamics",
        "Coupled Newton-Euler inverse dynamics (docs/model.md, Dynamics): leg forces from the 6x6 system of eq. 25 with "
        "the\n"
-       "rings' reaction (branch-free Householder solve), and ring torques carrying the outboard rings.",
+       "rings' reaction (branch-free Householder solve for F_i / L_i, on the columns scaled by the leg lengths),\n"
+       "and ring torques carrying the outboard rings.",
        {q_in, qd_in, qdd_in},
-       [&g, &p, legs_at_q, motion, forces] {
+       [&g, &p, legs_at_q, motion, forces_per_length] {
          const LegForceSystem system = leg_force_system(p, *legs_at_q, *motion);
-         Body body{{output("F", vector_of<6>(g, forces), "leg forces F1..F6", "N")},
-                   {{"solve_6x6", {output("A", system.matrix, "", ""), output("b", system.rhs, "", "")}, forces}}};
+         Body body{
+             {output("F", leg_forces(*legs_at_q, vector_of<6>(g, forces_per_length)), "leg forces F1..F6", "N")},
+             {{"solve_6x6", {output("A", system.matrix, "", ""), output("b", system.rhs, "", "")}, forces_per_length}}};
          if constexpr (Rings > 0) {
            const sym::Vector<Rings> torques = vector_part<Rings>(ring_torques(p, *motion));
            body.outputs.push_back(output("M", torques, fmt::format("ring torques M1..M{}", Rings), "N m"));

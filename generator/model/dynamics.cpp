@@ -81,9 +81,9 @@ LegForceSystem leg_force_system(const ModelParameters& p, const Legs& legs, cons
   LegForceSystem system{sym::Matrix<6, 6>(g), sym::Vector<6>(g)};
   for (int i = 0; i < 6; ++i) {
     const auto leg = static_cast<std::size_t>(i);
-    const sym::Vector3 moment_arm = sym::cross(legs.arm[leg], legs.unit[leg]);  // R_P a_i x s_i
+    const sym::Vector3 moment_arm = sym::cross(legs.arm[leg], legs.leg_vector[leg]);  // R_P a_i x l_i
     for (int r = 0; r < 3; ++r) {
-      system.matrix.set(r, i, legs.unit[leg][r]);
+      system.matrix.set(r, i, legs.leg_vector[leg][r]);
       system.matrix.set(r + 3, i, moment_arm[r]);
     }
   }
@@ -103,6 +103,12 @@ LegForceSystem leg_force_system(const ModelParameters& p, const Legs& legs, cons
     system.rhs.set(r + 3, moment[r]);
   }
   return system;
+}
+
+sym::Vector<6> leg_forces(const Legs& legs, const sym::Vector<6>& solution) {
+  sym::Vector<6> forces(solution.graph());
+  for (int i = 0; i < 6; ++i) forces.set(i, legs.length[i] * solution[i]);
+  return forces;
 }
 
 std::vector<sym::Expr> ring_torques(const ModelParameters& p, const BodyMotion& m) {

@@ -29,12 +29,19 @@ struct BodyMotion {
 };
 BodyMotion body_motion(const ModelParameters& p, const Coordinates& c);
 
-/// The 6x6 leg-force system A F = b (paper eq. 25, with the rings' reaction and every offset).
+/// The 6x6 leg-force system (paper eq. 25, with the rings' reaction and every offset), written for
+/// x_i = F_i / L_i: column i of A is (l_i ; R_P a_i x l_i) = L_i (s_i ; R_P a_i x s_i), so A x = b is
+/// the paper's system with its columns scaled by the leg lengths. The scaling costs nothing here (no
+/// unit vectors, six divisions fewer) and changes nothing in the solve: Householder QR is invariant to
+/// column scaling, and F_i = L_i x_i (leg_forces) is one rounding.
 struct LegForceSystem {
-  sym::Matrix<6, 6> matrix;  ///< column i: (s_i ; R_P a_i x s_i)
+  sym::Matrix<6, 6> matrix;  ///< column i: (l_i ; R_P a_i x l_i)
   sym::Vector<6> rhs;        ///< (force ; moment about A) the legs must supply
 };
 LegForceSystem leg_force_system(const ModelParameters& p, const Legs& legs, const BodyMotion& motion);
+
+/// The leg forces F_i = L_i x_i (N) from a solution x of the leg-force system.
+sym::Vector<6> leg_forces(const Legs& legs, const sym::Vector<6>& solution);
 
 /// Motor torques M_k about the ring axes R_{k-1} u_k (N·m), each carrying the rings outboard of it
 /// and the gravity moments of off-centre mass centres; one per ring.

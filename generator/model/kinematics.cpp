@@ -71,6 +71,7 @@ Legs legs(sym::Graph& g, const ModelParameters& p, const Coordinates& c) {
   const sym::Matrix3 rotation = body_frames(p, c).platform.rotation;
   Legs out{{sym::Vector3(g), sym::Vector3(g), sym::Vector3(g), sym::Vector3(g), sym::Vector3(g), sym::Vector3(g)},
            {sym::Vector3(g), sym::Vector3(g), sym::Vector3(g), sym::Vector3(g), sym::Vector3(g), sym::Vector3(g)},
+           {sym::Vector3(g), sym::Vector3(g), sym::Vector3(g), sym::Vector3(g), sym::Vector3(g), sym::Vector3(g)},
            sym::Vector<6>(g)};
   // Where a triangle of platform points closes (the semi-regular hexagons: a_1 + a_3 + a_5 = 0 and
   // a_2 + a_4 + a_6 = 0, verified on the numbers by closed_triangles), its third arm is minus the sum
@@ -87,6 +88,7 @@ Legs legs(sym::Graph& g, const ModelParameters& p, const Coordinates& c) {
     const sym::Vector3 leg = (position - hinges.base[i]) + out.arm[i];
     const sym::Expr length = sym::norm(leg);  // eq. 8: L_i = |l_i|
     out.length.set(static_cast<int>(i), length);
+    out.leg_vector[i] = leg;
     out.unit[i] = (1.0 / length) * leg;  // eq. 20: s_i = l_i / L_i
   }
   return out;

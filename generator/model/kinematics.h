@@ -30,6 +30,7 @@ sym::Vector3 ring_axis_in_base(const ModelParameters& p, const BodyFrames& frame
 /// Leg geometry at a pose: arms R_P a_i, leg vectors l_i = p + R_P a_i - b_i, lengths, unit vectors.
 struct Legs {
   std::array<sym::Vector3, 6> arm;
+  std::array<sym::Vector3, 6> leg_vector;  ///< l_i
   std::array<sym::Vector3, 6> unit;
   sym::Vector<6> length;
 };

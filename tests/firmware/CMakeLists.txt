@@ -25,8 +25,8 @@ list(JOIN firmware_flags "|" firmware_flags_arg)
 
 # The default machine as firmware generates it: --schedule size (statements depth first, fewer values
 # live at once, for an in-order core). The committed header is ordered for PCs (--schedule latency),
-# which on the M4 measured 36,352 instead of 35,770 bytes of flash (mass_matrix 1,549 -> 1,735
-# instructions, solve_6x6 674 -> 629). Copied to flightsim/default_solver.hpp, the path the firmware
+# which on the M4 measured 35,956 instead of 35,386 bytes of flash (2026-12-24; earlier mass_matrix
+# 1,549 -> 1,735 instructions, solve_6x6 674 -> 629). Copied to flightsim/default_solver.hpp, the path the firmware
 # sources include.
 flightsim_generate_solver(firmware_default_solver CONFIG ${PROJECT_SOURCE_DIR}/params/default_params.json
                           NAME default_solver NAMESPACE flightsim::gen_default SCHEDULE size)

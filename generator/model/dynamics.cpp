@@ -20,13 +20,22 @@ bool is_zero(const sym::Vector3& v) {
 
 bool same(const sym::Vector3& a, const sym::Vector3& b) { return a.ids() == b.ids(); }
 
-/// Ḣ = J_w α + ω x (J_w ω) with J_w = R J Rᵀ (MODEL.md), evaluated as R (J α_b + ω_b x J ω_b) with
-/// body-frame rates ω_b = Rᵀ ω, α_b = Rᵀ α: the same vector, without forming R J Rᵀ.
-sym::Vector3 momentum_rate(const Frame& frame, const sym::Vector3& alpha, const sym::Matrix3& inertia) {
-  const sym::Matrix3 to_body = frame.rotation.transpose();
-  const sym::Vector3 omega_b = to_body * frame.angular_velocity;
-  const sym::Vector3 alpha_b = to_body * alpha;
-  return frame.rotation * (inertia * alpha_b + sym::cross(omega_b, inertia * omega_b));
+/// Ḣ = J_w α + ω x (J_w ω) with J_w = R J Rᵀ (MODEL.md), in body coordinates: Rᵀ Ḣ = J α_b + ω_b x J ω_b,
+/// where α_b = Rᵀ α = dω_b/dt (d(R ω_b)/dt = R (ω_b x ω_b + ω̇_b)). The same vector, without forming
+/// R J Rᵀ or differentiating the world-frame rates.
+sym::Vector3 momentum_rate_in_body(const Frame& frame, const sym::Matrix3& inertia, const sym::RateMap& rates) {
+  const sym::Vector3& omega_b = frame.angular_velocity_in_body;
+  const sym::Vector3 alpha_b = sym::time_derivative(omega_b, rates);
+  return inertia * alpha_b + sym::cross(omega_b, inertia * omega_b);
+}
+
+/// Σ_{j >= k} of each ring's `terms` (vectors in the ring's own coordinates), in ring k's coordinates:
+/// the moment the motor of ring k carries, summed inward one joint at a time (v in frame j is J_j v in
+/// frame j-1), so each ring adds one elementary turn instead of a full rotation to B.
+sym::Vector3 carried_from(const BodyMotion& m, const std::vector<sym::Vector3>& terms, std::size_t k) {
+  sym::Vector3 carried = terms.back();
+  for (std::size_t j = terms.size() - 1; j > k; --j) carried = terms[j - 1] + m.frames.rings[j].joint * carried;
+  return carried;
 }
 
 /// m (r̈ − g): the force the point mass needs.
@@ -47,17 +56,15 @@ BodyMotion body_motion(const ModelParameters& p, const Coordinates& c) {
   BodyFrames frames = body_frames(p, c);
   const sym::Vector3 position = platform_position(p, c);
   const sym::Vector3 center = turntable_center(p, c, frames);
-  const sym::Vector3 center_arm = frames.platform.rotation * p.center_offset;                    // R_P d
-  const sym::Vector3 platform_arm = frames.platform.rotation * p.platform.com_offset;            // R_P c_0
-  const sym::Vector3 epsilon = sym::time_derivative(frames.platform.angular_velocity, c.rates);  // ε_P = dω_P/dt
+  const sym::Vector3 center_arm = frames.platform.rotation * p.center_offset;          // R_P d
+  const sym::Vector3 platform_arm = frames.platform.rotation * p.platform.com_offset;  // R_P c_0
   BodyMotion m{frames, moving_point(c, p.platform.mass, position + platform_arm, platform_arm),
-               {},     momentum_rate(frames.platform, epsilon, p.platform.inertia),
+               {},     momentum_rate_in_body(frames.platform, p.platform.inertia, c.rates),
                {},     {}};
   for (std::size_t k = 0; k < p.rings.size(); ++k) {
     const Frame& frame = frames.rings[k];
     const BodyParameters& body = p.rings[k].body;
-    const sym::Vector3 alpha = sym::time_derivative(frame.angular_velocity, c.rates);  // α_k = dω_k/dt
-    m.ring_momentum_rate.push_back(momentum_rate(frame, alpha, body.inertia));
+    m.ring_momentum_rate.push_back(momentum_rate_in_body(frame, body.inertia, c.rates));
     const sym::Vector3 com_arm = frame.rotation * body.com_offset;  // R_k c_k, zero for a centred ring
     const sym::Vector3 com = center + com_arm;
     // Rings with coinciding mass centres (the same expression, e.g. all at C) move as one point mass.
@@ -69,8 +76,10 @@ BodyMotion body_motion(const ModelParameters& p, const Coordinates& c) {
     }
     const PointMass own = moving_point(c, body.mass, com, center_arm + com_arm);
     if (!joined) m.ring_masses.push_back(own);
-    sym::Vector3 moment(g);  // (R_k c_k) x m_k (r̈_k - g): the ring's weight and inertia force about C
-    if (!is_zero(com_arm)) moment = sym::cross(com_arm, needed_force(p, own));
+    // Rᵀ_k ((R_k c_k) x m_k (r̈_k - g)) = c_k x Rᵀ_k m_k (r̈_k - g): the ring's weight and inertia force
+    // about C, in the ring's coordinates.
+    sym::Vector3 moment(g);
+    if (!is_zero(com_arm)) moment = sym::cross(body.com_offset, frame.rotation.transpose() * needed_force(p, own));
     m.ring_gravity_moment.push_back(moment);
   }
   return m;
@@ -87,11 +96,13 @@ LegForceSystem leg_force_system(const ModelParameters& p, const Legs& legs, cons
       system.matrix.set(r + 3, i, moment_arm[r]);
     }
   }
-  // Force: Σ m (r̈ − g) over the bodies; moment about A: Σ Ḣ + Σ (r − p) x m (r̈ − g).
+  // Force: Σ m (r̈ − g) over the bodies; moment about A: Σ Ḣ + Σ (r − p) x m (r̈ − g), the Ḣ summed in
+  // platform coordinates and turned to B once.
   const sym::Vector3 platform_force = needed_force(p, m.platform_mass);
   sym::Vector3 force = platform_force;
-  sym::Vector3 moment = m.platform_momentum_rate;
-  for (const sym::Vector3& h : m.ring_momentum_rate) moment = moment + h;
+  sym::Vector3 spin = m.platform_momentum_rate;
+  if (!m.ring_momentum_rate.empty()) spin = spin + m.frames.rings[0].joint * carried_from(m, m.ring_momentum_rate, 0);
+  sym::Vector3 moment = m.frames.platform.rotation * spin;
   for (const PointMass& point : m.ring_masses) {
     const sym::Vector3 load = needed_force(p, point);
     force = force + load;
@@ -113,14 +124,13 @@ sym::Vector<6> leg_forces(const Legs& legs, const sym::Vector<6>& solution) {
 
 std::vector<sym::Expr> ring_torques(const ModelParameters& p, const BodyMotion& m) {
   // M_k = (R_{k-1} u_k) · Σ_{j >= k} (Ḣ_j + (R_j c_j) x m_j (r̈_j - g)): the motor carries every ring
-  // outboard of it, about C on its own axis.
+  // outboard of it, about C on its own axis. In ring k's coordinates the axis is u_k itself
+  // (Rot(u_k, q) u_k = u_k), so M_k = u_k · (the carried sum in frame k).
+  std::vector<sym::Vector3> loads;
+  for (std::size_t k = 0; k < p.rings.size(); ++k) loads.push_back(m.ring_momentum_rate[k] + m.ring_gravity_moment[k]);
   std::vector<sym::Expr> torques;
-  const std::size_t n = p.rings.size();
-  for (std::size_t k = 0; k < n; ++k) {
-    sym::Vector3 carried = m.ring_momentum_rate[k] + m.ring_gravity_moment[k];
-    for (std::size_t j = k + 1; j < n; ++j) carried = carried + m.ring_momentum_rate[j] + m.ring_gravity_moment[j];
-    torques.push_back(sym::dot(ring_axis_in_base(p, m.frames, k), carried));
-  }
+  for (std::size_t k = 0; k < p.rings.size(); ++k)
+    torques.push_back(sym::dot(p.rings[k].axis, carried_from(m, loads, k)));
   return torques;
 }
 
@@ -139,9 +149,10 @@ std::vector<sym::Expr> generalized_forces(const ModelParameters& p, const Coordi
     sym::Expr sum = sym::dot(partial(m.platform_mass.velocity, rate), platform_force);
     for (std::size_t g = 0; g < m.ring_masses.size(); ++g)
       sum = sum + sym::dot(partial(m.ring_masses[g].velocity, rate), ring_forces[g]);
-    sum = sum + sym::dot(partial(m.frames.platform.angular_velocity, rate), m.platform_momentum_rate);
+    // ∂ω/∂q̇_j · Ḣ = (R ∂ω_b/∂q̇_j) · (R Rᵀ Ḣ): both in body coordinates.
+    sum = sum + sym::dot(partial(m.frames.platform.angular_velocity_in_body, rate), m.platform_momentum_rate);
     for (std::size_t k = 0; k < m.frames.rings.size(); ++k)
-      sum = sum + sym::dot(partial(m.frames.rings[k].angular_velocity, rate), m.ring_momentum_rate[k]);
+      sum = sum + sym::dot(partial(m.frames.rings[k].angular_velocity_in_body, rate), m.ring_momentum_rate[k]);
     q_force.push_back(sum);
   }
   return q_force;
@@ -196,7 +207,7 @@ FLIGHTSIM_INSTANTIATE_DYNAMICS(9)
 sym::Expr energy(const ModelParameters& p, const BodyMotion& m) {
   // E = Σ_k [½ m_k |ṙ_k|² + ½ ω_kᵀ J_kw ω_k + m_k g0 z(r_k)] (MODEL.md "General mechanisms").
   const auto rotational = [](const Frame& f, const sym::Matrix3& inertia) {
-    const sym::Vector3 omega_b = f.rotation.transpose() * f.angular_velocity;
+    const sym::Vector3& omega_b = f.angular_velocity_in_body;  // ω_kᵀ J_kw ω_k = ω_bᵀ J ω_b
     return 0.5 * sym::dot(omega_b, inertia * omega_b);
   };
   const PointMass& platform = m.platform_mass;

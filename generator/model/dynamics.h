@@ -21,11 +21,12 @@ struct PointMass {
 /// Everything the dynamics needs, derived from positions by time differentiation.
 struct BodyMotion {
   BodyFrames frames;
-  PointMass platform_mass;                        ///< the platform's mass centre r_0 = p + R_P c_0
-  std::vector<PointMass> ring_masses;             ///< the rings' mass centres r_k = c + R_k c_k, grouped
-  sym::Vector3 platform_momentum_rate;            ///< Ḣ_0 about r_0 (N·m)
-  std::vector<sym::Vector3> ring_momentum_rate;   ///< Ḣ_k about r_k (N·m)
-  std::vector<sym::Vector3> ring_gravity_moment;  ///< (R_k c_k) x m_k (r̈_k - g) about C; zero vector if c_k = 0
+  PointMass platform_mass;             ///< the platform's mass centre r_0 = p + R_P c_0
+  std::vector<PointMass> ring_masses;  ///< the rings' mass centres r_k = c + R_k c_k, grouped
+  // The rotational terms are in each body's own coordinates (Rᵀ times the B vector): see momentum_rate_in_body.
+  sym::Vector3 platform_momentum_rate;            ///< R_Pᵀ Ḣ_0, Ḣ_0 about r_0 (N·m)
+  std::vector<sym::Vector3> ring_momentum_rate;   ///< R_kᵀ Ḣ_k, Ḣ_k about r_k (N·m)
+  std::vector<sym::Vector3> ring_gravity_moment;  ///< R_kᵀ ((R_k c_k) x m_k (r̈_k - g)) about C; zero if c_k = 0
 };
 BodyMotion body_motion(const ModelParameters& p, const Coordinates& c);
 

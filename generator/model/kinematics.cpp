@@ -27,11 +27,12 @@ std::optional<sym::Matrix3> elementary_rotation(const sym::Vector3& axis, const 
 /// The frame of a ring turning by q = `angle` about `axis` (carrier frame) on `carrier`. About a
 /// coordinate axis the joint is an elementary rotation whose angular velocity is derived by
 /// differentiation (rotation.h). About any other unit axis it is Rodrigues' Rot(u, q), whose relative
-/// angular velocity is u q̇: deriving that from Ṙ Rᵀ needs |u| = 1, which the graph cannot know of symbols.
+/// angular velocity is u q̇ (in either frame, as Rot(u, q) u = u): deriving that from Rᵀ Ṙ needs
+/// |u| = 1, which the graph cannot know of symbols.
 Frame ring_frame(const Frame& carrier, const sym::Vector3& axis, const sym::Expr& angle, const sym::Expr& rate,
                  const sym::RateMap& rates) {
   if (const auto joint = elementary_rotation(axis, angle)) return compose(carrier, *joint, rates);
-  return {carrier.rotation * sym::rot_axis(axis, angle), carrier.angular_velocity + rate * (carrier.rotation * axis)};
+  return compose(carrier, sym::rot_axis(axis, angle), rate * axis);
 }
 
 }  // namespace

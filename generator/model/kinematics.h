@@ -17,7 +17,7 @@ namespace flightsim::model {
 sym::Vector3 platform_position(const ModelParameters& p, const Coordinates& c);
 
 /// Frames of the platform (R_P = Rx(q4) Ry(q5) Rz(q6)) and of the rings, outermost first
-/// (R_k = R_{k-1} Rot(u_k, q_{6+k}), R_0 = R_P), with angular velocities in B.
+/// (R_k = R_{k-1} Rot(u_k, q_{6+k}), R_0 = R_P), with angular velocities in body coordinates.
 struct BodyFrames {
   Frame platform;
   std::vector<Frame> rings;

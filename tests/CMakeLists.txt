@@ -93,7 +93,7 @@ flightsim_add_codegen_cli_test("--functions naming an unknown function exits 2 l
   STDERR "no function 'frobnicate'.*leg_jacobian")
 # A selection emits its functions as the full solver does: baked, parameterized, float.
 foreach(case
-    "baked|leg_rates,inverse_dynamics|solve_6x6,leg_rates,inverse_dynamics|leg_lengths,mass_matrix,energy,workspace_margin|"
+    "baked|leg_rates,inverse_dynamics,forward_kinematics_step|solve_6x6,leg_lengths,leg_jacobian,leg_rates,inverse_dynamics,forward_kinematics_step|forward_kinematics,mass_matrix,energy,workspace_margin|"
     "parameterized|forward_dynamics,energy|forward_dynamics,energy|inverse_dynamics,leg_lengths,mass_matrix|--parameterized"
     "float|workspace_margin,gimbal_determinant|workspace_margin,gimbal_determinant|leg_rates,stroke_margin|--scalar,float")
   string(REPLACE "|" ";" fields "${case}")
@@ -203,7 +203,7 @@ endforeach()
 flightsim_add_catch_test(crosscheck_test
   SOURCES crosscheck/kinematics_test.cpp crosscheck/dynamics_test.cpp crosscheck/trajectory_test.cpp
           crosscheck/forward_kinematics_test.cpp crosscheck/custom_solver_test.cpp crosscheck/general_mechanism_test.cpp
-          crosscheck/linear_solve_workspace_test.cpp
+          crosscheck/workspace_solves_test.cpp
   LIBRARIES flightsim_runtime crosscheck_offset_solver crosscheck_offset_solver_float ${general_mechanism_solvers})
 target_compile_definitions(crosscheck_test PRIVATE
   FLIGHTSIM_CROSSCHECK_OFFSET_PARAMS="${CMAKE_CURRENT_SOURCE_DIR}/crosscheck/offset_params.json"

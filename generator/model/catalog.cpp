@@ -23,6 +23,7 @@
 #include "generator/model/workspace_margin.h"
 #include "generator/sym/check.h"
 #include "generator/sym/geometry_branch_free.h"
+#include "generator/sym/linear_solve.h"
 
 namespace flightsim::model {
 namespace {
@@ -66,7 +67,7 @@ struct LegPieces {
 };
 
 /// One Newton-Raphson step pose <- pose - J(pose)^-1 (L(pose) - legs), written as calls of leg_lengths,
-/// leg_jacobian and solve_6x6: one copy of each in firmware, shared with inverse_dynamics' solve.
+/// leg_jacobian and solve_6x6: one copy of each in firmware, shared by the five steps.
 FunctionSpec forward_kinematics_step(sym::Graph& g, const sym::Vector<6>& pose, const sym::Vector<6>& measured,
                                      const Argument& legs_in, const Argument& pose_in) {
   const Argument lengths = call_result<6>(g, "lengths", "length");
@@ -242,7 +243,6 @@ std::vector<Row> dynamics_rows(sym::Graph& g, const ModelParameters& p, const Co
   const sym::Vector<6> leg_force_in = sym::symbol_vector<6>(g, "F");
   std::vector<sym::Expr> ring_torque_in;
   for (int k = 0; k < Rings; ++k) ring_torque_in.push_back(sym::symbol(g, fmt::format("M{}", k + 1)));
-  const Argument forces_per_length = call_result<6>(g, "forces_per_length", "force_per_length");  // F_i / L_i
 
   const std::string q_doc = coordinates_doc(Rings);
   const Argument q_in = input("q", q, q_doc, "m, rad");
@@ -258,21 +258,22 @@ std::vector<Row> dynamics_rows(sym::Graph& g, const ModelParameters& p, const Co
       {"inverse_dynamics",
        "Coupled Newton-Euler inverse dynamics (docs/model.md, Dynamics): leg forces from the 6x6 system of eq. 25 with "
        "the\n"
-       "rings' reaction (branch-free Householder solve for F_i / L_i, on the columns scaled by the leg lengths),\n"
-       "and ring torques carrying the outboard rings.",
+       "rings' reaction (branch-free Householder solve for F_i / L_i, on the columns scaled by the leg lengths,\n"
+       "with moments about leg 1's platform hinge so that the first reflection acts on three rows), and ring\n"
+       "torques carrying the outboard rings.",
        {q_in, qd_in, qdd_in},
-       [&g, &p, legs_at_q, motion, forces_per_length] {
+       [&p, legs_at_q, motion] {
          const LegForceSystem system = leg_force_system(p, *legs_at_q, *motion);
-         Body body{
-             {output("F", leg_forces(*legs_at_q, vector_of<6>(g, forces_per_length)), "leg forces F1..F6", "N")},
-             {{"solve_6x6", {output("A", system.matrix, "", ""), output("b", system.rhs, "", "")}, forces_per_length}}};
+         // The solve is written into the function (not a call of solve_6x6) so that it folds the three
+         // zeros of column 1 and shares |l_1| with the leg lengths.
+         const sym::Vector<6> forces_per_length = sym::householder_solve(system.matrix, system.rhs);
+         Body body{{output("F", leg_forces(*legs_at_q, forces_per_length), "leg forces F1..F6", "N")}};
          if constexpr (Rings > 0) {
            const sym::Vector<Rings> torques = vector_part<Rings>(ring_torques(p, *motion));
            body.outputs.push_back(output("M", torques, fmt::format("ring torques M1..M{}", Rings), "N m"));
          }
          return body;
-       },
-       {"solve_6x6"}},
+       }},
       {"mass_matrix",
        "Mass matrix M(q) = dQ/dqdd of the generalised forces (symmetric positive definite).",
        {q_in},

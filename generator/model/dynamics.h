@@ -31,13 +31,18 @@ struct BodyMotion {
 BodyMotion body_motion(const ModelParameters& p, const Coordinates& c);
 
 /// The 6x6 leg-force system (paper eq. 25, with the rings' reaction and every offset), written for
-/// x_i = F_i / L_i: column i of A is (l_i ; R_P a_i x l_i) = L_i (s_i ; R_P a_i x s_i), so A x = b is
-/// the paper's system with its columns scaled by the leg lengths. The scaling costs nothing here (no
-/// unit vectors, six divisions fewer) and changes nothing in the solve: Householder QR is invariant to
-/// column scaling, and F_i = L_i x_i (leg_forces) is one rounding.
+/// x_i = F_i / L_i and with moments about leg 1's platform hinge H_1 = p + R_P a_1 instead of A:
+/// column i of A is (l_i ; (R_P a_i − R_P a_1) x l_i) = L_i (s_i ; ...), so A x = b is the paper's
+/// system with its columns scaled by the leg lengths and its moment rows shifted by a multiple of its
+/// force rows (b's moment likewise). The scaling costs nothing here (no unit vectors, six divisions
+/// fewer) and changes nothing in the solve: Householder QR is invariant to column scaling, and
+/// F_i = L_i x_i (leg_forces) is one rounding. The shift leaves the solution as it is and makes column 1
+/// (l_1 ; 0), which the solve's first reflection exploits; it moves moments by |R_P a_1|, the platform's
+/// radius, so the condition number stays that of the moments about A (within 1.5 x over the default
+/// machine's workspace).
 struct LegForceSystem {
-  sym::Matrix<6, 6> matrix;  ///< column i: (l_i ; R_P a_i x l_i)
-  sym::Vector<6> rhs;        ///< (force ; moment about A) the legs must supply
+  sym::Matrix<6, 6> matrix;  ///< column i: (l_i ; (R_P a_i − R_P a_1) x l_i)
+  sym::Vector<6> rhs;        ///< (force ; moment about H_1) the legs must supply
 };
 LegForceSystem leg_force_system(const ModelParameters& p, const Legs& legs, const BodyMotion& motion);
 

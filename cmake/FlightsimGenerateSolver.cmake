@@ -10,8 +10,8 @@
 # inline (default) computes sin and cos with the header's branch-free kernel for every scalar type,
 # auto with the standard library for float and double and the kernel for SIMD packets (faster for
 # scalar calls), std with std::sin / std::cos only. SCHEDULE (flightsim-codegen --schedule): latency
-# (default) orders each function's statements for out-of-order cores (PCs), size for in-order ones
-# (Cortex-M: less flash, fewer instructions). FUNCTIONS (flightsim-codegen --functions) emits only
+# (default) starts each long function's longest chains first (and measured smaller on a Cortex-M4F
+# too), size orders statements depth first (fewer values live at once). FUNCTIONS (flightsim-codegen --functions) emits only
 # the functions named and those they call; it also names the on-request workspace scan kernels.
 #
 # Works from any directory of a project that has the targets flightsim::flightsim-codegen and

@@ -182,9 +182,9 @@ int main(int argc, char** argv) {
                  "With --config: the order of each function's statements. latency (default): where a function "
                  "has more operations than an out-of-order core's window (320), the longest remaining chain of "
                  "dependent operations first, for PCs (inverse_dynamics 192 -> 182 ns and forward_kinematics "
-                 "1038 -> 1001 ns on the project's x86 machine); size: depth first from the outputs, fewer values "
-                 "live at once, for in-order cores such as a Cortex-M (the float solver takes 570 bytes less "
-                 "flash on the M4F). The values are the same up to the compiler's multiply-add fusion")
+                 "1038 -> 1001 ns on the project's x86 machine; on a Cortex-M4F the default solver takes 670 bytes "
+                 "less flash than with size); size: depth first from the outputs, fewer values live at once. The "
+                 "values are the same up to the compiler's multiply-add fusion")
       ->check(CLI::IsMember({"latency", "size"}));
   app.add_flag("--parameterized", o.parameterized,
                "With --config: keep parameters a runtime Params<T> input (its defaults from the file)");

@@ -33,7 +33,7 @@ namespace flightsim::codegen {
 /// written.
 enum class Schedule {
   latency,  ///< longest remaining chain first, so long chains (solves, square roots) start early: PCs
-  size,     ///< depth-first from the outputs, so fewer values are live at once: in-order cores (Cortex-M)
+  size,     ///< depth-first from the outputs, so fewer values are live at once
 };
 
 struct Operand {

@@ -23,13 +23,14 @@ set(firmware_flags
   -DEIGEN_NO_MALLOC -DEIGEN_DONT_VECTORIZE -Wall -Wextra)
 list(JOIN firmware_flags "|" firmware_flags_arg)
 
-# The default machine as firmware generates it: --schedule size (statements depth first, fewer values
-# live at once, for an in-order core). The committed header is ordered for PCs (--schedule latency),
-# which on the M4 measured 35,956 instead of 35,386 bytes of flash (2026-12-24; earlier mass_matrix
-# 1,549 -> 1,735 instructions, solve_6x6 674 -> 629). Copied to flightsim/default_solver.hpp, the path the firmware
-# sources include.
+# The default machine as firmware generates it, with the default statement order (--schedule latency).
+# Depth first (--schedule size) measured larger on the M4F for every solver checked here (2026-12-24,
+# after the Newton-Euler terms moved to body coordinates): 29,324 against 28,654 bytes for this one,
+# 22,028 / 21,306 (hexapod), 34,824 / 34,354 (one ring), 75,044 / 67,086 (workspace limits), and
+# forward_kinematics 11,087 against 10,862 instructions. Copied to flightsim/default_solver.hpp, the
+# path the firmware sources include.
 flightsim_generate_solver(firmware_default_solver CONFIG ${PROJECT_SOURCE_DIR}/params/default_params.json
-                          NAME default_solver NAMESPACE flightsim::gen_default SCHEDULE size)
+                          NAME default_solver NAMESPACE flightsim::gen_default)
 set(firmware_generated_dir ${CMAKE_CURRENT_BINARY_DIR}/firmware_default_solver_include)
 add_custom_command(
   OUTPUT ${firmware_generated_dir}/flightsim/default_solver.hpp
@@ -66,7 +67,7 @@ endif()
 # The default machine generated with --trig std: its instruction counts are the table's column without
 # the inline sin_cos kernel.
 flightsim_generate_solver(firmware_std_trig_solver CONFIG ${PROJECT_SOURCE_DIR}/params/default_params.json
-                          NAME default_solver NAMESPACE flightsim::gen_default TRIG std SCHEDULE size)
+                          NAME default_solver NAMESPACE flightsim::gen_default TRIG std)
 if(FLIGHTSIM_QEMU_ARM AND FLIGHTSIM_PYTHON3)
   list(APPEND firmware_count_args
        -DCOMPARE_HEADER=${CMAKE_CURRENT_BINARY_DIR}/firmware_std_trig_solver_generated/default_solver.hpp)
@@ -96,7 +97,7 @@ foreach(entry IN LISTS firmware_user_machines)
   list(GET entry 0 machine)
   list(GET entry 1 config)
   flightsim_generate_solver(firmware_${machine}_solver CONFIG ${PROJECT_SOURCE_DIR}/tests/crosscheck/mechanisms/${config}.json
-                            NAME ${machine}_solver NAMESPACE flightsim::gen_${machine} SCHEDULE size)
+                            NAME ${machine}_solver NAMESPACE flightsim::gen_${machine})
   list(APPEND firmware_user_targets firmware_${machine}_solver_generate)
   set(user_dir ${CMAKE_CURRENT_BINARY_DIR}/firmware_${machine}_solver_generated)
   add_test(NAME firmware.cortex_m4f_user_${machine}_solver
@@ -112,7 +113,7 @@ endforeach()
 # The full workspace_margin (every limit stated): a kinematics-only solver of the default machine; its
 # Jacobi sweeps alone are about 15 KiB, hence the larger flash budget.
 flightsim_generate_solver(firmware_workspace_limits_solver CONFIG ${PROJECT_SOURCE_DIR}/tests/crosscheck/workspace_limits.json
-                          NAME workspace_limits_solver NAMESPACE flightsim::gen_workspace_limits SCHEDULE size)
+                          NAME workspace_limits_solver NAMESPACE flightsim::gen_workspace_limits)
 list(APPEND firmware_user_targets firmware_workspace_limits_solver_generate)
 set(user_dir ${CMAKE_CURRENT_BINARY_DIR}/firmware_workspace_limits_solver_generated)
 add_test(NAME firmware.cortex_m4f_user_workspace_limits_solver

@@ -324,7 +324,7 @@ void place_call(const FunctionSpec& spec, std::size_t c, const CalleeStats& call
 
 int multiplications_for_power(int exponent) {
   const auto n = static_cast<unsigned>(exponent);
-  return (std::bit_width(n) - 1) + (std::popcount(n) - 1);  // squarings + extra multiplications
+  return (static_cast<int>(std::bit_width(n)) - 1) + (std::popcount(n) - 1);  // squarings + extra multiplications
 }
 
 Program build_program(const sym::Graph& graph, const FunctionSpec& spec, const CalleeStats& callees,

@@ -110,7 +110,7 @@ std::string coordinates_doc(int rings) {
   static constexpr std::array<const char*, 3> kRing = {"outer", "middle", "inner"};
   if (rings == 0) return "coordinates q1..q6 (the platform pose)";
   std::string names;
-  for (int k = 0; k < rings; ++k) names += fmt::format("{}{}", k == 0 ? "" : ", ", kRing[k]);
+  for (int k = 0; k < rings; ++k) names += fmt::format("{}{}", k == 0 ? "" : ", ", kRing[static_cast<std::size_t>(k)]);
   return fmt::format("coordinates q1..q{} (pose, then {} ring angle{})", 6 + rings, names, rings > 1 ? "s" : "");
 }
 

@@ -89,17 +89,15 @@ LegForceSystem leg_force_system(const ModelParameters& p, const Legs& legs, cons
   sym::Graph& g = p.h.graph();
   LegForceSystem system{sym::Matrix<6, 6>(g), sym::Vector<6>(g)};
   // Moments about leg 1's platform hinge H_1 = p + R_P a_1, a point of leg 1's line: column 1 is then
-  // (l_1 ; 0), and the solve's first reflection acts on three rows instead of six. Leg i's moment about
-  // H_1 is (R_P a_i - R_P a_1) x l_i, taken at its own platform hinge.
+  // (l_1 ; 0) (the graph folds x - x and 0 · y), and the solve's first reflection acts on three rows
+  // instead of six. Leg i's moment about H_1 is (R_P a_i - R_P a_1) x l_i, taken at its own platform hinge.
   for (int i = 0; i < 6; ++i) {
     const auto leg = static_cast<std::size_t>(i);
-    for (int r = 0; r < 3; ++r) system.matrix.set(r, i, legs.leg_vector[leg][r]);
-    if (i == 0) {
-      for (int r = 3; r < 6; ++r) system.matrix.set(r, i, sym::constant(g, 0.0));
-      continue;
-    }
     const sym::Vector3 moment_arm = sym::cross(legs.arm[leg] - legs.arm[0], legs.leg_vector[leg]);
-    for (int r = 0; r < 3; ++r) system.matrix.set(r + 3, i, moment_arm[r]);
+    for (int r = 0; r < 3; ++r) {
+      system.matrix.set(r, i, legs.leg_vector[leg][r]);
+      system.matrix.set(r + 3, i, moment_arm[r]);
+    }
   }
   // Force: Σ m (r̈ − g) over the bodies; moment about A: Σ Ḣ + Σ (r − p) x m (r̈ − g), the Ḣ summed in
   // platform coordinates and turned to B once.

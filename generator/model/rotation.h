@@ -12,9 +12,9 @@
 
 namespace flightsim::model {
 
-/// A body's orientation in B (maps body coordinates to B), its rotation relative to the body that
-/// carries it, and its angular velocity in its own coordinates (ω_b = Rᵀ ω). Newton-Euler terms are
-/// cheapest in body coordinates: the inertia is constant there and each joint is one elementary turn.
+/// A body's orientation in B (maps body coordinates to B), its rotation relative to the frame it was
+/// composed on (for a ring, its carrier), and its angular velocity in its own coordinates (ω_b = Rᵀ ω). Newton-Euler
+/// terms are cheapest in body coordinates: the inertia is constant there and each joint is one elementary turn.
 struct Frame {
   sym::Matrix3 rotation;
   sym::Matrix3 joint;

@@ -29,6 +29,7 @@
 #include "support/condition.h"
 #include "support/generated_params.h"
 #include "support/mechanism_params.h"
+#include "support/random_state.h"
 #include "support/workspace_poses.h"
 
 namespace flightsim {
@@ -56,21 +57,6 @@ Vec6 right_hand_side(test_support::RandomStates& random) {
   Vec6 b;
   for (int i = 0; i < 6; ++i) b[i] = random.uniform(-1.0, 1.0);
   return b;
-}
-
-/// Ring angles, rates and accelerations to go with a pose (the ranges of test_support::RandomStates).
-struct Motion {
-  params::Vec9 q, qd, qdd;
-};
-Motion motion_at(const params::Vec6& pose, test_support::RandomStates& random) {
-  Motion m;
-  m.q.head<6>() = pose;
-  for (int j = 6; j < 9; ++j) m.q[j] = random.uniform(-test_support::kRingAngleBound, test_support::kRingAngleBound);
-  for (int j = 0; j < 9; ++j) {
-    m.qd[j] = random.uniform(-test_support::kRateBound, test_support::kRateBound);
-    m.qdd[j] = random.uniform(-test_support::kRateBound, test_support::kRateBound);
-  }
-  return m;
 }
 
 /// The generated inverse dynamics of the mechanism under test: the default solver or gen:: with Params.
@@ -101,10 +87,11 @@ struct PoseChecks {
   Worst jacobian, wrenches, dynamics;
   InverseDynamics inverse_dynamics;
 
-  void solve(Worst& worst, const std::string& what, const Mat6& a, const Vec6& b) {
+  /// solve_6x6 on A x = b, `condition` the condition number of A.
+  void solve(Worst& worst, const std::string& what, const Mat6& a, const Vec6& b, double condition) {
     const Vec6 x = gen_linear::solve_6x6(a, b);
     const Vec6 reference = a.fullPivLu().solve(b);
-    const double bound = kStabilityFactor * test_support::condition_number(a) * 6 * kEps;
+    const double bound = kStabilityFactor * condition * 6 * kEps;
     worst.record((x - reference).norm() / reference.norm() / bound, [&] {
       std::ostringstream text;
       text.precision(17);
@@ -116,22 +103,25 @@ struct PoseChecks {
   }
   void check_pose(const std::string& where, const ref::Mechanism& mech, const params::Vec6& pose,
                   test_support::RandomStates& random) {
-    solve(jacobian, where + ", leg Jacobian", ref::leg_jacobian(mech, pose), right_hand_side(random));
+    const Mat6 leg_jacobian = ref::leg_jacobian(mech, pose);
+    solve(jacobian, where + ", leg Jacobian", leg_jacobian, right_hand_side(random),
+          test_support::condition_number(leg_jacobian));
     const Mat6 wrench_matrix = ref::leg_line_matrix(mech, pose).transpose();
-    solve(wrenches, where + ", wrenches", wrench_matrix, right_hand_side(random));
-    const Motion m = motion_at(pose, random);
+    const double wrench_condition = test_support::condition_number(wrench_matrix);  // both bounds below
+    solve(wrenches, where + ", wrenches", wrench_matrix, right_hand_side(random), wrench_condition);
+    const test_support::State m = random.state_at(pose);
     params::Vec6 F;
     params::Vec3 M;
     inverse_dynamics(m.q, m.qd, m.qdd, F, M);
     const params::Efforts expected = ref::inverse_dynamics(mech, m.q, m.qd, m.qdd);
-    const double bound = kSolvedPerCondition * test_support::condition_number(wrench_matrix);
+    const double bound = kSolvedPerCondition * wrench_condition;
     const double measured =
         std::max(test_support::relative_error(F, expected.F), test_support::relative_error(M, expected.M)) / bound;
     dynamics.record(measured, [&] {
       std::ostringstream text;
       text.precision(17);
-      text << where << ", inverse_dynamics\nq = " << m.q.transpose() << "\nqd = " << m.qd.transpose()
-           << "\nqdd = " << m.qdd.transpose() << "\ngenerated F = " << F.transpose() << ", M = " << M.transpose()
+      text << where << ", inverse_dynamics\n"
+           << test_support::describe(m) << "\ngenerated F = " << F.transpose() << ", M = " << M.transpose()
            << "\nreference F = " << expected.F.transpose() << ", M = " << expected.M.transpose();
       return text.str();
     });
@@ -144,7 +134,7 @@ struct PoseChecks {
 };
 
 /// `poses` poses of the default machine's leg-limit workspace drawn from `seed`, each with its leg
-/// Jacobian and wrench system.
+/// Jacobian and wrench systems and an inverse-dynamics state.
 void check_default_workspace(std::uint64_t seed, int poses, const std::string& what) {
   const params::Params p = params::default_params();
   const ref::Mechanism mech = ref::mechanism_of(p);

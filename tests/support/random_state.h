@@ -61,9 +61,12 @@ class RandomStates {
   }
 
   /// A pose in the box, ring angles in ±kRingAngleBound, rates and accelerations U(±kRateBound).
-  State state() {
+  State state() { return state_at(pose()); }
+
+  /// The same at a given pose: ring angles, rates and accelerations drawn as state() draws them.
+  State state_at(const params::Vec6& pose) {
     State s;
-    s.q.head<6>() = pose();
+    s.q.head<6>() = pose;
     for (int j = 6; j < 9; ++j) s.q[j] = uniform(-kRingAngleBound, kRingAngleBound);
     for (int j = 0; j < 9; ++j) s.qd[j] = uniform(-kRateBound, kRateBound);
     for (int j = 0; j < 9; ++j) s.qdd[j] = uniform(-kRateBound, kRateBound);

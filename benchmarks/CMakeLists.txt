@@ -147,6 +147,13 @@ if(FLIGHTSIM_BUILD_TESTS)
     add_test(NAME benchmark.driver_${cfg}.measured_calls
              COMMAND benchmark_driver_${cfg} --kernel leg_lengths/generated --calls 10)
   endforeach()
+  # The script that makes RESULTS.md's batch table reads the rows it names from the native binary.
+  find_program(FLIGHTSIM_BENCH_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+  if(FLIGHTSIM_BENCH_PYTHON3 AND "native" IN_LIST FLIGHTSIM_BENCHMARK_CONFIGS)
+    add_test(NAME benchmark.batch_table.smoke
+             COMMAND ${FLIGHTSIM_BENCH_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/batch_table.py
+                     $<TARGET_FILE:batch_benchmark_native> --runs 1 --repetitions 2 --min-time 0.001)
+  endif()
 endif()
 
 # The workspace scans' bulk evaluation, poses per second: generated kernels against Limits (built with

@@ -4,9 +4,14 @@
 // started by each call or kept in a batch::Workers across calls, each on batches of 16384 and 262144
 // states (what a thread costs to start shows in the small ones). Each iteration evaluates the same
 // states (array of structures in, array of structures out, so the batch rows include the transposition
-// to and from lanes that evaluate_batch does).
+// to and from lanes that evaluate_batch does). A last row times a cache line's round trip between the
+// two cores, the context of the two-thread rows. benchmarks/batch_table.py turns a run into the table of
+// benchmarks/RESULTS.md.
+#include <atomic>
 #include <cstddef>
+#include <cstdint>
 #include <random>
+#include <thread>
 #include <vector>
 
 #include <benchmark/benchmark.h>
@@ -137,6 +142,39 @@ void packets_on_workers(benchmark::State& state) {
   }
   per_state(state, states);
 }
+
+// Context for the two-thread rows: the time for a cache line to go to the other core and back, two
+// threads taking turns to bump one counter. On a VM it shows where the host has put the two vCPUs: on
+// this project's machine 100-120 ns (one L3) in some periods and ~380 ns in others, and the
+// two-thread rows on 16384 states moved with it (benchmarks/RESULTS.md, "Batch").
+void core_to_core_round_trip(benchmark::State& state) {
+  constexpr int kRoundTrips = 1000;
+  struct alignas(64) Line {  // a cache line of its own: only the turn moves between the cores
+    std::atomic<std::int64_t> turn{0};
+  };
+  Line line;
+  std::atomic<bool> stop{false};
+  std::jthread partner([&line, &stop] {
+    for (std::int64_t mine = 1;; mine += 2) {
+      while (line.turn.load(std::memory_order_acquire) != mine)
+        if (stop.load(std::memory_order_relaxed)) return;
+      line.turn.store(mine + 1, std::memory_order_release);
+    }
+  });
+  std::int64_t turn = 0;
+  for (auto _ : state) {
+    for (int k = 0; k < kRoundTrips; ++k) {
+      line.turn.store(turn + 1, std::memory_order_release);
+      while (line.turn.load(std::memory_order_acquire) != turn + 2) {
+      }
+      turn += 2;
+    }
+  }
+  stop.store(true);
+  state.counters["ns_per_round_trip"] = benchmark::Counter(static_cast<double>(state.iterations() * kRoundTrips) * 1e-9,
+                                                           benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(core_to_core_round_trip)->UseRealTime();
 
 void batch_shapes(benchmark::internal::Benchmark* b) {
   b->ArgNames({"threads", "states"});

@@ -145,7 +145,7 @@ void packets_on_workers(benchmark::State& state) {
 
 // Context for the two-thread rows: the time for a cache line to go to the other core and back, two
 // threads taking turns to bump one counter. On a VM it shows where the host has put the two vCPUs: on
-// this project's machine 100-120 ns (one L3) in some periods and ~380 ns in others, and the
+// this project's machine about 100 ns (one L3) in some periods and 350-520 ns in others, and the
 // two-thread rows on 16384 states moved with it (benchmarks/RESULTS.md, "Batch").
 void core_to_core_round_trip(benchmark::State& state) {
   constexpr int kRoundTrips = 1000;

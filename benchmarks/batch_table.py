@@ -93,10 +93,10 @@ def main():
                 continue
             scalar_call = [m[name("scalar_calls", function, scalar)] for m in runs]
             lanes = [m[name("packets", function, scalar, f"/threads:1/states:{SIZES[0]}")] for m in runs]
-            started = [span([two_over_one(m, "packets", function, scalar, n) for m in runs], 2) for n in SIZES]
+            per_call = [span([two_over_one(m, "packets", function, scalar, n) for m in runs], 2) for n in SIZES]
             print(f"| {function} | {scalar} | {span(scalar_call, 1)} | {span(lanes, 2)} | "
                   f"{span([s / l for s, l in zip(scalar_call, lanes)], 2)} | {span(workers[SIZES[0]], 2)} | "
-                  f"{span(workers[SIZES[1]], 2)} | {started[0]} / {started[1]} |")
+                  f"{span(workers[SIZES[1]], 2)} | {per_call[0]} / {per_call[1]} |")
 
 
 if __name__ == "__main__":
